@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.25)
+project(huddle VERSION 0.1.0 LANGUAGES CXX)
+
+# The pipeline, one library per folder, dependencies one way only:
+#   grammar/ -> compiler/ -> (IR) -> sim/ -> server/ -> web/ (static files)
+# See ARCHITECTURE.md.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(HUDDLE_WERROR "Treat warnings as errors" OFF)
+option(HUDDLE_BUILD_TESTS "Build the test suite" ON)
+option(HUDDLE_BUILD_BENCH "Build the benchmarks under bench/" ON)
+option(HUDDLE_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+
+find_package(antlr4-runtime 4.9 CONFIG REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+find_package(nlohmann_json 3 CONFIG REQUIRED)
+find_package(Eigen3 3.3 CONFIG REQUIRED)
+find_package(box2d 2.4 CONFIG REQUIRED)
+find_package(Threads REQUIRED)
+find_program(ANTLR4_TOOL antlr4 REQUIRED)
+
+# Every target of ours gets these; foreign code (generated parser, runtime headers) does not.
+add_library(huddle_warnings INTERFACE)
+target_compile_options(huddle_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+  $<$<BOOL:${HUDDLE_WERROR}>:-Werror>)
+
+# Deterministic floating point: without this GCC fuses our arithmetic into FMA instructions and
+# the same seed stops giving the same match on another build (see docs/determinism in
+# ARCHITECTURE.md).
+add_compile_options(-ffp-contract=off)
+
+# Includes are written from the repository root: #include "compiler/sema/resolve.h".
+include_directories(${PROJECT_SOURCE_DIR})
+
+add_subdirectory(compiler)
+foreach(dir sim server)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+add_subdirectory(cli)
+
+if(HUDDLE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(HUDDLE_BUILD_BENCH AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()
+if(HUDDLE_FUZZ)
+  add_subdirectory(fuzz)
+endif()

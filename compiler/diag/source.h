@@ -1,0 +1,47 @@
+// Source files and positions shared by every phase of the compiler.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace huddle::diag {
+
+// Index of a file in a SourceManager.
+using FileId = std::uint32_t;
+
+// A half-open span of one file. Lines and columns are 1-based; columns count Unicode code
+// points (the same unit editors use to jump to a position). `end_column` is one past the last
+// character, so a one-character token at column 5 is [5, 6).
+struct SourceRange {
+  FileId file = 0;
+  std::uint32_t line = 0;
+  std::uint32_t column = 0;
+  std::uint32_t end_line = 0;
+  std::uint32_t end_column = 0;
+
+  bool valid() const { return line != 0; }
+};
+
+// Spans `first` through `last` (both in the same file).
+SourceRange join(const SourceRange& first, const SourceRange& last);
+
+struct SourceFile {
+  std::string path;  // as given by the user, used in every message
+  std::string text;  // exact bytes
+};
+
+// Owns the text of every file a compilation reads, so that diagnostics can quote lines.
+class SourceManager {
+ public:
+  FileId add(std::string path, std::string text);
+  const SourceFile& file(FileId id) const { return files_.at(id); }
+  // The text of 1-based `line` without its line break; empty when out of range.
+  std::string_view line_text(FileId id, std::uint32_t line) const;
+
+ private:
+  std::vector<SourceFile> files_;
+};
+
+}  // namespace huddle::diag

@@ -1,0 +1,135 @@
+// The playbook language (docs/language.md). ANTLR 4 grammar; the C++ parser is generated from
+// this file into the build tree at build time and is only ever included by compiler/syntax/.
+//
+// Line breaks and indentation carry no meaning: every declaration and every directive starts
+// with an upper-case keyword, which is what delimits the free-standing name lists of ROLES and
+// ORDER and the expressions of PREDICATE and UTILITY.
+grammar Playbook;
+
+// ---------------------------------------------------------------------------------------------
+// Declarations
+
+playbook : declaration* EOF ;
+
+declaration
+    : playDecl
+    | teamDecl
+    | defaultDecl
+    | commTimeoutDecl
+    | forbidDecl
+    | fixedDecl
+    | coordinationDecl
+    | predicateDecl
+    | roleDecl
+    ;
+
+playDecl : PLAY NAME playDirective* ;
+
+playDirective
+    : APPLICABLE literal+          # applicableDirective
+    | ROLES NUMBER NAME*           # rolesDirective
+    | ORDER NAME+                  # orderDirective
+    | WEIGHT signedNumber          # weightDirective
+    ;
+
+literal : BANG? NAME ;
+
+teamDecl         : TEAM NUMBER ;
+defaultDecl      : DEFAULT NAME ;
+commTimeoutDecl  : COMM_TIMEOUT NUMBER ;
+forbidDecl       : FORBID NAME ARROW NAME ;
+fixedDecl        : FIXED NUMBER NAME ;
+coordinationDecl : COORDINATION NAME (HYSTERESIS NUMBER)? ;
+
+predicateDecl : PREDICATE NAME ASSIGN expr predicateOption* ;
+predicateOption
+    : HYSTERESIS NUMBER            # hysteresisOption
+    | HOLD NUMBER                  # holdOption
+    ;
+
+roleDecl : ROLE NAME roleClause* ;
+roleClause
+    : BEHAVIOR NAME                                                  # behaviorClause
+    | REGION signedNumber signedNumber signedNumber signedNumber     # regionClause
+    | UTILITY expr                                                   # utilityClause
+    ;
+
+signedNumber : MINUS? NUMBER ;
+
+// ---------------------------------------------------------------------------------------------
+// Expressions, loosest binding first. Written as loops rather than left recursion so that a long
+// chain `a + b + c + ...` never recurses in the generated parser.
+
+expr           : andExpr (OR andExpr)* ;
+andExpr        : notExpr (AND notExpr)* ;
+notExpr        : NOT notExpr | comparison ;
+comparison     : additive (compareOp additive)? ;
+compareOp      : LT | LE | GT | GE | EQ | NE ;
+additive       : multiplicative (addOp multiplicative)* ;
+addOp          : PLUS | MINUS ;
+multiplicative : unary (mulOp unary)* ;
+mulOp          : STAR | SLASH ;
+unary          : MINUS unary | primary ;
+primary
+    : NUMBER                                     # numberPrimary
+    | (TRUE | FALSE)                             # boolPrimary
+    | NAME LPAREN (expr (COMMA expr)*)? RPAREN   # callPrimary
+    | NAME (DOT NAME)?                           # namePrimary
+    | LPAREN expr RPAREN                         # parenPrimary
+    ;
+
+// ---------------------------------------------------------------------------------------------
+// Tokens
+
+PLAY         : 'PLAY' ;
+APPLICABLE   : 'APPLICABLE' ;
+ROLES        : 'ROLES' ;
+ORDER        : 'ORDER' ;
+WEIGHT       : 'WEIGHT' ;
+TEAM         : 'TEAM' ;
+DEFAULT      : 'DEFAULT' ;
+COMM_TIMEOUT : 'COMM_TIMEOUT' ;
+FORBID       : 'FORBID' ;
+FIXED        : 'FIXED' ;
+COORDINATION : 'COORDINATION' ;
+PREDICATE    : 'PREDICATE' ;
+HYSTERESIS   : 'HYSTERESIS' ;
+HOLD         : 'HOLD' ;
+ROLE         : 'ROLE' ;
+BEHAVIOR     : 'BEHAVIOR' ;
+REGION       : 'REGION' ;
+UTILITY      : 'UTILITY' ;
+
+AND   : 'and' ;
+OR    : 'or' ;
+NOT   : 'not' ;
+TRUE  : 'true' ;
+FALSE : 'false' ;
+
+ARROW  : '->' ;
+LE     : '<=' ;
+GE     : '>=' ;
+EQ     : '==' ;
+NE     : '!=' ;
+LT     : '<' ;
+GT     : '>' ;
+ASSIGN : '=' ;
+BANG   : '!' ;
+PLUS   : '+' ;
+MINUS  : '-' ;
+STAR   : '*' ;
+SLASH  : '/' ;
+LPAREN : '(' ;
+RPAREN : ')' ;
+COMMA  : ',' ;
+DOT    : '.' ;
+
+NUMBER : [0-9]+ ('.' [0-9]+)? ;
+NAME   : [A-Za-z_] [A-Za-z0-9_]* ;
+
+COMMENT    : ('#' | '//') ~[\r\n]* -> skip ;
+WHITESPACE : [ \t\r\n\f]+ -> skip ;
+
+// Anything else becomes a token of its own so that the parser reports it, with its position,
+// as an unexpected character instead of the lexer printing to the console.
+UNEXPECTED_CHAR : . ;

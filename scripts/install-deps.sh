@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Installs what Huddle needs on a Debian 12 machine, and only what is missing.
+# Usage: scripts/install-deps.sh [--browser]   (--browser adds Chromium and the npm test tools)
+set -euo pipefail
+
+want_browser=0
+[ "${1:-}" = "--browser" ] && want_browser=1
+
+packages=(cmake ninja-build g++ antlr4 libantlr4-runtime-dev libboost-dev nlohmann-json3-dev
+          libeigen3-dev libbox2d-dev googletest libgtest-dev libbenchmark-dev
+          clang-14 libclang-rt-14-dev)
+[ "$want_browser" = 1 ] && packages+=(chromium nodejs npm)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
+done
+
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "installing: ${missing[*]}"
+  sudo_cmd=""
+  [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
+  $sudo_cmd apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+if [ "$want_browser" = 1 ] && [ -f web/tests/package.json ]; then
+  (cd web/tests && [ -d node_modules ] || PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund)
+fi
