@@ -36,6 +36,8 @@ struct Expr {
     Call,    // name(args…): `distance(self, ball)`
     Unary,   // op args[0]: `not`, `-`
     Binary,  // args[0] op args[1]: `and`, `or`, `<`, `<=`, `>`, `>=`, `==`, `!=`, `+`, `-`, `*`, `/`
+    Error,   // a part that failed to parse (already reported): sema gives it an error type
+             // that suppresses further diagnostics about it
   };
   Kind kind = Kind::Number;
   double number = 0;      // Number
