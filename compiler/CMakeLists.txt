@@ -40,7 +40,9 @@ add_custom_command(
 add_library(huddle_syntax_gen STATIC ${gen_sources})
 target_include_directories(huddle_syntax_gen SYSTEM PUBLIC ${gen_dir} ${ANTLR4_INCLUDE_DIR})
 target_link_libraries(huddle_syntax_gen PUBLIC antlr4_static)
-target_compile_options(huddle_syntax_gen PRIVATE -w)
+# -fno-char8_t: ANTLR 4.7.2 writes its name tables as u8"…" literals, which are char8_t (not
+# char) in C++20.
+target_compile_options(huddle_syntax_gen PRIVATE -w -fno-char8_t)
 set_target_properties(huddle_syntax_gen PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 huddle_library(huddle_syntax DIRS syntax LIBS huddle_diag)
