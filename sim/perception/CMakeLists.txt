@@ -1,0 +1,5 @@
+# huddle_perception: what one robot's camera and self-localisation report. Plain data in and
+# out (TrueWorldView -> Observation); the match runner fills the view from physics, so nothing
+# here knows Box2D.
+add_library(huddle_perception STATIC camera.cpp)
+target_link_libraries(huddle_perception PUBLIC Eigen3::Eigen PRIVATE huddle_warnings)

@@ -1,0 +1,130 @@
+#include "sim/perception/camera.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+namespace huddle::sim::perception {
+
+namespace {
+
+// Where the camera puts an object at `target`, or nothing when it is outside the cone, beyond
+// range, or missed. Range and bearing come from the true pose (that is the physics of the
+// camera); the field position from the estimated pose (that is what the robot can compute).
+std::optional<Sighting> sight(const Pose& truth, const Observation& seer,
+                              const Eigen::Vector2d& target, const CameraModel& model,
+                              Random& random) {
+  const Eigen::Vector2d offset = target - truth.position;
+  const double range = offset.norm();
+  if (range > model.range) return std::nullopt;
+  const double bearing = wrap_angle(std::atan2(offset.y(), offset.x()) - truth.heading);
+  if (std::abs(bearing) > model.field_of_view / 2) return std::nullopt;
+  if (random.chance(model.miss_probability)) return std::nullopt;
+
+  const double range_stddev = model.range_noise * range;
+  Sighting s;
+  s.range = std::max(0.0, random.normal(range, range_stddev));
+  s.bearing = wrap_angle(random.normal(bearing, model.bearing_noise));
+  const double angle = seer.self.heading + s.bearing;
+  const Eigen::Vector2d along = direction(angle);
+  const Eigen::Vector2d across(-along.y(), along.x());
+  s.position = seer.self.position + s.range * along;
+  // First-order covariance as the robot's own model gives it, from the *measured* range: the
+  // localisation error shifts the point, range error acts along the line of sight, bearing and
+  // heading errors across it.
+  const double measured_range_stddev = model.range_noise * s.range;
+  const double angle_variance = model.bearing_noise * model.bearing_noise +
+                                seer.self_heading_stddev * seer.self_heading_stddev;
+  s.covariance = seer.self_position_stddev * seer.self_position_stddev *
+                     Eigen::Matrix2d::Identity() +
+                 measured_range_stddev * measured_range_stddev * along * along.transpose() +
+                 s.range * s.range * angle_variance * across * across.transpose();
+  return s;
+}
+
+}  // namespace
+
+CameraModel legged_camera() { return CameraModel{}; }
+
+CameraModel midsize_camera() {
+  CameraModel model;
+  model.field_of_view = 1.57;
+  model.range = 6.0;
+  model.range_noise = 0.05;
+  model.bearing_noise = 0.02;
+  model.miss_probability = 0.05;
+  model.self_position_noise = 0.08;
+  model.self_heading_noise = 0.03;
+  return model;
+}
+
+std::vector<std::string> camera_model_problems(const CameraModel& model) {
+  std::vector<std::string> problems;
+  auto non_negative = [&](double value, const char* what) {
+    if (!(std::isfinite(value) && value >= 0)) {
+      problems.push_back(std::string(what) + " must be a finite number >= 0");
+    }
+  };
+  if (!(model.field_of_view > 0 && model.field_of_view <= 2 * std::numbers::pi)) {
+    problems.push_back("field of view must be in (0, 2 pi] rad");
+  }
+  non_negative(model.range, "range");
+  non_negative(model.range_noise, "range noise");
+  non_negative(model.bearing_noise, "bearing noise");
+  non_negative(model.self_position_noise, "self position noise");
+  non_negative(model.self_heading_noise, "self heading noise");
+  if (!(model.miss_probability >= 0 && model.miss_probability <= 1)) {
+    problems.push_back("miss probability must be in [0, 1]");
+  }
+  return problems;
+}
+
+void observe(const TrueWorldView& view, RobotId self, const CameraModel& model, Random& random,
+             Observation& out) {
+  if (const auto problems = camera_model_problems(model); !problems.empty()) {
+    throw std::invalid_argument("invalid camera model: " + problems.front());
+  }
+  const auto me = std::find_if(view.robots.begin(), view.robots.end(),
+                               [&](const TrueRobot& robot) { return robot.id == self; });
+  if (me == view.robots.end()) {
+    throw std::invalid_argument("robot " + std::to_string(self.number) + " of team " +
+                                std::to_string(self.team) + " is not in the view");
+  }
+  const Pose& truth = me->pose;
+
+  out.time = view.time;
+  out.team = self.team;
+  out.number = self.number;
+  out.field_size = view.field_size;
+  out.self.position = {random.normal(truth.position.x(), model.self_position_noise),
+                       random.normal(truth.position.y(), model.self_position_noise)};
+  out.self.heading = wrap_angle(random.normal(truth.heading, model.self_heading_noise));
+  out.self_position_stddev = model.self_position_noise;
+  out.self_heading_stddev = model.self_heading_noise;
+
+  out.ball = sight(truth, out, view.ball_position, model, random);
+
+  out.robots.clear();
+  for (const TrueRobot& robot : view.robots) {
+    if (robot.id == self || !robot.active) continue;
+    if (auto s = sight(truth, out, robot.pose.position, model, random)) {
+      out.robots.push_back({robot.id.team, model.identifies_numbers ? robot.id.number : 0, *s});
+    }
+  }
+  // Listed by what was measured, never in the view's order, which would betray identities.
+  std::sort(out.robots.begin(), out.robots.end(), [](const RobotSighting& a, const RobotSighting& b) {
+    return a.sighting.bearing < b.sighting.bearing;
+  });
+}
+
+Observation observe(const TrueWorldView& view, RobotId self, const CameraModel& model,
+                    Random& random) {
+  Observation out;
+  observe(view, self, model, random, out);
+  return out;
+}
+
+}  // namespace huddle::sim::perception
