@@ -130,6 +130,7 @@ NAME   : [A-Za-z_] [A-Za-z0-9_]* ;
 COMMENT    : ('#' | '//') ~[\r\n]* -> skip ;
 WHITESPACE : [ \t\r\n\f]+ -> skip ;
 
-// Anything else becomes a token of its own so that the parser reports it, with its position,
-// as an unexpected character instead of the lexer printing to the console.
-UNEXPECTED_CHAR : . ;
+// Anything else becomes a token of its own, off the parser's channel: the syntax phase reports
+// each one where it stands and the parser reads on as if it were not there, so one stray
+// character never costs the diagnostics of the rest of the declaration.
+UNEXPECTED_CHAR : . -> channel(HIDDEN) ;

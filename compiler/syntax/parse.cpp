@@ -54,10 +54,22 @@ std::string token_display(const antlr4::dfa::Vocabulary& vocabulary, std::size_t
 
 std::string expected_display(const antlr4::dfa::Vocabulary& vocabulary,
                              const antlr4::misc::IntervalSet& expected) {
+  // Where any operand may start, "an expression" says it better than six token names.
+  const bool operand = expected.contains(PlaybookLexer::NAME) &&
+                       expected.contains(PlaybookLexer::NUMBER) &&
+                       expected.contains(PlaybookLexer::LPAREN);
   std::vector<std::string> names;
+  if (operand) names.emplace_back("an expression");
   for (const ssize_t type : expected.toList()) {
     if (type < 0) continue;  // EPSILON and other pseudo tokens
-    names.push_back(token_display(vocabulary, static_cast<std::size_t>(type)));
+    const auto token = static_cast<std::size_t>(type);
+    if (operand && (token == PlaybookLexer::NAME || token == PlaybookLexer::NUMBER ||
+                    token == PlaybookLexer::LPAREN || token == PlaybookLexer::MINUS ||
+                    token == PlaybookLexer::TRUE || token == PlaybookLexer::FALSE ||
+                    token == PlaybookLexer::NOT)) {
+      continue;
+    }
+    names.push_back(token_display(vocabulary, token));
   }
   if (names.empty()) return "something else";
   std::string out;
@@ -93,15 +105,7 @@ class SyntaxErrorCollector : public antlr4::BaseErrorListener {
     if (range.line == last_line_ && range.column == last_column_) return;
     last_line_ = range.line;
     last_column_ = range.column;
-
-    if (++count_ > kMaxSyntaxErrors) {
-      diagnostics_.report(DiagKind::TooManyErrors, range);
-      throw antlr4::ParseCancellationException("too many syntax errors");
-    }
-    if (offending != nullptr && offending->getType() == PlaybookLexer::UNEXPECTED_CHAR) {
-      diagnostics_.report(DiagKind::UnexpectedCharacter, range, {offending->getText()});
-      return;
-    }
+    if (!count_one(range)) throw antlr4::ParseCancellationException("too many syntax errors");
     auto* parser = dynamic_cast<antlr4::Parser*>(recognizer);
     std::string expected = "something else";
     if (parser != nullptr) {
@@ -115,7 +119,22 @@ class SyntaxErrorCollector : public antlr4::BaseErrorListener {
                         {"expected " + expected + ", found " + found_display(offending)});
   }
 
+  // A character the lexer could not use. Returns false once there are too many errors.
+  bool report_unexpected(const antlr4::Token* token) {
+    const SourceRange range = token_range(file_, token);
+    if (!count_one(range)) return false;
+    diagnostics_.report(DiagKind::UnexpectedCharacter, range, {token->getText()});
+    return true;
+  }
+
  private:
+  // Counts an error; past the limit, says so once and returns false.
+  bool count_one(const SourceRange& range) {
+    if (++count_ <= kMaxSyntaxErrors) return true;
+    if (count_ == kMaxSyntaxErrors + 1) diagnostics_.report(DiagKind::TooManyErrors, range);
+    return false;
+  }
+
   diag::FileId file_;
   diag::Diagnostics& diagnostics_;
   int count_ = 0;
@@ -123,14 +142,31 @@ class SyntaxErrorCollector : public antlr4::BaseErrorListener {
   std::uint32_t last_column_ = 0;
 };
 
-// Parentheses and runs of prefix operators make the generated parser recurse; refuse what would
-// recurse too deep before parsing, so that no input can exhaust the stack.
-bool check_nesting(antlr4::CommonTokenStream& tokens, diag::FileId file,
-                   diag::Diagnostics& diagnostics) {
+// The upper-case keywords start every declaration and directive, so they are where recovery
+// resumes. ANTLR's single-token deletion would otherwise drop one to finish a broken
+// expression (`PREDICATE p = timeLeft <` then `FORBID A -> B` would read `timeLeft < A`),
+// losing the next declaration and its diagnostics. Never delete a keyword.
+class KeywordAnchoredRecovery : public antlr4::DefaultErrorStrategy {
+ protected:
+  antlr4::Token* singleTokenDeletion(antlr4::Parser* recognizer) override {
+    const std::size_t type = recognizer->getCurrentToken()->getType();
+    if (type >= PlaybookLexer::PLAY && type <= PlaybookLexer::UTILITY) return nullptr;
+    return DefaultErrorStrategy::singleTokenDeletion(recognizer);
+  }
+};
+
+// Before parsing: reports every character the lexer could not use, and refuses nesting that
+// would make the generated parser recurse too deep (parentheses and runs of prefix operators),
+// so that no input can exhaust the stack. Returns whether the file is worth parsing.
+bool check_tokens(antlr4::CommonTokenStream& tokens, diag::FileId file,
+                  SyntaxErrorCollector& collector, diag::Diagnostics& diagnostics) {
   int parens = 0;
   int prefix_run = 0;
   for (antlr4::Token* token : tokens.getTokens()) {
     switch (token->getType()) {
+      case PlaybookLexer::UNEXPECTED_CHAR:
+        if (!collector.report_unexpected(token)) return false;
+        continue;
       case PlaybookLexer::LPAREN: ++parens; prefix_run = 0; break;
       case PlaybookLexer::RPAREN: parens = std::max(0, parens - 1); prefix_run = 0; break;
       case PlaybookLexer::NOT:
@@ -604,7 +640,8 @@ ast::Playbook parse(const diag::SourceManager& sources, diag::FileId file,
     lexer.removeErrorListeners();  // the lexer cannot fail: UNEXPECTED_CHAR takes any character
     antlr4::CommonTokenStream tokens(&lexer);
     tokens.fill();
-    if (!check_nesting(tokens, file, diagnostics)) return empty;
+    SyntaxErrorCollector collector(file, diagnostics);
+    if (!check_tokens(tokens, file, collector, diagnostics)) return empty;
 
     PlaybookParser parser(&tokens);
     parser.removeErrorListeners();
@@ -625,8 +662,7 @@ ast::Playbook parse(const diag::SourceManager& sources, diag::FileId file,
       parser.reset();
       parser.getInterpreter<antlr4::atn::ParserATNSimulator>()->setPredictionMode(
           antlr4::atn::PredictionMode::LL);
-      parser.setErrorHandler(std::make_shared<antlr4::DefaultErrorStrategy>());
-      SyntaxErrorCollector collector(file, diagnostics);
+      parser.setErrorHandler(std::make_shared<KeywordAnchoredRecovery>());
       parser.addErrorListener(&collector);
       try {
         tree = parser.playbook();
