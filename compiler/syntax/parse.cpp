@@ -55,9 +55,9 @@ std::string token_display(const antlr4::dfa::Vocabulary& vocabulary, std::size_t
 std::string expected_display(const antlr4::dfa::Vocabulary& vocabulary,
                              const antlr4::misc::IntervalSet& expected) {
   // Where any operand may start, "an expression" says it better than six token names.
-  const bool operand = expected.contains(PlaybookLexer::NAME) &&
-                       expected.contains(PlaybookLexer::NUMBER) &&
-                       expected.contains(PlaybookLexer::LPAREN);
+  const bool operand = expected.contains(static_cast<std::size_t>(PlaybookLexer::NAME)) &&
+                       expected.contains(static_cast<std::size_t>(PlaybookLexer::NUMBER)) &&
+                       expected.contains(static_cast<std::size_t>(PlaybookLexer::LPAREN));
   std::vector<std::string> names;
   if (operand) names.emplace_back("an expression");
   for (const ssize_t type : expected.toList()) {
