@@ -1,15 +1,24 @@
 #!/usr/bin/env bash
 # Installs what Huddle needs on a Debian 12 machine, and only what is missing.
-# Usage: scripts/install-deps.sh [--browser]   (--browser adds Chromium and the npm test tools)
+# Usage: scripts/install-deps.sh [--browser] [--fuzz]
+#   --browser  adds Chromium and the npm test tools (the viewer's tests)
+#   --fuzz     adds clang 14 and its runtime (the libFuzzer targets)
 set -euo pipefail
 
 want_browser=0
-[ "${1:-}" = "--browser" ] && want_browser=1
+want_fuzz=0
+for arg in "$@"; do
+  case "$arg" in
+    --browser) want_browser=1 ;;
+    --fuzz) want_fuzz=1 ;;
+    *) echo "install-deps.sh: unknown option $arg" >&2; exit 2 ;;
+  esac
+done
 
 packages=(cmake ninja-build g++ antlr4 libantlr4-runtime-dev libboost-dev nlohmann-json3-dev
-          libeigen3-dev libbox2d-dev googletest libgtest-dev libbenchmark-dev
-          clang-14 libclang-rt-14-dev)
+          libeigen3-dev libbox2d-dev googletest libgtest-dev libbenchmark-dev)
 [ "$want_browser" = 1 ] && packages+=(chromium nodejs npm)
+[ "$want_fuzz" = 1 ] && packages+=(clang-14 libclang-rt-14-dev)
 
 missing=()
 for p in "${packages[@]}"; do
