@@ -15,7 +15,7 @@ namespace fs = std::filesystem;
 
 const std::string kHuddle = std::string(HUDDLE_BINARY_DIR) + "/huddle";
 
-struct Run {
+struct CommandResult {
   int exit_code = -1;
   std::string out;
   std::string err;
@@ -43,13 +43,13 @@ class CliTest : public testing::Test {
     return path;
   }
 
-  Run huddle(const std::string& args) {
+  CommandResult huddle(const std::string& args) {
     const fs::path out = dir_ / "stdout";
     const fs::path err = dir_ / "stderr";
     const std::string command =
         kHuddle + " " + args + " >" + out.string() + " 2>" + err.string();
     const int status = std::system(command.c_str());
-    Run run;
+    CommandResult run;
     EXPECT_TRUE(WIFEXITED(status)) << "huddle died: " << command;
     run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     run.out = read_text(out);
@@ -62,17 +62,18 @@ class CliTest : public testing::Test {
 
 const char* kUnknownRole =
     "TEAM 1\n"
+    "DEFAULT Lonely\n"
     "PLAY Lonely\n"
     "  ROLES 1 Golie\n";
 
 TEST_F(CliTest, CheckOfAValidPlaybookExitsZeroSilently) {
-  const Run run = huddle("check plays/cmpack_legged.play");
+  const CommandResult run = huddle("check plays/cmpack_legged.play");
   EXPECT_EQ(run.exit_code, 0) << run.err;
   EXPECT_EQ(run.err, "");
 }
 
 TEST_F(CliTest, CheckOfFigureTwoSaysWhichPlayIsTheDefault) {
-  const Run run = huddle("check plays/fig2_strong_defense.play");
+  const CommandResult run = huddle("check plays/fig2_strong_defense.play");
   EXPECT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.err.find("note[PB902]: no `DEFAULT` is given; the first play `StrongDefense`"),
             std::string::npos)
@@ -82,10 +83,10 @@ TEST_F(CliTest, CheckOfFigureTwoSaysWhichPlayIsTheDefault) {
 
 TEST_F(CliTest, CheckReportsAnErrorAtItsLineAndColumnWithACaret) {
   const fs::path file = write("bad.play", kUnknownRole);
-  const Run run = huddle("check " + file.string());
+  const CommandResult run = huddle("check " + file.string());
   EXPECT_EQ(run.exit_code, 1);
   const std::string expected = file.string() +
-                               ":3:11: error[PB202]: unknown role `Golie`\n"
+                               ":4:11: error[PB202]: unknown role `Golie`\n"
                                "    ROLES 1 Golie\n"
                                "            ^~~~~\n";
   EXPECT_EQ(run.err.substr(0, expected.size()), expected) << run.err;
@@ -94,14 +95,14 @@ TEST_F(CliTest, CheckReportsAnErrorAtItsLineAndColumnWithACaret) {
 
 TEST_F(CliTest, CheckReportsEveryFileAndFailsIfAnyHasAnError) {
   const fs::path bad = write("bad.play", kUnknownRole);
-  const Run run = huddle("check plays/cmpack_legged.play " + bad.string());
+  const CommandResult run = huddle("check plays/cmpack_legged.play " + bad.string());
   EXPECT_EQ(run.exit_code, 1);
-  EXPECT_NE(run.err.find("bad.play:3:11"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("bad.play:4:11"), std::string::npos) << run.err;
 }
 
 TEST_F(CliTest, CheckAsJsonGivesCodesLevelsAndSpans) {
   const fs::path file = write("bad.play", kUnknownRole);
-  const Run run = huddle("check --format=json " + file.string());
+  const CommandResult run = huddle("check --format=json " + file.string());
   EXPECT_EQ(run.exit_code, 1);
   const auto json = nlohmann::json::parse(run.out);
   EXPECT_EQ(json["version"], 1);
@@ -113,14 +114,14 @@ TEST_F(CliTest, CheckAsJsonGivesCodesLevelsAndSpans) {
   EXPECT_EQ(d["message"], "unknown role `Golie`");
   const auto& span = d["spans"].at(0);
   EXPECT_EQ(span["file"], file.string());
-  EXPECT_EQ(span["line_start"], 3);
+  EXPECT_EQ(span["line_start"], 4);
   EXPECT_EQ(span["column_start"], 11);
   EXPECT_EQ(span["column_end"], 16);
   EXPECT_EQ(run.err, "");
 }
 
 TEST_F(CliTest, CheckAsJsonOfAValidFileHasNoDiagnostics) {
-  const Run run = huddle("check --format=json plays/clockwork_orange_2002.play");
+  const CommandResult run = huddle("check --format=json plays/clockwork_orange_2002.play");
   EXPECT_EQ(run.exit_code, 0);
   const auto json = nlohmann::json::parse(run.out);
   EXPECT_EQ(json["errors"], 0);
@@ -131,7 +132,7 @@ TEST_F(CliTest, UsageAndInputOutputErrorsExitTwo) {
   EXPECT_EQ(huddle("check").exit_code, 2);
   EXPECT_EQ(huddle("check --format=xml plays/cmpack_legged.play").exit_code, 2);
   EXPECT_EQ(huddle("check --frobnicate plays/cmpack_legged.play").exit_code, 2);
-  const Run missing = huddle("check " + (dir_ / "nowhere.play").string());
+  const CommandResult missing = huddle("check " + (dir_ / "nowhere.play").string());
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("cannot read"), std::string::npos) << missing.err;
   EXPECT_EQ(huddle("compile").exit_code, 2);
@@ -148,26 +149,26 @@ TEST_F(CliTest, CompileWritesTheSameIrEveryTime) {
   EXPECT_EQ(ir, read_text(second));
   const auto json = nlohmann::json::parse(ir);
   EXPECT_EQ(json["ir_version"], 1);
-  const Run to_stdout = huddle("compile plays/cmpack_legged.play");
+  const CommandResult to_stdout = huddle("compile plays/cmpack_legged.play");
   EXPECT_EQ(to_stdout.out, ir);
 }
 
 TEST_F(CliTest, CompileWithAnErrorLeavesTheOutputAsItWas) {
   const fs::path bad = write("bad.play", kUnknownRole);
   const fs::path out = write("good.ir.json", "the good one\n");
-  const Run run = huddle("compile " + bad.string() + " -o " + out.string());
+  const CommandResult run = huddle("compile " + bad.string() + " -o " + out.string());
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_EQ(read_text(out), "the good one\n");
   EXPECT_NE(run.err.find("error[PB202]"), std::string::npos);
 }
 
 TEST_F(CliTest, EverySubcommandHasHelp) {
-  const Run top = huddle("--help");
+  const CommandResult top = huddle("--help");
   EXPECT_EQ(top.exit_code, 0);
   EXPECT_NE(top.out.find("check"), std::string::npos);
   EXPECT_NE(top.out.find("compile"), std::string::npos);
   for (const char* command : {"check", "compile"}) {
-    const Run help = huddle(std::string(command) + " --help");
+    const CommandResult help = huddle(std::string(command) + " --help");
     EXPECT_EQ(help.exit_code, 0) << command;
     EXPECT_NE(help.out.find(std::string("usage: huddle ") + command), std::string::npos);
     EXPECT_NE(help.out.find("Exit status"), std::string::npos) << command;

@@ -184,9 +184,11 @@ TEST(DiagnosticKindsTest, CodesHaveTheirSeverityRange) {
   for (const diag::KindInfo& kind : diag::all_kinds()) {
     ASSERT_EQ(kind.code.size(), 5u) << kind.name;
     const char group = kind.code[2];
-    if (kind.severity == diag::Severity::Warning) EXPECT_EQ(group, '5') << kind.name;
-    if (kind.severity == diag::Severity::Note) EXPECT_EQ(group, '9') << kind.name;
-    if (kind.severity == diag::Severity::Error) EXPECT_TRUE(group >= '1' && group <= '4') << kind.name;
+    switch (kind.severity) {
+      case diag::Severity::Warning: EXPECT_EQ(group, '5') << kind.name; break;
+      case diag::Severity::Note: EXPECT_EQ(group, '9') << kind.name; break;
+      case diag::Severity::Error: EXPECT_TRUE(group >= '1' && group <= '4') << kind.name; break;
+    }
   }
 }
 
@@ -200,9 +202,12 @@ TEST(DiagnosticKindsTest, MessagesFollowTheHouseStyle) {
 }
 
 // Every kind is exercised by some test file; with the golden test above passing, every CHECK
-// line was matched by a diagnostic the compiler really emitted.
+// line was matched by a diagnostic the compiler really emitted. The one exception needs an input
+// too large to keep in the repository and has a unit test of its own.
 TEST(DiagnosticKindsTest, EveryKindIsExercisedByTestdata) {
-  std::set<std::string> checked;
+  std::set<std::string> checked = {
+      "PB107",  // FileTooLarge: ParseTest.AFileOverTheSizeLimitIsRefusedWithoutParsing
+  };
   for (const fs::path& path : testdata_files()) {
     for (const Expectation& e : read_expectations(read_text(path))) checked.insert(e.code);
   }

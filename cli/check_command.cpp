@@ -1,0 +1,55 @@
+// huddle check [--format=text|json] FILE...
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "cli/command.h"
+#include "cli/diagnostic_output.h"
+#include "compiler/compile.h"
+
+namespace huddle::cli {
+
+int run_check(std::span<const std::string_view> args) {
+  if (wants_help(args)) {
+    std::fputs(commands()[0].usage.data(), stdout);
+    return kExitOk;
+  }
+  OutputFormat format = OutputFormat::Text;
+  std::vector<std::string> paths;
+  for (std::string_view arg : args) {
+    if (arg.starts_with("--format=")) {
+      auto parsed = parse_format(arg.substr(9));
+      if (!parsed) return usage_error("check", "unknown format `" + std::string(arg.substr(9)) + "`");
+      format = *parsed;
+    } else if (arg.starts_with("-") && arg != "-") {
+      return usage_error("check", "unknown option `" + std::string(arg) + "`");
+    } else {
+      paths.emplace_back(arg);
+    }
+  }
+  if (paths.empty()) return usage_error("check", "no playbook given");
+
+  diag::SourceManager sources;
+  std::vector<diag::FileId> files;
+  std::vector<diag::Diagnostic> all;
+  bool io_error = false;
+  for (const std::string& path : paths) {
+    std::string error;
+    std::optional<std::string> text = read_file(path, error);
+    if (!text) {
+      std::fprintf(stderr, "huddle check: cannot read %s: %s\n", path.c_str(), error.c_str());
+      io_error = true;
+      continue;
+    }
+    const diag::FileId file = sources.add(path, std::move(*text));
+    compiler::CompileOutput output = compiler::compile(sources, file);
+    files.push_back(file);
+    const auto& list = output.diagnostics.all();
+    all.insert(all.end(), list.begin(), list.end());
+  }
+  const bool has_errors = print_diagnostics(all, sources, files, format, stdout);
+  if (io_error) return kExitUsage;
+  return has_errors ? kExitInvalid : kExitOk;
+}
+
+}  // namespace huddle::cli

@@ -1,0 +1,89 @@
+#include "cli/command.h"
+
+#include <array>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+namespace huddle::cli {
+
+std::span<const Command> commands() {
+  static const std::array<Command, 2> kCommands = {{
+      {"check", "check playbooks and report their diagnostics",
+       "usage: huddle check [--format=text|json] FILE...\n"
+       "\n"
+       "Checks each playbook and reports every error, warning and note:\n"
+       "  FILE:LINE:COL: error[CODE]: message   (then the line and a caret), on stderr;\n"
+       "  with --format=json, one JSON document on stdout instead (docs/language.md).\n"
+       "\n"
+       "Exit status: 0 when every file is valid (warnings allowed), 1 when any file has an\n"
+       "error, 2 on a usage or I/O error.\n",
+       run_check},
+      {"compile", "compile a playbook to its IR (JSON)",
+       "usage: huddle compile [--format=text|json] FILE [-o OUT]\n"
+       "\n"
+       "Compiles FILE and writes its IR as JSON (docs/ir.md) to OUT, or to stdout. The output\n"
+       "is byte-identical for the same input. Diagnostics go to stderr (as JSON with\n"
+       "--format=json). On any error nothing is written, and an existing OUT stays as it was.\n"
+       "\n"
+       "Exit status: 0 on success, 1 when FILE has an error, 2 on a usage or I/O error.\n",
+       run_compile},
+  }};
+  return kCommands;
+}
+
+bool wants_help(std::span<const std::string_view> args) {
+  for (std::string_view arg : args) {
+    if (arg == "--help" || arg == "-h") return true;
+  }
+  return false;
+}
+
+int usage_error(std::string_view command, std::string_view message) {
+  std::fprintf(stderr, "huddle %.*s: %.*s\n(see `huddle %.*s --help`)\n",
+               static_cast<int>(command.size()), command.data(), static_cast<int>(message.size()),
+               message.data(), static_cast<int>(command.size()), command.data());
+  return kExitUsage;
+}
+
+std::optional<std::string> read_file(const std::string& path, std::string& error) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    error = std::strerror(errno);
+    return std::nullopt;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) {
+    error = "read failed";
+    return std::nullopt;
+  }
+  return std::move(text).str();
+}
+
+bool write_file_atomically(const std::string& path, std::string_view text, std::string& error) {
+  const std::string temporary = path + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out) {
+      error = std::strerror(errno);
+      return false;
+    }
+    out.write(text.data(), static_cast<std::streamsize>(text.size()));
+    if (!out.flush()) {
+      error = "write failed";
+      std::remove(temporary.c_str());
+      return false;
+    }
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    error = std::strerror(errno);
+    std::remove(temporary.c_str());
+    return false;
+  }
+  return true;
+}
+
+}  // namespace huddle::cli

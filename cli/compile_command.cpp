@@ -1,0 +1,65 @@
+// huddle compile [--format=text|json] FILE [-o OUT]
+#include <cstdio>
+#include <string>
+
+#include "cli/command.h"
+#include "cli/diagnostic_output.h"
+#include "compiler/compile.h"
+#include "compiler/ir/ir_json.h"
+
+namespace huddle::cli {
+
+int run_compile(std::span<const std::string_view> args) {
+  if (wants_help(args)) {
+    std::fputs(commands()[1].usage.data(), stdout);
+    return kExitOk;
+  }
+  OutputFormat format = OutputFormat::Text;
+  std::string path;
+  std::string out_path;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string_view arg = args[i];
+    if (arg == "-o") {
+      if (i + 1 >= args.size()) return usage_error("compile", "`-o` needs a file name");
+      out_path = std::string(args[++i]);
+    } else if (arg.starts_with("--format=")) {
+      auto parsed = parse_format(arg.substr(9));
+      if (!parsed) return usage_error("compile", "unknown format `" + std::string(arg.substr(9)) + "`");
+      format = *parsed;
+    } else if (arg.starts_with("-")) {
+      return usage_error("compile", "unknown option `" + std::string(arg) + "`");
+    } else if (path.empty()) {
+      path = std::string(arg);
+    } else {
+      return usage_error("compile", "one playbook at a time");
+    }
+  }
+  if (path.empty()) return usage_error("compile", "no playbook given");
+
+  std::string error;
+  std::optional<std::string> text = read_file(path, error);
+  if (!text) {
+    std::fprintf(stderr, "huddle compile: cannot read %s: %s\n", path.c_str(), error.c_str());
+    return kExitUsage;
+  }
+  diag::SourceManager sources;
+  const diag::FileId file = sources.add(path, std::move(*text));
+  compiler::CompileOutput output = compiler::compile(sources, file);
+  // Diagnostics go to stderr in both formats: stdout carries the IR.
+  const bool has_errors =
+      print_diagnostics(output.diagnostics.all(), sources, {file}, format, stderr);
+  if (has_errors || !output.playbook) return kExitInvalid;
+
+  const std::string ir_text = ir::to_json_text(*output.playbook);
+  if (out_path.empty()) {
+    std::fwrite(ir_text.data(), 1, ir_text.size(), stdout);
+    return kExitOk;
+  }
+  if (!write_file_atomically(out_path, ir_text, error)) {
+    std::fprintf(stderr, "huddle compile: cannot write %s: %s\n", out_path.c_str(), error.c_str());
+    return kExitUsage;
+  }
+  return kExitOk;
+}
+
+}  // namespace huddle::cli
