@@ -182,8 +182,8 @@ class Network {
       if (number == sender.number) continue;
       const RobotId receiver{sender.team, number};
       if (const auto arrives_at = core_.route(sender, receiver, now)) {
-        queue_.push_back(InFlight{receiver, Envelope<Payload>{sender, sequence, now, *arrives_at,
-                                                              payload}});
+        queue_.push_back(
+            InFlight{receiver, Envelope<Payload>{sender, sequence, now, *arrives_at, payload}});
         std::push_heap(queue_.begin(), queue_.end(), later);
       }
     }

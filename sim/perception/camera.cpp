@@ -38,10 +38,10 @@ std::optional<Sighting> sight(const Pose& truth, const Observation& seer,
   const double measured_range_stddev = model.range_noise * s.range;
   const double angle_variance = model.bearing_noise * model.bearing_noise +
                                 seer.self_heading_stddev * seer.self_heading_stddev;
-  s.covariance = seer.self_position_stddev * seer.self_position_stddev *
-                     Eigen::Matrix2d::Identity() +
-                 measured_range_stddev * measured_range_stddev * along * along.transpose() +
-                 s.range * s.range * angle_variance * across * across.transpose();
+  s.covariance =
+      seer.self_position_stddev * seer.self_position_stddev * Eigen::Matrix2d::Identity() +
+      measured_range_stddev * measured_range_stddev * along * along.transpose() +
+      s.range * s.range * angle_variance * across * across.transpose();
   return s;
 }
 
@@ -115,9 +115,10 @@ void observe(const TrueWorldView& view, RobotId self, const CameraModel& model, 
     }
   }
   // Listed by what was measured, never in the view's order, which would betray identities.
-  std::sort(out.robots.begin(), out.robots.end(), [](const RobotSighting& a, const RobotSighting& b) {
-    return a.sighting.bearing < b.sighting.bearing;
-  });
+  std::sort(out.robots.begin(), out.robots.end(),
+            [](const RobotSighting& a, const RobotSighting& b) {
+              return a.sighting.bearing < b.sighting.bearing;
+            });
 }
 
 Observation observe(const TrueWorldView& view, RobotId self, const CameraModel& model,

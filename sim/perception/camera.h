@@ -18,10 +18,10 @@
 namespace huddle::sim::perception {
 
 struct CameraModel {
-  double field_of_view = 0.99;  // rad, full horizontal angle centred on the heading (AIBO: 57°)
-  double range = 3.5;           // m, farthest object seen
-  double range_noise = 0.08;    // stddev of the measured range per metre of range (m/m)
-  double bearing_noise = 0.03;  // rad, stddev of the measured bearing
+  double field_of_view = 0.99;    // rad, full horizontal angle centred on the heading (AIBO: 57°)
+  double range = 3.5;             // m, farthest object seen
+  double range_noise = 0.08;      // stddev of the measured range per metre of range (m/m)
+  double bearing_noise = 0.03;    // rad, stddev of the measured bearing
   double miss_probability = 0.1;  // 0..1, chance that a visible object goes unreported
   // Whether robots in view are reported with their numbers. Real robots see the colour of a
   // team, not a number: keep this false except to study perfect identification.

@@ -149,9 +149,8 @@ TEST(CameraTest, ReportedCovarianceMatchesTheActualScatterOfSightings) {
   Eigen::Matrix2d actual = Eigen::Matrix2d::Zero();
   for (const auto& e : errors) actual += e * e.transpose() / n;
   // First-order model against the true scatter: within 10 % in every direction.
-  for (const Eigen::Vector2d& u :
-       {Eigen::Vector2d(1, 0), Eigen::Vector2d(0, 1), direction(pose.heading - 0.1),
-        direction(pose.heading + 1.47)}) {
+  for (const Eigen::Vector2d& u : {Eigen::Vector2d(1, 0), Eigen::Vector2d(0, 1),
+                                   direction(pose.heading - 0.1), direction(pose.heading + 1.47)}) {
     const double want = u.dot(reported * u);
     EXPECT_NEAR(u.dot(actual * u), want, 0.1 * want) << u.transpose();
   }

@@ -1,0 +1,72 @@
+#include "sim/world/ball_filter.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+
+namespace huddle::sim::world {
+
+BallFilter::BallFilter(double process_noise, const Eigen::Vector2d& position,
+                       double position_stddev, double velocity_stddev)
+    : process_noise_(process_noise) {
+  reset(position, position_stddev * position_stddev * Eigen::Matrix2d::Identity(), velocity_stddev);
+}
+
+void BallFilter::predict(double dt) {
+  if (!(dt > 0)) return;
+  Eigen::Matrix4d f = Eigen::Matrix4d::Identity();
+  f(0, 2) = dt;
+  f(1, 3) = dt;
+  // Discrete white-noise-acceleration model, per axis [[dt³/3, dt²/2], [dt²/2, dt]] * q.
+  const double q = process_noise_;
+  Eigen::Matrix4d noise = Eigen::Matrix4d::Zero();
+  for (int axis = 0; axis < 2; ++axis) {
+    noise(axis, axis) = q * dt * dt * dt / 3;
+    noise(axis, axis + 2) = noise(axis + 2, axis) = q * dt * dt / 2;
+    noise(axis + 2, axis + 2) = q * dt;
+  }
+  state_ = f * state_;
+  covariance_ = f * covariance_ * f.transpose() + noise;
+}
+
+double BallFilter::distance_squared(const Eigen::Vector2d& z, const Eigen::Matrix2d& r) const {
+  const Eigen::Vector2d innovation = z - position();
+  const Eigen::Matrix2d s = position_covariance() + r;
+  return innovation.dot(s.ldlt().solve(innovation));
+}
+
+void BallFilter::update(const Eigen::Vector2d& z, const Eigen::Matrix2d& r) {
+  Eigen::Matrix<double, 2, 4> h = Eigen::Matrix<double, 2, 4>::Zero();
+  h(0, 0) = 1;
+  h(1, 1) = 1;
+  const Eigen::Matrix2d s = position_covariance() + r;
+  // K = P Hᵀ S⁻¹, computed as a solve against the symmetric S.
+  const Eigen::Matrix<double, 4, 2> gain = s.ldlt().solve(h * covariance_).transpose();
+  state_ += gain * (z - position());
+  // Joseph form: stays symmetric positive definite under rounding, unlike (I - KH) P.
+  const Eigen::Matrix4d i_kh = Eigen::Matrix4d::Identity() - gain * h;
+  covariance_ = i_kh * covariance_ * i_kh.transpose() + gain * r * gain.transpose();
+  covariance_ = (covariance_ + covariance_.transpose()) / 2;
+}
+
+void BallFilter::reset(const Eigen::Vector2d& z, const Eigen::Matrix2d& r, double velocity_stddev) {
+  state_ << z, 0, 0;
+  covariance_.setZero();
+  covariance_.topLeftCorner<2, 2>() = r;
+  covariance_.bottomRightCorner<2, 2>() =
+      velocity_stddev * velocity_stddev * Eigen::Matrix2d::Identity();
+}
+
+void BallFilter::clamp(const Eigen::Vector2d& half_extent) {
+  for (int axis = 0; axis < 2; ++axis) {
+    const double limit = half_extent[axis];
+    if (state_[axis] > limit) {
+      state_[axis] = limit;
+      state_[axis + 2] = std::min(state_[axis + 2], 0.0);
+    } else if (state_[axis] < -limit) {
+      state_[axis] = -limit;
+      state_[axis + 2] = std::max(state_[axis + 2], 0.0);
+    }
+  }
+}
+
+}  // namespace huddle::sim::world

@@ -1,0 +1,174 @@
+// An agent's belief about the match: its own pose, the ball, its teammates and the robots it
+// has seen, built only from its own Observations and its teammates' reports. Pure belief: this
+// header reaches no true state (it includes perception's Observation, never TrueWorldView), and
+// nothing here knows the network or physics.
+//
+// The ball runs in two constant-velocity Kalman filters. The *own* filter hears only this
+// robot's camera and is what the robot tells its teammates; the *fused* filter also hears the
+// teammates and is what the robot believes. Sharing only own-camera estimates keeps a robot's
+// information from echoing back to it through a teammate as if it were new.
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "sim/perception/observation.h"
+#include "sim/perception/pose.h"
+#include "sim/world/ball_filter.h"
+
+namespace huddle::sim::world {
+
+using perception::Pose;
+
+// Who controls the ball, as one agent believes; the values match ir::PossessionValue.
+enum class Possession : std::uint8_t { None = 0, Ours = 1, Theirs = 2 };
+
+// What a robot tells its teammates about itself and the ball. The coordination runtime embeds
+// it in its message payload; every field is the sender's own knowledge.
+struct TeammateReport {
+  int sender = 1;      // robot number
+  double sent_at = 0;  // s, match time when the sender made the report
+  Pose pose;           // the sender's own pose estimate
+  // Whether the ball fields carry a sighting: false when the sender has not seen the ball
+  // itself within its `ball_lost_after`.
+  bool ball_seen = false;
+  Eigen::Vector2d ball_position = Eigen::Vector2d::Zero();  // m, own-camera estimate at sent_at
+  Eigen::Vector2d ball_velocity = Eigen::Vector2d::Zero();  // m/s
+  Eigen::Matrix2d ball_covariance = Eigen::Matrix2d::Identity();  // m², of ball_position
+  double ball_age = 0;    // s, from the sender's last own sighting to sent_at
+  bool has_ball = false;  // the sender believes it controls the ball
+};
+
+struct WorldModelConfig {
+  int team = 0;  // this robot's team and number
+  int number = 1;
+  int team_size = 4;                     // robots in the team, numbered 1..team_size
+  Eigen::Vector2d field_size{6.0, 4.0};  // m, from the rules; an unseen ball stays inside it
+  // m²/s³, the ball filter's process noise (see BallFilter): over a second unseen, about
+  // 0.7 m/s of velocity and 0.4 m of position the constant-velocity model cannot explain
+  // (friction, bumps). Lower trusts the model more; kicks are caught by the gate below.
+  double ball_process_noise = 0.5;
+  // m/s, velocity stddev of a ball first seen or seen somewhere unexpected.
+  double ball_initial_velocity_stddev = 1.0;
+  // m/s: a teammate's report, extrapolated along its velocity to now, is trusted less the older
+  // it is; its position stddev grows by this much per second of age (time since it was made,
+  // on this robot's clock). A fresh report counts fully, one 2 s old adds (2 x this)² m².
+  double report_drift_speed = 0.5;
+  // Squared Mahalanobis distance beyond which a measurement contradicts the belief (chi-squared,
+  // 2 degrees of freedom, 0.999). An own sighting past it resets the filter (the ball was kicked
+  // or placed); a teammate's report past it is ignored (our own eyes win).
+  double innovation_gate = 13.8;
+  double ball_lost_after = 3.0;       // s without a sighting or accepted report: ball unknown
+  double teammate_timeout = 1.0;      // s: a teammate is heard from within this (COMM_TIMEOUT)
+  double robot_decay = 1.0;           // s, time constant of a robot sighting's confidence
+  double robot_forget_after = 3.0;    // s after its last sighting a seen robot is dropped
+  double association_distance = 0.5;  // m: a sighting this close to a track updates it
+  double control_distance = 0.3;      // m, robot centre to ball: within it, the robot has it
+  double possession_memory = 0.5;     // s: an opponent seen this recently can hold the ball
+};
+
+// Spaan et al.'s "time a robot expects it needs to reach the ball" (their F_m's first measure):
+// straight-line distance at `max_speed` (m/s) plus turning to face the target at
+// `max_turn_rate` (rad/s).
+double time_to_reach(const Pose& pose, const Eigen::Vector2d& target, double max_speed,
+                     double max_turn_rate);
+
+struct BallBelief {
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();    // m
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();    // m/s
+  Eigen::Matrix4d covariance = Eigen::Matrix4d::Zero();  // of (x, y, vx, vy)
+  bool known = false;        // evidence (own sighting or accepted report) within ball_lost_after
+  double last_seen = 0;      // s, last own sighting; -infinity if never
+  double last_evidence = 0;  // s, last own sighting or accepted report; -infinity if never
+  // m, the position's uncertainty as one number: sqrt of the mean of its two variances.
+  double position_stddev() const { return std::sqrt(covariance.topLeftCorner<2, 2>().trace() / 2); }
+};
+
+struct TeammateBelief {
+  int number = 0;
+  bool reported = false;   // ever heard from; the rest is meaningful only then
+  Pose pose;               // as last reported
+  double reported_at = 0;  // s, when the last report was made (its sent_at)
+  double heard_at = 0;     // s, when it reached us (own clock)
+  bool has_ball = false;
+};
+
+// A robot seen by the camera (teammate or opponent: the colour tells, the number rarely does).
+struct RobotTrack {
+  int team = 0;
+  int number = 0;                                      // 0: not identified
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();  // m, at the last sighting
+  double last_seen = 0;                                // s
+  int sightings = 0;
+  double confidence = 0;  // exp(-age / robot_decay), 1 just after a sighting
+};
+
+class WorldModel {
+ public:
+  explicit WorldModel(const WorldModelConfig& config);
+
+  // Moves the belief to `now` (s): the ball is predicted, sightings decay. Time never runs
+  // backwards: an earlier `now` is ignored.
+  void advance(double now);
+  // Takes in what the robot perceived, at the observation's time.
+  void integrate(const perception::Observation& observation);
+  // Takes in a teammate's report, received at `received_at` (s, own clock). Reports from this
+  // robot itself or from numbers outside the team change nothing; one made before a report
+  // already heard from the same sender only shows that the sender is still heard from.
+  void integrate(const TeammateReport& report, double received_at);
+
+  // What this robot tells its teammates now: own pose, own-camera ball estimate, possession.
+  TeammateReport report() const;
+
+  double time() const { return time_; }
+  const WorldModelConfig& config() const { return config_; }
+  const Pose& self_pose() const { return self_pose_; }
+  BallBelief ball() const;
+  bool ball_known() const;
+  // The own-camera estimate only (what report() shares).
+  BallBelief own_ball() const;
+
+  // Every teammate's last report, indexed by number - 1; this robot's own entry stays
+  // unreported.
+  std::span<const TeammateBelief> teammates() const { return teammates_; }
+  // True for this robot itself; for a teammate, a report reached us within teammate_timeout.
+  bool heard_from(int number) const;
+  // s since the teammate's last report was made; +infinity if it never was; 0 for self.
+  double staleness(int number) const;
+
+  std::span<const RobotTrack> opponents() const { return opponents_; }
+  std::span<const RobotTrack> seen_teammates() const { return seen_teammates_; }
+
+  // The ball is within control_distance of this robot's own pose estimate.
+  bool self_has_ball() const;
+  // Ours: this robot has the ball, or a teammate whose report is younger than teammate_timeout
+  // says it has. Theirs: the ball is known and an opponent seen within possession_memory is
+  // within control_distance of it. Both or neither: None (a contested ball is nobody's).
+  Possession possession() const;
+  // time_to_reach() from `pose` to the believed ball.
+  double time_to_ball(const Pose& pose, double max_speed, double max_turn_rate) const;
+
+ private:
+  void integrate_own_sighting(const perception::Sighting& ball);
+  void integrate_robots(const perception::Observation& observation);
+  const TeammateBelief& teammate(int number) const;
+
+  WorldModelConfig config_;
+  double time_ = 0;
+  Pose self_pose_;
+  BallFilter fused_;
+  BallFilter own_;
+  double last_seen_;
+  double last_evidence_;
+  std::vector<TeammateBelief> teammates_;
+  // Per teammate, the time of the last sighting of theirs we fused (sent_at - ball_age), so that
+  // a report repeating an old sighting is not fused twice.
+  std::vector<double> fused_sighting_at_;
+  std::vector<RobotTrack> opponents_;       // capacity kMaxTracks, reserved once
+  std::vector<RobotTrack> seen_teammates_;  // capacity kMaxTracks, reserved once
+};
+
+}  // namespace huddle::sim::world

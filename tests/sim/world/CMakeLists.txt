@@ -1,0 +1,1 @@
+huddle_add_test(world_model_test SOURCES world_model_test.cpp LIBS huddle_world huddle_perception)

@@ -1,0 +1,338 @@
+#include "sim/world/world_model.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "sim/perception/camera.h"
+
+namespace huddle::sim::world {
+namespace {
+
+using perception::Observation;
+using perception::RobotSighting;
+using perception::Sighting;
+
+constexpr double kFrame = 1.0 / 30;  // s, the agents' perception rate in these tests
+
+WorldModelConfig robot(int number) {
+  WorldModelConfig config;
+  config.number = number;
+  return config;
+}
+
+Sighting at(const Eigen::Vector2d& position, double stddev = 0.05) {
+  Sighting s;
+  s.position = position;
+  s.covariance = stddev * stddev * Eigen::Matrix2d::Identity();
+  return s;
+}
+
+// A hand-made observation: the robot at `self`, the ball where given, these robots in view.
+Observation observation(double time, const Pose& self, std::optional<Eigen::Vector2d> ball,
+                        std::vector<RobotSighting> robots = {}) {
+  Observation obs;
+  obs.time = time;
+  obs.self = self;
+  if (ball) obs.ball = at(*ball);
+  obs.robots = std::move(robots);
+  return obs;
+}
+
+TeammateReport ball_report(int sender, double sent_at, const Eigen::Vector2d& ball,
+                           double stddev = 0.05) {
+  TeammateReport report;
+  report.sender = sender;
+  report.sent_at = sent_at;
+  report.ball_seen = true;
+  report.ball_position = ball;
+  report.ball_covariance = stddev * stddev * Eigen::Matrix2d::Identity();
+  return report;
+}
+
+// One robot on an otherwise empty field, looking through the legged camera (the noisiest:
+// a single ball sighting at 1.5 m is good to about 0.15 m per axis).
+struct CameraRig {
+  perception::TrueWorldView view;
+  perception::CameraModel camera = perception::legged_camera();
+  Random random;
+
+  CameraRig(const Pose& pose, int robot_index)
+      : random(Random::stream(11, "perception", static_cast<std::uint64_t>(robot_index))) {
+    view.robots.push_back({{0, 1}, true, pose});
+  }
+  Observation look(double time) {
+    view.time = time;
+    return perception::observe(view, {0, 1}, camera, random);
+  }
+  Pose& pose() { return view.robots[0].pose; }
+};
+
+// Twenty robots with their own noise each watch for three seconds; the statistics are over them,
+// so that no single lucky or unlucky stream decides.
+constexpr int kRobots = 20;
+
+TEST(WorldModelTest, ConvergesOnAStaticBall) {
+  double error_sq = 0;
+  double velocity_sq = 0;
+  Eigen::Vector2d mean_velocity = Eigen::Vector2d::Zero();
+  double claimed = 0;
+  for (int r = 0; r < kRobots; ++r) {
+    CameraRig rig({{-1.0, 0.0}, 0.2}, r);
+    rig.view.ball_position = {0.5, 0.3};
+    WorldModel model(robot(1));
+    for (int frame = 0; frame <= 90; ++frame) model.integrate(rig.look(frame * kFrame));
+    const BallBelief ball = model.ball();
+    ASSERT_TRUE(ball.known);
+    error_sq += (ball.position - rig.view.ball_position).squaredNorm() / 2 / kRobots;
+    velocity_sq += ball.velocity.squaredNorm() / 2 / kRobots;
+    mean_velocity += ball.velocity / kRobots;
+    claimed += ball.position_stddev() / kRobots;
+  }
+  // Per axis: half a single sighting's error, a ball believed at rest (the initial 1 m/s
+  // uncertainty shrunk fourfold, no drift), and an honest claimed spread.
+  EXPECT_LT(std::sqrt(error_sq), 0.08);
+  EXPECT_LT(std::sqrt(velocity_sq), 0.25);
+  EXPECT_LT(mean_velocity.norm(), 0.08);
+  EXPECT_LT(claimed, 0.08);
+  EXPECT_NEAR(std::sqrt(error_sq), claimed, 0.5 * claimed);
+}
+
+TEST(WorldModelTest, TracksAMovingBall) {
+  const Eigen::Vector2d start(-0.8, -0.4);
+  const Eigen::Vector2d velocity(0.6, 0.2);
+  double error_sq = 0;
+  Eigen::Vector2d mean_velocity = Eigen::Vector2d::Zero();
+  for (int r = 0; r < kRobots; ++r) {
+    CameraRig rig({{-2.0, 0.0}, 0.0}, r);
+    WorldModel model(robot(1));
+    for (int frame = 0; frame <= 90; ++frame) {
+      const double t = frame * kFrame;
+      rig.view.ball_position = start + t * velocity;
+      rig.view.ball_velocity = velocity;
+      // The robot turns to keep the ball in the middle of its view.
+      const Eigen::Vector2d offset = rig.view.ball_position - rig.pose().position;
+      rig.pose().heading = std::atan2(offset.y(), offset.x());
+      model.integrate(rig.look(t));
+    }
+    error_sq += (model.ball().position - rig.view.ball_position).squaredNorm() / 2 / kRobots;
+    mean_velocity += model.ball().velocity / kRobots;
+  }
+  // It keeps up (no lag behind a 0.63 m/s ball) and knows where the ball is going.
+  EXPECT_LT(std::sqrt(error_sq), 0.12);
+  EXPECT_LT((mean_velocity - velocity).norm(), 0.1);
+}
+
+TEST(WorldModelTest, AFreshReportCountsMoreThanAnOldOne) {
+  const TeammateReport fresh = ball_report(2, 5.0, {1.0, 0.0});
+  const TeammateReport old = ball_report(3, 3.0, {-1.0, 0.0});
+  for (const bool fresh_first : {true, false}) {
+    WorldModel model(robot(1));
+    model.advance(5.0);
+    model.integrate(fresh_first ? fresh : old, 5.0);
+    model.integrate(fresh_first ? old : fresh, 5.0);
+    EXPECT_GT(model.ball().position.x(), 0.9) << "fresh first: " << fresh_first;
+  }
+  // Alone, the old one leaves the ball far less certain.
+  WorldModel fresh_only(robot(1));
+  fresh_only.integrate(fresh, 5.0);
+  WorldModel old_only(robot(1));
+  old_only.integrate(old, 5.0);
+  EXPECT_LT(fresh_only.ball().position_stddev(), 0.06);
+  EXPECT_GT(old_only.ball().position_stddev(), 0.9);
+}
+
+TEST(WorldModelTest, ARepeatedSightingInReportsIsFusedOnce) {
+  WorldModel model(robot(1));
+  TeammateReport first = ball_report(2, 1.0, {0.5, 0.5}, 0.2);
+  first.ball_age = 0.2;
+  model.integrate(first, 1.05);
+  const double after_first = model.ball().position_stddev();
+  TeammateReport again = first;  // the same sighting, 0.1 s later
+  again.sent_at = 1.1;
+  again.ball_age = 0.3;
+  model.integrate(again, 1.15);
+  EXPECT_GE(model.ball().position_stddev(), after_first);
+  TeammateReport newer = again;  // a new sighting
+  newer.ball_age = 0.0;
+  model.integrate(newer, 1.15);
+  EXPECT_LT(model.ball().position_stddev(), after_first);
+}
+
+TEST(WorldModelTest, ALostBallGrowsUncertainAndIsThenUnknown) {
+  WorldModel model(robot(1));
+  const Pose self{{0, 0}, 0};
+  for (int frame = 0; frame <= 30; ++frame) {
+    model.integrate(observation(frame * kFrame, self, Eigen::Vector2d(1.0, 0.0)));
+  }
+  const double seen_at = 30 * kFrame;
+  double previous = model.ball().position_stddev();
+  for (const double after : {1.0, 2.0, 3.5, 5.0}) {
+    model.integrate(observation(seen_at + after, self, std::nullopt));
+    const BallBelief ball = model.ball();
+    EXPECT_GT(ball.position_stddev(), previous * 1.2) << after << " s after";
+    previous = ball.position_stddev();
+    EXPECT_EQ(ball.known, after < 3) << after << " s after";  // ball_lost_after = 3 s
+    EXPECT_EQ(model.report().ball_seen, after < 3);
+  }
+}
+
+TEST(WorldModelTest, OwnEyesWinOverBeliefAndOverTeammates) {
+  WorldModel model(robot(1));
+  const Pose self{{0, 0}, 0};
+  for (int frame = 0; frame <= 30; ++frame) {
+    model.integrate(observation(frame * kFrame, self, Eigen::Vector2d(1.0, 0.0)));
+  }
+  // A teammate insisting on another place is ignored while we see the ball.
+  model.integrate(ball_report(2, 1.0, {-1.5, 1.0}), 1.0);
+  EXPECT_LT((model.ball().position - Eigen::Vector2d(1.0, 0.0)).norm(), 0.05);
+  // The ball was kicked out of our reckoning: the next sighting is believed at once.
+  model.integrate(observation(1.0 + kFrame, self, Eigen::Vector2d(2.0, 1.0)));
+  EXPECT_LT((model.ball().position - Eigen::Vector2d(2.0, 1.0)).norm(), 0.05);
+}
+
+TEST(WorldModelTest, ReportSharesOnlyWhatTheRobotSawItself) {
+  WorldModel model(robot(1));
+  model.integrate(ball_report(2, 0.0, {-1.0, 0.5}), 0.05);
+  EXPECT_TRUE(model.ball_known());  // it believes a teammate…
+  TeammateReport mine = model.report();
+  EXPECT_FALSE(mine.ball_seen);  // …but never repeats it as its own
+  EXPECT_EQ(mine.sender, 1);
+
+  model.integrate(observation(0.1, {{0.2, 0.1}, 0.5}, Eigen::Vector2d(1.0, 1.0)));
+  mine = model.report();
+  EXPECT_TRUE(mine.ball_seen);
+  EXPECT_EQ(mine.ball_age, 0.0);
+  EXPECT_EQ(mine.sent_at, 0.1);
+  EXPECT_LT((mine.ball_position - Eigen::Vector2d(1.0, 1.0)).norm(), 0.01);
+  EXPECT_EQ(mine.pose.position, Eigen::Vector2d(0.2, 0.1));
+}
+
+TEST(WorldModelTest, TeammatesTurnStaleAndThenAreNoLongerHeardFrom) {
+  WorldModel model(robot(2));
+  TeammateReport report;
+  report.sender = 3;
+  report.sent_at = 1.0;
+  report.pose = {{1.5, -0.5}, 0.3};
+  model.integrate(report, 1.3);
+  EXPECT_TRUE(model.heard_from(3));
+  EXPECT_DOUBLE_EQ(model.staleness(3), 0.3);
+  EXPECT_EQ(model.teammates()[2].pose.position, Eigen::Vector2d(1.5, -0.5));
+  EXPECT_FALSE(model.heard_from(1));  // never heard
+  EXPECT_TRUE(std::isinf(model.staleness(1)));
+  EXPECT_TRUE(model.heard_from(2));  // itself
+
+  // An older report overtaken in the network does not roll the teammate back, but it was heard.
+  TeammateReport older = report;
+  older.sent_at = 0.8;
+  older.pose.position = {-2.0, 0.0};
+  model.integrate(older, 1.4);
+  EXPECT_EQ(model.teammates()[2].pose.position, Eigen::Vector2d(1.5, -0.5));
+  EXPECT_DOUBLE_EQ(model.teammates()[2].heard_at, 1.4);
+  EXPECT_DOUBLE_EQ(model.staleness(3), 0.4);
+
+  model.advance(2.35);  // 0.95 s since it was heard: within teammate_timeout = 1 s
+  EXPECT_TRUE(model.heard_from(3));
+  model.advance(2.45);
+  EXPECT_FALSE(model.heard_from(3));
+  EXPECT_DOUBLE_EQ(model.staleness(3), 1.45);
+}
+
+TEST(WorldModelTest, PossessionFollowsWhoIsAtTheBall) {
+  const Pose self{{0, 0}, 0};
+  const RobotSighting opponent_at_ball{1, 0, at({1.1, 0.0})};
+  const RobotSighting opponent_far{1, 0, at({2.5, 1.5})};
+
+  WorldModel model(robot(1));
+  EXPECT_EQ(model.possession(), Possession::None);  // nothing known yet
+
+  model.integrate(observation(0.0, self, Eigen::Vector2d(1.0, 0.0), {opponent_far}));
+  EXPECT_EQ(model.possession(), Possession::None);  // nobody within reach of it
+
+  model.integrate(observation(0.1, self, Eigen::Vector2d(1.0, 0.0), {opponent_at_ball}));
+  EXPECT_EQ(model.possession(), Possession::Theirs);
+  model.integrate(observation(0.7, self, Eigen::Vector2d(1.0, 0.0)));
+  EXPECT_EQ(model.possession(), Possession::None);  // 0.6 s unseen > possession_memory
+
+  model.integrate(observation(0.8, self, Eigen::Vector2d(0.2, 0.0)));
+  EXPECT_TRUE(model.self_has_ball());
+  EXPECT_TRUE(model.report().has_ball);
+  EXPECT_EQ(model.possession(), Possession::Ours);
+  const RobotSighting opponent_contesting{1, 0, at({0.4, 0.1})};
+  model.integrate(observation(0.9, self, Eigen::Vector2d(0.2, 0.0), {opponent_contesting}));
+  EXPECT_EQ(model.possession(), Possession::None);  // a duel is nobody's ball
+
+  // A teammate that says it has the ball, far from us, makes it ours while its word is fresh.
+  WorldModel other(robot(1));
+  other.integrate(observation(5.0, self, Eigen::Vector2d(1.0, 0.0)));
+  TeammateReport report = ball_report(4, 5.0, {-1.5, 1.0});
+  report.has_ball = true;
+  other.integrate(report, 5.2);
+  EXPECT_EQ(other.possession(), Possession::Ours);
+  other.advance(6.1);
+  EXPECT_EQ(other.possession(), Possession::None);
+}
+
+TEST(WorldModelTest, SeenRobotsAreTrackedDecayAndAreForgotten) {
+  WorldModel model(robot(1));
+  const Pose self{{0, 0}, 0};
+  for (int frame = 0; frame <= 30; ++frame) {
+    const double t = frame * kFrame;
+    const RobotSighting opponent{1, 0, at({1.0 + 0.3 * t, 0.5})};  // walking at 0.3 m/s
+    const RobotSighting teammate{0, 0, at({1.5, -0.5})};
+    model.integrate(observation(t, self, std::nullopt, {opponent, teammate}));
+  }
+  ASSERT_EQ(model.opponents().size(), 1u);
+  EXPECT_EQ(model.opponents()[0].sightings, 31);
+  EXPECT_NEAR(model.opponents()[0].position.x(), 1.3, 1e-9);
+  EXPECT_EQ(model.seen_teammates().size(), 1u);
+
+  model.advance(1.0 + 1.0);  // one decay time after the last sighting
+  ASSERT_EQ(model.opponents().size(), 1u);
+  EXPECT_NEAR(model.opponents()[0].confidence, std::exp(-1.0), 1e-9);
+  model.advance(1.0 + 3.1);  // past robot_forget_after
+  EXPECT_TRUE(model.opponents().empty());
+  EXPECT_TRUE(model.seen_teammates().empty());
+}
+
+TEST(WorldModelTest, TimeToBallAddsTurningToTravel) {
+  WorldModel model(robot(1));
+  model.integrate(observation(0.0, {{0, 0}, 0}, Eigen::Vector2d(2.0, 0.0)));
+  const Pose facing{{0, 0}, 0};
+  const Pose away{{0, 0}, std::numbers::pi};
+  EXPECT_NEAR(model.time_to_ball(facing, 0.5, 2.0), 4.0, 0.01);
+  EXPECT_NEAR(model.time_to_ball(away, 0.5, 2.0), 4.0 + std::numbers::pi / 2.0, 0.01);
+  EXPECT_LT(model.time_to_ball({{1.5, 0}, 0}, 0.5, 2.0), model.time_to_ball(facing, 0.5, 2.0));
+}
+
+// SPEC §2.2: no agent reads the true world state. The world model's sources never include the
+// true view or the camera that reads it; only observations and reports come in.
+TEST(WorldModelTest, NeverIncludesTheTrueWorld) {
+  const std::filesystem::path folder = std::filesystem::path(HUDDLE_SOURCE_DIR) / "sim" / "world";
+  int scanned = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+    const auto extension = entry.path().extension();
+    if (extension != ".h" && extension != ".cpp") continue;
+    std::ifstream file(entry.path());
+    std::stringstream text;
+    text << file.rdbuf();
+    EXPECT_EQ(text.str().find("sim/perception/true_world_view.h"), std::string::npos)
+        << entry.path().filename();
+    EXPECT_EQ(text.str().find("sim/perception/camera.h"), std::string::npos)
+        << entry.path().filename();
+    EXPECT_EQ(text.str().find("sim/physics/"), std::string::npos) << entry.path().filename();
+    ++scanned;
+  }
+  EXPECT_GE(scanned, 2);
+}
+
+}  // namespace
+}  // namespace huddle::sim::world
