@@ -1,0 +1,63 @@
+// The names of the IR's enumerations other than features (compiler/ir/features.h): one table per
+// enumeration, shared by the semantic phase (BEHAVIOR and COORDINATION names), the JSON writer
+// and loader, and docs/ir.md. No JSON here.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string_view>
+
+#include "compiler/ir/ir.h"
+
+namespace huddle::ir {
+
+template <typename Enum>
+struct Named {
+  Enum value;
+  std::string_view name;
+};
+
+// Behaviors by their playbook-language spelling: keep_goal, defend, guard, support, roam, attack,
+// intercept, dribble, advance.
+std::span<const Named<Behavior>> all_behaviors();
+std::optional<Behavior> find_behavior(std::string_view name);
+std::string_view name(Behavior behavior);
+
+// Coordination schemes as `COORDINATION plays|utility|greedy` spells them.
+std::span<const Named<Scheme>> all_schemes();
+std::optional<Scheme> find_scheme(std::string_view name);
+std::string_view name(Scheme scheme);
+
+// "number", "boolean", "possession", "point".
+std::span<const Named<ValueType>> all_value_types();
+std::optional<ValueType> find_value_type(std::string_view name);
+std::string_view name(ValueType type);
+
+// "roles", "order".
+std::span<const Named<RoleForm>> all_role_forms();
+std::optional<RoleForm> find_role_form(std::string_view name);
+std::string_view name(RoleForm form);
+
+struct OpInfo {
+  Op op;
+  std::string_view name;  // lower case: "constant", "lt", "add", "if", "point", "distance"…
+  int arity;              // operands read: 0 (none), 1 (a), 2 (a, b) or 3 (a, b, c)
+  bool comparison;        // Lt, Le, Gt, Ge: may carry a hysteresis band
+};
+
+// Every op, in the order of the Op enumeration.
+std::span<const OpInfo> all_ops();
+const OpInfo& info(Op op);  // `op` must be one of the enumerators
+const OpInfo* find_op(std::string_view name);
+std::string_view name(Op op);
+
+// False for a value outside its enumeration (only possible by casting an integer).
+bool is_valid(Behavior behavior);
+bool is_valid(Scheme scheme);
+bool is_valid(ValueType type);
+bool is_valid(RoleForm form);
+bool is_valid(Op op);
+
+// Every `name(…)` above returns "?" for a value outside its enumeration.
+
+}  // namespace huddle::ir
