@@ -143,6 +143,20 @@ TEST(IrJsonTest, MatchesTheGoldenFile) {
   EXPECT_EQ(text, testing::read_source_file(path));
 }
 
+// docs/ir.md's example is an IR in canonical form: it loads, and writes back byte for byte.
+TEST(IrJsonTest, TheDocumentedExampleIsCanonical) {
+  const std::string doc = testing::read_source_file("docs/ir.md");
+  const std::string fence = "```json\n";
+  const std::size_t begin = doc.find(fence);
+  ASSERT_NE(begin, std::string::npos);
+  const std::size_t end = doc.find("```", begin + fence.size());
+  ASSERT_NE(end, std::string::npos);
+  const std::string example = doc.substr(begin + fence.size(), end - begin - fence.size());
+  const Playbook loaded = load_ok(example);
+  EXPECT_EQ(to_json_text(loaded), example);
+  EXPECT_EQ(loaded.plays.size(), 2u);
+}
+
 TEST(IrJsonTest, LayoutIsPrettyWithIrVersionFirst) {
   const std::string text = to_json_text(sample_playbook());
   EXPECT_EQ(text.rfind("{\n  \"ir_version\": 1,\n  \"source\": \"sample.play\",\n", 0), 0u);
