@@ -1,0 +1,212 @@
+// The region-based behaviours (McMillen & Veloso §3.3) that carry out every ir::Behavior: one
+// pure function from what one robot believes to one motion command and the type of action it
+// chose (Spaan et al.'s Tables 5 and 6: Turn, Move, Dribble, Shoot, Seek, Chase).
+//
+// A robot chases the ball when the ball is in its role's region and otherwise takes a good
+// position inside the region, given by a role-dependent objective (see decide()). Regions
+// overlap, so several robots may want the ball at once; they keep out of each other's way
+// without negotiating (see yields_to_teammate()).
+//
+// Belief only: every input is what the robot itself estimated or was told, in its team frame
+// (metres, origin at the centre spot, our goal at negative x, headings counter-clockwise from
+// +x). Nothing here knows physics, the referee, the network or another robot's memory, and a
+// test checks the includes of this folder.
+//
+// Deterministic and allocation-free: the same input gives the same decision bit for bit.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string_view>
+
+#include "compiler/ir/ir.h"
+#include "sim/perception/pose.h"
+#include "sim/physics/profile.h"
+
+namespace huddle::sim::behavior {
+
+// What a robot is doing this tick, as Spaan et al. classify actions (their Tables 5 and 6), plus
+// Stand for a robot that is not playing (the game is stopped, or it holds no role).
+enum class ActionType : std::uint8_t {
+  Turn,     // turning on the spot, at its position (facing the ball)
+  Move,     // going to or holding its position in the region
+  Dribble,  // with the ball, dribbling it towards their goal
+  Shoot,    // with the ball, kicking at their goal
+  Seek,     // the ball is lost: turning to look for it, then going where it was last believed
+  Chase,    // going for the ball to gain control of it
+  Stand,    // not acting: the game is stopped or the robot holds no role
+};
+inline constexpr int kActionTypes = 7;
+
+// "turn", "move", "dribble", "shoot", "seek", "chase", "stand"; "?" outside the enumeration.
+std::string_view name(ActionType action);
+
+// The actions that go for the ball: a teammate that reported one of them is after it.
+constexpr bool goes_for_ball(ActionType action) {
+  return action == ActionType::Chase || action == ActionType::Dribble ||
+         action == ActionType::Shoot;
+}
+
+// What the robot's motion layer is asked to do: field for field physics::MotionCommand (which
+// lives beside the physics world, a header agents do not include), so the match runner copies it
+// across. Frames: decide() gives it in the team frame; the agent turns it into field coordinates.
+struct MotionCommand {
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // m/s, desired, holonomic
+  double turn_rate = 0;                                // rad/s, used when `heading` is unset
+  std::optional<double> heading;                       // rad: turn towards it at the max rate
+  bool kick = false;                                   // armed until it fires or is replaced
+  Eigen::Vector2d kick_direction = Eigen::Vector2d::UnitX();  // any length > 0
+  double kick_speed = 0;                                      // m/s, <= RobotSpec::kick_speed
+  bool dribble = false;  // hold the ball in front while it is within dribble_distance
+  friend bool operator==(const MotionCommand&, const MotionCommand&) = default;
+};
+
+// The field as the rules give it (physics::FieldSpec), the part behaviours use. Metres.
+struct FieldGeometry {
+  double length = 6.0;           // goal line to goal line
+  double width = 4.0;            // touchline to touchline
+  double goal_width = 0.8;       // the goal mouth
+  double goal_area_depth = 0.65; // from the goal line into the field
+  double goal_area_width = 1.3;  // across the field
+};
+FieldGeometry field_geometry(const physics::FieldSpec& field);
+
+// An axis-aligned rectangle of the field, metres, team frame.
+struct Box {
+  Eigen::Vector2d min = Eigen::Vector2d::Zero();
+  Eigen::Vector2d max = Eigen::Vector2d::Zero();
+  bool contains(const Eigen::Vector2d& p, double margin = 0) const {
+    return p.x() >= min.x() - margin && p.x() <= max.x() + margin && p.y() >= min.y() - margin &&
+           p.y() <= max.y() + margin;
+  }
+  Eigen::Vector2d clamp(const Eigen::Vector2d& p) const { return p.cwiseMax(min).cwiseMin(max); }
+};
+
+// A role's field-relative region (x and y from -1 to 1, ir.h) scaled to the field: x from
+// -length/2 (our goal line) to +length/2, y from -width/2 to +width/2.
+Box region_box(const ir::Region& region, const FieldGeometry& field);
+
+// Tunables, with the reason for each default. Times in s, distances in m.
+struct BehaviorParams {
+  // s added to a challenger's time to the ball before it displaces a robot already chasing: the
+  // hysteresis that keeps two robots with nearly equal times from swapping the ball every tick
+  // (a legged robot covers 0.17 m in 0.5 s).
+  double chase_margin = 0.5;
+  // m a ball may stray outside the region before a chasing robot gives it up, so that a ball on
+  // the region's edge does not flip the robot between chasing and positioning.
+  double region_hysteresis = 0.15;
+  // m: a teammate seen (not heard) this close to the ball is taken to be going for it.
+  double contest_radius = 0.5;
+  // m, how close to the ball a robot that backs off, or positions itself, may stand: out of the
+  // chaser's way (two robot diameters for the legged robots).
+  double clearance = 0.6;
+  // Fraction of the field length within which a robot with the ball shoots (legged: 2.1 m, about
+  // what a 2.5 m/s kick rolls on carpet with some pace left).
+  double shoot_range = 0.35;
+  // Fraction of the goal mouth the heading's line must cross the goal line within to shoot.
+  double shoot_aim = 0.8;
+  // s ahead that roam predicts the ball, and support/advance place themselves by.
+  double roam_horizon = 1.0;
+  // m, a position is reached within this; closer, the robot holds still and only turns.
+  double arrive_tolerance = 0.05;
+  // rad: facing the ball within this, a robot at its position is holding, not turning.
+  double face_tolerance = 0.15;
+  // How far along the line from our goal to the ball a defender stands (0: at the goal).
+  double defend_fraction = 0.4;
+  // m behind and beside the ball where support waits.
+  double support_behind = 0.8;
+  double support_beside = 0.6;
+  // m ahead of the ball where attack and advance wait.
+  double attack_ahead = 1.0;
+};
+
+// A teammate as this robot knows it: from its last report (heard within the communication
+// timeout), or from a camera sighting of a robot in our colour that matches no report.
+struct TeammateInfo {
+  int number = 0;                                      // 1..team size; 0: seen, not identified
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();  // m, team frame
+  std::optional<double> heading;                       // rad: reported; a sighting has none
+  bool reported = false;  // heard from; otherwise only seen
+  bool has_ball = false;  // it reported that it controls the ball
+  ActionType action = ActionType::Stand;  // its last reported action (Stand: unknown)
+  // Its role's behaviour and region when it reported a role of our playbook.
+  std::optional<ir::Behavior> behavior;
+  ir::Region region;
+};
+
+struct BallInfo {
+  bool known = false;  // believed within the world model's ball_lost_after
+  // m, team frame. When the ball is not known: where it was last believed to be, if ever.
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // m/s
+  bool ever_known = false;  // the robot has believed in a ball position at some time
+  double lost_for = 0;      // s since the ball stopped being known (0 while known)
+};
+
+struct BehaviorInput {
+  int number = 1;  // this robot's number (the tie-break of yields_to_teammate)
+  ir::Behavior behavior = ir::Behavior::Roam;
+  ir::Region region;  // field-relative (ir.h)
+  FieldGeometry field;
+  physics::RobotSpec robot;  // this robot's limits
+  perception::Pose self;     // own pose estimate, team frame
+  bool has_ball = false;     // the ball is within control distance of this robot
+  BallInfo ball;
+  std::span<const TeammateInfo> teammates;
+  std::span<const Eigen::Vector2d> opponents;  // seen opponents, m, team frame
+  ActionType previous_action = ActionType::Stand;  // this robot's action at its last tick
+};
+
+struct BehaviorDecision {
+  MotionCommand command;  // team frame, within the robot's limits
+  ActionType action = ActionType::Stand;
+  bool ball_in_region = false;  // with the region's hysteresis for a robot already chasing
+  bool yielded = false;         // it wanted the ball but backed off for a teammate
+  Eigen::Vector2d target = Eigen::Vector2d::Zero();  // m, team frame: where it is heading
+};
+
+// Whether a robot with `behavior` in `region` goes for a ball at `ball` (m, team frame):
+// the ball is in the region (widened by region_hysteresis when `chasing`), and for guard in the
+// half of the region nearer our goal; advance and keep_goal's positioning never chase, except
+// that keep_goal clears a ball in its region. Everyone a robot knows runs this same rule.
+bool wants_ball(ir::Behavior behavior, const ir::Region& region, const Eigen::Vector2d& ball,
+                const FieldGeometry& field, bool chasing, const BehaviorParams& params);
+
+// The non-interference rule (McMillen & Veloso §3.3: robots in overlapping regions keep out of
+// each other's way "using local information", without negotiating). A teammate contends for the
+// ball when it has it, reported Chase, Dribble or Shoot, or reported a role that wants_ball()
+// says goes for this ball; an unidentified teammate seen within contest_radius of the ball
+// contends too. Each robot's key is its time_to_reach() the ball (a seen robot's heading is
+// unknown: distance over speed), minus chase_margin for a robot already chasing (its last action
+// for itself, its reported action for a teammate), and minus infinity for one that has the
+// ball. This robot yields when a reported contender has a smaller (key, number) — a strict total
+// order, so among robots with the same view exactly one keeps chasing — or a seen one has a key
+// smaller by chase_margin (without a number there is no tie-break, so a near tie goes to both).
+bool yields_to_teammate(const BehaviorInput& input, const BehaviorParams& params);
+
+// The behaviour for this tick. Outline (details in behavior.cpp):
+//  - ball unknown: Seek (turn on the spot for a full turn, then go to where the ball was last
+//    believed, turning as it goes); keep_goal and guard seek from their home position.
+//  - with the ball (has it and it is in front): dribble towards the centre of their goal at
+//    dribble speed; Shoot when within shoot_range and the heading's line crosses the goal mouth
+//    within shoot_aim of it.
+//  - ball wanted (wants_ball) and not yielding: Chase, approaching from behind the ball so that
+//    the robot ends up facing their goal.
+//  - otherwise a position in the region, never closer than `clearance` to the ball, facing it:
+//      keep_goal  on our goal line, tracking the ball's y within the goal mouth
+//      defend     on the line from our goal to the ball, defend_fraction of the way out
+//      guard      just outside our goal area, between the ball and the goal
+//      support    support_behind behind the ball and support_beside to the side of the centre
+//      roam       where the ball will be in roam_horizon, pulled a third towards the region's
+//                 centre
+//      attack     attack_ahead ahead of the ball, halfway from its y to the centre line
+//      intercept  and dribble: the point of the region nearest the ball
+//      advance    attack_ahead ahead of the ball, on the other side of the field from it
+//    Every field player's position is kept out of our goal area (the illegal-defender rule).
+// Action: Move while more than arrive_tolerance from the position, Turn when there but not facing
+// the ball within face_tolerance, Move (holding) otherwise.
+BehaviorDecision decide(const BehaviorInput& input, const BehaviorParams& params = {});
+
+}  // namespace huddle::sim::behavior
