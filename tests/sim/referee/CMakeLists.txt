@@ -1,0 +1,1 @@
+huddle_add_test(sim_referee_test SOURCES referee_test.cpp LIBS huddle_referee)
