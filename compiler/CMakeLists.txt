@@ -36,6 +36,25 @@ add_custom_command(
   COMMENT "Generating the playbook parser from grammar/Playbook.g4"
   VERBATIM)
 
+# clang++ 14 rejects the ANTLR 4.9 headers (dfa::Vocabulary's three `const` vector members delete
+# the default constructor InterpreterDataReader.h needs). Clang builds (the libFuzzer targets)
+# use a copy made in the build tree with those `const`s removed: same layout, so it links against
+# the GCC-built runtime. GCC builds use the installed headers untouched.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  set(antlr_copy ${CMAKE_CURRENT_BINARY_DIR}/antlr4-runtime-clang)
+  file(COPY ${ANTLR4_INCLUDE_DIR}/ DESTINATION ${antlr_copy} PATTERN Vocabulary.h EXCLUDE)
+  file(READ ${ANTLR4_INCLUDE_DIR}/Vocabulary.h vocabulary)
+  string(REPLACE "std::vector<std::string> const _" "std::vector<std::string> _"
+         vocabulary_fixed "${vocabulary}")
+  if(vocabulary_fixed STREQUAL vocabulary)
+    message(FATAL_ERROR "ANTLR's Vocabulary.h changed: the clang header fix no longer applies")
+  endif()
+  # Written only when different, so a reconfigure does not rebuild everything.
+  file(WRITE ${antlr_copy}.tmp "${vocabulary_fixed}")
+  file(COPY_FILE ${antlr_copy}.tmp ${antlr_copy}/Vocabulary.h ONLY_IF_DIFFERENT)
+  set(ANTLR4_INCLUDE_DIR ${antlr_copy})
+endif()
+
 # The generated code is foreign: compiled without our warnings, its headers included as SYSTEM.
 add_library(huddle_syntax_gen STATIC ${gen_sources})
 target_include_directories(huddle_syntax_gen SYSTEM PUBLIC ${gen_dir} ${ANTLR4_INCLUDE_DIR})

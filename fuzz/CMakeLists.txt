@@ -1,0 +1,38 @@
+# libFuzzer targets (option HUDDLE_FUZZ, preset `fuzz`: clang++-14). Run with scripts/fuzz.sh.
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "HUDDLE_FUZZ needs clang (libFuzzer): use `cmake --preset fuzz`")
+endif()
+
+# Our code gets coverage feedback, AddressSanitizer and UndefinedBehaviorSanitizer, and any UB
+# aborts so that the fuzzer records it as a crash. The generated parser gets coverage and ASan
+# (its paths are the grammar's, worth steering by) but no UBSan: its code is ANTLR's, not ours.
+# The ANTLR runtime itself is the distribution's GCC build and stays uninstrumented.
+set(huddle_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+foreach(lib huddle_diag huddle_ir huddle_syntax huddle_compiler)
+  target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link ${huddle_sanitizers})
+endforeach()
+target_compile_options(huddle_syntax_gen PRIVATE -fsanitize=fuzzer-no-link,address
+                                                 -fno-omit-frame-pointer)
+
+add_executable(compiler_fuzz compiler_fuzz.cpp)
+target_link_libraries(compiler_fuzz PRIVATE huddle_compiler huddle_warnings)
+target_compile_options(compiler_fuzz PRIVATE -fsanitize=fuzzer ${huddle_sanitizers})
+target_link_options(compiler_fuzz PRIVATE -fsanitize=fuzzer ${huddle_sanitizers})
+
+# The seed corpus: every realistic playbook and the prelude, copied next to the binary at build
+# time (the fuzzer writes what it finds into a working corpus of its own, never into these).
+file(GLOB seed_plays CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/plays/*.play)
+set(seed_files ${seed_plays} ${PROJECT_SOURCE_DIR}/compiler/prelude/prelude.play)
+set(seed_dir ${CMAKE_CURRENT_BINARY_DIR}/seeds)
+add_custom_command(
+  OUTPUT ${seed_dir}/.stamp
+  COMMAND ${CMAKE_COMMAND} -E rm -rf ${seed_dir}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${seed_dir}
+  COMMAND ${CMAKE_COMMAND} -E copy ${seed_files} ${seed_dir}
+  COMMAND ${CMAKE_COMMAND} -E touch ${seed_dir}/.stamp
+  DEPENDS ${seed_files}
+  COMMENT "Copying the fuzzing seed corpus"
+  VERBATIM)
+add_custom_target(compiler_fuzz_seeds DEPENDS ${seed_dir}/.stamp)
+add_dependencies(compiler_fuzz compiler_fuzz_seeds)
