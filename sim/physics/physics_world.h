@@ -127,8 +127,9 @@ class PhysicsWorld {
   // Every robot added, in (team, number) order.
   std::span<const RobotId> robots() const;
 
-  // The command applies from the next step on. Non-finite numbers count as zero. Throws
-  // std::out_of_range for an id never added (as do the other per-robot calls).
+  // The command applies from the next step on. Non-finite numbers count as zero. Ignored while
+  // the robot is inactive. Throws std::out_of_range for an id never added (as do the other
+  // per-robot calls).
   void set_command(RobotId id, const MotionCommand& command);
 
   // Advances the world by one Profile::step_seconds.

@@ -211,14 +211,23 @@ struct Referee::Impl {
       return (id.team == kHome || id.team == kAway) && id.number >= 1 &&
              id.number <= profile.team_size;
     };
+    const auto valid_time = [](double t) { return std::isfinite(t) && t >= 0; };
+    const auto known_team = [](int t) { return t == kHome || t == kAway; };
     for (const RobotFault& rf : faults.robot_faults) {
       if (!valid(rf.robot)) throw std::invalid_argument("fault script: no such robot");
+      if (!valid_time(rf.at) || (!rf.for_good && !valid_time(rf.duration))) {
+        throw std::invalid_argument("fault script: robot fault times must be finite and >= 0");
+      }
     }
     for (const NetworkOutage& o : faults.network_outages) {
-      if (o.team != kHome && o.team != kAway) throw std::invalid_argument("fault script: team");
+      if (!known_team(o.team)) throw std::invalid_argument("fault script: outage of an unknown team");
+      if (!valid_time(o.start) || !valid_time(o.end)) {
+        throw std::invalid_argument("fault script: outage times must be finite and >= 0");
+      }
     }
     for (const LeaderCrash& lc : faults.leader_crashes) {
-      if (lc.team != kHome && lc.team != kAway) throw std::invalid_argument("fault script: team");
+      if (!known_team(lc.team)) throw std::invalid_argument("fault script: leader of an unknown team");
+      if (!valid_time(lc.at)) throw std::invalid_argument("fault script: leader crash time");
     }
     std::stable_sort(faults.robot_faults.begin(), faults.robot_faults.end(),
                      [](const RobotFault& a, const RobotFault& b) { return a.at < b.at; });
