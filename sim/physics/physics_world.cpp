@@ -95,8 +95,7 @@ struct PhysicsWorld::Impl final : b2ContactListener {
   ~Impl() override = default;
 
   std::size_t index_of(RobotId id) const {
-    if ((id.team != kHome && id.team != kAway) || id.number < 1 ||
-        id.number > profile.team_size) {
+    if ((id.team != kHome && id.team != kAway) || id.number < 1 || id.number > profile.team_size) {
       throw std::invalid_argument("no robot (" + std::to_string(id.team) + ", " +
                                   std::to_string(id.number) + ") in this profile");
     }
@@ -163,8 +162,8 @@ struct PhysicsWorld::Impl final : b2ContactListener {
         PhysicsEvent e;
         e.kind = PhysicsEventKind::BallHitPost;
         e.goal_team = static_cast<int>(payload / 2);
-        e.point = from_b2(internal::post_centre(profile.field, e.goal_team,
-                                                payload % 2 == 0 ? -1 : 1));
+        e.point =
+            from_b2(internal::post_centre(profile.field, e.goal_team, payload % 2 == 0 ? -1 : 1));
         emit(e);
         break;
       }
@@ -247,7 +246,8 @@ struct PhysicsWorld::Impl final : b2ContactListener {
     }
 
     const bool holding = action == kHold;
-    const double speed_cap = holding ? std::min(spec.dribble_speed, spec.max_speed) : spec.max_speed;
+    const double speed_cap =
+        holding ? std::min(spec.dribble_speed, spec.max_speed) : spec.max_speed;
 
     double turn = cmd.heading ? wrap_angle(*cmd.heading - heading) / dt : cmd.turn_rate;
     turn = std::clamp(turn, -spec.max_turn_rate, spec.max_turn_rate);
@@ -267,10 +267,9 @@ struct PhysicsWorld::Impl final : b2ContactListener {
         emit(e);
       }
       const double next_heading = heading + turn * dt;
-      const Eigen::Vector2d hold =
-          pos + velocity * dt +
-          Eigen::Vector2d(std::cos(next_heading), std::sin(next_heading)) *
-              (spec.radius + profile.ball.radius + kHoldGap);
+      const Eigen::Vector2d hold = pos + velocity * dt +
+                                   Eigen::Vector2d(std::cos(next_heading), std::sin(next_heading)) *
+                                       (spec.radius + profile.ball.radius + kHoldGap);
       const Eigen::Vector2d catch_up =
           clamp_length((hold - ball_pos) * (kHoldGain / dt) - velocity, 2.0 * spec.dribble_speed);
       ball_velocity = velocity + catch_up;
@@ -416,13 +415,10 @@ void PhysicsWorld::set_command(RobotId id, const MotionCommand& command) {
 
 void PhysicsWorld::step() { impl_->step(); }
 
-RobotState PhysicsWorld::robot_state(RobotId id) const {
-  return impl_->state_of(impl_->robot(id));
-}
+RobotState PhysicsWorld::robot_state(RobotId id) const { return impl_->state_of(impl_->robot(id)); }
 
 BallState PhysicsWorld::ball_state() const {
-  return BallState{from_b2(impl_->ball->GetPosition()),
-                   from_b2(impl_->ball->GetLinearVelocity())};
+  return BallState{from_b2(impl_->ball->GetPosition()), from_b2(impl_->ball->GetLinearVelocity())};
 }
 
 void PhysicsWorld::snapshot(WorldSnapshot& out) const {

@@ -71,7 +71,7 @@ struct RobotState {
   Pose pose;
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // m/s
   double turn_rate = 0;                                // rad/s
-  bool active = false;   // on the field (false: penalised, crashed or taken off)
+  bool active = false;     // on the field (false: penalised, crashed or taken off)
   bool dribbling = false;  // held the ball in front of it during the last step
 };
 
@@ -100,11 +100,11 @@ enum class BoundaryLine : std::uint8_t { Touchline, GoalLine };
 
 struct PhysicsEvent {
   PhysicsEventKind kind = PhysicsEventKind::BallTouched;
-  double time = 0;    // s, physics time at the end of the step in which it happened
-  int goal_team = -1; // BallInGoal, BallHitPost, BallOut over a goal line: the team defending it
-  RobotId robot;      // BallTouched, BallKicked
-  BoundaryLine line = BoundaryLine::Touchline;          // BallOut
-  Eigen::Vector2d point = Eigen::Vector2d::Zero();      // m, see the kinds
+  double time = 0;     // s, physics time at the end of the step in which it happened
+  int goal_team = -1;  // BallInGoal, BallHitPost, BallOut over a goal line: the team defending it
+  RobotId robot;       // BallTouched, BallKicked
+  BoundaryLine line = BoundaryLine::Touchline;      // BallOut
+  Eigen::Vector2d point = Eigen::Vector2d::Zero();  // m, see the kinds
 };
 
 class PhysicsWorld {
@@ -150,8 +150,8 @@ class PhysicsWorld {
   // command is cleared. It stays where it was until placed again.
   void set_robot_active(RobotId id, bool active);
 
-  double time() const;          // s, steps() * step_seconds
-  std::int64_t steps() const;   // steps taken since construction
+  double time() const;         // s, steps() * step_seconds
+  std::int64_t steps() const;  // steps taken since construction
 
   // The events of every step since the last poll, in the order they happened. The reference is
   // valid until the next call; the storage is reused, so steady-state stepping never allocates.

@@ -14,10 +14,10 @@ Profile midsize_profile() {
   // mid-2000s rules, twice the four-legged field each way.
   p.field.length = 12.0;
   p.field.width = 8.0;
-  p.field.goal_width = 2.0;     // the league's 2 m goal mouth
-  p.field.goal_depth = 0.5;     // holds a 22 cm ball and half a robot
-  p.field.post_radius = 0.0625; // 125 mm posts
-  p.field.margin = 1.0;         // the league's outer zone of about 1 m: room to drive behind a goal
+  p.field.goal_width = 2.0;      // the league's 2 m goal mouth
+  p.field.goal_depth = 0.5;      // holds a 22 cm ball and half a robot
+  p.field.post_radius = 0.0625;  // 125 mm posts
+  p.field.margin = 1.0;  // the league's outer zone of about 1 m: room to drive behind a goal
   p.field.goal_area_depth = 0.75;
   p.field.goal_area_width = 3.5;
   p.field.centre_circle_radius = 1.0;
@@ -95,7 +95,7 @@ std::span<const std::string_view> profile_names() { return kProfileNames; }
 
 const RobotSpec& robot_spec(const Profile& profile, int number) {
   return profile.fixed_goalkeeper && number == profile.goalkeeper_number ? profile.goalkeeper
-                                                                          : profile.robot;
+                                                                         : profile.robot;
 }
 
 }  // namespace huddle::sim::physics

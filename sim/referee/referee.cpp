@@ -110,64 +110,94 @@ RefereeConfig default_referee_config() { return RefereeConfig{}; }
 
 std::string_view to_string(GamePhase phase) {
   switch (phase) {
-    case GamePhase::Kickoff: return "kickoff";
-    case GamePhase::Playing: return "playing";
-    case GamePhase::GoalScored: return "goal_scored";
-    case GamePhase::HalfTime: return "half_time";
-    case GamePhase::Timeout: return "timeout";
-    case GamePhase::FullTime: return "full_time";
+    case GamePhase::Kickoff:
+      return "kickoff";
+    case GamePhase::Playing:
+      return "playing";
+    case GamePhase::GoalScored:
+      return "goal_scored";
+    case GamePhase::HalfTime:
+      return "half_time";
+    case GamePhase::Timeout:
+      return "timeout";
+    case GamePhase::FullTime:
+      return "full_time";
   }
   return "unknown";
 }
 
 std::string_view to_string(RestartKind kind) {
   switch (kind) {
-    case RestartKind::Kickoff: return "kickoff";
-    case RestartKind::ThrowIn: return "throw_in";
-    case RestartKind::GoalKick: return "goal_kick";
-    case RestartKind::CornerKick: return "corner_kick";
-    case RestartKind::DroppedBall: return "dropped_ball";
+    case RestartKind::Kickoff:
+      return "kickoff";
+    case RestartKind::ThrowIn:
+      return "throw_in";
+    case RestartKind::GoalKick:
+      return "goal_kick";
+    case RestartKind::CornerKick:
+      return "corner_kick";
+    case RestartKind::DroppedBall:
+      return "dropped_ball";
   }
   return "unknown";
 }
 
 std::string_view to_string(RemovalReason reason) {
   switch (reason) {
-    case RemovalReason::IllegalDefender: return "illegal_defender";
-    case RemovalReason::RandomPenalty: return "random_penalty";
-    case RemovalReason::Scripted: return "scripted";
-    case RemovalReason::RandomCrash: return "random_crash";
-    case RemovalReason::Requested: return "requested";
+    case RemovalReason::IllegalDefender:
+      return "illegal_defender";
+    case RemovalReason::RandomPenalty:
+      return "random_penalty";
+    case RemovalReason::Scripted:
+      return "scripted";
+    case RemovalReason::RandomCrash:
+      return "random_crash";
+    case RemovalReason::Requested:
+      return "requested";
   }
   return "unknown";
 }
 
 std::string_view to_string(RefereeEventKind kind) {
   switch (kind) {
-    case RefereeEventKind::Goal: return "goal";
-    case RefereeEventKind::OutOfPlay: return "out_of_play";
-    case RefereeEventKind::Restart: return "restart";
-    case RefereeEventKind::BallDropped: return "ball_dropped";
-    case RefereeEventKind::PenaltyStart: return "penalty_start";
-    case RefereeEventKind::PenaltyEnd: return "penalty_end";
-    case RefereeEventKind::Crash: return "crash";
-    case RefereeEventKind::HalfTime: return "half_time";
-    case RefereeEventKind::SecondHalf: return "second_half";
-    case RefereeEventKind::TimeoutStart: return "timeout_start";
-    case RefereeEventKind::TimeoutEnd: return "timeout_end";
-    case RefereeEventKind::FullTime: return "full_time";
-    case RefereeEventKind::LeaderCrashRequested: return "leader_crash_requested";
-    case RefereeEventKind::NetworkOutageStart: return "network_outage_start";
-    case RefereeEventKind::NetworkOutageEnd: return "network_outage_end";
+    case RefereeEventKind::Goal:
+      return "goal";
+    case RefereeEventKind::OutOfPlay:
+      return "out_of_play";
+    case RefereeEventKind::Restart:
+      return "restart";
+    case RefereeEventKind::BallDropped:
+      return "ball_dropped";
+    case RefereeEventKind::PenaltyStart:
+      return "penalty_start";
+    case RefereeEventKind::PenaltyEnd:
+      return "penalty_end";
+    case RefereeEventKind::Crash:
+      return "crash";
+    case RefereeEventKind::HalfTime:
+      return "half_time";
+    case RefereeEventKind::SecondHalf:
+      return "second_half";
+    case RefereeEventKind::TimeoutStart:
+      return "timeout_start";
+    case RefereeEventKind::TimeoutEnd:
+      return "timeout_end";
+    case RefereeEventKind::FullTime:
+      return "full_time";
+    case RefereeEventKind::LeaderCrashRequested:
+      return "leader_crash_requested";
+    case RefereeEventKind::NetworkOutageStart:
+      return "network_outage_start";
+    case RefereeEventKind::NetworkOutageEnd:
+      return "network_outage_end";
   }
   return "unknown";
 }
 
 int active_robots(const GameState& state, int team) {
-  return static_cast<int>(std::count_if(state.robots.begin(), state.robots.end(),
-                                        [team](const RobotStatus& r) {
-                                          return r.id.team == team && r.active;
-                                        }));
+  return static_cast<int>(
+      std::count_if(state.robots.begin(), state.robots.end(),
+                    [team](const RobotStatus& r) { return r.id.team == team && r.active; }));
 }
 
 Pose kickoff_pose(const Profile& profile, RobotId id, int kickoff_team) {
@@ -220,13 +250,15 @@ struct Referee::Impl {
       }
     }
     for (const NetworkOutage& o : faults.network_outages) {
-      if (!known_team(o.team)) throw std::invalid_argument("fault script: outage of an unknown team");
+      if (!known_team(o.team))
+        throw std::invalid_argument("fault script: outage of an unknown team");
       if (!valid_time(o.start) || !valid_time(o.end)) {
         throw std::invalid_argument("fault script: outage times must be finite and >= 0");
       }
     }
     for (const LeaderCrash& lc : faults.leader_crashes) {
-      if (!known_team(lc.team)) throw std::invalid_argument("fault script: leader of an unknown team");
+      if (!known_team(lc.team))
+        throw std::invalid_argument("fault script: leader of an unknown team");
       if (!valid_time(lc.at)) throw std::invalid_argument("fault script: leader crash time");
     }
     std::stable_sort(faults.robot_faults.begin(), faults.robot_faults.end(),
@@ -351,10 +383,12 @@ struct Referee::Impl {
     const int defender = crossing.goal_team;
     const double gx = -attack_direction(defender);  // the side of the defender's goal
     if (last_touch_team == defender) {
-      restart_ball(RestartKind::CornerKick, other_team(defender), Vector2d(gx * inset_x, sy * inset_y));
+      restart_ball(RestartKind::CornerKick, other_team(defender),
+                   Vector2d(gx * inset_x, sy * inset_y));
     } else {
-      restart_ball(RestartKind::GoalKick, defender,
-                   Vector2d(gx * (0.5 * f.length - f.goal_area_depth), sy * 0.5 * f.goal_area_width));
+      restart_ball(
+          RestartKind::GoalKick, defender,
+          Vector2d(gx * (0.5 * f.length - f.goal_area_depth), sy * 0.5 * f.goal_area_width));
     }
   }
 
@@ -402,8 +436,9 @@ struct Referee::Impl {
     e.kind = RefereeEventKind::BallDropped;
     e.position = ball;
     emit(e);
-    restart_ball(RestartKind::DroppedBall, -1,
-                 Vector2d(std::clamp(ball.x(), -max_x, max_x), std::clamp(ball.y(), -max_y, max_y)));
+    restart_ball(
+        RestartKind::DroppedBall, -1,
+        Vector2d(std::clamp(ball.x(), -max_x, max_x), std::clamp(ball.y(), -max_y, max_y)));
   }
 
   bool in_own_goal_area(int team, const Vector2d& p) const {
@@ -725,7 +760,8 @@ struct Referee::Impl {
     state.game_time_left =
         static_cast<double>((half == 1 ? 2 * half_steps : half_steps) - half_played) * dt;
     const bool paused = phase != GamePhase::Playing && phase != GamePhase::FullTime;
-    state.pause_time_left = paused ? static_cast<double>(std::max<std::int64_t>(0, pause_left)) * dt : 0;
+    state.pause_time_left =
+        paused ? static_cast<double>(std::max<std::int64_t>(0, pause_left)) * dt : 0;
     state.score = score;
     state.kickoff_team = kickoff_team;
     state.timeout_team = timeout_team;
@@ -815,8 +851,9 @@ void Referee::crash_robot(RobotId id, RemovalReason reason) {
 }
 
 bool Referee::outage_active(int team, double t) const {
-  return std::any_of(impl_->faults.network_outages.begin(), impl_->faults.network_outages.end(),
-                     [&](const NetworkOutage& o) { return o.team == team && o.start <= t && t < o.end; });
+  return std::any_of(
+      impl_->faults.network_outages.begin(), impl_->faults.network_outages.end(),
+      [&](const NetworkOutage& o) { return o.team == team && o.start <= t && t < o.end; });
 }
 
 std::span<const NetworkOutage> Referee::network_outages() const {

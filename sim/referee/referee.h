@@ -57,20 +57,33 @@ using physics::Profile;
 using physics::RobotId;
 
 struct RefereeConfig {
-  std::uint64_t seed = 0;              // the referee's own random streams derive from it
+  // The referee's own random streams (penalty and crash rates) derive from it.
+  std::uint64_t seed = 0;
+  // The team taking the first half's kickoff (kHome or kAway); the other takes the second's.
   int first_kickoff_team = physics::kHome;
-  double kickoff_seconds = 2.0;        // s, robots stand in formation before the kickoff
-  double goal_pause_seconds = 3.0;     // s, between a goal and the kickoff formation
-  double halftime_seconds = 60.0;      // s, short: a headless match need not idle for minutes,
-                                       //   and a coach has time to change the playbook
-  double timeout_max_seconds = 120.0;  // s, a timeout ends by itself after this
-  double keep_away_seconds = 3.0;      // s of play a restart keeps the other robots away
-  double stall_seconds = 10.0;         // s of play the ball may stay on one spot
-  double stall_radius = 0.2;           // m, "one spot": a ball pinned and jiggling stays within it
-  double penalty_seconds = 30.0;       // s of match time a penalised robot is off
-  double illegal_defender_seconds = 3.0;  // s a non-goalkeeper may stay in its own goal area
-  double random_penalty_rate = 0.0;    // penalties per robot per minute of play (0: none)
-  double random_crash_rate = 0.0;      // crashes per robot per minute of play (0: none)
+  // s, robots stand in formation before the kickoff.
+  double kickoff_seconds = 2.0;
+  // s, between a goal and the kickoff formation.
+  double goal_pause_seconds = 3.0;
+  // s. Short: a headless match need not idle for minutes, and a coach has time to change the
+  // playbook.
+  double halftime_seconds = 60.0;
+  // s, a timeout ends by itself after this.
+  double timeout_max_seconds = 120.0;
+  // s of play a restart keeps the other robots away from the ball.
+  double keep_away_seconds = 3.0;
+  // s of play the ball may stay on one spot before it is dropped.
+  double stall_seconds = 10.0;
+  // m, "one spot": a ball pinned by robots and jiggling stays within it.
+  double stall_radius = 0.2;
+  // s of match time a penalised robot is off.
+  double penalty_seconds = 30.0;
+  // s a robot other than the goalkeeper may stay in its own goal area.
+  double illegal_defender_seconds = 3.0;
+  // Penalties per robot per minute of play (0: none).
+  double random_penalty_rate = 0.0;
+  // Crashes per robot per minute of play (0: none).
+  double random_crash_rate = 0.0;
 };
 
 RefereeConfig default_referee_config();
@@ -78,9 +91,9 @@ RefereeConfig default_referee_config();
 // Scripted faults, for experiments. All times are match time, in seconds.
 struct RobotFault {
   RobotId robot;
-  double at = 0;           // s
-  double duration = 0;     // s off the field; ignored when for_good
-  bool for_good = false;   // a crash: it never comes back
+  double at = 0;          // s
+  double duration = 0;    // s off the field; ignored when for_good
+  bool for_good = false;  // a crash: it never comes back
 };
 // The network layer applies these (the referee only records them and reports their start and
 // end as events): nothing of `team`'s radio gets through in [start, end).
@@ -108,7 +121,7 @@ enum class GamePhase : std::uint8_t {
   GoalScored,  // pause after a goal
   HalfTime,
   Timeout,
-  FullTime,    // the match is over
+  FullTime,  // the match is over
 };
 std::string_view to_string(GamePhase phase);
 
@@ -126,7 +139,7 @@ std::string_view to_string(RemovalReason reason);
 
 struct RobotStatus {
   RobotId id;
-  bool active = true;          // on the field: neither penalised nor crashed
+  bool active = true;  // on the field: neither penalised nor crashed
   bool penalised = false;
   double penalised_until = 0;  // s, match time at which it returns; when penalised
   bool crashed = false;        // off for good
@@ -136,33 +149,33 @@ struct RobotStatus {
 // legitimately know from the game controller (score, half, clock, who is out).
 struct GameState {
   GamePhase phase = GamePhase::Kickoff;
-  int half = 1;                 // 1 or 2
-  double match_time = 0;        // s since the first kickoff, pauses included
-  double half_time_left = 0;    // s of play left in this half
-  double game_time_left = 0;    // s of play left in the game
-  double pause_time_left = 0;   // s left of the current pause (0 while playing or at full time)
+  int half = 1;                // 1 or 2
+  double match_time = 0;       // s since the first kickoff, pauses included
+  double half_time_left = 0;   // s of play left in this half
+  double game_time_left = 0;   // s of play left in the game
+  double pause_time_left = 0;  // s left of the current pause (0 while playing or at full time)
   std::array<int, 2> score = {0, 0};  // goals by team
   int kickoff_team = physics::kHome;  // the team taking the current or next kickoff
   int timeout_team = -1;              // the team whose timeout is running, or -1
   std::array<bool, 2> timeout_used = {false, false};
-  std::vector<RobotStatus> robots;    // both teams, in (team, number) order
+  std::vector<RobotStatus> robots;  // both teams, in (team, number) order
 };
 
 // Robots of `team` on the field.
 int active_robots(const GameState& state, int team);
 
 enum class RefereeEventKind : std::uint8_t {
-  Goal,                  // team: the scorer; position: the ball where it crossed the line
-  OutOfPlay,             // team: the team that touched it last (-1: nobody); position: crossing
-  Restart,               // restart: how; team: who takes it (-1: neutral); position: the ball
-  BallDropped,           // a stalled ball; position: where it stood
-  PenaltyStart,          // robot, reason, until (match time)
-  PenaltyEnd,            // robot; position: where it came back on
-  Crash,                 // robot, reason
+  Goal,          // team: the scorer; position: the ball where it crossed the line
+  OutOfPlay,     // team: the team that touched it last (-1: nobody); position: crossing
+  Restart,       // restart: how; team: who takes it (-1: neutral); position: the ball
+  BallDropped,   // a stalled ball; position: where it stood
+  PenaltyStart,  // robot, reason, until (match time)
+  PenaltyEnd,    // robot; position: where it came back on
+  Crash,         // robot, reason
   HalfTime,
-  SecondHalf,            // the second half's kickoff formation is set
-  TimeoutStart,          // team
-  TimeoutEnd,            // team
+  SecondHalf,    // the second half's kickoff formation is set
+  TimeoutStart,  // team
+  TimeoutEnd,    // team
   FullTime,
   LeaderCrashRequested,  // team: resolve with crash_robot(the team's leader)
   NetworkOutageStart,    // team
@@ -177,7 +190,7 @@ struct RefereeEvent {
   RobotId robot;
   RestartKind restart = RestartKind::Kickoff;
   RemovalReason reason = RemovalReason::Scripted;
-  double until = 0;       // s, match time (PenaltyStart)
+  double until = 0;                                    // s, match time (PenaltyStart)
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  // m
 };
 

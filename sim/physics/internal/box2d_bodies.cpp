@@ -57,7 +57,8 @@ b2Body* build_field(b2World& world, const FieldSpec& field) {
     const double line_x = s * 0.5 * field.length;
     const double back_x = s * (0.5 * field.length + field.goal_depth);
     const double half_mouth = 0.5 * field.goal_width + field.post_radius;  // post centres
-    const std::uintptr_t net = fixture_tag(FixtureKind::GoalNet, static_cast<std::uint32_t>(goal_team));
+    const std::uintptr_t net =
+        fixture_tag(FixtureKind::GoalNet, static_cast<std::uint32_t>(goal_team));
     add_two_sided_edge(ground, vec(line_x, -half_mouth), vec(back_x, -half_mouth), net);
     add_two_sided_edge(ground, vec(line_x, half_mouth), vec(back_x, half_mouth), net);
     add_two_sided_edge(ground, vec(back_x, -half_mouth), vec(back_x, half_mouth), net);

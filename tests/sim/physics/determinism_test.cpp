@@ -24,7 +24,8 @@ namespace {
 
 using Eigen::Vector2d;
 
-const char* const kGoldenPath = HUDDLE_SOURCE_DIR "/tests/sim/physics/testdata/physics_golden_hash.txt";
+const char* const kGoldenPath =
+    HUDDLE_SOURCE_DIR "/tests/sim/physics/testdata/physics_golden_hash.txt";
 constexpr int kGoldenSteps = 2000;
 
 // Both teams at full strength in a kickoff-like layout.
@@ -59,8 +60,8 @@ void scripted_step(PhysicsWorld& world, int step, Counts& counts) {
     c.heading = std::atan2(to_ball.y(), to_ball.x());
     c.dribble = (step / 150 + id.number) % 3 == 0;
     c.kick = !c.dribble;
-    c.kick_direction = Vector2d(attack_direction(id.team) * 0.5 * p.field.length, 0.0) -
-                       ball.position;
+    c.kick_direction =
+        Vector2d(attack_direction(id.team) * 0.5 * p.field.length, 0.0) - ball.position;
     c.kick_speed = 10.0;
     world.set_command(id, c);
   }

@@ -71,17 +71,16 @@ struct Match {
   }
 
   const RobotStatus& status(RobotId id) const {
-    return referee.state().robots[static_cast<std::size_t>(id.team * profile.team_size +
-                                                           id.number - 1)];
+    return referee.state()
+        .robots[static_cast<std::size_t>(id.team * profile.team_size + id.number - 1)];
   }
 
   // Puts the ball just in front of robot `id` and arms a kick along `direction`.
   void kick_from(RobotId id, const Vector2d& direction, double speed) {
     const physics::RobotState s = world.robot_state(id);
     const Vector2d facing(std::cos(s.pose.heading), std::sin(s.pose.heading));
-    world.place_ball(s.pose.position +
-                     facing * (physics::robot_spec(profile, id.number).radius +
-                               profile.ball.radius + 0.01));
+    world.place_ball(s.pose.position + facing * (physics::robot_spec(profile, id.number).radius +
+                                                 profile.ball.radius + 0.01));
     MotionCommand c;
     c.kick = true;
     c.kick_direction = direction;
@@ -327,8 +326,8 @@ TEST(RefereeTest, IllegalDefenderIsPenalisedAndReturnsAtTheHalfwayLine) {
   EXPECT_TRUE(back.active);
   EXPECT_LT(back.pose.position.x(), 0.0) << "its own half";
   EXPECT_GT(back.pose.position.x(), -0.5);
-  EXPECT_NEAR(std::abs(back.pose.position.y()), 0.5 * m.profile.field.width - m.profile.robot.radius,
-              1e-6);
+  EXPECT_NEAR(std::abs(back.pose.position.y()),
+              0.5 * m.profile.field.width - m.profile.robot.radius, 1e-6);
 }
 
 TEST(RefereeTest, FixedGoalkeeperMayStayButAFieldPlayerMayNot) {
@@ -378,8 +377,8 @@ TEST(RefereeTest, LeaderCrashIsRequestedAndResolvedByTheRunner) {
   EXPECT_FALSE(m.referee.outage_active(kHome, 1.0));
   ASSERT_EQ(m.referee.network_outages().size(), 1U);
 
-  ASSERT_TRUE(m.step_until(
-      [&] { return !m.events(RefereeEventKind::LeaderCrashRequested).empty(); }, 200));
+  ASSERT_TRUE(
+      m.step_until([&] { return !m.events(RefereeEventKind::LeaderCrashRequested).empty(); }, 200));
   EXPECT_NEAR(m.referee.match_time(), 0.8, 1e-9);
   EXPECT_EQ(m.events(RefereeEventKind::LeaderCrashRequested)[0].team, kHome);
   m.referee.crash_robot({kHome, 1});  // the runner knows home's leader is robot 1
@@ -438,10 +437,10 @@ TEST(RefereeTest, PenaltiesEndAtHalftime) {
   ASSERT_TRUE(m.step_until_phase(GamePhase::HalfTime, 2000));
   EXPECT_TRUE(m.status({kHome, 2}).active);
   ASSERT_TRUE(m.step_until_phase(GamePhase::Kickoff, 200));
-  EXPECT_LT((m.world.robot_state({kHome, 2}).pose.position -
-             kickoff_pose(p, {kHome, 2}, kAway).position)
-                .norm(),
-            1e-6);
+  EXPECT_LT(
+      (m.world.robot_state({kHome, 2}).pose.position - kickoff_pose(p, {kHome, 2}, kAway).position)
+          .norm(),
+      1e-6);
 }
 
 TEST(RefereeTest, OneTimeoutPerTeamPerGameAndTheClockStopsDuringIt) {
@@ -533,10 +532,11 @@ std::vector<RefereeEvent> random_match(std::uint64_t seed) {
 
 bool same_events(const std::vector<RefereeEvent>& a, const std::vector<RefereeEvent>& b) {
   return a.size() == b.size() &&
-         std::equal(a.begin(), a.end(), b.begin(), [](const RefereeEvent& x, const RefereeEvent& y) {
-           return x.kind == y.kind && x.match_time == y.match_time && x.team == y.team &&
-                  x.robot == y.robot && x.position == y.position && x.until == y.until;
-         });
+         std::equal(a.begin(), a.end(), b.begin(),
+                    [](const RefereeEvent& x, const RefereeEvent& y) {
+                      return x.kind == y.kind && x.match_time == y.match_time && x.team == y.team &&
+                             x.robot == y.robot && x.position == y.position && x.until == y.until;
+                    });
 }
 
 TEST(RefereeTest, RandomPenaltiesAndCrashesFollowTheSeed) {
@@ -571,8 +571,8 @@ TEST(RefereeTest, KickoffFormationsFitEveryTeamSize) {
         for (int team : {kHome, kAway}) {
           for (int number = 1; number <= n; ++number) {
             const Pose pose = kickoff_pose(p, {team, number}, kicking);
-            SCOPED_TRACE(p.name + " size " + std::to_string(n) + " robot " +
-                         std::to_string(team) + "/" + std::to_string(number));
+            SCOPED_TRACE(p.name + " size " + std::to_string(n) + " robot " + std::to_string(team) +
+                         "/" + std::to_string(number));
             EXPECT_LE(std::abs(pose.position.x()), 0.5 * p.field.length);
             EXPECT_LE(std::abs(pose.position.y()), 0.5 * p.field.width);
             EXPECT_LT(pose.position.x() * physics::attack_direction(team), 0.0);
