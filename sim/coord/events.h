@@ -1,0 +1,51 @@
+// What a coordinator reports happened to its agent in one step: the match log's play changes
+// with their reason, role changes, leader changes and fallbacks to the default play (SPEC §2.3).
+// Plain values; the names are for logs and are never built per step.
+#pragma once
+
+#include <cstdint>
+#include <string_view>
+
+namespace huddle::sim::coord {
+
+enum class EventKind : std::uint8_t {
+  PlayChanged,      // from/to: play indices (-1: none yet)
+  RoleChanged,      // from/to: this robot's role indices (-1: none)
+  LeaderChanged,    // from/to: the robot whose assignment this robot runs (-1: none, in fallback)
+  FallbackEntered,  // from: the play left (-1 at the start); to: the default play
+  FallbackLeft,     // from: the default play; to: the play now run
+  // FORBID kept the team from switching: from = the current play (kept or left for a lighter
+  // one), to = the play Fig. 3 alone would have chosen. Reported once when the block starts,
+  // not every tick it lasts.
+  ForbidHeld,
+};
+
+enum class Reason : std::uint8_t {
+  Selected,            // the selector chose a heavier applicable play (or the first play)
+  NoLongerApplicable,  // the current play's conditions stopped holding; a lighter play won
+  Forbidden,           // FORBID a -> b kept a (ForbidHeld)
+  Forced,              // the coach forced the play (Coordinator::force_play)
+  Fallback,            // no play broadcast within COMM_TIMEOUT: the default play by the rule
+  Recovered,           // a broadcast heard again after a fallback
+  Broadcast,           // adopted from the leader's broadcast
+  Takeover,            // this robot became the leader and now decides
+  TeamChanged,         // the set of active assignable robots changed (penalty, return, crash)
+  Reassigned,          // the utility or greedy scheme's per-tick recomputation moved the role
+};
+
+struct CoordinationEvent {
+  EventKind kind = EventKind::PlayChanged;
+  Reason reason = Reason::Selected;
+  std::int32_t from = -1;
+  std::int32_t to = -1;
+  friend bool operator==(const CoordinationEvent&, const CoordinationEvent&) = default;
+};
+
+// "play-changed", "role-changed", "leader-changed", "fallback-entered", "fallback-left",
+// "forbid-held"; "?" for a value outside the enumeration.
+std::string_view name(EventKind kind);
+// "selected", "no-longer-applicable", "forbidden", "forced", "fallback", "recovered",
+// "broadcast", "takeover", "team-changed", "reassigned"; "?" outside the enumeration.
+std::string_view name(Reason reason);
+
+}  // namespace huddle::sim::coord
