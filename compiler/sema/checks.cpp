@@ -1,5 +1,6 @@
 #include "compiler/sema/checks.h"
 
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <string>

@@ -1,6 +1,7 @@
 #include "compiler/sema/conditions.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <limits>

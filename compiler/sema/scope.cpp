@@ -11,17 +11,6 @@ namespace {
 
 using diag::DiagKind;
 
-// An object is what comes before the dot of a member feature: `ball` of `ball.x`.
-bool is_object_name(std::string_view name) {
-  for (const ir::FeatureInfo& feature : ir::all_features()) {
-    const std::string_view full = feature.name;
-    if (full.size() > name.size() && full[name.size()] == '.' && full.starts_with(name)) {
-      return true;
-    }
-  }
-  return false;
-}
-
 // Adds the declarations of one file to `list`/`index`. A declaration whose name the prelude
 // declared replaces it in place; one whose name this same file declared before is reported and
 // left out. `Decl` is ast::Predicate, ast::Role or ast::Play (all have `name`).
@@ -66,7 +55,7 @@ void check_predicate_names(const ast::Playbook& file, diag::Diagnostics& diagnos
 
 bool is_builtin_name(std::string_view name) {
   return ir::find_feature(name) != nullptr || ir::find_possession(name) != nullptr ||
-         find_function(name) != nullptr || is_object_name(name);
+         find_function(name) != nullptr || is_object(name);
 }
 
 // playbook : declaration* EOF  (the PLAY, PREDICATE and ROLE declarations of both files)

@@ -79,16 +79,6 @@ const ir::FeatureInfo* find_member(std::string_view object, std::string_view mem
   return nullptr;
 }
 
-bool has_members(std::string_view object) {
-  for (const ir::FeatureInfo& feature : ir::all_features()) {
-    const std::string_view full = feature.name;
-    if (full.size() > object.size() && full[object.size()] == '.' && full.starts_with(object)) {
-      return true;
-    }
-  }
-  return false;
-}
-
 double divide(double a, double b) { return b == 0 ? 0 : a / b; }
 
 class ExprChecker {
@@ -184,7 +174,7 @@ class ExprChecker {
   // primary : NAME DOT NAME
   ExprInfo member(const ast::Expr& e) {
     if (const ir::FeatureInfo* f = find_member(e.name, e.member)) return feature_node(*f, e.range);
-    const bool known_object = has_members(e.name) || ir::find_feature(e.name) != nullptr ||
+    const bool known_object = is_object(e.name) || ir::find_feature(e.name) != nullptr ||
                               ir::find_possession(e.name) != nullptr ||
                               model_.scope.find_predicate(e.name) >= 0;
     if (known_object) {
@@ -328,6 +318,16 @@ class ExprChecker {
 }  // namespace
 
 std::span<const FunctionInfo> all_functions() { return kFunctions; }
+
+bool is_object(std::string_view name) {
+  for (const ir::FeatureInfo& feature : ir::all_features()) {
+    const std::string_view full = feature.name;
+    if (full.size() > name.size() && full[name.size()] == '.' && full.starts_with(name)) {
+      return true;
+    }
+  }
+  return false;
+}
 
 const FunctionInfo* find_function(std::string_view name) {
   for (const FunctionInfo& function : kFunctions) {

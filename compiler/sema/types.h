@@ -29,6 +29,9 @@ struct FunctionInfo {
 std::span<const FunctionInfo> all_functions();
 const FunctionInfo* find_function(std::string_view name);  // nullptr when unknown
 
+// True for what comes before the dot of a member feature: `ball` of `ball.x`, `field`, `self`.
+bool is_object(std::string_view name);
+
 // Where an expression is written: robot features are allowed only in a utility.
 enum class ExprContext : std::uint8_t { Predicate, Utility };
 
