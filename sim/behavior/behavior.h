@@ -65,13 +65,14 @@ struct MotionCommand {
 
 // The field as the rules give it (physics::FieldSpec), the part behaviours use. Metres.
 struct FieldGeometry {
-  double length = 6.0;           // goal line to goal line
-  double width = 4.0;            // touchline to touchline
-  double goal_width = 0.8;       // the goal mouth
-  double goal_area_depth = 0.65; // from the goal line into the field
-  double goal_area_width = 1.3;  // across the field
+  double length = 6.0;            // goal line to goal line
+  double width = 4.0;             // touchline to touchline
+  double goal_width = 0.8;        // the goal mouth
+  double goal_area_depth = 0.65;  // from the goal line into the field
+  double goal_area_width = 1.3;   // across the field
+  double ball_radius = 0.0425;    // physics::BallSpec::radius
 };
-FieldGeometry field_geometry(const physics::FieldSpec& field);
+FieldGeometry field_geometry(const physics::FieldSpec& field, const physics::BallSpec& ball);
 
 // An axis-aligned rectangle of the field, metres, team frame.
 struct Box {
@@ -88,7 +89,8 @@ struct Box {
 // -length/2 (our goal line) to +length/2, y from -width/2 to +width/2.
 Box region_box(const ir::Region& region, const FieldGeometry& field);
 
-// Tunables, with the reason for each default. Times in s, distances in m.
+// Tunables, with the reason for each default. Times in s. Distances in m as on the 6 m legged
+// field; the positioning offsets (support_*, attack_ahead) scale with the field's length.
 struct BehaviorParams {
   // s added to a challenger's time to the ball before it displaces a robot already chasing: the
   // hysteresis that keeps two robots with nearly equal times from swapping the ball every tick
@@ -128,9 +130,9 @@ struct TeammateInfo {
   int number = 0;                                      // 1..team size; 0: seen, not identified
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  // m, team frame
   std::optional<double> heading;                       // rad: reported; a sighting has none
-  bool reported = false;  // heard from; otherwise only seen
-  bool has_ball = false;  // it reported that it controls the ball
-  ActionType action = ActionType::Stand;  // its last reported action (Stand: unknown)
+  bool reported = false;                               // heard from; otherwise only seen
+  bool has_ball = false;                               // it reported that it controls the ball
+  ActionType action = ActionType::Stand;               // its last reported action (Stand: unknown)
   // Its role's behaviour and region when it reported a role of our playbook.
   std::optional<ir::Behavior> behavior;
   ir::Region region;
@@ -155,7 +157,7 @@ struct BehaviorInput {
   bool has_ball = false;     // the ball is within control distance of this robot
   BallInfo ball;
   std::span<const TeammateInfo> teammates;
-  std::span<const Eigen::Vector2d> opponents;  // seen opponents, m, team frame
+  std::span<const Eigen::Vector2d> opponents;      // seen opponents, m, team frame
   ActionType previous_action = ActionType::Stand;  // this robot's action at its last tick
 };
 

@@ -1,0 +1,453 @@
+#include "sim/behavior/behavior.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace huddle::sim::behavior {
+namespace {
+
+using Eigen::Vector2d;
+using perception::Pose;
+using perception::wrap_angle;
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// The legged field's length, which the positioning offsets of BehaviorParams are given for.
+constexpr double kReferenceLength = 6.0;
+// m, how far behind the ball (beyond contact) a chasing robot lines up before it goes in.
+constexpr double kStaging = 0.15;
+// m beyond contact a chasing robot keeps from the ball while it goes round it.
+constexpr double kDetour = 0.2;
+// m between two robots' surfaces that a positioning robot leaves to a teammate standing there.
+constexpr double kSpacing = 0.1;
+// m, a robot stands this far in front of a line it guards, so that it is wholly inside the field.
+constexpr double kLineGap = 0.05;
+
+Vector2d our_goal(const FieldGeometry& field) { return {-field.length / 2, 0}; }
+Vector2d their_goal(const FieldGeometry& field) { return {field.length / 2, 0}; }
+
+double bearing(const Vector2d& from, const Vector2d& to) {
+  const Vector2d d = to - from;
+  return std::atan2(d.y(), d.x());
+}
+
+Vector2d unit_or(const Vector2d& v, const Vector2d& fallback) {
+  const double n = v.norm();
+  return n > 1e-9 ? Vector2d(v / n) : fallback;
+}
+
+// Spaan et al.'s time to the ball, as world::time_to_reach computes it (straight line at full
+// speed plus turning to face the target), so that every robot estimates everyone's time alike.
+double time_to_reach(const Pose& pose, const Vector2d& target, const physics::RobotSpec& robot) {
+  if (!(robot.max_speed > 0) || !(robot.max_turn_rate > 0)) return kInfinity;
+  const Vector2d offset = target - pose.position;
+  const double distance = offset.norm();
+  const double turn =
+      distance > 1e-3 ? std::abs(wrap_angle(bearing(pose.position, target) - pose.heading)) : 0.0;
+  return distance / robot.max_speed + turn / robot.max_turn_rate;
+}
+
+Vector2d inside_field(const Vector2d& p, const FieldGeometry& field, double radius) {
+  const Vector2d half(std::max(0.0, field.length / 2 - radius),
+                      std::max(0.0, field.width / 2 - radius));
+  return p.cwiseMax(-half).cwiseMin(half);
+}
+
+bool in_our_goal_area(const Vector2d& p, const FieldGeometry& field) {
+  return p.x() < -field.length / 2 + field.goal_area_depth &&
+         std::abs(p.y()) < field.goal_area_width / 2;
+}
+
+// A field player's position moved out of our goal area, where only the goalkeeper may stand (the
+// illegal-defender rule), to the nearer of its front and side edges.
+Vector2d outside_goal_area(Vector2d p, const FieldGeometry& field, double radius) {
+  const double front = -field.length / 2 + field.goal_area_depth + radius;
+  const double side = field.goal_area_width / 2 + radius;
+  if (p.x() < front && std::abs(p.y()) < side) {
+    if (front - p.x() <= side - std::abs(p.y())) {
+      p.x() = front;
+    } else {
+      p.y() = p.y() < 0 ? -side : side;
+    }
+  }
+  return p;
+}
+
+// `p` moved to at least `clearance` from the ball, along the line from the ball (towards our goal
+// when `p` is on the ball).
+Vector2d keep_clear(const Vector2d& p, const Vector2d& ball, double clearance,
+                    const FieldGeometry& field) {
+  const Vector2d offset = p - ball;
+  if (offset.norm() >= clearance) return p;
+  return ball + unit_or(offset, unit_or(our_goal(field) - ball, -Vector2d::UnitX())) * clearance;
+}
+
+// A position moved off the teammates standing on it: out to two radii plus kSpacing from each,
+// in the teammates' order (reports first, by number, then sightings).
+Vector2d spaced(Vector2d p, std::span<const TeammateInfo> teammates, double radius) {
+  const double gap = 2 * radius + kSpacing;
+  for (const TeammateInfo& mate : teammates) {
+    const Vector2d offset = p - mate.position;
+    if (offset.norm() < gap) p = mate.position + unit_or(offset, Vector2d::UnitY()) * gap;
+  }
+  return p;
+}
+
+// Goes to `target` (m) as fast as the robot can and still stop there: the speed from which its
+// acceleration limit brakes it to rest within the distance left.
+Vector2d drive_to(const Vector2d& from, const Vector2d& target, double max_speed,
+                  const physics::RobotSpec& robot, double tolerance) {
+  const Vector2d offset = target - from;
+  const double distance = offset.norm();
+  if (distance <= tolerance) return Vector2d::Zero();
+  const double speed =
+      std::min({max_speed, robot.max_speed, std::sqrt(2 * robot.max_acceleration * distance)});
+  return offset / distance * speed;
+}
+
+double scale(const FieldGeometry& field) { return field.length / kReferenceLength; }
+
+// The ball's distance from the robot's centre at which the two touch.
+double contact(const BehaviorInput& in) { return in.robot.radius + in.field.ball_radius; }
+
+// Whether the ball is under the robot's control: it has it, and the ball is in the cone in front
+// of it where a kick or dribble reaches it.
+bool controls_ball(const BehaviorInput& in) {
+  if (!in.has_ball || !in.ball.known) return false;
+  const Vector2d to_ball = in.ball.position - in.self.position;
+  const double gap = to_ball.norm() - contact(in);
+  const double off_heading =
+      std::abs(wrap_angle(bearing(in.self.position, in.ball.position) - in.self.heading));
+  // Twice the reach: the belief of the ball's distance is a few centimetres off.
+  return gap <= 2 * std::max(in.robot.dribble_distance, in.robot.kick_reach) &&
+         off_heading <= in.robot.kick_half_angle;
+}
+
+BehaviorDecision hold_or_move(const BehaviorInput& in, const BehaviorParams& params,
+                              const Vector2d& target) {
+  BehaviorDecision out;
+  out.target = target;
+  out.command.velocity =
+      drive_to(in.self.position, target, in.robot.max_speed, in.robot, params.arrive_tolerance);
+  const double face = in.ball.known ? bearing(in.self.position, in.ball.position)
+                                    : bearing(in.self.position, target);
+  out.command.heading = wrap_angle(face);
+  const bool there = (target - in.self.position).norm() <= params.arrive_tolerance;
+  const bool facing = std::abs(wrap_angle(face - in.self.heading)) <= params.face_tolerance;
+  out.action = !there ? ActionType::Move : (facing ? ActionType::Move : ActionType::Turn);
+  return out;
+}
+
+// keep_goal's place: on our goal line (just in front of it), at the ball's y within the mouth.
+Vector2d goal_line_position(const BehaviorInput& in, const Box& region) {
+  const FieldGeometry& f = in.field;
+  const double half_mouth = std::max(0.0, f.goal_width / 2 - in.robot.radius / 2);
+  const Vector2d p(-f.length / 2 + in.robot.radius + kLineGap,
+                   std::clamp(in.ball.position.y(), -half_mouth, half_mouth));
+  return region.clamp(p);
+}
+
+// guard's place: just outside our goal area on the line from the goal to the ball.
+Vector2d guard_position(const BehaviorInput& in) {
+  const FieldGeometry& f = in.field;
+  const Vector2d goal = our_goal(f);
+  const Vector2d towards = unit_or(in.ball.position - goal, Vector2d::UnitX());
+  return goal + towards * (f.goal_area_depth + in.robot.radius + kLineGap);
+}
+
+// The role-dependent objective (McMillen & Veloso §3.3): where a robot that is not chasing
+// stands, before it is fitted into its region and kept off the ball, our goal area and its
+// teammates.
+Vector2d objective(const BehaviorInput& in, const BehaviorParams& params, const Box& region) {
+  const FieldGeometry& f = in.field;
+  const Vector2d ball = in.ball.position;
+  const double s = scale(f);
+  switch (in.behavior) {
+    case ir::Behavior::KeepGoal:
+      return goal_line_position(in, region);
+    case ir::Behavior::Defend: {
+      const Vector2d goal = our_goal(f);
+      return goal + (ball - goal) * params.defend_fraction;
+    }
+    case ir::Behavior::Guard:
+      return guard_position(in);
+    case ir::Behavior::Support: {
+      // Beside the ball on the robot's own side of it, so that it never crosses the ball's path.
+      const double side = in.self.position.y() >= ball.y() ? 1.0 : -1.0;
+      return ball + Vector2d(-params.support_behind * s, side * params.support_beside * s);
+    }
+    case ir::Behavior::Roam: {
+      const Vector2d ahead =
+          inside_field(ball + in.ball.velocity * params.roam_horizon, f, f.ball_radius);
+      const Vector2d centre = (region.min + region.max) / 2;
+      return ahead + (centre - ahead) / 3;
+    }
+    case ir::Behavior::Attack:
+      return {ball.x() + params.attack_ahead * s, ball.y() / 2};
+    case ir::Behavior::Intercept:
+    case ir::Behavior::Dribble:
+      return region.clamp(ball);
+    case ir::Behavior::Advance: {
+      // Level with the attack's lead, on the far side of the field from the ball (the robot's
+      // own side of it, so that a ball near the centre line does not swap it from wing to wing).
+      const double side = in.self.position.y() >= ball.y() ? 1.0 : -1.0;
+      return {ball.x() + params.attack_ahead * s, side * f.width / 4};
+    }
+  }
+  return region.clamp(ball);
+}
+
+Vector2d position_for(const BehaviorInput& in, const BehaviorParams& params, const Box& region) {
+  Vector2d p = region.clamp(objective(in, params, region));
+  if (in.behavior == ir::Behavior::KeepGoal) return inside_field(p, in.field, in.robot.radius);
+  p = keep_clear(p, in.ball.position, params.clearance, in.field);
+  p = spaced(p, in.teammates, in.robot.radius);
+  p = outside_goal_area(p, in.field, in.robot.radius);
+  return inside_field(p, in.field, in.robot.radius);
+}
+
+// Going for the ball from behind it, so that the robot ends up with the ball in front and their
+// goal ahead: straight in when it is lined up behind the ball, round the ball when it is on the
+// wrong side, to the staging point behind it otherwise. It faces the ball throughout (the
+// camera's narrow cone keeps it in sight) and arms the dribbler for the last stretch.
+BehaviorDecision chase(const BehaviorInput& in) {
+  BehaviorDecision out;
+  out.action = ActionType::Chase;
+  const Vector2d ball = in.ball.position;
+  const Vector2d self = in.self.position;
+  const Vector2d forward = unit_or(their_goal(in.field) - ball, Vector2d::UnitX());
+  const Vector2d across(-forward.y(), forward.x());
+  const Vector2d offset = self - ball;
+  const double along = offset.dot(forward);  // < 0: behind the ball
+  const double lateral = offset.dot(across);
+  const double touch = contact(in);
+
+  Vector2d target;
+  double speed = in.robot.max_speed;
+  if (along < -0.5 * touch && std::abs(lateral) <= 0.5 * touch) {
+    // Lined up: onto the ball, slowly enough for the dribbler to catch it rather than bump it.
+    target = ball - forward * (touch - in.robot.dribble_distance / 2);
+    if (offset.norm() < touch + kStaging + in.robot.dribble_distance) {
+      speed = in.robot.dribble_speed;
+      out.command.dribble = true;
+    }
+  } else if (along > -touch && std::abs(lateral) < touch + kDetour) {
+    // On the ball's wrong side: round it, on the robot's own side of it.
+    const double side = lateral >= 0 ? 1.0 : -1.0;
+    target = ball + across * (side * (touch + kDetour)) - forward * touch;
+  } else {
+    target = ball - forward * (touch + kStaging);
+  }
+  target = inside_field(target, in.field, in.robot.radius);
+  out.target = target;
+  out.command.velocity = drive_to(self, target, speed, in.robot, 0.0);
+  out.command.heading = wrap_angle(bearing(self, ball));
+  return out;
+}
+
+// The way to their goal from the robot: the goal's centre, or beside it when an opponent stands
+// in the corridor within `lookahead` m.
+Vector2d dribble_aim(const BehaviorInput& in) {
+  const Vector2d self = in.self.position;
+  const Vector2d goal = their_goal(in.field);
+  const Vector2d forward = unit_or(goal - self, Vector2d::UnitX());
+  const Vector2d across(-forward.y(), forward.x());
+  const double lookahead = 3 * (in.robot.radius * 2);
+  const double corridor = 2 * in.robot.radius;
+  double nearest = kInfinity;
+  double blocker_side = 0;
+  for (const Vector2d& opponent : in.opponents) {
+    const Vector2d d = opponent - self;
+    const double ahead = d.dot(forward);
+    const double beside = d.dot(across);
+    if (ahead > 0 && ahead < lookahead && std::abs(beside) < corridor && ahead < nearest) {
+      nearest = ahead;
+      blocker_side = beside >= 0 ? 1.0 : -1.0;
+    }
+  }
+  if (nearest == kInfinity) return goal;
+  // Past the opponent on its other side, a robot's width clear of it.
+  return self + forward * nearest - across * (blocker_side * 2 * corridor);
+}
+
+BehaviorDecision with_ball(const BehaviorInput& in, const BehaviorParams& params) {
+  BehaviorDecision out;
+  const FieldGeometry& f = in.field;
+  const Vector2d self = in.self.position;
+  const Vector2d goal = their_goal(f);
+  out.command.dribble = true;
+
+  const Vector2d facing = perception::direction(in.self.heading);
+  const double half_aim = params.shoot_aim * f.goal_width / 2;
+  const double to_line = goal.x() - self.x();
+  const bool in_range = (goal - self).norm() <= params.shoot_range * f.length;
+  const bool aligned =
+      facing.x() > 0.2 && std::abs(self.y() + facing.y() * to_line / facing.x()) <= half_aim;
+  // keep_goal clears the ball (a kick up the field) rather than dribbling out of its area.
+  const bool clear = in.behavior == ir::Behavior::KeepGoal && facing.x() > 0.2;
+  if ((in_range && aligned) || clear) {
+    out.action = ActionType::Shoot;
+    out.command.kick = true;
+    out.command.kick_direction = facing;
+    out.command.kick_speed = in.robot.kick_speed;
+    out.command.heading = wrap_angle(in.self.heading);
+    out.target = goal;
+    return out;
+  }
+  out.action = ActionType::Dribble;
+  const Vector2d aim = dribble_aim(in);
+  out.target = aim;
+  const double heading = bearing(self, aim);
+  out.command.heading = wrap_angle(heading);
+  // Forward only as far as the robot faces the way: turning with the ball first, walking after.
+  const double error = std::abs(wrap_angle(heading - in.self.heading));
+  const double speed =
+      in.robot.dribble_speed * std::max(0.0, std::cos(std::min(error * 2, std::numbers::pi / 2)));
+  out.command.velocity = facing * speed;
+  return out;
+}
+
+// Seek (Spaan et al.'s "seek ball"): one full turn on the spot, then to where the ball was last
+// believed (the centre spot if it never was), turning as it goes; keep_goal and guard look from
+// their home position instead, so that a lost ball never draws them off the goal.
+BehaviorDecision seek(const BehaviorInput& in, const BehaviorParams& params, const Box& region) {
+  BehaviorDecision out;
+  out.action = ActionType::Seek;
+  const Vector2d last = in.ball.ever_known ? in.ball.position : Vector2d::Zero();
+  Vector2d target = last;
+  if (in.behavior == ir::Behavior::KeepGoal) {
+    target = region.clamp(Vector2d(-in.field.length / 2 + in.robot.radius + kLineGap, 0));
+  } else if (in.behavior == ir::Behavior::Guard) {
+    target =
+        our_goal(in.field) + Vector2d(in.field.goal_area_depth + in.robot.radius + kLineGap, 0);
+  } else {
+    target = outside_goal_area(inside_field(target, in.field, in.robot.radius), in.field,
+                               in.robot.radius);
+  }
+  // Towards the side where the ball was last believed to be.
+  const double side =
+      wrap_angle(bearing(in.self.position, last) - in.self.heading) >= 0 ? 1.0 : -1.0;
+  out.command.turn_rate = side * in.robot.max_turn_rate;
+  const double full_turn = 2 * std::numbers::pi / in.robot.max_turn_rate;
+  const bool turning_only = in.ball.lost_for < full_turn;
+  out.target = turning_only ? in.self.position : target;
+  if (!turning_only) {
+    out.command.velocity =
+        drive_to(in.self.position, target, in.robot.max_speed, in.robot, params.arrive_tolerance);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string_view name(ActionType action) {
+  switch (action) {
+    case ActionType::Turn:
+      return "turn";
+    case ActionType::Move:
+      return "move";
+    case ActionType::Dribble:
+      return "dribble";
+    case ActionType::Shoot:
+      return "shoot";
+    case ActionType::Seek:
+      return "seek";
+    case ActionType::Chase:
+      return "chase";
+    case ActionType::Stand:
+      return "stand";
+  }
+  return "?";
+}
+
+FieldGeometry field_geometry(const physics::FieldSpec& field, const physics::BallSpec& ball) {
+  FieldGeometry g;
+  g.length = field.length;
+  g.width = field.width;
+  g.goal_width = field.goal_width;
+  g.goal_area_depth = field.goal_area_depth;
+  g.goal_area_width = field.goal_area_width;
+  g.ball_radius = ball.radius;
+  return g;
+}
+
+Box region_box(const ir::Region& region, const FieldGeometry& field) {
+  const double hx = field.length / 2;
+  const double hy = field.width / 2;
+  return Box{Vector2d(region.x0 * hx, region.y0 * hy), Vector2d(region.x1 * hx, region.y1 * hy)};
+}
+
+bool wants_ball(ir::Behavior behavior, const ir::Region& region, const Vector2d& ball,
+                const FieldGeometry& field, bool chasing, const BehaviorParams& params) {
+  if (behavior == ir::Behavior::Advance) return false;
+  const Box box = region_box(region, field);
+  const double margin = chasing ? params.region_hysteresis : 0.0;
+  if (!box.contains(ball, margin)) return false;
+  if (behavior == ir::Behavior::Guard) {
+    // "Engage only a ball deep in its region": the half of it nearer our goal.
+    return ball.x() <= (box.min.x() + box.max.x()) / 2 + margin;
+  }
+  return true;
+}
+
+bool yields_to_teammate(const BehaviorInput& in, const BehaviorParams& params) {
+  if (in.has_ball || !in.ball.known) return false;
+  const Vector2d ball = in.ball.position;
+  const double own_key = time_to_reach(in.self, ball, in.robot) -
+                         (goes_for_ball(in.previous_action) ? params.chase_margin : 0.0);
+  for (const TeammateInfo& mate : in.teammates) {
+    if (mate.reported) {
+      const bool chasing = goes_for_ball(mate.action);
+      const bool contends = mate.has_ball || chasing ||
+                            (mate.behavior && wants_ball(*mate.behavior, mate.region, ball,
+                                                         in.field, chasing, params));
+      if (!contends) continue;
+      double key = -kInfinity;
+      if (!mate.has_ball) {
+        key = mate.heading ? time_to_reach(Pose{mate.position, *mate.heading}, ball, in.robot)
+                           : (ball - mate.position).norm() / in.robot.max_speed;
+        if (chasing) key -= params.chase_margin;
+      }
+      if (key < own_key || (key == own_key && mate.number < in.number)) return true;
+    } else {
+      const double distance = (ball - mate.position).norm();
+      if (distance > params.contest_radius) continue;
+      if (distance / in.robot.max_speed + params.chase_margin < own_key) return true;
+    }
+  }
+  return false;
+}
+
+BehaviorDecision decide(const BehaviorInput& in, const BehaviorParams& params) {
+  const Box region = region_box(in.region, in.field);
+  if (!in.ball.known) return seek(in, params, region);
+  const bool chasing = goes_for_ball(in.previous_action);
+  const bool in_region =
+      region.contains(in.ball.position, chasing ? params.region_hysteresis : 0.0);
+  if (controls_ball(in)) {
+    BehaviorDecision out = with_ball(in, params);
+    out.ball_in_region = in_region;
+    return out;
+  }
+  bool wanted = wants_ball(in.behavior, in.region, in.ball.position, in.field, chasing, params);
+  // Only the goalkeeper goes into our goal area after the ball when there is one.
+  if (wanted && in.behavior != ir::Behavior::KeepGoal &&
+      in_our_goal_area(in.ball.position, in.field)) {
+    for (const TeammateInfo& mate : in.teammates) {
+      if (mate.reported && mate.behavior == ir::Behavior::KeepGoal) wanted = false;
+    }
+  }
+  // A robot that has the ball but not in front of it goes round to take it, whoever else wants it.
+  if (in.has_ball || (wanted && !yields_to_teammate(in, params))) {
+    BehaviorDecision out = chase(in);
+    out.ball_in_region = in_region;
+    return out;
+  }
+  BehaviorDecision out = hold_or_move(in, params, position_for(in, params, region));
+  out.ball_in_region = in_region;
+  out.yielded = wanted;  // it wanted the ball, so it got here by yielding
+  return out;
+}
+
+}  // namespace huddle::sim::behavior

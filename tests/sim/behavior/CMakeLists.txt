@@ -1,0 +1,1 @@
+huddle_add_test(sim_behavior_test SOURCES behavior_test.cpp LIBS huddle_behavior)
