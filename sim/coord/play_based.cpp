@@ -47,7 +47,7 @@ void PlayBasedCoordinator::run(const CoordinationInput& input, ir::PredicateEval
         known_->leader == elected_) {
       known_heard_at_ = now_;
     }
-    follow(connected);
+    follow(connected, input, evaluator);
   }
   elected_ = elected;
   was_active_ = self_active;
@@ -77,11 +77,11 @@ void PlayBasedCoordinator::lead(const CoordinationInput& input, ir::PredicateEva
   // Why the assignment changes this step; Takeover when only the leader does.
   Reason reason = Reason::Takeover;
   if (selection.play != current) {
-    allocate_roles(selection.play, input.team, evaluator);
+    allocate_roles(own_, selection.play, input.team, evaluator);
     reason = selection.reason;
     changed = true;
   } else if (assigned_robots(own_) != assignable_) {
-    allocate_roles(current, input.team, evaluator);
+    allocate_roles(own_, current, input.team, evaluator);
     reason = Reason::TeamChanged;
     changed = true;
   }
@@ -101,10 +101,11 @@ void PlayBasedCoordinator::lead(const CoordinationInput& input, ir::PredicateEva
   set_leader(self_, Reason::Takeover);
   set_fallback(false, Reason::Takeover, own_.play);
   set_play(own_.play, reason);
-  set_role(own_role_in(own_), was_active_ ? reason : Reason::TeamChanged);
+  set_role(own_role_in(own_, input.team, evaluator), was_active_ ? reason : Reason::TeamChanged);
 }
 
-void PlayBasedCoordinator::follow(bool connected) {
+void PlayBasedCoordinator::follow(bool connected, const CoordinationInput& input,
+                                  ir::PredicateEvaluator& evaluator) {
   // A robot that stops leading keeps running its own last assignment (it is in known_, heard this
   // very step) until the new leader's broadcast arrives or COMM_TIMEOUT runs out; a cut-off one
   // falls back at once, as its teammates, who have not heard it either, already have.
@@ -130,7 +131,7 @@ void PlayBasedCoordinator::follow(bool connected) {
   set_fallback(false, Reason::Recovered, known_->play);
   set_leader(known_->leader, reason);
   set_play(known_->play, reason);
-  set_role(own_role_in(*known_), team_reason ? Reason::TeamChanged : reason);
+  set_role(own_role_in(*known_, input.team, evaluator), team_reason ? Reason::TeamChanged : reason);
 }
 
 void PlayBasedCoordinator::take_broadcasts(std::span<const PlayBroadcast> broadcasts, int elected) {
@@ -173,12 +174,13 @@ bool PlayBasedCoordinator::valid(const PlayBroadcast& broadcast) const {
                      [&](std::int16_t role) { return role >= -1 && role < roles; });
 }
 
-void PlayBasedCoordinator::allocate_roles(std::int32_t play, const ir::TeamFeatures& team,
+void PlayBasedCoordinator::allocate_roles(PlayBroadcast& assignment, std::int32_t play,
+                                          const ir::TeamFeatures& team,
                                           ir::PredicateEvaluator& evaluator) {
   std::size_t n = 0;
   for (int number : assignable_) {
     robots_[n] = number;
-    previous_[n] = own_.role_of_robot[static_cast<std::size_t>(number - 1)];
+    previous_[n] = assignment.role_of_robot[static_cast<std::size_t>(number - 1)];
     ++n;
   }
   const ir::Play& chosen = playbook_.plays[static_cast<std::size_t>(play)];
@@ -203,14 +205,14 @@ void PlayBasedCoordinator::allocate_roles(std::int32_t play, const ir::TeamFeatu
              std::span<std::int32_t>(assigned_.data(), n));
   }
 
-  own_.play = play;
-  own_.role_of_robot.fill(-1);
+  assignment.play = play;
+  assignment.role_of_robot.fill(-1);
   for (int number : fixed_) {
-    own_.role_of_robot[static_cast<std::size_t>(number - 1)] =
+    assignment.role_of_robot[static_cast<std::size_t>(number - 1)] =
         static_cast<std::int16_t>(fixed_role(number));
   }
   for (std::size_t i = 0; i < n; ++i) {
-    own_.role_of_robot[static_cast<std::size_t>(robots_[i] - 1)] =
+    assignment.role_of_robot[static_cast<std::size_t>(robots_[i] - 1)] =
         static_cast<std::int16_t>(assigned_[i]);
   }
 }
@@ -232,12 +234,18 @@ PlayBroadcast PlayBasedCoordinator::fallback_assignment() const {
   return assignment;
 }
 
-std::int32_t PlayBasedCoordinator::own_role_in(const PlayBroadcast& assignment) const {
+std::int32_t PlayBasedCoordinator::own_role_in(const PlayBroadcast& assignment,
+                                               const ir::TeamFeatures& team,
+                                               ir::PredicateEvaluator& evaluator) {
   if (!active_.contains(self_)) return -1;
   if (fixed_.contains(self_)) return fixed_role(self_);
   const std::int32_t role = assignment.role_of_robot[static_cast<std::size_t>(self_ - 1)];
   if (role >= 0) return role;
-  return rule_role(playbook_.plays[static_cast<std::size_t>(assignment.play)], assignable_, self_);
+  // Not in the assignment yet: the role the leader's reallocation for the changed team will give
+  // it, computed the same way on this robot's own evaluator and reports.
+  PlayBroadcast predicted = assignment;
+  allocate_roles(predicted, predicted.play, team, evaluator);
+  return predicted.role_of_robot[static_cast<std::size_t>(self_ - 1)];
 }
 
 RobotSet PlayBasedCoordinator::assigned_robots(const PlayBroadcast& assignment) const {

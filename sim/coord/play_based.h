@@ -23,8 +23,10 @@
 // from anybody else (two robots can both believe they lead while a link is down); among equals
 // the later sent_at, then the higher epoch, wins; older, repeated and malformed ones are ignored.
 // It runs the adopted play and takes its role from it. A robot on the field that the broadcast
-// gives no role (it has just come back and the leader's reallocation is still in the air) takes
-// the rule role of that play until a broadcast names it.
+// gives no role (it has just come back and the leader's reallocation is still in the air) runs,
+// until a broadcast names it, the role that reallocation will give it: the same role-preserving
+// allocation from the broadcast's assignment, on its own evaluator and its teammates' reports
+// (exact whenever the leader's utilities agree, and with one robot returning they rarely matter).
 //
 // Fallback. A robot that is not the leader and has adopted no broadcast within COMM_TIMEOUT, or
 // hears no teammate on the field at all, runs the default play with the role the pre-agreed rule
@@ -64,20 +66,21 @@ class PlayBasedCoordinator final : public Coordinator {
   void run(const CoordinationInput& input, ir::PredicateEvaluator& evaluator) override;
 
   void lead(const CoordinationInput& input, ir::PredicateEvaluator& evaluator);
-  void follow(bool connected);
+  void follow(bool connected, const CoordinationInput& input, ir::PredicateEvaluator& evaluator);
   void take_broadcasts(std::span<const PlayBroadcast> broadcasts, int elected);
   bool valid(const PlayBroadcast& broadcast) const;
   // Whether the known assignment still stands: adopted within COMM_TIMEOUT, or, unless this robot
   // is in fallback, its leader is still heard (see the header comment).
   bool known_fresh() const;
-  // Reallocates `own_` for `play` over the active assignable robots, role-preservingly from
-  // `own_`'s current roles.
-  void allocate_roles(std::int32_t play, const ir::TeamFeatures& team,
+  // Reallocates `assignment` for `play` over the active assignable robots, role-preservingly
+  // from the roles it gives now.
+  void allocate_roles(PlayBroadcast& assignment, std::int32_t play, const ir::TeamFeatures& team,
                       ir::PredicateEvaluator& evaluator);
   // The default play with the rule roles over the active assignable robots.
   PlayBroadcast fallback_assignment() const;
   // This robot's role under `assignment` (see the header comment).
-  std::int32_t own_role_in(const PlayBroadcast& assignment) const;
+  std::int32_t own_role_in(const PlayBroadcast& assignment, const ir::TeamFeatures& team,
+                           ir::PredicateEvaluator& evaluator);
   // The robots other than FIXED ones that `assignment` gives a role.
   RobotSet assigned_robots(const PlayBroadcast& assignment) const;
 

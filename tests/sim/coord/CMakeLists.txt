@@ -5,3 +5,5 @@ huddle_add_test(sim_coord_test
 # Its own executable: it replaces the global operator new to count allocations.
 huddle_add_test(sim_coord_allocation_test SOURCES steady_state_allocation_test.cpp
   LIBS huddle_coord)
+# The coordinators on the real plays/ files; its own executable because it needs the compiler.
+huddle_add_test(sim_coord_playbooks_test SOURCES playbooks_test.cpp LIBS huddle_coord huddle_compiler)

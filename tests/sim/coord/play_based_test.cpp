@@ -98,6 +98,28 @@ TEST(PlayBasedTest, PenaltyAppliesTheSamePlaysRolesForOneRobotFewerPreservingRol
   EXPECT_EQ(team.roles(), (Roles{kGoalkeeper, kDefender, kMidfielder, kStriker}));
 }
 
+TEST(PlayBasedTest, ReturningRobotTakesTheRoleTheLeaderWillGiveItAtOnce) {
+  TeamHarness team = settled_team(legged());
+  team.set_active({1, 3, 4});  // the Defender is penalised; robot 3 takes Defender over
+  team.run(0.05);
+  ASSERT_EQ(team.roles(), (Roles{kGoalkeeper, -1, kDefender, kStriker}));
+  team.set_active({1, 2, 3, 4});
+  // Robot 2's newest broadcast does not name it yet. Its rank would say Defender, which robot 3
+  // holds now; the reallocation keeps robot 3 there and gives robot 2 the Midfielder, and robot 2
+  // goes straight to it, without a detour through a role it would lose a tick later.
+  std::vector<CoordinationEvent> changes;
+  for (int tick = 0; tick < 5; ++tick) {
+    team.tick();
+    for (const auto& event : team.out(2).events) {
+      if (event.kind == EventKind::RoleChanged) changes.push_back(event);
+    }
+  }
+  ASSERT_EQ(changes.size(), 1U);
+  EXPECT_EQ(changes[0].from, -1);
+  EXPECT_EQ(changes[0].to, kMidfielder);
+  EXPECT_EQ(team.roles(), (Roles{kGoalkeeper, kMidfielder, kDefender, kStriker}));
+}
+
 TEST(PlayBasedTest, PenalisedLeaderIsReplacedByTheNextRobotFromTheLastAssignment) {
   TeamHarness team = settled_team(legged());
   score(team);
@@ -321,10 +343,13 @@ TEST_F(FollowerTest, PrefersTheLeaderItWouldElectAndIgnoresMalformedBroadcasts) 
   EXPECT_EQ(out.play, kPressure);
 }
 
-TEST_F(FollowerTest, RobotTheBroadcastLeavesOutTakesItsRuleRoleUntilNamed) {
-  // Robot 3 has just come back: the leader's broadcast still gives it no role.
-  CoordinationOutput out = step(1.0, {broadcast(1, kBalanced, -1, 5, 0.99)});
-  EXPECT_EQ(out.role, kMidfielder);  // rank 3 of 4 in Balanced ROLES 4
+TEST_F(FollowerTest, RobotTheBroadcastLeavesOutPredictsItsRoleAndHasNoneOffTheField) {
+  // Robot 3 has just come back: the leader's broadcast (Balanced ROLES 3 for robots 1, 2, 4)
+  // still gives it no role. ROLES 4 keeps the other three and leaves it the Midfielder.
+  PlayBroadcast before = broadcast(1, kBalanced, -1, 5, 0.99);
+  before.role_of_robot[3] = kStriker;
+  CoordinationOutput out = step(1.0, {before});
+  EXPECT_EQ(out.role, kMidfielder);
   active_ = {1, 2, 4};
   out = step(1.01, {});
   EXPECT_EQ(out.role, -1);  // off the field: no role
