@@ -436,7 +436,8 @@ class AstBuilder {
         if (usable(terminal)) pending_op = terminal->getText();  // `and`, `or`
       }
     }
-    return have_left ? result : error_expr(ctx);
+    if (!have_left) return error_expr(ctx);
+    return result;  // moved, not copied: a conditional expression would copy the whole tree
   }
 
   // The depth of a left-folded chain: its left spine is as deep as the chain is long.
@@ -623,7 +624,7 @@ ast::Playbook parse(const diag::SourceManager& sources, diag::FileId file,
   empty.file = file;
   const std::string& text = sources.file(file).text;
   if (text.size() > kMaxFileBytes) {
-    diagnostics.report(DiagKind::FileTooLarge, {},
+    diagnostics.report(DiagKind::FileTooLarge, diag::SourceRange{file},
                        {std::to_string(text.size()), std::to_string(kMaxFileBytes)});
     return empty;
   }
@@ -676,7 +677,8 @@ ast::Playbook parse(const diag::SourceManager& sources, diag::FileId file,
   } catch (const std::exception& error) {
     // A failure inside the ANTLR runtime is our bug, never the user's; report it as an error at
     // the file rather than crash, so that a coach's upload still gets an answer.
-    diagnostics.report(DiagKind::SyntaxError, {}, {std::string("internal parser error: ") + error.what()});
+    diagnostics.report(DiagKind::SyntaxError, diag::SourceRange{file},
+                       {std::string("internal parser error: ") + error.what()});
     return empty;
   }
 }

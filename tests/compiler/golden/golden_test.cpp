@@ -4,9 +4,10 @@
 //   ROLES 1 Golie   # CHECK: error[PB202]: unknown role `Golie`
 //   # CHECK@7: warning[PB503]: can oscillate      (a diagnostic on line 7)
 //   # CHECK@0: error[PB210]                        (a diagnostic without a position)
+//   # CHECK@prelude: note[PB903]: is declared      (a note pointing into the prelude)
 //
 // The text after the code is a substring of the message. Notes count like any diagnostic;
-// notes that point into the prelude are not checked. Files under testdata/valid/ also have their
+// notes that point into the prelude are checked only where a CHECK@prelude line asks for them. Files under testdata/valid/ also have their
 // expected IR beside them (NAME.ir.json); UPDATE_GOLDEN=1 rewrites those.
 #include <gtest/gtest.h>
 
@@ -36,6 +37,9 @@ std::string read_text(const fs::path& path) {
   return text.str();
 }
 
+// The line of expectations about the prelude: `CHECK@prelude`.
+constexpr std::uint32_t kPreludeLine = 0xFFFFFFFF;
+
 struct Expectation {
   std::uint32_t line = 0;
   std::string severity;
@@ -52,7 +56,7 @@ std::string trim(std::string s) {
 }
 
 std::vector<Expectation> read_expectations(const std::string& text) {
-  static const std::regex kCheck(R"(#\s*CHECK(?:@(\d+))?:\s*(error|warning|note)\[(PB\d+)\]:?)");
+  static const std::regex kCheck(R"(#\s*CHECK(?:@(\d+|prelude))?:\s*(error|warning|note)\[(PB\d+)\]:?)");
   std::vector<Expectation> out;
   std::istringstream lines(text);
   std::string line;
@@ -67,7 +71,13 @@ std::vector<Expectation> read_expectations(const std::string& text) {
     for (std::size_t i = 0; i < found.size(); ++i) {
       const std::smatch& m = found[i];
       Expectation e;
-      e.line = m[1].matched ? static_cast<std::uint32_t>(std::stoul(m[1].str())) : number;
+      if (!m[1].matched) {
+        e.line = number;
+      } else if (m[1].str() == "prelude") {
+        e.line = kPreludeLine;
+      } else {
+        e.line = static_cast<std::uint32_t>(std::stoul(m[1].str()));
+      }
       e.severity = m[2].str();
       e.code = m[3].str();
       const std::size_t start = static_cast<std::size_t>(m.position(0) + m.length(0));
@@ -81,21 +91,23 @@ std::vector<Expectation> read_expectations(const std::string& text) {
 }
 
 struct Actual {
-  std::uint32_t line;
+  std::uint32_t line;  // kPreludeLine for a note in the prelude
   std::string severity;
   std::string code;
   std::string message;
   std::string rendered;
 };
 
-// Every diagnostic of the test file, notes included, flattened; notes in the prelude left out.
+// Every diagnostic of the test file and every note, flattened; a note elsewhere than the test
+// file is in the prelude.
 std::vector<Actual> flatten(const diag::Diagnostics& diagnostics, const diag::SourceManager& sources,
                             diag::FileId file) {
   std::vector<Actual> out;
   auto add = [&](const diag::Diagnostic& d) {
-    if (d.range.valid() && d.range.file != file) return;
-    out.push_back({d.range.valid() ? d.range.line : 0, std::string(diag::severity_name(d.severity)),
-                   d.code, d.message, diag::render_console(d, sources)});
+    std::uint32_t line = 0;
+    if (d.range.valid()) line = d.range.file == file ? d.range.line : kPreludeLine;
+    out.push_back({line, std::string(diag::severity_name(d.severity)), d.code, d.message,
+                   diag::render_console(d, sources)});
   };
   for (const diag::Diagnostic& d : diagnostics.all()) {
     add(d);
@@ -132,7 +144,7 @@ TEST_P(GoldenTest, DiagnosticsAndIrMatchExpectations) {
              a.message.find(e.message) != std::string::npos;
     });
     if (match == expected.end()) {
-      unexpected += a.rendered;
+      if (a.line != kPreludeLine) unexpected += a.rendered;  // prelude notes are optional
     } else {
       match->matched = true;
     }
