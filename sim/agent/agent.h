@@ -43,12 +43,12 @@ using behavior::MotionCommand;
 
 // The radio payload: what one robot tells its teammates. Team frame.
 struct TeamMessage {
-  world::TeammateReport report;  // own pose, own-camera ball estimate, ball control
-  std::int32_t role = -1;        // role index in the team's playbook, -1: none
+  world::TeammateReport report;           // own pose, own-camera ball estimate, ball control
+  std::int32_t role = -1;                 // role index in the team's playbook, -1: none
   ActionType action = ActionType::Stand;  // what it did at the tick it sent this
-  // s, its own estimate of its time to reach the ball (ir::RobotFeatures::time_to_ball); +inf
-  // when it does not know where the ball is.
-  double time_to_ball = std::numeric_limits<double>::infinity();
+  // s, its own estimate of its time to reach the ball (ir::RobotFeatures::time_to_ball), to
+  // where it believes the ball is (or was last believed to be, when it has lost it).
+  double time_to_ball = 0;
   // How many times the sender's playbook has been replaced (replace_playbook, set_weights). Every
   // robot of a team gets the same replacements, so a receiver whose count differs takes only the
   // report from the message: role, play and utilities index another playbook.
@@ -71,9 +71,9 @@ enum class GamePhase : std::uint8_t { Kickoff, Playing, GoalScored, HalfTime, Ti
 // by the match runner from the referee's GameState.
 struct GameControllerInfo {
   GamePhase phase = GamePhase::Kickoff;
-  int half = 1;                // 1 or 2
-  double game_time_left = 0;   // s of play left in the game
-  double half_time_left = 0;   // s of play left in this half
+  int half = 1;               // 1 or 2
+  double game_time_left = 0;  // s of play left in the game
+  double half_time_left = 0;  // s of play left in this half
   int our_score = 0;
   int their_score = 0;
   // Numbers of our robots on the field (not penalised, not crashed), this robot included when it
@@ -83,14 +83,16 @@ struct GameControllerInfo {
 };
 
 struct AgentConfig {
-  int team = 0;    // 0: home, defends negative x; 1: away, defends positive x
-  int number = 1;  // 1..the playbook's TEAM
+  int team = 0;              // 0: home, defends negative x; 1: away, defends positive x
+  int number = 1;            // 1..the playbook's TEAM
   physics::RobotSpec robot;  // this robot's hardware (physics::robot_spec(profile, number))
   physics::FieldSpec field;  // the field, from the rules
+  physics::BallSpec ball;    // the ball, from the rules (its radius)
   // The coordinator's options; `scheme` unset runs the playbook's COORDINATION.
   coord::CoordinatorOptions coordination;
   // The belief's tunables. The agent sets team, number, team_size (the playbook's TEAM),
-  // field_size (from `field`) and teammate_timeout (the playbook's COMM_TIMEOUT) itself.
+  // field_size (from `field`) and teammate_timeout (the playbook's COMM_TIMEOUT at construction:
+  // a replaced playbook keeps the belief, and with it this timeout) itself.
   world::WorldModelConfig world;
   behavior::BehaviorParams behavior;
   // Hz, how often the agent broadcasts its TeamMessage: the radio's 10 Hz rate cap
@@ -100,7 +102,7 @@ struct AgentConfig {
 
 // What one tick decided. Valid until the next tick.
 struct AgentOutput {
-  MotionCommand command;  // world coordinates, within the robot's limits
+  MotionCommand command;               // world coordinates, within the robot's limits
   std::optional<TeamMessage> message;  // to broadcast now (rate-limited to message_rate)
   ActionType action = ActionType::Stand;
   // What the coordinator reports changed this tick (play, role, leader, fallback, FORBID
@@ -110,16 +112,16 @@ struct AgentOutput {
 
 // The agent's state for the match log and the viewer. World coordinates.
 struct AgentStatus {
-  double time = 0;          // s, match time of the last tick
-  std::int32_t play = -1;   // index into the playbook's plays
-  std::int32_t role = -1;   // index into the playbook's roles, -1: none
-  bool fallback = false;    // play-based: running the default play for lack of broadcasts
-  int leader = -1;          // whose assignment it runs, -1: none (fallback, utility, greedy)
+  double time = 0;         // s, match time of the last tick
+  std::int32_t play = -1;  // index into the playbook's plays
+  std::int32_t role = -1;  // index into the playbook's roles, -1: none
+  bool fallback = false;   // play-based: running the default play for lack of broadcasts
+  int leader = -1;         // whose assignment it runs, -1: none (fallback, utility, greedy)
   ActionType action = ActionType::Stand;
-  bool yielded = false;     // backed off the ball for a teammate (non-interference)
-  perception::Pose pose;    // believed own pose
+  bool yielded = false;   // backed off the ball for a teammate (non-interference)
+  perception::Pose pose;  // believed own pose
   bool ball_known = false;
-  Eigen::Vector2d ball = Eigen::Vector2d::Zero();    // m, believed (last believed when unknown)
+  Eigen::Vector2d ball = Eigen::Vector2d::Zero();  // m, believed (last believed when unknown)
   bool has_ball = false;
   Eigen::Vector2d target = Eigen::Vector2d::Zero();  // m, where the behaviour is heading
   std::uint32_t playbook_epoch = 0;
@@ -157,8 +159,7 @@ class Agent {
   // The team runs `play` through the stoppage and for `hold_seconds` of match time after play
   // resumes (default: until release_play() or another override), then selects as usual,
   // starting from it. Throws std::out_of_range for a play index outside the playbook.
-  void force_play(std::int32_t play,
-                  double hold_seconds = std::numeric_limits<double>::infinity());
+  void force_play(std::int32_t play, double hold_seconds = std::numeric_limits<double>::infinity());
   void release_play();
 
   // The coach's new play weights, one per play in playbook order: the same as replace_playbook
@@ -170,12 +171,14 @@ class Agent {
   // the team at the same stoppage). The belief, the message schedule and the behaviour's memory
   // carry over; the predicates and the coordinator start afresh on the new playbook, and a coach
   // override ends. Messages still in the air from before the change carry the old epoch, so
-  // their roles, plays and utilities are not read against the new playbook. Roles by name: the
-  // agent keeps reporting the role of the same name (if the new playbook has one) until its
-  // coordinator's first step on the new playbook; that step assigns roles anew (play-based: the
+  // their roles, plays and utilities are not read against the new playbook.
+  // Roles by name: status() and what this robot knows of its teammates' roles are translated at
+  // once to the play and roles of the same name in the new playbook (-1 where it has none). The
+  // coordinator's first step on the new playbook then assigns roles itself (play-based: the
   // leader starts from the default play's rule roles and allocates role-preservingly from
-  // there), because sim/coord takes no starting assignment. Throws std::invalid_argument like
-  // the constructor, and then keeps the old playbook.
+  // there; utility-based and greedy recompute as every tick), because sim/coord takes no
+  // starting assignment. Throws std::invalid_argument for a playbook the constructor would
+  // refuse or one for another team size, and then keeps the old playbook.
   void replace_playbook(std::shared_ptr<const ir::Playbook> playbook);
 
  private:
