@@ -9,21 +9,20 @@ SourceRange join(const SourceRange& first, const SourceRange& last) {
 }
 
 FileId SourceManager::add(std::string path, std::string text) {
-  files_.push_back(SourceFile{std::move(path), std::move(text)});
+  SourceFile file{std::move(path), std::move(text), {0}};
+  for (std::size_t i = 0; i < file.text.size(); ++i) {
+    if (file.text[i] == '\n') file.line_starts.push_back(i + 1);
+  }
+  files_.push_back(std::move(file));
   return static_cast<FileId>(files_.size() - 1);
 }
 
 std::string_view SourceManager::line_text(FileId id, std::uint32_t line) const {
-  if (id >= files_.size() || line == 0) return {};
-  std::string_view text = files_[id].text;
-  std::size_t start = 0;
-  for (std::uint32_t current = 1; current < line; ++current) {
-    const std::size_t newline = text.find('\n', start);
-    if (newline == std::string_view::npos) return {};
-    start = newline + 1;
-  }
-  std::size_t end = text.find('\n', start);
-  if (end == std::string_view::npos) end = text.size();
+  if (id >= files_.size() || line == 0 || line > files_[id].line_starts.size()) return {};
+  const SourceFile& file = files_[id];
+  const std::string_view text = file.text;
+  const std::size_t start = file.line_starts[line - 1];
+  std::size_t end = line < file.line_starts.size() ? file.line_starts[line] - 1 : text.size();
   if (end > start && text[end - 1] == '\r') --end;
   return text.substr(start, end - start);
 }

@@ -1,6 +1,7 @@
 // Source files and positions shared by every phase of the compiler.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -30,6 +31,7 @@ SourceRange join(const SourceRange& first, const SourceRange& last);
 struct SourceFile {
   std::string path;  // as given by the user, used in every message
   std::string text;  // exact bytes
+  std::vector<std::size_t> line_starts;  // byte offset of each line, so quoting one is O(1)
 };
 
 // Owns the text of every file a compilation reads, so that diagnostics can quote lines.
