@@ -2,6 +2,6 @@
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(cli_sources)
   add_executable(huddle ${cli_sources})
-  target_link_libraries(huddle PRIVATE huddle_compiler huddle_warnings)
+  target_link_libraries(huddle PRIVATE huddle_compiler huddle_match huddle_warnings)
   set_target_properties(huddle PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 endif()

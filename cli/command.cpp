@@ -10,7 +10,7 @@
 namespace huddle::cli {
 
 std::span<const Command> commands() {
-  static const std::array<Command, 2> kCommands = {{
+  static const std::array<Command, 3> kCommands = {{
       {"check", "check playbooks and report their diagnostics",
        "usage: huddle check [--format=text|json] FILE...\n"
        "\n"
@@ -30,6 +30,33 @@ std::span<const Command> commands() {
        "\n"
        "Exit status: 0 on success, 1 when FILE has an error, 2 on a usage or I/O error.\n",
        run_compile},
+      {"run", "play a headless match and print its coordination metrics",
+       "usage: huddle run [--home FILE] [--away FILE] [--profile legged|midsize] [--seed N]\n"
+       "                  [--half-seconds S] [--halftime-seconds S] [--latency SECONDS]\n"
+       "                  [--jitter SECONDS] [--loss FRACTION] [--log FILE] [--json]\n"
+       "\n"
+       "Compiles both playbooks, plays one match between them as fast as the machine allows,\n"
+       "and prints the score and, per team, the time per play, the time per role of each\n"
+       "robot, the role changes and the mean +- std of the time between them, oscillations,\n"
+       "time in fallback and leader changes, all computed from the match's log (docs/log.md).\n"
+       "\n"
+       "  --home FILE, --away FILE  the playbooks (default: plays/cmpack_legged.play against\n"
+       "                            plays/clockwork_orange_2001.play, from the repository root);\n"
+       "                            both must field the same TEAM\n"
+       "  --profile NAME            legged (default: 6 m x 4 m, slow robots) or midsize\n"
+       "  --seed N                  the match seed (default 1): the same seed, playbooks and\n"
+       "                            flags give the same match and the same log, byte for byte\n"
+       "  --half-seconds S          seconds of play per half (default: the profile's 600)\n"
+       "  --halftime-seconds S      length of the halftime break (default 60)\n"
+       "  --latency S, --jitter S   both radios' one-way delay and its uniform jitter\n"
+       "                            (default 0.05 and 0.01)\n"
+       "  --loss F                  fraction of messages lost, 0 to 1 (default 0)\n"
+       "  --log FILE                also write the match log (JSON Lines) to FILE\n"
+       "  --json                    print the metrics as one JSON document instead\n"
+       "\n"
+       "Exit status: 0 after a match, 1 when a playbook has errors (its diagnostics are\n"
+       "printed), 2 on a usage or I/O error.\n",
+       run_run},
   }};
   return kCommands;
 }

@@ -1,0 +1,295 @@
+// huddle run [--home FILE] [--away FILE] [--profile NAME] [--seed N] [--half-seconds S]
+//            [--halftime-seconds S] [--latency S] [--jitter S] [--loss F] [--log FILE] [--json]
+// Compiles both playbooks, plays one headless match as fast as the machine allows (sim/match),
+// and prints the metrics computed from the match's log.
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cli/command.h"
+#include "cli/diagnostic_output.h"
+#include "compiler/compile.h"
+#include "sim/match/match.h"
+#include "sim/match/metrics.h"
+
+namespace huddle::cli {
+
+namespace {
+
+constexpr std::string_view kName = "run";
+// The default match: the legged-league playbook against Clockwork Orange 2001 (both TEAM 4),
+// paths relative to the repository root, where `huddle run` is usually started.
+constexpr std::string_view kDefaultHome = "plays/cmpack_legged.play";
+constexpr std::string_view kDefaultAway = "plays/clockwork_orange_2001.play";
+
+struct Options {
+  std::string home{kDefaultHome};
+  std::string away{kDefaultAway};
+  std::string profile = "legged";
+  std::uint64_t seed = 1;
+  std::optional<double> half_seconds;
+  std::optional<double> halftime_seconds;
+  std::optional<double> latency;
+  std::optional<double> jitter;
+  std::optional<double> loss;
+  std::string log_path;
+  bool json = false;
+};
+
+std::optional<double> parse_number(std::string_view text) {
+  const std::string copy(text);
+  char* end = nullptr;
+  const double value = std::strtod(copy.c_str(), &end);
+  if (copy.empty() || end != copy.c_str() + copy.size() || !std::isfinite(value)) {
+    return std::nullopt;
+  }
+  return value;
+}
+
+std::optional<std::uint64_t> parse_seed(std::string_view text) {
+  std::uint64_t value = 0;
+  const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (result.ec != std::errc() || result.ptr != text.data() + text.size()) return std::nullopt;
+  return value;
+}
+
+// Parses the flags; on a usage error prints it and returns nullopt.
+std::optional<Options> parse(std::span<const std::string_view> args) {
+  Options o;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    std::string_view flag = args[i];
+    std::optional<std::string_view> value;
+    if (const auto equals = flag.find('='); flag.starts_with("--") && equals != flag.npos) {
+      value = flag.substr(equals + 1);
+      flag = flag.substr(0, equals);
+    }
+    if (flag == "--json") {
+      if (value) {
+        usage_error(kName, "`--json` takes no value");
+        return std::nullopt;
+      }
+      o.json = true;
+      continue;
+    }
+    const bool known = flag == "--home" || flag == "--away" || flag == "--profile" ||
+                       flag == "--seed" || flag == "--half-seconds" ||
+                       flag == "--halftime-seconds" || flag == "--latency" ||
+                       flag == "--jitter" || flag == "--loss" || flag == "--log";
+    if (!known) {
+      if (flag.starts_with("-")) {
+        usage_error(kName, "unknown option `" + std::string(flag) + "`");
+      } else {
+        usage_error(kName, "unexpected argument `" + std::string(flag) +
+                               "` (playbooks are given with --home and --away)");
+      }
+      return std::nullopt;
+    }
+    if (!value) {
+      if (i + 1 >= args.size()) {
+        usage_error(kName, "`" + std::string(flag) + "` needs a value");
+        return std::nullopt;
+      }
+      value = args[++i];
+    }
+    const std::string text(*value);
+    const auto bad = [&](const char* what) {
+      usage_error(kName, "`" + std::string(flag) + "` needs " + what + ", not `" + text + "`");
+      return std::nullopt;
+    };
+    if (flag == "--home") {
+      o.home = text;
+    } else if (flag == "--away") {
+      o.away = text;
+    } else if (flag == "--profile") {
+      if (sim::physics::find_profile(text) == nullptr) return bad("legged or midsize");
+      o.profile = text;
+    } else if (flag == "--seed") {
+      const auto seed = parse_seed(text);
+      if (!seed) return bad("a whole number >= 0");
+      o.seed = *seed;
+    } else if (flag == "--half-seconds") {
+      const auto s = parse_number(text);
+      if (!s || *s <= 0) return bad("a number of seconds > 0");
+      o.half_seconds = *s;
+    } else if (flag == "--halftime-seconds") {
+      const auto s = parse_number(text);
+      if (!s || *s < 0) return bad("a number of seconds >= 0");
+      o.halftime_seconds = *s;
+    } else if (flag == "--latency") {
+      const auto s = parse_number(text);
+      if (!s || *s < 0) return bad("a number of seconds >= 0");
+      o.latency = *s;
+    } else if (flag == "--jitter") {
+      const auto s = parse_number(text);
+      if (!s || *s < 0) return bad("a number of seconds >= 0");
+      o.jitter = *s;
+    } else if (flag == "--loss") {
+      const auto f = parse_number(text);
+      if (!f || *f < 0 || *f > 1) return bad("a fraction from 0 to 1");
+      o.loss = *f;
+    } else if (flag == "--log") {
+      if (text.empty()) return bad("a file name");
+      o.log_path = text;
+    }
+  }
+  return o;
+}
+
+// Compiles one playbook. nullptr with the exit code in `exit` when it cannot be read (2) or has
+// errors (1, its diagnostics printed as `huddle check` prints them).
+std::shared_ptr<const ir::Playbook> compile_playbook(const std::string& path, int& exit) {
+  std::string error;
+  std::optional<std::string> text = read_file(path, error);
+  if (!text) {
+    std::fprintf(stderr, "huddle run: cannot read %s: %s\n", path.c_str(), error.c_str());
+    exit = std::max(exit, kExitUsage);
+    return nullptr;
+  }
+  diag::SourceManager sources;
+  const diag::FileId file = sources.add(path, std::move(*text));
+  compiler::CompileOutput output = compiler::compile(sources, file);
+  if (!output.playbook) {
+    print_diagnostics(output.diagnostics.all(), sources, {file}, OutputFormat::Text, stderr);
+    exit = std::max(exit, kExitInvalid);
+    return nullptr;
+  }
+  return std::make_shared<const ir::Playbook>(std::move(*output.playbook));
+}
+
+std::string label(const std::string& name) {
+  return name.empty() ? std::string(sim::match::kNoneName) : name;
+}
+
+double percent(double part, double whole) { return whole > 0 ? 100.0 * part / whole : 0.0; }
+
+void print_summary(const sim::match::MatchMetrics& m) {
+  const auto& home = m.teams[0];
+  const auto& away = m.teams[1];
+  std::printf("%s (home) %d - %d %s (away)\n", home.name.c_str(), m.score[0], m.score[1],
+              away.name.c_str());
+  std::printf("profile %s, %d a side, seed %llu: %.1f s of match time, %.1f s of play\n",
+              m.profile.c_str(), m.team_size, static_cast<unsigned long long>(m.seed),
+              m.match_seconds, m.played_seconds);
+  for (const auto& t : m.teams) {
+    std::printf("\n%s: %s, coordination %s, %d goal%s\n", t.team == 0 ? "home" : "away",
+                t.name.c_str(), t.scheme.c_str(), t.goals, t.goals == 1 ? "" : "s");
+    std::printf("  time per play:\n");
+    for (const auto& p : t.time_per_play) {
+      std::printf("    %-28s %8.1f s %5.1f %%\n", label(p.name).c_str(), p.seconds,
+                  percent(p.seconds, m.played_seconds));
+    }
+    std::printf("  time per role (s of play on the field):\n");
+    for (const auto& r : t.robots) {
+      std::printf("    robot %d:", r.number);
+      bool any = false;
+      for (const auto& role : r.time_per_role) {
+        if (role.seconds <= 0) continue;
+        std::printf("%s %s %.1f", any ? "," : "", label(role.name).c_str(), role.seconds);
+        any = true;
+      }
+      if (!any) std::printf(" -");
+      if (r.off_seconds > 0) std::printf("; off the field %.1f", r.off_seconds);
+      std::printf("\n");
+    }
+    const auto& b = t.between_role_changes;
+    std::printf("  role changes: %d (%.2f per minute)\n", t.role_changes,
+                t.role_switches_per_minute);
+    if (b.count > 0) {
+      std::printf("  time between role changes: %.2f +- %.2f s (%d interval%s)\n", b.mean,
+                  b.stddev, b.count, b.count == 1 ? "" : "s");
+    } else {
+      std::printf("  time between role changes: - (fewer than two changes per robot)\n");
+    }
+    std::printf("  oscillations (A -> B -> A within %g s): %d\n", m.oscillation_window,
+                t.oscillations);
+    std::printf("  fallback: %.1f robot-seconds of play, %d time%s entered\n", t.fallback_seconds,
+                t.fallback_entries, t.fallback_entries == 1 ? "" : "s");
+    std::printf("  leader changes: %d\n", t.leader_changes);
+    std::printf("  radio: %lld sent, %lld delivered, %lld lost, %lld blacked out, "
+                "mean latency %.3f s\n",
+                static_cast<long long>(t.network.sent), static_cast<long long>(t.network.delivered),
+                static_cast<long long>(t.network.lost),
+                static_cast<long long>(t.network.blacked_out), t.network.mean_latency);
+  }
+}
+
+const Command& this_command() {
+  for (const Command& command : commands()) {
+    if (command.name == kName) return command;
+  }
+  std::abort();  // the table always lists `run`
+}
+
+}  // namespace
+
+int run_run(std::span<const std::string_view> args) {
+  if (wants_help(args)) {
+    std::fputs(this_command().usage.data(), stdout);
+    return kExitOk;
+  }
+  const std::optional<Options> options = parse(args);
+  if (!options) return kExitUsage;
+
+  int exit = kExitOk;
+  auto home = compile_playbook(options->home, exit);
+  auto away = compile_playbook(options->away, exit);
+  if (!home || !away) return exit;
+
+  sim::match::MatchConfig config = sim::match::default_match_config(options->profile);
+  config.teams[0].playbook = std::move(home);
+  config.teams[1].playbook = std::move(away);
+  config.seed = options->seed;
+  config.half_seconds = options->half_seconds;
+  if (options->halftime_seconds) config.referee.halftime_seconds = *options->halftime_seconds;
+  for (auto& network : config.network) {
+    if (options->latency) network.latency = *options->latency;
+    if (options->jitter) network.jitter = *options->jitter;
+    if (options->loss) network.loss = *options->loss;
+  }
+  if (const auto problems = sim::match::match_config_problems(config); !problems.empty()) {
+    std::string message = "the match cannot be played:";
+    for (const std::string& problem : problems) message += "\n  " + problem;
+    return usage_error(kName, message);
+  }
+
+  sim::match::StringLogSink log;
+  try {
+    sim::match::Match match(std::move(config), &log);
+    match.run();
+  } catch (const std::exception& e) {
+    // A configuration that passed the checks above but an agent refused (e.g. a greedy
+    // playbook without the prelude's roles).
+    return usage_error(kName, e.what());
+  }
+
+  std::string error;
+  const auto parsed = sim::match::read_match_log(log.text(), error);
+  if (!parsed) {
+    std::fprintf(stderr, "huddle run: internal error: the match's own log does not read: %s\n",
+                 error.c_str());
+    return kExitUsage;
+  }
+  if (!options->log_path.empty() &&
+      !write_file_atomically(options->log_path, log.text(), error)) {
+    std::fprintf(stderr, "huddle run: cannot write %s: %s\n", options->log_path.c_str(),
+                 error.c_str());
+    return kExitUsage;
+  }
+  const sim::match::MatchMetrics metrics = sim::match::compute_metrics(*parsed);
+  if (options->json) {
+    const std::string json = sim::match::metrics_json(metrics);
+    std::fwrite(json.data(), 1, json.size(), stdout);
+  } else {
+    print_summary(metrics);
+  }
+  return kExitOk;
+}
+
+}  // namespace huddle::cli

@@ -1,0 +1,784 @@
+#include "sim/match/match.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+#include "compiler/ir/ir_json.h"
+#include "compiler/ir/names.h"
+#include "compiler/ir/validate.h"
+#include "sim/common/random.h"
+#include "sim/perception/camera.h"
+#include "sim/perception/true_world_view.h"
+
+namespace huddle::sim::match {
+
+namespace {
+
+using physics::RobotId;
+
+agent::GamePhase agent_phase(referee::GamePhase phase) {
+  switch (phase) {
+    case referee::GamePhase::Kickoff: return agent::GamePhase::Kickoff;
+    case referee::GamePhase::Playing: return agent::GamePhase::Playing;
+    case referee::GamePhase::GoalScored: return agent::GamePhase::GoalScored;
+    case referee::GamePhase::HalfTime: return agent::GamePhase::HalfTime;
+    case referee::GamePhase::Timeout: return agent::GamePhase::Timeout;
+    case referee::GamePhase::FullTime: return agent::GamePhase::FullTime;
+  }
+  return agent::GamePhase::FullTime;
+}
+
+physics::MotionCommand physics_command(const behavior::MotionCommand& c) {
+  physics::MotionCommand out;
+  out.velocity = c.velocity;
+  out.turn_rate = c.turn_rate;
+  out.heading = c.heading;
+  out.kick = c.kick;
+  out.kick_direction = c.kick_direction;
+  out.kick_speed = c.kick_speed;
+  out.dribble = c.dribble;
+  return out;
+}
+
+LogPose log_pose(const Eigen::Vector2d& position, double heading) {
+  return {position.x(), position.y(), heading};
+}
+
+// A name of the playbook's plays or roles, "" for an index outside it (none, or an index of a
+// playbook just replaced).
+template <class Items>
+std::string_view name_at(const Items& items, std::int32_t index) {
+  if (index < 0 || static_cast<std::size_t>(index) >= items.size()) return {};
+  return items[static_cast<std::size_t>(index)].name;
+}
+
+LogValue name_or_null(std::string_view name) {
+  if (name.empty()) return std::monostate{};
+  return std::string(name);
+}
+
+LogValue robot_or_null(int number) {
+  if (number < 1) return std::monostate{};
+  return static_cast<std::int64_t>(number);
+}
+
+LogValue point(const Eigen::Vector2d& p) { return std::vector<double>{p.x(), p.y()}; }
+
+std::string event_kind(coord::EventKind kind) {
+  switch (kind) {
+    case coord::EventKind::PlayChanged: return "play_change";
+    case coord::EventKind::RoleChanged: return "role_change";
+    case coord::EventKind::LeaderChanged: return "leader_change";
+    case coord::EventKind::FallbackEntered: return "fallback_entered";
+    case coord::EventKind::FallbackLeft: return "fallback_left";
+    case coord::EventKind::ForbidHeld: return "forbid_held";
+  }
+  return "?";
+}
+
+}  // namespace
+
+std::string playbook_hash(const ir::Playbook& playbook) {
+  return fnv1a64_hex(ir::to_json_text(playbook));
+}
+
+std::optional<physics::Profile> match_profile(const MatchConfig& config) {
+  const physics::Profile* named = physics::find_profile(config.profile);
+  if (named == nullptr) return std::nullopt;
+  physics::Profile profile = *named;
+  if (config.half_seconds) profile.half_seconds = *config.half_seconds;
+  for (const TeamSetup& team : config.teams) {
+    if (team.playbook) {
+      profile.team_size = team.playbook->team_size;
+      break;
+    }
+  }
+  return profile;
+}
+
+LogHeader match_log_header(const MatchConfig& config, const physics::Profile& profile) {
+  LogHeader header;
+  header.seed = config.seed;
+  header.profile = profile.name;
+  header.team_size = profile.team_size;
+  header.half_seconds = profile.half_seconds;
+  header.step_seconds = profile.step_seconds;
+  header.state_rate = config.state_rate;
+  for (int team = 0; team < 2; ++team) {
+    const TeamSetup& setup = config.teams[static_cast<std::size_t>(team)];
+    LogTeam& out = header.teams[static_cast<std::size_t>(team)];
+    out.team = team;
+    if (!setup.playbook) continue;
+    const ir::Playbook& playbook = *setup.playbook;
+    out.name = playbook.source;
+    out.ir_hash = playbook_hash(playbook);
+    out.scheme = std::string(ir::name(setup.scheme ? *setup.scheme : playbook.scheme));
+    out.team_size = playbook.team_size;
+    out.default_play = std::string(name_at(playbook.plays, playbook.default_play));
+    for (const ir::Play& play : playbook.plays) out.plays.push_back(play.name);
+    for (const ir::Role& role : playbook.roles) out.roles.push_back(role.name);
+  }
+  header.configuration_json = match_config_json(config);
+  return header;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+struct Match::Impl {
+  Impl(MatchConfig c, LogSink* sink)
+      : config(std::move(c)),
+        profile(checked_profile(config)),
+        world(profile),
+        referee(world, referee_config(), config.faults),
+        camera(config.camera ? *config.camera : profile_camera(config.profile)),
+        log(sink != nullptr ? std::optional<LogWriter>(std::in_place, *sink) : std::nullopt) {
+    const int n = profile.team_size;
+    for (int team = 0; team < 2; ++team) {
+      const auto t = static_cast<std::size_t>(team);
+      playbooks[t] = config.teams[t].playbook;
+      net::NetworkConfig network_config = config.network[t];
+      network_config.seed = Random::stream(config.seed, "match.network", t).next_u64();
+      for (const referee::NetworkOutage& outage : config.faults.network_outages) {
+        if (outage.team == team) {
+          network_config.outages.push_back(net::Outage{outage.team, outage.start, outage.end});
+        }
+      }
+      networks[t] = std::make_unique<net::Network<agent::TeamMessage>>(network_config,
+                                                                       std::array<int, 2>{n, n});
+      active_numbers[t].reserve(static_cast<std::size_t>(n));
+    }
+    const std::size_t robots = static_cast<std::size_t>(2 * n);
+    agents.reserve(robots);
+    observations.resize(robots);
+    outputs.resize(robots);
+    cameras.reserve(robots);
+    view.field_size = Eigen::Vector2d(profile.field.length, profile.field.width);
+    view.robots.resize(robots);
+    for (int team = 0; team < 2; ++team) {
+      for (int number = 1; number <= n; ++number) {
+        agent::AgentConfig a;
+        a.team = team;
+        a.number = number;
+        a.robot = physics::robot_spec(profile, number);
+        a.field = profile.field;
+        a.ball = profile.ball;
+        a.coordination.scheme = config.teams[static_cast<std::size_t>(team)].scheme;
+        agents.emplace_back(a, playbooks[static_cast<std::size_t>(team)]);
+        cameras.push_back(Random::stream(config.seed, "perception", cameras.size()));
+      }
+    }
+    state_interval = std::max<std::int64_t>(
+        1, std::llround(1.0 / (config.state_rate * profile.step_seconds)));
+    state.robots.resize(robots);
+    events.reserve(64);
+    if (log) {
+      log->write_header(match_log_header(config, profile));
+      write_state();
+    }
+  }
+
+  static physics::Profile checked_profile(const MatchConfig& config) {
+    const std::vector<std::string> problems = match_config_problems(config);
+    if (!problems.empty()) {
+      std::string message = "the match cannot be played:";
+      for (const std::string& problem : problems) message += "\n  " + problem;
+      throw std::invalid_argument(message);
+    }
+    return *match_profile(config);
+  }
+
+  referee::RefereeConfig referee_config() const {
+    referee::RefereeConfig r = config.referee;
+    r.seed = Random::stream(config.seed, "match.referee").next_u64();
+    return r;
+  }
+
+  std::size_t index(RobotId id) const {
+    return static_cast<std::size_t>(id.team * profile.team_size + id.number - 1);
+  }
+  RobotId id_at(std::size_t i) const {
+    const int n = profile.team_size;
+    return RobotId{static_cast<int>(i) / n, static_cast<int>(i) % n + 1};
+  }
+  double now() const { return referee.match_time(); }
+
+  // --- events --------------------------------------------------------------------------------
+
+  LogEvent& add_event(double time, std::string_view kind) {
+    if (event_count == events.size()) events.emplace_back();
+    LogEvent& e = events[event_count++];
+    e.time = time;
+    e.kind.assign(kind);
+    e.fields.clear();
+    return e;
+  }
+  static void add(LogEvent& e, std::string_view key, LogValue value) {
+    e.fields.push_back(LogField{std::string(key), std::move(value)});
+  }
+  static void add_robot(LogEvent& e, RobotId id) {
+    add(e, "team", static_cast<std::int64_t>(id.team));
+    add(e, "number", static_cast<std::int64_t>(id.number));
+  }
+
+  void coordination_event(RobotId id, const coord::CoordinationEvent& c, double time) {
+    const ir::Playbook& playbook = agents[index(id)].playbook();
+    LogEvent& e = add_event(time, event_kind(c.kind));
+    add_robot(e, id);
+    switch (c.kind) {
+      case coord::EventKind::RoleChanged:
+        add(e, "from", name_or_null(name_at(playbook.roles, c.from)));
+        add(e, "to", name_or_null(name_at(playbook.roles, c.to)));
+        break;
+      case coord::EventKind::LeaderChanged:
+        add(e, "from", robot_or_null(c.from));
+        add(e, "to", robot_or_null(c.to));
+        break;
+      case coord::EventKind::PlayChanged:
+      case coord::EventKind::FallbackEntered:
+      case coord::EventKind::FallbackLeft:
+      case coord::EventKind::ForbidHeld:
+        add(e, "from", name_or_null(name_at(playbook.plays, c.from)));
+        add(e, "to", name_or_null(name_at(playbook.plays, c.to)));
+        break;
+    }
+    add(e, "reason", std::string(coord::name(c.reason)));
+  }
+
+  void referee_event(const referee::RefereeEvent& r) {
+    using K = referee::RefereeEventKind;
+    const double t = r.match_time;
+    switch (r.kind) {
+      case K::Goal: {
+        LogEvent& e = add_event(t, "goal");
+        add(e, "team", static_cast<std::int64_t>(r.team));
+        const auto& score = referee.state().score;
+        add(e, "score", std::vector<double>{static_cast<double>(score[0]),
+                                            static_cast<double>(score[1])});
+        add(e, "position", point(r.position));
+        break;
+      }
+      case K::OutOfPlay: {
+        LogEvent& e = add_event(t, "out_of_play");
+        add(e, "last_touch", r.team < 0 ? LogValue{} : LogValue{std::int64_t{r.team}});
+        add(e, "position", point(r.position));
+        break;
+      }
+      case K::Restart: {
+        LogEvent& e = add_event(t, "restart");
+        add(e, "restart", std::string(referee::to_string(r.restart)));
+        add(e, "team", r.team < 0 ? LogValue{} : LogValue{std::int64_t{r.team}});
+        add(e, "position", point(r.position));
+        break;
+      }
+      case K::BallDropped: {
+        LogEvent& e = add_event(t, "ball_dropped");
+        add(e, "position", point(r.position));
+        break;
+      }
+      case K::PenaltyStart: {
+        LogEvent& e = add_event(t, "penalty");
+        add_robot(e, r.robot);
+        add(e, "reason", std::string(referee::to_string(r.reason)));
+        add(e, "until", r.until);
+        break;
+      }
+      case K::PenaltyEnd: {
+        LogEvent& e = add_event(t, "return");
+        add_robot(e, r.robot);
+        add(e, "position", point(r.position));
+        break;
+      }
+      case K::Crash: {
+        LogEvent& e = add_event(t, "crash");
+        add_robot(e, r.robot);
+        add(e, "reason", std::string(referee::to_string(r.reason)));
+        break;
+      }
+      case K::HalfTime:
+        add_event(t, "halftime");
+        break;
+      case K::SecondHalf:
+        add_event(t, "second_half");
+        break;
+      case K::TimeoutStart: {
+        LogEvent& e = add_event(t, "timeout");
+        add(e, "team", static_cast<std::int64_t>(r.team));
+        break;
+      }
+      case K::TimeoutEnd: {
+        LogEvent& e = add_event(t, "resume");
+        add(e, "team", static_cast<std::int64_t>(r.team));
+        break;
+      }
+      case K::FullTime:
+        add_event(t, "full_time");
+        break;
+      case K::LeaderCrashRequested:
+        pending_leader_crashes.push_back(r.team);
+        break;
+      case K::NetworkOutageStart: {
+        LogEvent& e = add_event(t, "network_outage_start");
+        add(e, "team", static_cast<std::int64_t>(r.team));
+        break;
+      }
+      case K::NetworkOutageEnd: {
+        LogEvent& e = add_event(t, "network_outage_end");
+        add(e, "team", static_cast<std::int64_t>(r.team));
+        break;
+      }
+    }
+  }
+
+  // --- the tick ------------------------------------------------------------------------------
+
+  bool active(const referee::GameState& game, std::size_t i) const { return game.robots[i].active; }
+
+  // The lowest-numbered robot of `team` on the field whose agent believes it leads; -1: none.
+  int believed_leader(int team) const {
+    const referee::GameState& game = referee.state();
+    for (int number = 1; number <= profile.team_size; ++number) {
+      const std::size_t i = index(RobotId{team, number});
+      if (active(game, i) && agents[i].status().leader == number) return number;
+    }
+    return -1;
+  }
+
+  void resolve_leader_crashes(double t) {
+    for (int team : pending_leader_crashes) {
+      int number = believed_leader(team);
+      const char* rule = "believed_leader";
+      if (number < 0) {
+        rule = "lowest_active";
+        const referee::GameState& game = referee.state();
+        for (int n = 1; n <= profile.team_size; ++n) {
+          if (active(game, index(RobotId{team, n}))) {
+            number = n;
+            break;
+          }
+        }
+      }
+      LogEvent& e = add_event(t, "leader_crash");
+      add(e, "team", static_cast<std::int64_t>(team));
+      add(e, "number", robot_or_null(number));
+      add(e, "rule", number < 0 ? LogValue{} : LogValue{std::string(rule)});
+      if (number > 0) referee.crash_robot(RobotId{team, number});
+    }
+    pending_leader_crashes.clear();
+  }
+
+  void tick() {
+    if (referee.finished()) return;
+    // The coach's calls since the last tick lead this tick's events; the log has them already.
+    event_count = 0;
+    for (LogEvent& e : coach_events) add_event(e.time, e.kind).fields = std::move(e.fields);
+    coach_events.clear();
+    const std::size_t carried = event_count;
+
+    // 1-2. The true state at `now`, as one view for every camera.
+    const double t = now();
+    const referee::GameState& game = referee.state();
+    world.snapshot(truth);
+    view.time = t;
+    view.ball_position = truth.ball.position;
+    view.ball_velocity = truth.ball.velocity;
+    for (std::size_t i = 0; i < truth.robots.size(); ++i) {
+      const physics::RobotState& r = truth.robots[i];
+      perception::TrueRobot& v = view.robots[i];
+      v.id = perception::RobotId{r.id.team, r.id.number};
+      v.active = game.robots[i].active;
+      v.pose = perception::Pose{r.pose.position, r.pose.heading};
+    }
+
+    // The game controller's information, per team.
+    for (int team = 0; team < 2; ++team) {
+      auto& numbers = active_numbers[static_cast<std::size_t>(team)];
+      numbers.clear();
+      for (int number = 1; number <= profile.team_size; ++number) {
+        if (active(game, index(RobotId{team, number}))) numbers.push_back(number);
+      }
+    }
+    std::array<agent::GameControllerInfo, 2> info;
+    for (int team = 0; team < 2; ++team) {
+      const auto tt = static_cast<std::size_t>(team);
+      agent::GameControllerInfo& g = info[tt];
+      g.phase = agent_phase(game.phase);
+      g.half = game.half;
+      g.game_time_left = game.game_time_left;
+      g.half_time_left = game.half_time_left;
+      g.our_score = game.score[tt];
+      g.their_score = game.score[1 - tt];
+      g.our_active = active_numbers[tt];
+      g.their_active = static_cast<int>(active_numbers[1 - tt].size());
+    }
+
+    // 3. Every robot's own observation.
+    for (std::size_t i = 0; i < agents.size(); ++i) {
+      const RobotId id = id_at(i);
+      perception::observe(view, perception::RobotId{id.team, id.number}, camera, cameras[i],
+                          observations[i]);
+    }
+
+    // 4. The radios deliver what is due.
+    for (auto& network : networks) network->deliver(t);
+
+    // 5. The agents, in (team, number) order.
+    for (std::size_t i = 0; i < agents.size(); ++i) {
+      const RobotId id = id_at(i);
+      outputs[i] = agents[i].tick(
+          t, observations[i],
+          networks[static_cast<std::size_t>(id.team)]->inbox(net::RobotId{id.team, id.number}),
+          info[static_cast<std::size_t>(id.team)]);
+      for (const coord::CoordinationEvent& c : outputs[i].events) coordination_event(id, c, t);
+    }
+
+    // 6. Their messages go out.
+    for (std::size_t i = 0; i < agents.size(); ++i) {
+      if (!outputs[i].message) continue;
+      const RobotId id = id_at(i);
+      networks[static_cast<std::size_t>(id.team)]->send(net::RobotId{id.team, id.number},
+                                                        *outputs[i].message, t);
+    }
+
+    // Who leads each team now, as the agents believe.
+    for (int team = 0; team < 2; ++team) {
+      const int leader = believed_leader(team);
+      int& last = leaders[static_cast<std::size_t>(team)];
+      if (leader != last) {
+        LogEvent& e = add_event(t, "team_leader_change");
+        add(e, "team", static_cast<std::int64_t>(team));
+        add(e, "from", robot_or_null(last));
+        add(e, "to", robot_or_null(leader));
+        last = leader;
+      }
+    }
+
+    // 7. Leader crashes asked for by the fault script.
+    resolve_leader_crashes(t);
+
+    // 8. Motion commands for the robots on the field.
+    const referee::GameState& current = referee.state();
+    for (std::size_t i = 0; i < agents.size(); ++i) {
+      if (!active(current, i)) continue;
+      world.set_command(id_at(i), physics_command(outputs[i].command));
+    }
+
+    // 9. The rules, and physics when the ball is in play.
+    referee.step();
+    ++tick_count;
+
+    // 10. The referee's events; a state record when due.
+    for (const referee::RefereeEvent& r : referee.poll_events()) referee_event(r);
+    if (log) {
+      for (std::size_t e = carried; e < event_count; ++e) log->write_event(events[e]);
+      if (tick_count % state_interval == 0) write_state();
+    }
+  }
+
+  void write_state() {
+    const double t = now();
+    const referee::GameState& game = referee.state();
+    world.snapshot(truth);
+    state.time = t;
+    state.phase.assign(referee::to_string(game.phase));
+    state.half = game.half;
+    state.half_time_left = game.half_time_left;
+    state.game_time_left = game.game_time_left;
+    state.score = game.score;
+    state.ball = LogPoint{truth.ball.position.x(), truth.ball.position.y()};
+    for (std::size_t i = 0; i < agents.size(); ++i) {
+      const physics::RobotState& r = truth.robots[i];
+      const agent::AgentStatus& s = agents[i].status();
+      const ir::Playbook& playbook = agents[i].playbook();
+      LogRobot& out = state.robots[i];
+      out.team = r.id.team;
+      out.number = r.id.number;
+      out.active = game.robots[i].active;
+      out.pose = log_pose(r.pose.position, r.pose.heading);
+      out.belief = log_pose(s.pose.position, s.pose.heading);
+      if (s.ball_known) {
+        out.ball_belief = LogPoint{s.ball.x(), s.ball.y()};
+      } else {
+        out.ball_belief.reset();
+      }
+      out.play.assign(name_at(playbook.plays, s.play));
+      out.role.assign(name_at(playbook.roles, s.role));
+      out.action.assign(behavior::name(s.action));
+      out.fallback = s.fallback;
+      out.leader = s.leader;
+    }
+    log->write_state(state);
+    last_state_time = t;
+  }
+
+  void finish() {
+    if (finished_log) return;
+    finished_log = true;
+    if (!log) return;
+    if (now() != last_state_time) write_state();
+    LogEnd end;
+    end.time = now();
+    end.score = referee.state().score;
+    end.ticks = tick_count;
+    end.physics_steps = world.steps();
+    end.finished = referee.finished();
+    for (int team = 0; team < 2; ++team) {
+      const net::TeamNetworkStats& s = networks[static_cast<std::size_t>(team)]->stats(team);
+      LogNetwork& n = end.network[static_cast<std::size_t>(team)];
+      n.sent = static_cast<std::int64_t>(s.sent);
+      n.rate_capped = static_cast<std::int64_t>(s.rate_capped);
+      n.delivered = static_cast<std::int64_t>(s.delivered);
+      n.lost = static_cast<std::int64_t>(s.lost);
+      n.blacked_out = static_cast<std::int64_t>(s.blacked_out);
+      n.overflowed = static_cast<std::int64_t>(s.overflowed);
+      n.mean_latency = s.mean_latency();
+    }
+    log->write_end(end);
+  }
+
+  // --- the coach -----------------------------------------------------------------------------
+
+  CoachResult coach(int team, std::string_view action, CoachResult result,
+                    std::vector<LogField> details = {}) {
+    LogEvent e;
+    e.time = now();
+    e.kind = "coach";
+    add(e, "team", static_cast<std::int64_t>(team));
+    add(e, "action", std::string(action));
+    for (LogField& field : details) e.fields.push_back(std::move(field));
+    add(e, "accepted", result.accepted);
+    add(e, "reason", result.accepted ? LogValue{} : LogValue{result.reason});
+    if (log) log->write_event(e);
+    coach_events.push_back(std::move(e));
+    return result;
+  }
+
+  static bool valid_team(int team) { return team == 0 || team == 1; }
+
+  CoachPermissions permissions(int team) const {
+    CoachPermissions p;
+    if (!valid_team(team)) return p;
+    const referee::GameState& game = referee.state();
+    const bool over = game.phase == referee::GamePhase::FullTime;
+    p.timeout = !over && game.phase != referee::GamePhase::HalfTime &&
+                game.phase != referee::GamePhase::Timeout &&
+                !game.timeout_used[static_cast<std::size_t>(team)];
+    p.resume = game.phase == referee::GamePhase::Timeout && game.timeout_team == team;
+    p.change_strategy =
+        game.phase == referee::GamePhase::HalfTime || game.phase == referee::GamePhase::Timeout;
+    return p;
+  }
+
+  // Why a strategy change is refused now, or "" when it is allowed.
+  std::string strategy_refusal(int team) const {
+    if (!valid_team(team)) return "unknown team";
+    if (permissions(team).change_strategy) return "";
+    switch (referee.state().phase) {
+      case referee::GamePhase::FullTime: return "the game is over";
+      default: return "strategy changes are allowed only at halftime or during a timeout";
+    }
+  }
+
+  MatchConfig config;
+  physics::Profile profile;
+  physics::PhysicsWorld world;
+  referee::Referee referee;
+  perception::CameraModel camera;
+  std::optional<LogWriter> log;  // empty: no log
+  std::array<std::shared_ptr<const ir::Playbook>, 2> playbooks;
+  std::array<std::unique_ptr<net::Network<agent::TeamMessage>>, 2> networks;
+  std::vector<agent::Agent> agents;  // (team, number) order
+  std::vector<Random> cameras;       // each robot's perception stream
+  std::vector<perception::Observation> observations;
+  std::vector<agent::AgentOutput> outputs;
+  std::array<std::vector<int>, 2> active_numbers;
+  physics::WorldSnapshot truth;
+  perception::TrueWorldView view;
+  std::array<int, 2> leaders = {-1, -1};
+  std::vector<int> pending_leader_crashes;
+  std::vector<LogEvent> events;  // this tick's, the first event_count of them
+  std::size_t event_count = 0;
+  std::vector<LogEvent> coach_events;  // since the last tick
+  LogState state;
+  std::int64_t state_interval = 10;
+  std::int64_t tick_count = 0;
+  double last_state_time = -1;
+  bool finished_log = false;
+};
+
+Match::Match(MatchConfig config, LogSink* log)
+    : impl_(std::make_unique<Impl>(std::move(config), log)) {}
+
+Match::~Match() = default;
+
+void Match::tick() { impl_->tick(); }
+
+void Match::run() {
+  while (!impl_->referee.finished()) impl_->tick();
+  impl_->finish();
+}
+
+void Match::finish() { impl_->finish(); }
+
+bool Match::finished() const { return impl_->referee.finished(); }
+double Match::time() const { return impl_->now(); }
+std::int64_t Match::ticks() const { return impl_->tick_count; }
+std::int64_t Match::physics_steps() const { return impl_->world.steps(); }
+const referee::GameState& Match::game_state() const { return impl_->referee.state(); }
+
+std::span<const LogEvent> Match::recent_events() const {
+  return {impl_->events.data(), impl_->event_count};
+}
+
+MatchSnapshot Match::snapshot() const {
+  const Impl& m = *impl_;
+  MatchSnapshot s;
+  s.time = m.now();
+  s.ticks = m.tick_count;
+  s.game = m.referee.state();
+  const physics::WorldSnapshot truth = m.world.snapshot();
+  s.ball = truth.ball;
+  s.robots.reserve(m.agents.size());
+  for (std::size_t i = 0; i < m.agents.size(); ++i) {
+    RobotSnapshot r;
+    r.id = truth.robots[i].id;
+    r.active = s.game.robots[i].active;
+    r.penalised = s.game.robots[i].penalised;
+    r.crashed = s.game.robots[i].crashed;
+    r.pose = truth.robots[i].pose;
+    r.status = m.agents[i].status();
+    const ir::Playbook& playbook = m.agents[i].playbook();
+    r.play = std::string(name_at(playbook.plays, r.status.play));
+    r.role = std::string(name_at(playbook.roles, r.status.role));
+    s.robots.push_back(std::move(r));
+  }
+  for (int team = 0; team < 2; ++team) {
+    const auto t = static_cast<std::size_t>(team);
+    s.leader[t] = m.believed_leader(team);
+    s.network[t] = m.networks[t]->stats(team);
+    s.playbook[t] = m.playbooks[t]->source;
+  }
+  return s;
+}
+
+CoachResult Match::request_timeout(int team) {
+  if (!Impl::valid_team(team)) return impl_->coach(team, "timeout", {false, "unknown team"});
+  const referee::RequestResult r = impl_->referee.request_timeout(team);
+  return impl_->coach(team, "timeout", {r.accepted, r.reason});
+}
+
+CoachResult Match::resume(int team) {
+  if (!Impl::valid_team(team)) return impl_->coach(team, "resume", {false, "unknown team"});
+  const referee::RequestResult r = impl_->referee.resume(team);
+  return impl_->coach(team, "resume", {r.accepted, r.reason});
+}
+
+CoachResult Match::force_play(int team, std::string_view play, double hold_seconds) {
+  Impl& m = *impl_;
+  std::vector<LogField> details;
+  details.push_back({"play", std::string(play)});
+  details.push_back({"hold", std::isfinite(hold_seconds) ? LogValue{hold_seconds} : LogValue{}});
+  if (std::string refusal = m.strategy_refusal(team); !refusal.empty()) {
+    return m.coach(team, "force_play", {false, refusal}, std::move(details));
+  }
+  if (!(hold_seconds >= 0)) {
+    return m.coach(team, "force_play", {false, "the hold must be a number of seconds >= 0"},
+                   std::move(details));
+  }
+  const ir::Playbook& playbook = *m.playbooks[static_cast<std::size_t>(team)];
+  const auto it = std::find_if(playbook.plays.begin(), playbook.plays.end(),
+                               [&](const ir::Play& p) { return p.name == play; });
+  if (it == playbook.plays.end()) {
+    return m.coach(team, "force_play",
+                   {false, "no play `" + std::string(play) + "` in " + playbook.source},
+                   std::move(details));
+  }
+  const auto index = static_cast<std::int32_t>(it - playbook.plays.begin());
+  for (std::size_t i = 0; i < m.agents.size(); ++i) {
+    if (m.id_at(i).team == team) m.agents[i].force_play(index, hold_seconds);
+  }
+  return m.coach(team, "force_play", {true, ""}, std::move(details));
+}
+
+CoachResult Match::set_weights(int team, std::span<const double> weights) {
+  Impl& m = *impl_;
+  std::vector<LogField> details;
+  details.push_back({"weights", std::vector<double>(weights.begin(), weights.end())});
+  if (std::string refusal = m.strategy_refusal(team); !refusal.empty()) {
+    return m.coach(team, "set_weights", {false, refusal}, std::move(details));
+  }
+  const ir::Playbook& playbook = *m.playbooks[static_cast<std::size_t>(team)];
+  if (weights.size() != playbook.plays.size()) {
+    return m.coach(team, "set_weights",
+                   {false, std::to_string(playbook.plays.size()) + " weights needed (one per " +
+                               "play), not " + std::to_string(weights.size())},
+                   std::move(details));
+  }
+  for (double w : weights) {
+    if (!std::isfinite(w)) {
+      return m.coach(team, "set_weights", {false, "every weight must be a finite number"},
+                     std::move(details));
+    }
+  }
+  auto changed = std::make_shared<ir::Playbook>(playbook);
+  for (std::size_t p = 0; p < weights.size(); ++p) changed->plays[p].weight = weights[p];
+  for (std::size_t i = 0; i < m.agents.size(); ++i) {
+    if (m.id_at(i).team == team) m.agents[i].set_weights(weights);
+  }
+  m.playbooks[static_cast<std::size_t>(team)] = std::move(changed);
+  return m.coach(team, "set_weights", {true, ""}, std::move(details));
+}
+
+CoachResult Match::replace_playbook(int team, std::shared_ptr<const ir::Playbook> playbook) {
+  Impl& m = *impl_;
+  std::vector<LogField> details;
+  if (playbook) {
+    details.push_back({"playbook", playbook->source});
+    details.push_back({"ir_hash", playbook_hash(*playbook)});
+  }
+  if (std::string refusal = m.strategy_refusal(team); !refusal.empty()) {
+    return m.coach(team, "replace_playbook", {false, refusal}, std::move(details));
+  }
+  if (!playbook) return m.coach(team, "replace_playbook", {false, "no playbook given"});
+  if (const auto errors = ir::validate(*playbook); !errors.empty()) {
+    return m.coach(team, "replace_playbook",
+                   {false, "the playbook is not a valid IR: " + errors.front().to_string()},
+                   std::move(details));
+  }
+  if (playbook->team_size != m.profile.team_size) {
+    return m.coach(team, "replace_playbook",
+                   {false, "the playbook fields TEAM " + std::to_string(playbook->team_size) +
+                               "; this match plays " + std::to_string(m.profile.team_size) +
+                               " a side"},
+                   std::move(details));
+  }
+  try {
+    for (std::size_t i = 0; i < m.agents.size(); ++i) {
+      if (m.id_at(i).team == team) m.agents[i].replace_playbook(playbook);
+    }
+  } catch (const std::invalid_argument& e) {
+    // Every robot checks the same playbook the same way, so the first one refuses it before
+    // any has taken it.
+    return m.coach(team, "replace_playbook", {false, e.what()}, std::move(details));
+  }
+  m.playbooks[static_cast<std::size_t>(team)] = std::move(playbook);
+  return m.coach(team, "replace_playbook", {true, ""}, std::move(details));
+}
+
+CoachPermissions Match::coach_permissions(int team) const { return impl_->permissions(team); }
+
+const MatchConfig& Match::config() const { return impl_->config; }
+const physics::Profile& Match::profile() const { return impl_->profile; }
+const ir::Playbook& Match::playbook(int team) const {
+  return *impl_->playbooks.at(static_cast<std::size_t>(team));
+}
+const agent::Agent& Match::agent(physics::RobotId id) const {
+  if (id.team < 0 || id.team > 1 || id.number < 1 || id.number > impl_->profile.team_size) {
+    throw std::out_of_range("no robot " + std::to_string(id.number) + " in team " +
+                            std::to_string(id.team));
+  }
+  return impl_->agents[impl_->index(id)];
+}
+
+}  // namespace huddle::sim::match

@@ -1,0 +1,160 @@
+// A whole match: physics, referee, both teams' radios, every robot's camera and one Agent per
+// robot, stepped together in a fixed order, with the match log written as it goes.
+//
+// The tick (Profile::step_seconds, 10 ms), at match time `now`:
+//   1. the true state: the referee's GameState and the physics snapshot at `now`;
+//   2. one TrueWorldView of it, shared by the cameras;
+//   3. each robot's Observation: perception::observe on its own seeded stream;
+//   4. each team's network delivers what is due by `now` into the robots' inboxes;
+//   5. each agent ticks in (team, number) order on its Observation, its inbox and its team's
+//      game-controller information, and nothing else: no agent is handed the true state;
+//   6. the messages the agents emitted are sent on their team's network (scripted outages are
+//      part of each network's configuration), after every agent has ticked, so no agent hears a
+//      teammate's message of the same tick;
+//   7. leader-crash requests of the fault script (raised by the referee in the previous tick)
+//      are resolved: the lowest-numbered robot on the field whose agent believes it leads (its
+//      status names itself as leader), else the lowest-numbered robot on the field, is crashed
+//      through referee.crash_robot;
+//   8. the agents' motion commands go to physics for every robot on the field;
+//   9. referee.step(): the rules, and a physics step when the ball is in play;
+//  10. events are collected: the agents' coordination events (in agent order), the team
+//      leaders' changes, the referee's events, all stamped `now + step`; then a state record if
+//      one is due (every 1/state_rate seconds).
+// The coach's calls between ticks (request_timeout, resume, force_play, set_weights,
+// replace_playbook) act at once and are logged as `coach` events at the current match time.
+//
+// Deterministic: the same configuration (seed included) and playbooks give the same ticks, the
+// same events and a byte-identical log. Nothing reads a clock; every container is iterated in a
+// fixed order.
+//
+// Not thread-safe: a server runs a match on one strand and calls everything from it.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "compiler/ir/ir.h"
+#include "sim/agent/agent.h"
+#include "sim/match/match_config.h"
+#include "sim/match/match_log.h"
+#include "sim/net/network.h"
+#include "sim/physics/physics_world.h"
+#include "sim/referee/referee.h"
+
+namespace huddle::sim::match {
+
+// One robot as a viewer sees it: the truth and what its agent believes.
+struct RobotSnapshot {
+  physics::RobotId id;
+  bool active = true;       // on the field
+  bool penalised = false;
+  bool crashed = false;
+  physics::Pose pose;       // true
+  agent::AgentStatus status;  // believed pose and ball, play, role, action, fallback, leader
+  std::string play;         // names of status.play and status.role ("" for none)
+  std::string role;
+};
+
+struct MatchSnapshot {
+  double time = 0;  // s, match time
+  std::int64_t ticks = 0;
+  referee::GameState game;  // phase, half, clocks, score, timeouts, robots' statuses
+  physics::BallState ball;  // true
+  std::vector<RobotSnapshot> robots;  // (team, number) order
+  // Per team: the lowest-numbered robot on the field that believes it leads; -1: none.
+  std::array<int, 2> leader = {-1, -1};
+  std::array<net::TeamNetworkStats, 2> network;
+  std::array<std::string, 2> playbook;  // each team's current playbook's file name
+};
+
+// The answer to a coach's call: refused calls say why.
+struct CoachResult {
+  bool accepted = false;
+  std::string reason;  // empty when accepted
+};
+
+// What a team's coach may do now (the server greys out the rest).
+struct CoachPermissions {
+  bool timeout = false;           // request_timeout
+  bool resume = false;            // resume: the team's own timeout is running
+  bool change_strategy = false;   // force_play, set_weights, replace_playbook: halftime or a timeout
+};
+
+class Match {
+ public:
+  // Builds the world, the referee, the radios and the agents, and writes the log's header to
+  // `log` (which must outlive the match; null: no log). Throws std::invalid_argument listing
+  // match_config_problems() when the configuration cannot be played.
+  explicit Match(MatchConfig config, LogSink* log = nullptr);
+  ~Match();
+  Match(const Match&) = delete;
+  Match& operator=(const Match&) = delete;
+
+  // One tick (see the header comment). Does nothing once finished.
+  void tick();
+  // Ticks until full time, then writes the end record.
+  void run();
+  // Writes the end record (once; later calls do nothing). run() calls it at full time; a server
+  // stopping a match early calls it so that the log is complete.
+  void finish();
+
+  bool finished() const;  // full time reached
+  double time() const;    // s, match time
+  std::int64_t ticks() const;
+  std::int64_t physics_steps() const;  // ticks in which physics stepped
+
+  const referee::GameState& game_state() const;
+  MatchSnapshot snapshot() const;
+  // The events of the last tick (and of coach calls made before it), as the log records them.
+  // Valid until the next tick.
+  std::span<const LogEvent> recent_events() const;
+
+  // --- coach hooks (thin: the referee and the agents decide; every call is logged) -----------
+  // The team's one timeout of the game (referee rules).
+  CoachResult request_timeout(int team);
+  // Ends the team's own timeout.
+  CoachResult resume(int team);
+  // At halftime or during a timeout: the team runs `play` (a play of its current playbook)
+  // through the stoppage and `hold_seconds` of match time after play resumes (default: until
+  // another strategy change), then selects as usual, starting from it (agent::Agent::force_play).
+  CoachResult force_play(int team, std::string_view play,
+                         double hold_seconds = std::numeric_limits<double>::infinity());
+  // At halftime or during a timeout: new play weights, one per play in playbook order.
+  CoachResult set_weights(int team, std::span<const double> weights);
+  // At halftime or during a timeout: a new playbook for the team (valid, same TEAM). The log
+  // records its name and IR hash; names in later records come from it.
+  CoachResult replace_playbook(int team, std::shared_ptr<const ir::Playbook> playbook);
+  CoachPermissions coach_permissions(int team) const;
+
+  const MatchConfig& config() const;
+  // The profile as played (half_seconds and team_size applied).
+  const physics::Profile& profile() const;
+  const ir::Playbook& playbook(int team) const;  // the team's current playbook
+  // A robot's agent, read-only (tests, the viewer's debug view).
+  const agent::Agent& agent(physics::RobotId id) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// The header a match with `config` writes: profile, seed, halves, the teams' names, schemes,
+// plays, roles and IR hashes, and the configuration. Exposed for tools that write logs of
+// their own (the experiment runner).
+LogHeader match_log_header(const MatchConfig& config, const physics::Profile& profile);
+
+// FNV-1a 64 of ir::to_json_text(playbook), hex: the header's ir_hash.
+std::string playbook_hash(const ir::Playbook& playbook);
+
+// The profile a configuration plays on: the named profile with half_seconds and team_size
+// applied. nullopt for an unknown profile name.
+std::optional<physics::Profile> match_profile(const MatchConfig& config);
+
+}  // namespace huddle::sim::match

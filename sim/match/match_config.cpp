@@ -1,0 +1,138 @@
+#include "sim/match/match_config.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "compiler/ir/names.h"
+#include "compiler/ir/validate.h"
+#include "sim/physics/profile.h"
+
+namespace huddle::sim::match {
+
+namespace {
+
+// The referee's kickoff formations serve teams of 1..6 (referee.h).
+constexpr int kMaxTeamSize = 6;
+
+const char* side(int team) { return team == 0 ? "home" : "away"; }
+
+std::string number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
+
+bool positive_finite(double value) { return std::isfinite(value) && value > 0; }
+
+}  // namespace
+
+MatchConfig default_match_config(std::string_view profile) {
+  MatchConfig config;
+  config.profile = std::string(profile);
+  return config;
+}
+
+perception::CameraModel profile_camera(std::string_view profile) {
+  return profile == "midsize" ? perception::midsize_camera() : perception::legged_camera();
+}
+
+std::vector<std::string> match_config_problems(const MatchConfig& config) {
+  std::vector<std::string> problems;
+  const physics::Profile* profile = physics::find_profile(config.profile);
+  if (profile == nullptr) {
+    std::string names;
+    for (std::string_view name : physics::profile_names()) {
+      names += names.empty() ? "" : ", ";
+      names += name;
+    }
+    problems.push_back("unknown profile `" + config.profile + "` (the profiles: " + names + ")");
+  }
+
+  std::array<int, 2> sizes = {0, 0};
+  for (int team = 0; team < 2; ++team) {
+    const TeamSetup& setup = config.teams[static_cast<std::size_t>(team)];
+    if (!setup.playbook) {
+      problems.push_back(std::string("the ") + side(team) + " team has no playbook");
+      continue;
+    }
+    const std::vector<ir::IrError> errors = ir::validate(*setup.playbook);
+    if (!errors.empty()) {
+      problems.push_back(std::string("the ") + side(team) + " team's playbook `" +
+                         setup.playbook->source + "` is not a valid IR: " +
+                         errors.front().to_string());
+      continue;
+    }
+    sizes[static_cast<std::size_t>(team)] = setup.playbook->team_size;
+    if (setup.scheme && !ir::is_valid(*setup.scheme)) {
+      problems.push_back(std::string("the ") + side(team) + " team's scheme override is unknown");
+    }
+  }
+  const int size = sizes[0] != 0 ? sizes[0] : sizes[1];
+  if (sizes[0] != 0 && sizes[1] != 0 && sizes[0] != sizes[1]) {
+    problems.push_back("the playbooks field teams of different sizes (home TEAM " +
+                       std::to_string(sizes[0]) + ", away TEAM " + std::to_string(sizes[1]) +
+                       "): both teams must field the same number of robots");
+  }
+  if (size > kMaxTeamSize) {
+    problems.push_back("TEAM " + std::to_string(size) + ": a match serves teams of 1 to " +
+                       std::to_string(kMaxTeamSize) + " (the referee's kickoff formations)");
+  }
+
+  if (config.half_seconds && !positive_finite(*config.half_seconds)) {
+    problems.push_back("half length must be a number of seconds > 0, not " +
+                       number(*config.half_seconds));
+  }
+  if (!positive_finite(config.state_rate)) {
+    problems.push_back("state rate must be a number of records per second > 0, not " +
+                       number(config.state_rate));
+  }
+  if (size >= 1 && size <= net::kMaxRobotsPerTeam) {
+    for (int team = 0; team < 2; ++team) {
+      for (const std::string& problem :
+           net::network_config_problems(config.network[static_cast<std::size_t>(team)],
+                                        {size, size})) {
+        problems.push_back(std::string("the ") + side(team) + " team's network: " + problem);
+      }
+    }
+  }
+  const perception::CameraModel camera = config.camera ? *config.camera
+                                                       : profile_camera(config.profile);
+  for (const std::string& problem : perception::camera_model_problems(camera)) {
+    problems.push_back("camera: " + problem);
+  }
+
+  const referee::FaultScript& faults = config.faults;
+  for (const referee::RobotFault& fault : faults.robot_faults) {
+    if ((fault.robot.team != 0 && fault.robot.team != 1) || fault.robot.number < 1 ||
+        (size > 0 && fault.robot.number > size)) {
+      problems.push_back("fault script: no robot " + std::to_string(fault.robot.number) +
+                         " in team " + std::to_string(fault.robot.team));
+    }
+    if (!std::isfinite(fault.at) || fault.at < 0 || !std::isfinite(fault.duration) ||
+        fault.duration < 0) {
+      problems.push_back("fault script: a robot fault's time and duration must be seconds >= 0");
+    }
+  }
+  for (const referee::NetworkOutage& outage : faults.network_outages) {
+    if (outage.team != 0 && outage.team != 1) {
+      problems.push_back("fault script: an outage's team must be 0 or 1, not " +
+                         std::to_string(outage.team));
+    }
+    if (!std::isfinite(outage.start) || !std::isfinite(outage.end) || outage.end < outage.start) {
+      problems.push_back("fault script: outage [" + number(outage.start) + ", " +
+                         number(outage.end) + ") must be finite with start <= end");
+    }
+  }
+  for (const referee::LeaderCrash& crash : faults.leader_crashes) {
+    if (crash.team != 0 && crash.team != 1) {
+      problems.push_back("fault script: a leader crash's team must be 0 or 1, not " +
+                         std::to_string(crash.team));
+    }
+    if (!std::isfinite(crash.at) || crash.at < 0) {
+      problems.push_back("fault script: a leader crash's time must be seconds >= 0");
+    }
+  }
+  return problems;
+}
+
+}  // namespace huddle::sim::match

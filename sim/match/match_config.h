@@ -1,0 +1,72 @@
+// What a match is: the league profile, both playbooks, the seed, the halves, each team's radio,
+// the cameras, the referee's rules and the scripted faults. Plain data with defaults and units,
+// like Box2D's b2DefaultWorldDef(): default_match_config() fills everything but the playbooks.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "compiler/ir/ir.h"
+#include "sim/net/network.h"
+#include "sim/perception/camera.h"
+#include "sim/referee/referee.h"
+
+namespace huddle::sim::match {
+
+struct TeamSetup {
+  // The team's compiled playbook (required). Shared, not copied: a server can hand the same
+  // compiled playbook to many matches. Its TEAM is the number of robots the team fields.
+  std::shared_ptr<const ir::Playbook> playbook;
+  // Runs this scheme instead of the playbook's COORDINATION (to compare schemes on one
+  // playbook); unset: the playbook's own.
+  std::optional<ir::Scheme> scheme;
+};
+
+struct MatchConfig {
+  // physics::find_profile name: "legged" (McMillen–Veloso) or "midsize" (Spaan et al.). The
+  // match uses the profile with two changes: `half_seconds` below, and team_size set to the
+  // playbooks' TEAM (both must agree), so a TEAM 3 playbook plays three a side on the same field.
+  std::string profile = "legged";
+  std::array<TeamSetup, 2> teams;  // [0] home (defends negative x), [1] away
+  // The match seed. Every random stream derives from it: the referee's (RefereeConfig::seed is
+  // replaced by a value derived from it), each team's radio (NetworkConfig::seed likewise) and
+  // each robot's camera (Random::stream(seed, "perception", robot index)).
+  std::uint64_t seed = 1;
+  // s of play per half; unset: the profile's (600 s, "two game halves of ten minutes each").
+  std::optional<double> half_seconds;
+  // Each team's own radio (latency, jitter, loss, rate cap), index = team: the teams' radios are
+  // separate networks, so one team can be studied under a degraded radio while the other's is
+  // clean. The fault script's network outages are added to the team's `outages`.
+  std::array<net::NetworkConfig, 2> network = {net::default_network_config(),
+                                               net::default_network_config()};
+  // Every robot's camera and self-localisation; unset: the profile's (legged_camera() or
+  // midsize_camera()).
+  std::optional<perception::CameraModel> camera;
+  referee::RefereeConfig referee = referee::default_referee_config();
+  referee::FaultScript faults;
+  // Hz of match time: how often the log records the full state (docs/log.md). At most one per
+  // tick; 10 Hz resolves role changes to a tenth of a second, and events carry exact times.
+  double state_rate = 10.0;
+};
+
+// Every field at its default for `profile` (the camera left to the profile).
+MatchConfig default_match_config(std::string_view profile = "legged");
+
+// The camera a profile's robots carry: midsize_camera() for "midsize", legged_camera() otherwise.
+perception::CameraModel profile_camera(std::string_view profile);
+
+// What is wrong with a configuration, one readable line per problem; empty when the match can
+// be played. Match's constructor throws std::invalid_argument listing these.
+std::vector<std::string> match_config_problems(const MatchConfig& config);
+
+// The configuration as one compact JSON object, keys in a fixed order, for the log's header
+// (docs/log.md): everything but the playbooks themselves, which the header names and hashes.
+// Defined in match_log_json.cpp.
+std::string match_config_json(const MatchConfig& config);
+
+}  // namespace huddle::sim::match

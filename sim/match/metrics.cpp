@@ -1,0 +1,240 @@
+#include "sim/match/metrics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <string_view>
+
+#include "sim/behavior/behavior.h"
+
+namespace huddle::sim::match {
+
+namespace {
+
+// A table of named times that keeps a given order first, then names in order of appearance.
+class TimeTable {
+ public:
+  explicit TimeTable(const std::vector<std::string>& order) {
+    for (const std::string& name : order) entries_.push_back({name, 0});
+  }
+  void add(std::string_view name, double seconds) {
+    for (NamedTime& entry : entries_) {
+      if (entry.name == name) {
+        entry.seconds += seconds;
+        return;
+      }
+    }
+    entries_.push_back({std::string(name), seconds});
+  }
+  std::vector<NamedTime> take() { return std::move(entries_); }
+
+ private:
+  std::vector<NamedTime> entries_;
+};
+
+Summary summarise(const std::vector<double>& values) {
+  Summary s;
+  s.count = static_cast<int>(values.size());
+  if (values.empty()) return s;
+  double sum = 0;
+  for (double v : values) sum += v;
+  s.mean = sum / static_cast<double>(values.size());
+  if (values.size() >= 2) {
+    double squares = 0;
+    for (double v : values) squares += (v - s.mean) * (v - s.mean);
+    s.stddev = std::sqrt(squares / static_cast<double>(values.size() - 1));
+  }
+  return s;
+}
+
+std::vector<std::string> action_order() {
+  std::vector<std::string> order;
+  for (int a = 0; a < behavior::kActionTypes; ++a) {
+    order.emplace_back(behavior::name(static_cast<behavior::ActionType>(a)));
+  }
+  return order;
+}
+
+// Per robot, what the role-change rule needs to remember.
+struct RoleHistory {
+  std::optional<std::string> last_role;  // the last role held (not none)
+  std::optional<std::string> before;     // the role the last change left
+  double last_change = 0;                // s, match time of the last change
+  bool changed = false;                  // a change has been counted
+  std::vector<double> intervals;
+};
+
+}  // namespace
+
+MatchMetrics compute_metrics(const MatchLog& log, const MetricsOptions& options) {
+  MatchMetrics metrics;
+  metrics.oscillation_window = options.oscillation_window;
+  const LogHeader& header = log.header;
+  metrics.seed = header.seed;
+  metrics.profile = header.profile;
+  metrics.team_size = header.team_size;
+  const int team_size = std::max(0, header.team_size);
+  const double state_period = header.state_rate > 0 ? 1.0 / header.state_rate : 0;
+
+  if (log.end) {
+    metrics.match_seconds = log.end->time;
+    metrics.score = log.end->score;
+  } else if (!log.states.empty()) {
+    metrics.match_seconds = log.states.back().time;
+    metrics.score = log.states.back().score;
+  }
+
+  // --- sampled tables ------------------------------------------------------------------------
+  std::array<TimeTable, 2> plays = {TimeTable(header.teams[0].plays),
+                                    TimeTable(header.teams[1].plays)};
+  std::vector<TimeTable> roles;      // per robot: team * team_size + number - 1
+  std::vector<double> off(static_cast<std::size_t>(2 * team_size), 0.0);
+  std::vector<double> fallback(static_cast<std::size_t>(2 * team_size), 0.0);
+  for (int team = 0; team < 2; ++team) {
+    for (int n = 0; n < team_size; ++n) roles.emplace_back(header.teams[team].roles);
+  }
+  // Per team, role -> action table, roles in the team's order of first appearance in its
+  // robots' role tables (kept aligned below).
+  std::array<std::vector<std::pair<std::string, TimeTable>>, 2> actions;
+  std::array<std::vector<double>, 2> role_seconds;
+  for (int team = 0; team < 2; ++team) {
+    for (const std::string& role : header.teams[team].roles) {
+      actions[team].emplace_back(role, TimeTable(action_order()));
+      role_seconds[team].push_back(0);
+    }
+  }
+  const auto robot_index = [&](int team, int number) -> int {
+    if (team < 0 || team > 1 || number < 1 || number > team_size) return -1;
+    return team * team_size + number - 1;
+  };
+
+  for (std::size_t i = 0; i < log.states.size(); ++i) {
+    const LogState& s = log.states[i];
+    double until = 0;
+    if (i + 1 < log.states.size()) {
+      until = log.states[i + 1].time;
+    } else if (log.end) {
+      until = log.end->time;
+    } else {
+      until = s.time + state_period;
+    }
+    const double dt = std::max(0.0, until - s.time);
+    if (s.phase != "playing" || dt <= 0) continue;
+    metrics.played_seconds += dt;
+    std::array<int, 2> active = {0, 0};
+    for (const LogRobot& r : s.robots) {
+      if (r.active && (r.team == 0 || r.team == 1)) ++active[static_cast<std::size_t>(r.team)];
+    }
+    for (const LogRobot& r : s.robots) {
+      const int index = robot_index(r.team, r.number);
+      if (index < 0) continue;
+      const auto team = static_cast<std::size_t>(r.team);
+      if (!r.active) {
+        off[static_cast<std::size_t>(index)] += dt;
+        continue;
+      }
+      plays[team].add(r.play, dt / active[team]);
+      roles[static_cast<std::size_t>(index)].add(r.role, dt);
+      if (r.fallback) fallback[static_cast<std::size_t>(index)] += dt;
+      auto& table = actions[team];
+      auto it = std::find_if(table.begin(), table.end(),
+                             [&](const auto& entry) { return entry.first == r.role; });
+      if (it == table.end()) {
+        table.emplace_back(r.role, TimeTable(action_order()));
+        role_seconds[team].push_back(0);
+        it = table.end() - 1;
+      }
+      it->second.add(r.action, dt);
+      role_seconds[team][static_cast<std::size_t>(it - table.begin())] += dt;
+    }
+  }
+
+  // --- events --------------------------------------------------------------------------------
+  std::vector<RoleHistory> history(static_cast<std::size_t>(2 * team_size));
+  std::vector<int> robot_changes(static_cast<std::size_t>(2 * team_size), 0);
+  std::vector<int> robot_oscillations(static_cast<std::size_t>(2 * team_size), 0);
+  std::array<int, 2> goals = {0, 0};
+  std::array<int, 2> fallback_entries = {0, 0};
+  std::array<int, 2> play_changes = {0, 0};
+  std::array<int, 2> leader_changes = {0, 0};
+  std::array<std::int64_t, 2> last_leader = {-1, -1};
+  for (const LogEvent& e : log.events) {
+    const std::int64_t team = e.integer("team");
+    if (team != 0 && team != 1) continue;
+    const auto t = static_cast<std::size_t>(team);
+    if (e.kind == "goal") {
+      ++goals[t];
+    } else if (e.kind == "fallback_entered") {
+      ++fallback_entries[t];
+    } else if (e.kind == "play_change") {
+      ++play_changes[t];
+    } else if (e.kind == "team_leader_change") {
+      const std::int64_t to = e.integer("to");
+      if (to < 1) continue;  // nobody leads for now
+      if (last_leader[t] >= 1 && to != last_leader[t]) ++leader_changes[t];
+      last_leader[t] = to;
+    } else if (e.kind == "role_change") {
+      const int index = robot_index(static_cast<int>(team), static_cast<int>(e.integer("number")));
+      if (index < 0) continue;
+      const std::string_view to = e.text("to");
+      if (to.empty()) continue;  // off the field, or a sequence ran out: not a change
+      RoleHistory& h = history[static_cast<std::size_t>(index)];
+      if (h.last_role && *h.last_role != to) {
+        if (h.changed) {
+          const double interval = e.time - h.last_change;
+          h.intervals.push_back(interval);
+          if (h.before && *h.before == to && interval <= options.oscillation_window) {
+            ++robot_oscillations[static_cast<std::size_t>(index)];
+          }
+        }
+        ++robot_changes[static_cast<std::size_t>(index)];
+        h.before = h.last_role;
+        h.last_change = e.time;
+        h.changed = true;
+      }
+      h.last_role = std::string(to);
+    }
+  }
+
+  // --- per team ------------------------------------------------------------------------------
+  for (int team = 0; team < 2; ++team) {
+    const auto t = static_cast<std::size_t>(team);
+    TeamMetrics& out = metrics.teams[t];
+    out.team = team;
+    out.name = header.teams[t].name;
+    out.scheme = header.teams[t].scheme;
+    out.goals = goals[t];
+    out.time_per_play = plays[t].take();
+    std::vector<double> pooled;
+    for (int number = 1; number <= team_size; ++number) {
+      const auto index = static_cast<std::size_t>(robot_index(team, number));
+      RobotMetrics robot;
+      robot.number = number;
+      robot.time_per_role = roles[index].take();
+      robot.off_seconds = off[index];
+      robot.role_changes = robot_changes[index];
+      robot.between_role_changes = summarise(history[index].intervals);
+      robot.oscillations = robot_oscillations[index];
+      robot.fallback_seconds = fallback[index];
+      pooled.insert(pooled.end(), history[index].intervals.begin(), history[index].intervals.end());
+      out.role_changes += robot.role_changes;
+      out.oscillations += robot.oscillations;
+      out.fallback_seconds += robot.fallback_seconds;
+      out.robots.push_back(std::move(robot));
+    }
+    out.between_role_changes = summarise(pooled);
+    out.role_switches_per_minute =
+        metrics.match_seconds > 0 ? out.role_changes / (metrics.match_seconds / 60.0) : 0;
+    out.fallback_entries = fallback_entries[t];
+    out.leader_changes = leader_changes[t];
+    out.play_changes = play_changes[t];
+    if (log.end) out.network = log.end->network[t];
+    for (std::size_t r = 0; r < actions[t].size(); ++r) {
+      out.time_per_action.push_back(
+          RoleActions{actions[t][r].first, role_seconds[t][r], actions[t][r].second.take()});
+    }
+  }
+  return metrics;
+}
+
+}  // namespace huddle::sim::match

@@ -1,0 +1,480 @@
+// Whole matches as a user sees them through the log: the same seed gives the same log byte for
+// byte; a network outage sends a team to its default play and it recovers; a lost leader is
+// replaced; a penalty makes the team play ROLES k-1; FORBID holds; the coach's calls act and are
+// recorded. Halves are a few seconds long (see match_test_support.h) to keep Debug runs short.
+//
+// The golden hash (testdata/match_golden_hash.txt) is the FNV-1a 64 of the log of a short seeded
+// match. It changes whenever the simulation does on purpose (physics, referee, perception,
+// network, world model, coordination, behaviours, the log format): regenerate it then, and
+// commit the new file with the change:
+//   UPDATE_GOLDEN=1 <build>/tests/sim/match/sim_match_test --gtest_filter='MatchDeterminismTest.*'
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "compiler/ir/ir_json.h"
+#include "match_test_support.h"
+#include "sim/match/match.h"
+#include "sim/match/metrics.h"
+
+namespace huddle::sim::match {
+namespace {
+
+using namespace testing_support;
+
+const char* const kGoldenPath = HUDDLE_SOURCE_DIR "/tests/sim/match/testdata/match_golden_hash.txt";
+
+MatchConfig golden_config() {
+  MatchConfig config = short_config("cmpack_legged.play", "clockwork_orange_2001.play", 3);
+  config.seed = 2005;
+  return config;
+}
+
+// The golden match's log, played once for the tests that read it.
+const std::string& golden_log() {
+  static const std::string log = play_to_log(golden_config());
+  return log;
+}
+
+TEST(MatchDeterminismTest, SameSeedSameLogByteForByte) {
+  const std::string& first = golden_log();
+  const std::string second = play_to_log(golden_config());
+  EXPECT_EQ(first.size(), second.size());
+  EXPECT_TRUE(first == second) << "two runs of the same match wrote different logs";
+
+  MatchConfig other = golden_config();
+  other.seed = 2006;
+  EXPECT_NE(play_to_log(std::move(other)), first) << "the seed changes nothing";
+}
+
+TEST(MatchDeterminismTest, LogMatchesTheGoldenHash) {
+  const std::string hash = fnv1a64_hex(golden_log());
+  if (std::getenv("UPDATE_GOLDEN") != nullptr) {
+    std::ofstream(kGoldenPath) << hash << "\n";
+    GTEST_SKIP() << "wrote " << kGoldenPath << ": " << hash;
+  }
+  std::ifstream in(kGoldenPath);
+  std::string golden;
+  in >> golden;
+  ASSERT_FALSE(golden.empty()) << "no golden hash at " << kGoldenPath
+                               << "; run with UPDATE_GOLDEN=1 to record one";
+  EXPECT_EQ(hash, golden) << "the match log changed; if the simulation changed on purpose, "
+                             "regenerate with UPDATE_GOLDEN=1 (see this file's header)";
+}
+
+TEST(MatchLogShapeTest, HeaderNamesAndHashesThePlaybooks) {
+  const MatchConfig config = golden_config();
+  const MatchLog log = read_log(golden_log());
+  EXPECT_EQ(log.header.log_version, 1);
+  EXPECT_EQ(log.header.seed, 2005u);
+  EXPECT_EQ(log.header.teams[0].name, "cmpack_legged.play");
+  EXPECT_EQ(log.header.teams[0].ir_hash, fnv1a64_hex(ir::to_json_text(*config.teams[0].playbook)));
+  EXPECT_EQ(log.header.teams[1].scheme, "utility");
+  EXPECT_NE(log.header.configuration_json.find("\"seed\":2005"), std::string::npos);
+  ASSERT_TRUE(log.end);
+  EXPECT_TRUE(log.end->finished);
+  // 10 state records a second of match time: kickoff set-ups, two 3 s halves, the halftime.
+  EXPECT_NEAR(static_cast<double>(log.states.size()), log.end->time * 10, 2);
+  EXPECT_EQ(log.states.front().robots.size(), 8u);
+  EXPECT_FALSE(events_of(log, "halftime").empty());
+  EXPECT_FALSE(events_of(log, "full_time").empty());
+  for (std::size_t i = 1; i < log.events.size(); ++i) {
+    ASSERT_LE(log.events[i - 1].time, log.events[i].time) << "events out of time order";
+  }
+}
+
+// --- faults ------------------------------------------------------------------------------------
+
+TEST(MatchFaultTest, OutageSendsTheTeamToItsDefaultPlayAndItRecovers) {
+  MatchConfig config = short_config("cmpack_legged.play", "greedy_baseline.play", 10);
+  config.faults.network_outages.push_back({0, 5.0, 8.0});
+  const MatchLog log = read_log(play_to_log(std::move(config), 10.0));
+
+  std::set<int> entered;
+  std::set<int> left_after;
+  for (const LogEvent& e : events_of(log, "fallback_entered")) {
+    if (e.integer("team") != 0 || e.time < 5.0) continue;
+    EXPECT_LT(e.time, 5.0 + 1.0 + 0.1) << "fallback later than COMM_TIMEOUT after the outage";
+    EXPECT_EQ(e.text("to"), "Balanced");
+    entered.insert(static_cast<int>(e.integer("number")));
+  }
+  EXPECT_EQ(entered, (std::set<int>{1, 2, 3, 4})) << "every robot falls back, the leader too";
+  for (const LogEvent& e : events_of(log, "fallback_left")) {
+    if (e.integer("team") == 0 && e.time >= 8.0) {
+      EXPECT_LT(e.time, 8.0 + 1.0) << "recovery should follow the first broadcast heard";
+      left_after.insert(static_cast<int>(e.integer("number")));
+    }
+  }
+  EXPECT_EQ(left_after, (std::set<int>{1, 2, 3, 4})) << "every robot recovers after the outage";
+
+  // In the middle of the outage the whole team runs the default play in fallback, with the
+  // rule's roles (ROLES 4 of Balanced by number among the active robots); well after it, nobody
+  // is in fallback.
+  const LogState& during = state_at(log, 7.0);
+  const char* rule_roles[4] = {"Goalkeeper", "Defender", "Midfielder", "Striker"};
+  for (const LogRobot& r : during.robots) {
+    if (r.team != 0) continue;
+    EXPECT_TRUE(r.fallback) << "robot " << r.number;
+    EXPECT_EQ(r.play, "Balanced");
+    EXPECT_EQ(r.role, rule_roles[r.number - 1]) << "robot " << r.number;
+    EXPECT_EQ(r.leader, -1);
+  }
+  for (const LogRobot& r : state_at(log, 9.5).robots) {
+    if (r.team == 0) {
+      EXPECT_FALSE(r.fallback) << "robot " << r.number;
+    }
+  }
+  EXPECT_EQ(events_of(log, "network_outage_start").size(), 1u);
+  EXPECT_EQ(events_of(log, "network_outage_end").size(), 1u);
+  ASSERT_TRUE(log.end);
+  EXPECT_GT(log.end->network[0].blacked_out, 0);
+  EXPECT_EQ(log.end->network[1].blacked_out, 0) << "the other team's radio is not affected";
+}
+
+TEST(MatchFaultTest, ACrashedLeaderIsReplacedByTheNextRobot) {
+  MatchConfig config = short_config("cmpack_legged.play", "greedy_baseline.play", 10);
+  config.faults.leader_crashes.push_back({0, 5.0});
+  const MatchLog log = read_log(play_to_log(std::move(config), 9.5));
+
+  const auto crashes = events_of(log, "leader_crash");
+  ASSERT_EQ(crashes.size(), 1u);
+  EXPECT_EQ(crashes[0].integer("number"), 1) << "robot 1 led: it is the lowest-numbered";
+  EXPECT_EQ(crashes[0].text("rule"), "believed_leader");
+  bool crashed = false;
+  for (const LogEvent& e : events_of(log, "crash")) {
+    crashed = crashed || (e.integer("team") == 0 && e.integer("number") == 1);
+  }
+  EXPECT_TRUE(crashed);
+
+  // Robot 2 takes over within COMM_TIMEOUT (plus a broadcast period), and robots 3 and 4
+  // follow it.
+  double takeover = -1;
+  for (const LogEvent& e : events_of(log, "team_leader_change")) {
+    if (e.integer("team") == 0 && e.time > 5.0 && e.integer("to") == 2 && takeover < 0) {
+      takeover = e.time;
+    }
+  }
+  ASSERT_GT(takeover, 0) << "robot 2 never led";
+  EXPECT_LT(takeover, 5.0 + 1.5);
+  const LogState& after = state_at(log, 9.0);
+  for (const LogRobot& r : after.robots) {
+    if (r.team != 0) continue;
+    if (r.number == 1) {
+      EXPECT_FALSE(r.active);
+    } else {
+      EXPECT_EQ(r.leader, 2) << "robot " << r.number;
+      EXPECT_FALSE(r.fallback) << "robot " << r.number;
+    }
+  }
+  const MatchMetrics metrics = compute_metrics(log);
+  EXPECT_EQ(metrics.teams[0].leader_changes, 1);
+}
+
+// The roles the active robots of `team` hold in `state`, sorted, and the play they agree on
+// ("" when they do not agree or some robot is in fallback).
+std::pair<std::string, std::vector<std::string>> team_roles(const LogState& state, int team) {
+  std::string play;
+  bool agree = true;
+  std::vector<std::string> roles;
+  for (const LogRobot& r : state.robots) {
+    if (r.team != team || !r.active) continue;
+    if (play.empty()) play = r.play;
+    agree = agree && r.play == play && !r.fallback;
+    roles.push_back(r.role);
+  }
+  std::sort(roles.begin(), roles.end());
+  return {agree ? play : "", roles};
+}
+
+std::vector<std::string> roles_for(const ir::Playbook& playbook, const std::string& play,
+                                   int k) {
+  std::vector<std::string> roles;
+  for (const ir::Play& p : playbook.plays) {
+    if (p.name != play) continue;
+    for (std::int32_t role : p.roles_for_count[static_cast<std::size_t>(k - 1)]) {
+      roles.push_back(playbook.roles[static_cast<std::size_t>(role)].name);
+    }
+  }
+  std::sort(roles.begin(), roles.end());
+  return roles;
+}
+
+TEST(MatchFaultTest, APenaltyMakesTheTeamPlayRolesForOneRobotFewer) {
+  MatchConfig config = short_config("cmpack_legged.play", "greedy_baseline.play", 14);
+  referee::RobotFault penalty;
+  penalty.robot = {0, 3};
+  penalty.at = 5.0;
+  penalty.duration = 8.0;
+  config.faults.robot_faults.push_back(penalty);
+  const auto playbook = config.teams[0].playbook;
+  const MatchLog log = read_log(play_to_log(std::move(config), 15.5));
+
+  const auto penalties = events_of(log, "penalty");
+  ASSERT_EQ(penalties.size(), 1u);
+  EXPECT_EQ(penalties[0].integer("number"), 3);
+
+  // Before: four robots, ROLES 4 of the play they run.
+  const auto [before_play, before] = team_roles(state_at(log, 4.9), 0);
+  ASSERT_FALSE(before_play.empty());
+  EXPECT_EQ(before, roles_for(*playbook, before_play, 4));
+
+  // Within a second and a half the three left play ROLES 3 of their play, and still do just
+  // before robot 3 returns (whatever play the leader has moved to meanwhile: fewerPlayers holds
+  // for two seconds, then StrongDefense applies).
+  bool followed = false;
+  for (const LogState& s : log.states) {
+    if (s.time <= 5.0 || s.time > 6.5) continue;
+    const auto [play, roles] = team_roles(s, 0);
+    if (!play.empty() && roles.size() == 3 && roles == roles_for(*playbook, play, 3)) {
+      followed = true;
+    }
+  }
+  EXPECT_TRUE(followed) << "no state within 1.5 s of the penalty shows ROLES 3";
+  const auto [late_play, late] = team_roles(state_at(log, 12.8), 0);
+  ASSERT_FALSE(late_play.empty());
+  ASSERT_EQ(late.size(), 3u);
+  EXPECT_EQ(late, roles_for(*playbook, late_play, 3));
+
+  // And ROLES 4 again after the return.
+  EXPECT_FALSE(events_of(log, "return").empty());
+  const auto [back_play, back] = team_roles(state_at(log, 15.0), 0);
+  ASSERT_FALSE(back_play.empty());
+  EXPECT_EQ(back, roles_for(*playbook, back_play, 4));
+}
+
+// --- FORBID ------------------------------------------------------------------------------------
+
+TEST(MatchForbidTest, ClockworkOrange2002NeverGoesFromDefendToIntercept) {
+  // Both Clockwork Orange teams in their own league. The 2001 team switches Defend -> Intercept
+  // whenever the opponents lose the ball, so the same check on it shows that the situation
+  // arises in this match.
+  MatchConfig config = short_config("clockwork_orange_2002.play", "clockwork_orange_2001.play", 10,
+                                    "midsize");
+  const MatchLog log = read_log(play_to_log(std::move(config), 12.0));
+  std::array<int, 2> defend_to_intercept = {0, 0};
+  std::array<int, 2> left_defend = {0, 0};
+  for (const LogEvent& e : events_of(log, "play_change")) {
+    const auto team = static_cast<std::size_t>(e.integer("team"));
+    if (e.text("from") != "Defend") continue;
+    ++left_defend[team];
+    if (e.text("to") == "Intercept") ++defend_to_intercept[team];
+  }
+  EXPECT_EQ(defend_to_intercept[0], 0) << "FORBID Defend -> Intercept was broken";
+  EXPECT_GT(defend_to_intercept[1], 0) << "the 2001 team never left Defend for Intercept";
+  EXPECT_FALSE(events_of(log, "forbid_held").empty()) << "the FORBID never had to hold";
+}
+
+// --- every playbook plays ----------------------------------------------------------------------
+
+// Each file of plays/ against the next file (alphabetically, wrapping round) of the same TEAM:
+// the TEAM 3 ball-advancement files play each other three a side on the legged field (the
+// profile's team size follows the playbooks, see MatchConfig::profile), the TEAM 4 files play
+// one another four a side. All on the legged profile; the Clockwork Orange files also play on
+// midsize in MatchForbidTest.
+std::vector<std::pair<std::string, std::string>> pairings() {
+  std::map<int, std::vector<std::string>> by_team;
+  std::vector<std::string> files;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::filesystem::path(HUDDLE_SOURCE_DIR) / "plays")) {
+    if (entry.path().extension() == ".play") files.push_back(entry.path().filename().string());
+  }
+  std::sort(files.begin(), files.end());
+  std::map<std::string, int> team;
+  for (const std::string& file : files) {
+    const auto playbook = compile_play(file);
+    if (!playbook) continue;
+    team[file] = playbook->team_size;
+    by_team[playbook->team_size].push_back(file);
+  }
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const std::string& file : files) {
+    if (!team.count(file)) continue;
+    const auto& same = by_team[team[file]];
+    const auto it = std::find(same.begin(), same.end(), file);
+    const std::size_t next = (static_cast<std::size_t>(it - same.begin()) + 1) % same.size();
+    out.emplace_back(file, same[next]);
+  }
+  return out;
+}
+
+class EveryPlaybookTest : public testing::TestWithParam<std::pair<std::string, std::string>> {};
+
+TEST_P(EveryPlaybookTest, PlaysAShortMatch) {
+  const auto& [home, away] = GetParam();
+  const MatchLog log = read_log(play_to_log(short_config(home, away, 2)));
+  ASSERT_TRUE(log.end);
+  EXPECT_TRUE(log.end->finished);
+  const MatchMetrics metrics = compute_metrics(log);
+  ASSERT_GT(metrics.played_seconds, 3.9);
+  for (const TeamMetrics& team : metrics.teams) {
+    // Every robot on the field runs some play and holds a role (none for at most the first
+    // moments, before its first decision or broadcast).
+    double in_plays = 0;
+    for (const NamedTime& p : team.time_per_play) {
+      EXPECT_FALSE(p.name.empty() && p.seconds > 0) << team.name << ": a robot without a play";
+      in_plays += p.seconds;
+    }
+    EXPECT_NEAR(in_plays, metrics.played_seconds, 1e-6) << team.name;
+    for (const RobotMetrics& robot : team.robots) {
+      for (const NamedTime& role : robot.time_per_role) {
+        if (role.name.empty()) {
+          EXPECT_LE(role.seconds, 0.5) << team.name << " robot " << robot.number;
+        }
+      }
+    }
+  }
+}
+
+std::string pairing_name(const testing::TestParamInfo<std::pair<std::string, std::string>>& info) {
+  std::string name = info.param.first.substr(0, info.param.first.find('.'));
+  name.erase(std::remove(name.begin(), name.end(), '_'), name.end());
+  return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Plays, EveryPlaybookTest, testing::ValuesIn(pairings()), pairing_name);
+
+// --- the coach ---------------------------------------------------------------------------------
+
+void tick_until(Match& match, double time) {
+  while (match.time() < time - 1e-9 && !match.finished()) match.tick();
+}
+
+TEST(MatchCoachTest, TimeoutForcedPlayAndResumeAreObeyedAndLogged) {
+  StringLogSink sink;
+  Match match(short_config("cmpack_legged.play", "cmpack_legged.play", 20), &sink);
+  tick_until(match, 4.0);
+  ASSERT_EQ(match.game_state().phase, referee::GamePhase::Playing);
+
+  const CoachResult refused = match.force_play(0, "AllOutAttack");
+  EXPECT_FALSE(refused.accepted);
+  EXPECT_EQ(refused.reason, "strategy changes are allowed only at halftime or during a timeout");
+  EXPECT_FALSE(match.coach_permissions(0).change_strategy);
+  EXPECT_TRUE(match.coach_permissions(0).timeout);
+
+  ASSERT_TRUE(match.request_timeout(0).accepted);
+  match.tick();
+  EXPECT_EQ(match.game_state().phase, referee::GamePhase::Timeout);
+  EXPECT_TRUE(match.coach_permissions(0).resume);
+  EXPECT_FALSE(match.coach_permissions(1).resume) << "only the calling team resumes";
+  EXPECT_TRUE(match.coach_permissions(1).change_strategy);
+  EXPECT_FALSE(match.force_play(0, "NoSuchPlay").accepted);
+  ASSERT_TRUE(match.force_play(0, "AllOutAttack").accepted);
+  tick_until(match, match.time() + 1.0);
+  ASSERT_TRUE(match.resume(0).accepted);
+  EXPECT_FALSE(match.request_timeout(0).accepted) << "one timeout per team per game";
+  tick_until(match, match.time() + 2.0);
+
+  const MatchSnapshot snapshot = match.snapshot();
+  for (const RobotSnapshot& r : snapshot.robots) {
+    if (r.id.team == 0) {
+      EXPECT_EQ(r.play, "AllOutAttack") << "robot " << r.id.number;
+    }
+    if (r.id.team == 1) {
+      EXPECT_NE(r.play, "AllOutAttack") << "the other team is not forced";
+    }
+  }
+  match.finish();
+
+  const MatchLog log = read_log(sink.text());
+  std::vector<std::string> actions;
+  for (const LogEvent& e : events_of(log, "coach")) {
+    actions.push_back(std::string(e.text("action")) + (e.flag("accepted") ? "+" : "-"));
+  }
+  EXPECT_EQ(actions, (std::vector<std::string>{"force_play-", "timeout+", "force_play-",
+                                               "force_play+", "resume+", "timeout-"}));
+  bool forced = false;
+  for (const LogEvent& e : events_of(log, "play_change")) {
+    forced = forced || (e.integer("team") == 0 && e.text("to") == "AllOutAttack" &&
+                        e.text("reason") == "forced");
+  }
+  EXPECT_TRUE(forced) << "no play change to the forced play with reason `forced`";
+  EXPECT_EQ(events_of(log, "timeout").size(), 1u);
+  EXPECT_EQ(events_of(log, "resume").size(), 1u);
+  ASSERT_TRUE(log.end);
+  EXPECT_FALSE(log.end->finished) << "stopped before full time";
+}
+
+TEST(MatchCoachTest, APlaybookReplacedAtHalftimeRunsInTheSecondHalf) {
+  StringLogSink sink;
+  MatchConfig config = short_config("cmpack_legged.play", "cmpack_legged.play", 3);
+  config.referee.halftime_seconds = 2;
+  Match match(std::move(config), &sink);
+  while (match.game_state().phase != referee::GamePhase::HalfTime) match.tick();
+  const auto greedy = compile_play("greedy_baseline.play");
+  const auto three = compile_play("ball_advancement_dsi.play");
+  const CoachResult wrong_size = match.replace_playbook(1, three);
+  EXPECT_FALSE(wrong_size.accepted);
+  EXPECT_EQ(wrong_size.reason, "the playbook fields TEAM 3; this match plays 4 a side");
+  ASSERT_TRUE(match.replace_playbook(1, greedy).accepted);
+  EXPECT_EQ(match.playbook(1).source, "greedy_baseline.play");
+  match.run();
+
+  const MatchLog log = read_log(sink.text());
+  const auto coach = events_of(log, "coach");
+  ASSERT_EQ(coach.size(), 2u);
+  EXPECT_EQ(coach[1].text("ir_hash"), playbook_hash(*greedy));
+  const LogState& end = log.states.back();
+  for (const LogRobot& r : end.robots) {
+    if (r.team == 1) {
+      EXPECT_EQ(r.play, "Greedy") << "robot " << r.number;
+    }
+    if (r.team == 0) {
+      EXPECT_NE(r.play, "Greedy");
+    }
+  }
+}
+
+// --- configuration -----------------------------------------------------------------------------
+
+TEST(MatchConfigTest, RefusesWhatCannotBePlayed) {
+  MatchConfig config = short_config("cmpack_legged.play", "ball_advancement_dsi.play");
+  config.profile = "underwater";
+  config.state_rate = 0;
+  const std::vector<std::string> problems = match_config_problems(config);
+  ASSERT_EQ(problems.size(), 3u);
+  EXPECT_EQ(problems[0], "unknown profile `underwater` (the profiles: legged, midsize)");
+  EXPECT_EQ(problems[1],
+            "the playbooks field teams of different sizes (home TEAM 4, away TEAM 3): both teams "
+            "must field the same number of robots");
+  EXPECT_EQ(problems[2], "state rate must be a number of records per second > 0, not 0");
+  EXPECT_THROW(Match{config}, std::invalid_argument);
+
+  MatchConfig missing = default_match_config();
+  EXPECT_EQ(match_config_problems(missing).front(), "the home team has no playbook");
+}
+
+TEST(MatchConfigTest, ThreeASidePlaybooksPlayThreeASide) {
+  Match match(short_config("ball_advancement_dsi.play", "ball_advancement_dmi.play"));
+  EXPECT_EQ(match.profile().team_size, 3);
+  EXPECT_EQ(match.profile().half_seconds, 5);
+  EXPECT_EQ(match.snapshot().robots.size(), 6u);
+}
+
+TEST(MatchSnapshotTest, ShowsTruthBeliefAndNames) {
+  Match match(short_config("cmpack_legged.play", "clockwork_orange_2001.play"));
+  tick_until(match, 3.0);
+  const MatchSnapshot s = match.snapshot();
+  EXPECT_NEAR(s.time, 3.0, 1e-9);
+  EXPECT_EQ(s.ticks, 300);
+  ASSERT_EQ(s.robots.size(), 8u);
+  EXPECT_EQ(s.leader[0], 1);
+  EXPECT_EQ(s.leader[1], -1) << "the utility scheme has no leader";
+  EXPECT_EQ(s.playbook[1], "clockwork_orange_2001.play");
+  for (const RobotSnapshot& r : s.robots) {
+    EXPECT_FALSE(r.play.empty());
+    EXPECT_FALSE(r.role.empty());
+    // A believed pose near the truth: the self-localisation noise is 0.1 m per axis.
+    EXPECT_LT((r.status.pose.position - r.pose.position).norm(), 0.6) << r.id.number;
+  }
+  EXPECT_GT(s.network[0].delivered, 0u);
+}
+
+}  // namespace
+}  // namespace huddle::sim::match

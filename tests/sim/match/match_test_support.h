@@ -1,0 +1,92 @@
+// Helpers for the match tests: compile a playbook of plays/, a short match configuration, play a
+// match to its log and read it back.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "compiler/compile.h"
+#include "compiler/diag/diagnostic.h"
+#include "sim/match/match.h"
+#include "sim/match/match_log.h"
+
+namespace huddle::sim::match::testing_support {
+
+// A playbook of plays/ by file name, compiled as `huddle run` compiles it; fails the test and
+// returns nullptr when it does not compile.
+inline std::shared_ptr<const ir::Playbook> compile_play(const std::string& name) {
+  const std::filesystem::path path = std::filesystem::path(HUDDLE_SOURCE_DIR) / "plays" / name;
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  diag::SourceManager sources;
+  compiler::CompileOutput output = compiler::compile_text(sources, name, text.str());
+  EXPECT_TRUE(output.playbook.has_value()) << name << " does not compile";
+  if (!output.playbook) return nullptr;
+  return std::make_shared<const ir::Playbook>(std::move(*output.playbook));
+}
+
+// A short match: halves of `half_seconds` and a one-second halftime, so that a Debug test suite
+// plays many matches in well under a minute. Everything else at its default.
+inline MatchConfig short_config(const std::string& home, const std::string& away,
+                                double half_seconds = 5, const std::string& profile = "legged") {
+  MatchConfig config = default_match_config(profile);
+  config.teams[0].playbook = compile_play(home);
+  config.teams[1].playbook = compile_play(away);
+  config.half_seconds = half_seconds;
+  config.referee.halftime_seconds = 1;
+  config.seed = 7;
+  return config;
+}
+
+// Plays the whole match and returns its log.
+inline std::string play_to_log(MatchConfig config) {
+  StringLogSink sink;
+  Match match(std::move(config), &sink);
+  match.run();
+  return sink.take();
+}
+
+// Plays the match up to match time `until` (s), closes the log there and returns it: a test
+// that looks at the first seconds need not play the rest.
+inline std::string play_to_log(MatchConfig config, double until) {
+  StringLogSink sink;
+  Match match(std::move(config), &sink);
+  while (match.time() < until - 1e-9 && !match.finished()) match.tick();
+  match.finish();
+  return sink.take();
+}
+
+inline MatchLog read_log(const std::string& text) {
+  std::string error;
+  std::optional<MatchLog> log = read_match_log(text, error);
+  EXPECT_TRUE(log.has_value()) << error;
+  return log ? std::move(*log) : MatchLog{};
+}
+
+// The events of one kind, in log order.
+inline std::vector<LogEvent> events_of(const MatchLog& log, std::string_view kind) {
+  std::vector<LogEvent> out;
+  for (const LogEvent& e : log.events) {
+    if (e.kind == kind) out.push_back(e);
+  }
+  return out;
+}
+
+// The last state record at or before `time` (s); the first one if none is.
+inline const LogState& state_at(const MatchLog& log, double time) {
+  const LogState* best = &log.states.front();
+  for (const LogState& s : log.states) {
+    if (s.time <= time + 1e-9) best = &s;
+  }
+  return *best;
+}
+
+}  // namespace huddle::sim::match::testing_support

@@ -1,0 +1,285 @@
+// Metrics from a hand-made log whose counts are known: every table and count of metrics.h
+// against what the definitions give for it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "sim/match/match_log.h"
+#include "sim/match/metrics.h"
+
+namespace huddle::sim::match {
+namespace {
+
+// Team 0, two robots, states once a second from t = 0 (kickoff) to t = 10 (full time), played
+// from t = 1 to 10, 9 s:
+//   t 1-4   both run P; robot 1 holds A (moving), robot 2 holds B (seeking)
+//   t 5-6   robot 1 runs Q, robot 2 still P and in fallback
+//   t 7-8   robot 2 off the field; robot 1 runs Q in B (chasing)
+//   t 9     both run Q; robot 1 B (chasing), robot 2 back with no role yet (standing)
+// Team 1: two robots running P in A the whole time.
+struct Sample {
+  const char* play1;
+  const char* role1;
+  const char* action1;
+  const char* play2;
+  const char* role2;
+  const char* action2;
+  bool active2;
+  bool fallback2;
+};
+
+std::string make_log() {
+  StringLogSink sink;
+  LogWriter writer(sink);
+  LogHeader h;
+  h.seed = 3;
+  h.profile = "legged";
+  h.team_size = 2;
+  h.half_seconds = 5;
+  h.step_seconds = 0.01;
+  h.state_rate = 1;
+  for (int t = 0; t < 2; ++t) {
+    LogTeam& team = h.teams[static_cast<std::size_t>(t)];
+    team.team = t;
+    team.name = t == 0 ? "ours.play" : "theirs.play";
+    team.scheme = "plays";
+    team.team_size = 2;
+    team.default_play = "P";
+    team.plays = {"P", "Q"};
+    team.roles = {"A", "B"};
+  }
+  writer.write_header(h);
+
+  const auto event = [&](double t, const char* kind, std::vector<LogField> fields) {
+    LogEvent e;
+    e.time = t;
+    e.kind = kind;
+    e.fields = std::move(fields);
+    writer.write_event(e);
+  };
+  const auto role = [&](double t, int number, LogValue from, LogValue to) {
+    event(t, "role_change",
+          {{"team", std::int64_t{0}}, {"number", std::int64_t{number}}, {"from", from}, {"to", to},
+           {"reason", std::string("selected")}});
+  };
+  const auto leader = [&](double t, LogValue from, LogValue to) {
+    event(t, "team_leader_change", {{"team", std::int64_t{0}}, {"from", from}, {"to", to}});
+  };
+  const LogValue none = std::monostate{};
+  const auto name = [](const char* n) { return LogValue{std::string(n)}; };
+  const auto robot = [](int n) { return LogValue{std::int64_t{n}}; };
+
+  const Sample samples[11] = {
+      {"P", "A", "stand", "P", "B", "stand", true, false},  // t 0: kickoff, not counted
+      {"P", "A", "move", "P", "B", "seek", true, false},
+      {"P", "A", "move", "P", "B", "seek", true, false},
+      {"P", "A", "move", "P", "B", "seek", true, false},
+      {"P", "A", "move", "P", "B", "seek", true, false},
+      {"Q", "A", "move", "P", "B", "seek", true, true},
+      {"Q", "A", "move", "P", "B", "seek", true, true},
+      {"Q", "B", "chase", "Q", "", "stand", false, false},
+      {"Q", "B", "chase", "Q", "", "stand", false, false},
+      {"Q", "B", "chase", "Q", "", "stand", true, false},
+      {"Q", "B", "chase", "Q", "", "stand", true, false},  // t 10: full time, not counted
+  };
+  for (int t = 0; t <= 10; ++t) {
+    const Sample& s = samples[t];
+    LogState state;
+    state.time = t;
+    state.phase = t == 0 ? "kickoff" : t == 10 ? "full_time" : "playing";
+    for (int team = 0; team < 2; ++team) {
+      for (int number = 1; number <= 2; ++number) {
+        LogRobot r;
+        r.team = team;
+        r.number = number;
+        if (team == 1) {
+          r.play = "P";
+          r.role = "A";
+          r.action = "move";
+        } else if (number == 1) {
+          r.play = s.play1;
+          r.role = s.role1;
+          r.action = s.action1;
+        } else {
+          r.play = s.play2;
+          r.role = s.role2;
+          r.action = s.action2;
+          r.active = s.active2;
+          r.fallback = s.fallback2;
+        }
+        state.robots.push_back(r);
+      }
+    }
+    writer.write_state(state);
+
+    // The events of the second that follows this state.
+    switch (t) {
+      case 0:
+        role(0.5, 1, none, name("A"));  // the first role is not a change
+        role(0.5, 2, none, name("B"));
+        leader(0.5, none, robot(1));   // nor is the first leader
+        break;
+      case 1:
+        role(2.0, 1, name("A"), name("B"));  // change 1
+        break;
+      case 2:
+        role(3.0, 1, name("B"), name("A"));  // change 2, 1.0 s later: undoes change 1, oscillation
+        event(3.3, "goal", {{"team", std::int64_t{0}}, {"score", std::vector<double>{1, 0}}});
+        break;
+      case 3:
+        leader(4.0, robot(1), none);
+        break;
+      case 4:
+        leader(5.0, none, robot(1));  // the same robot again: no change
+        event(5.0, "fallback_entered", {{"team", std::int64_t{0}}, {"number", std::int64_t{2}}});
+        event(5.0, "play_change", {{"team", std::int64_t{0}}, {"number", std::int64_t{1}}});
+        break;
+      case 6:
+        role(6.5, 1, name("A"), name("B"));  // change 3, 3.5 s later: back to B, but too late
+        role(6.8, 2, name("B"), none);       // off the field: not a change
+        leader(7.0, robot(1), robot(2));     // leader change 1
+        event(7.0, "play_change", {{"team", std::int64_t{0}}, {"number", std::int64_t{2}}});
+        break;
+      case 7:
+        leader(8.0, robot(2), none);
+        break;
+      case 8:
+        role(8.5, 2, none, name("B"));  // back in B: not a change
+        event(8.8, "goal", {{"team", std::int64_t{1}}, {"score", std::vector<double>{1, 1}}});
+        leader(9.0, none, robot(1));  // leader change 2: another robot than the last leader
+        break;
+      case 9:
+        role(9.2, 2, name("B"), name("A"));  // robot 2's one change
+        break;
+      default:
+        break;
+    }
+  }
+  LogEnd end;
+  end.time = 10;
+  end.score = {1, 1};
+  end.finished = true;
+  end.network[0].sent = 42;
+  writer.write_end(end);
+  return sink.take();
+}
+
+double seconds(const std::vector<NamedTime>& table, const std::string& name) {
+  for (const NamedTime& entry : table) {
+    if (entry.name == name) return entry.seconds;
+  }
+  return -1;
+}
+
+class MetricsTest : public testing::Test {
+ protected:
+  void SetUp() override {
+    std::string error;
+    auto log = read_match_log(make_log(), error);
+    ASSERT_TRUE(log) << error;
+    metrics_ = compute_metrics(*log);
+  }
+  MatchMetrics metrics_;
+};
+
+TEST_F(MetricsTest, CountsOnlyTimeInPlay) {
+  EXPECT_DOUBLE_EQ(metrics_.match_seconds, 10);
+  EXPECT_DOUBLE_EQ(metrics_.played_seconds, 9);
+  EXPECT_EQ(metrics_.score, (std::array<int, 2>{1, 1}));
+  EXPECT_EQ(metrics_.teams[0].goals, 1);
+  EXPECT_EQ(metrics_.teams[1].goals, 1);
+}
+
+TEST_F(MetricsTest, TimePerPlaySplitsATeamThatDisagrees) {
+  const auto& plays = metrics_.teams[0].time_per_play;
+  ASSERT_EQ(plays.size(), 2u);
+  EXPECT_EQ(plays[0].name, "P");  // the playbook's order
+  EXPECT_DOUBLE_EQ(plays[0].seconds, 5);  // 4 s together, half of 2 s split
+  EXPECT_DOUBLE_EQ(plays[1].seconds, 4);  // half of 2 s, 2 s alone, 1 s together
+  EXPECT_DOUBLE_EQ(seconds(metrics_.teams[1].time_per_play, "P"), 9);
+  EXPECT_DOUBLE_EQ(seconds(metrics_.teams[1].time_per_play, "Q"), 0);
+}
+
+TEST_F(MetricsTest, TimePerRolePerRobotCountsOnlyTheField) {
+  const RobotMetrics& one = metrics_.teams[0].robots[0];
+  const RobotMetrics& two = metrics_.teams[0].robots[1];
+  EXPECT_DOUBLE_EQ(seconds(one.time_per_role, "A"), 6);
+  EXPECT_DOUBLE_EQ(seconds(one.time_per_role, "B"), 3);
+  EXPECT_DOUBLE_EQ(one.off_seconds, 0);
+  EXPECT_DOUBLE_EQ(seconds(two.time_per_role, "B"), 6);
+  EXPECT_DOUBLE_EQ(seconds(two.time_per_role, ""), 1);
+  EXPECT_DOUBLE_EQ(two.off_seconds, 2);
+  EXPECT_DOUBLE_EQ(two.fallback_seconds, 2);
+  EXPECT_DOUBLE_EQ(metrics_.teams[0].fallback_seconds, 2);
+}
+
+TEST_F(MetricsTest, TimePerActionPerRole) {
+  const auto& table = metrics_.teams[0].time_per_action;
+  const auto find = [&](const std::string& role) -> const RoleActions* {
+    for (const RoleActions& r : table) {
+      if (r.role == role) return &r;
+    }
+    return nullptr;
+  };
+  ASSERT_NE(find("A"), nullptr);
+  ASSERT_NE(find("B"), nullptr);
+  ASSERT_NE(find(""), nullptr);
+  EXPECT_DOUBLE_EQ(find("A")->seconds, 6);
+  EXPECT_DOUBLE_EQ(seconds(find("A")->actions, "move"), 6);
+  EXPECT_DOUBLE_EQ(find("B")->seconds, 9);
+  EXPECT_DOUBLE_EQ(seconds(find("B")->actions, "seek"), 6);
+  EXPECT_DOUBLE_EQ(seconds(find("B")->actions, "chase"), 3);
+  EXPECT_DOUBLE_EQ(seconds(find("B")->actions, "move"), 0);
+  EXPECT_DOUBLE_EQ(seconds(find("")->actions, "stand"), 1);
+  // Actions in behavior's order: turn, move, dribble, shoot, seek, chase, stand.
+  EXPECT_EQ(find("A")->actions[0].name, "turn");
+  EXPECT_EQ(find("A")->actions[5].name, "chase");
+}
+
+TEST_F(MetricsTest, RoleChangesIntervalsAndOscillations) {
+  const TeamMetrics& team = metrics_.teams[0];
+  const RobotMetrics& one = team.robots[0];
+  const RobotMetrics& two = team.robots[1];
+  EXPECT_EQ(one.role_changes, 3);
+  EXPECT_EQ(two.role_changes, 1);
+  EXPECT_EQ(one.oscillations, 1);
+  EXPECT_EQ(two.oscillations, 0);
+  ASSERT_EQ(one.between_role_changes.count, 2);
+  EXPECT_DOUBLE_EQ(one.between_role_changes.mean, 2.25);
+  EXPECT_NEAR(one.between_role_changes.stddev, std::sqrt(2 * 1.25 * 1.25), 1e-12);
+  EXPECT_EQ(two.between_role_changes.count, 0);
+  EXPECT_EQ(team.role_changes, 4);
+  EXPECT_EQ(team.oscillations, 1);
+  EXPECT_EQ(team.between_role_changes.count, 2);  // robot 2 has no interval of its own
+  EXPECT_DOUBLE_EQ(team.between_role_changes.mean, 2.25);
+  EXPECT_DOUBLE_EQ(team.role_switches_per_minute, 24);  // 4 changes in 10 s of match
+  EXPECT_EQ(metrics_.teams[1].role_changes, 0);
+}
+
+TEST_F(MetricsTest, AWiderWindowCountsTheLateReturnToo) {
+  std::string error;
+  const auto log = read_match_log(make_log(), error);
+  ASSERT_TRUE(log) << error;
+  const MatchMetrics wide = compute_metrics(*log, MetricsOptions{4.0});
+  EXPECT_EQ(wide.teams[0].robots[0].oscillations, 2);
+  EXPECT_DOUBLE_EQ(wide.oscillation_window, 4.0);
+}
+
+TEST_F(MetricsTest, LeaderChangesFallbacksAndPlayChanges) {
+  EXPECT_EQ(metrics_.teams[0].leader_changes, 2);
+  EXPECT_EQ(metrics_.teams[0].fallback_entries, 1);
+  EXPECT_EQ(metrics_.teams[0].play_changes, 2);
+  EXPECT_EQ(metrics_.teams[1].leader_changes, 0);
+  EXPECT_EQ(metrics_.teams[0].network.sent, 42);
+}
+
+TEST_F(MetricsTest, JsonNamesTheEmptyRole) {
+  const std::string json = metrics_json(metrics_);
+  EXPECT_NE(json.find("\"(none)\": 1.0"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"role_switches_per_minute\": 24.0"), std::string::npos) << json;
+  EXPECT_EQ(json.back(), '\n');
+}
+
+}  // namespace
+}  // namespace huddle::sim::match
