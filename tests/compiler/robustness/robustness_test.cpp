@@ -8,11 +8,14 @@
 // Random work is bounded by a count and a time budget, whichever ends first; nothing asserts on
 // time, so a slow machine runs fewer inputs and never fails for it. An input that breaks a rule
 // is saved under <build>/test-tmp/robustness/failures/ to be minimised into crashers/, whose
-// every file is run too (scripts/fuzz.sh feeds the same folder to the fuzzer).
+// every file is run too, each in a child process so that a crash or a hang fails that input alone
+// (scripts/fuzz.sh feeds the same folder to the fuzzer).
 #include <fcntl.h>
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -21,10 +24,12 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <vector>
 
 #include "compiler/compile.h"
@@ -549,16 +554,65 @@ TEST(RobustnessTest, CrlfLineEndingsMeanTheSameAsLf) {
   }
 }
 
+// ---------------------------------------------------------------------------------------------
+// The regression corpus, each input in a child process of its own: an input that crashes the
+// compiler again fails alone instead of taking the suite down, and one that hangs again is
+// stopped. A hang has no symptom but time, so this is the one place a clock decides: the child
+// gets kHangSeconds, thousands of times what any of these inputs takes even in a Debug build.
+
+constexpr auto kHangSeconds = std::chrono::seconds(30);
+
+// Waits for `pid` until `deadline`; kills it and returns nullopt when the deadline passes.
+std::optional<int> wait_until(pid_t pid, Clock::time_point deadline) {
+  int status = 0;
+  while (waitpid(pid, &status, WNOHANG) == 0) {
+    if (Clock::now() >= deadline) {
+      kill(pid, SIGKILL);
+      waitpid(pid, &status, 0);
+      return std::nullopt;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return status;
+}
+
+std::string isolated_problem(const std::string& text) {
+  int pipe_fds[2];
+  if (pipe(pipe_fds) != 0) return "cannot create a pipe";
+  const pid_t pid = fork();
+  if (pid < 0) return "cannot fork";
+  if (pid == 0) {
+    close(pipe_fds[0]);
+    // Short, so that the write never blocks on a full pipe the parent only reads at the end.
+    const std::string problem = compile_twice(text).problem.substr(0, 1024);
+    const ssize_t written = write(pipe_fds[1], problem.data(), problem.size());
+    _exit(written == static_cast<ssize_t>(problem.size()) ? 0 : 3);
+  }
+  close(pipe_fds[1]);
+  const std::optional<int> status = wait_until(pid, Clock::now() + kHangSeconds);
+  std::string problem(1024, '\0');
+  const ssize_t got = read(pipe_fds[0], problem.data(), problem.size());
+  close(pipe_fds[0]);
+  problem.resize(got > 0 ? static_cast<std::size_t>(got) : 0);
+  if (!status) return "no answer within " + std::to_string(kHangSeconds.count()) + " s: a hang";
+  if (WIFSIGNALED(*status)) return "killed by signal " + std::to_string(WTERMSIG(*status));
+  if (!WIFEXITED(*status) || WEXITSTATUS(*status) != 0) return "the checking child failed";
+  return problem;
+}
+
 TEST(RobustnessTest, EveryRegressionInputIsAnswered) {
   const fs::path folder = kSourceDir / "tests/compiler/robustness/crashers";
   ASSERT_TRUE(fs::is_directory(folder)) << folder;
-  int count = 0;
+  std::vector<fs::path> inputs;
   for (const auto& entry : fs::directory_iterator(folder)) {
-    if (!entry.is_regular_file()) continue;
-    expect_robust("crashers/" + entry.path().filename().string(), read_text(entry.path()));
-    ++count;
+    if (entry.is_regular_file()) inputs.push_back(entry.path());
   }
-  EXPECT_GT(count, 0);
+  std::sort(inputs.begin(), inputs.end());
+  for (const fs::path& input : inputs) {
+    const std::string problem = isolated_problem(read_text(input));
+    EXPECT_EQ(problem, "") << "crashers/" << input.filename().string();
+  }
+  EXPECT_FALSE(inputs.empty());
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -566,6 +620,7 @@ TEST(RobustnessTest, EveryRegressionInputIsAnswered) {
 // code 1 and diagnostics on stderr, and is never killed by a signal.
 
 struct CheckRun {
+  bool answered = false;  // false: stopped after kHangSeconds
   bool exited = false;
   int exit_code = -1;
   int signal = 0;
@@ -590,11 +645,12 @@ CheckRun run_check(const fs::path& input, const fs::path& err_path) {
   const int spawned = posix_spawn(&pid, binary.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   if (spawned != 0) return run;
-  int status = 0;
-  waitpid(pid, &status, 0);
-  run.exited = WIFEXITED(status);
-  run.exit_code = run.exited ? WEXITSTATUS(status) : -1;
-  run.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
+  const std::optional<int> status = wait_until(pid, Clock::now() + kHangSeconds);
+  run.answered = status.has_value();
+  if (!status) return run;
+  run.exited = WIFEXITED(*status);
+  run.exit_code = run.exited ? WEXITSTATUS(*status) : -1;
+  run.signal = WIFSIGNALED(*status) ? WTERMSIG(*status) : 0;
   run.err = read_text(err_path);
   return run;
 }
@@ -616,6 +672,7 @@ TEST(RobustnessTest, CheckCommandAnswersHostileFilesWithExitCodeOne) {
   for (const auto& [name, text] : inputs) {
     write_text(dir / name, text);
     const CheckRun run = run_check(dir / name, dir / (name + ".stderr"));
+    EXPECT_TRUE(run.answered) << name << ": huddle check did not answer: a hang";
     EXPECT_EQ(run.signal, 0) << name << ": huddle check was killed by signal " << run.signal;
     EXPECT_TRUE(run.exited) << name;
     EXPECT_EQ(run.exit_code, 1) << name << "\n" << run.err;
