@@ -54,6 +54,13 @@ Vector2d inside_field(const Vector2d& p, const FieldGeometry& field, double radi
   return p.cwiseMax(-half).cwiseMin(half);
 }
 
+// Where a robot of `radius` can stand at all: inside the outer walls, `margin` beyond the lines.
+Vector2d inside_walls(const Vector2d& p, const FieldGeometry& field, double radius) {
+  const Vector2d half(std::max(0.0, field.length / 2 + field.margin - radius),
+                      std::max(0.0, field.width / 2 + field.margin - radius));
+  return p.cwiseMax(-half).cwiseMin(half);
+}
+
 bool in_our_goal_area(const Vector2d& p, const FieldGeometry& field) {
   return p.x() < -field.length / 2 + field.goal_area_depth &&
          std::abs(p.y()) < field.goal_area_width / 2;
@@ -153,7 +160,9 @@ Vector2d guard_position(const BehaviorInput& in) {
   const FieldGeometry& f = in.field;
   const Vector2d goal = our_goal(f);
   const Vector2d towards = unit_or(in.ball.position - goal, Vector2d::UnitX());
-  return goal + towards * (f.goal_area_depth + in.robot.radius + kLineGap);
+  // A robot's radius further out than the area's edge: pushed about by attackers, it must not
+  // end up inside (the illegal-defender rule).
+  return goal + towards * (f.goal_area_depth + 2 * in.robot.radius + kLineGap);
 }
 
 // The role-dependent objective (McMillen & Veloso §3.3): where a robot that is not chasing
@@ -239,18 +248,21 @@ BehaviorDecision chase(const BehaviorInput& in) {
   } else {
     target = ball - forward * (touch + kStaging);
   }
-  target = inside_field(target, in.field, in.robot.radius);
+  target = inside_walls(target, in.field, in.robot.radius);
+  // Only the goalkeeper may stand in our goal area: the others go for the ball from outside it.
+  if (in.behavior != ir::Behavior::KeepGoal) {
+    target = outside_goal_area(target, in.field, in.robot.radius);
+  }
   out.target = target;
   out.command.velocity = drive_to(self, target, speed, in.robot, 0.0);
   out.command.heading = wrap_angle(bearing(self, ball));
   return out;
 }
 
-// The way to their goal from the robot: the goal's centre, or beside it when an opponent stands
-// in the corridor within `lookahead` m.
-Vector2d dribble_aim(const BehaviorInput& in) {
+// The way from the robot to `goal`: straight, or past the side of the nearest opponent standing
+// in the corridor within three robot diameters.
+Vector2d dribble_aim(const BehaviorInput& in, const Vector2d& goal) {
   const Vector2d self = in.self.position;
-  const Vector2d goal = their_goal(in.field);
   const Vector2d forward = unit_or(goal - self, Vector2d::UnitX());
   const Vector2d across(-forward.y(), forward.x());
   const double lookahead = 3 * (in.robot.radius * 2);
@@ -271,6 +283,19 @@ Vector2d dribble_aim(const BehaviorInput& in) {
   return self + forward * nearest - across * (blocker_side * 2 * corridor);
 }
 
+// The goalkeeper as a robot with the ball sees it: the opponent nearest their goal inside their
+// goal area, if it has seen one there.
+std::optional<Vector2d> their_keeper(const BehaviorInput& in) {
+  const FieldGeometry& f = in.field;
+  std::optional<Vector2d> keeper;
+  for (const Vector2d& opponent : in.opponents) {
+    const bool in_area = opponent.x() > f.length / 2 - f.goal_area_depth &&
+                         std::abs(opponent.y()) < f.goal_area_width / 2;
+    if (in_area && (!keeper || opponent.x() > keeper->x())) keeper = opponent;
+  }
+  return keeper;
+}
+
 BehaviorDecision with_ball(const BehaviorInput& in, const BehaviorParams& params) {
   BehaviorDecision out;
   const FieldGeometry& f = in.field;
@@ -278,25 +303,54 @@ BehaviorDecision with_ball(const BehaviorInput& in, const BehaviorParams& params
   const Vector2d goal = their_goal(f);
   out.command.dribble = true;
 
+  // Where along their goal line a shot may cross: within shoot_aim of the mouth, and a robot's
+  // radius plus the ball's clear of the goalkeeper; aimed at the wider side of the keeper. A kick
+  // fires only at a step when the ball is within reach, so a robot that began to shoot keeps
+  // shooting while the shot stays on target by the looser measure of the whole mouth (its pose
+  // estimate wobbles by more than the window is wide).
+  const bool shooting = in.previous_action == ActionType::Shoot;
+  const double mouth = f.goal_width / 2 - f.ball_radius;
+  const double half_mouth = shooting ? mouth : params.shoot_aim * mouth;
+  const std::optional<Vector2d> keeper = their_keeper(in);
+  const double keeper_gap = in.robot.radius + f.ball_radius;
+  double aim_y = 0;
+  if (keeper) {
+    const double side = keeper->y() > 0 || (keeper->y() == 0 && self.y() < 0) ? -1.0 : 1.0;
+    const double window = params.shoot_aim * mouth;
+    aim_y = side * (std::abs(keeper->y()) + window) / 2;
+    if (std::abs(aim_y - keeper->y()) < keeper_gap) aim_y = side * window;
+  }
   const Vector2d facing = perception::direction(in.self.heading);
-  const double half_aim = params.shoot_aim * f.goal_width / 2;
   const double to_line = goal.x() - self.x();
-  const bool in_range = (goal - self).norm() <= params.shoot_range * f.length;
-  const bool aligned =
-      facing.x() > 0.2 && std::abs(self.y() + facing.y() * to_line / facing.x()) <= half_aim;
+  const double crossing =
+      facing.x() > 0.2 ? self.y() + facing.y() * to_line / facing.x() : kInfinity;
+  const double range = params.shoot_range * f.length * (shooting ? 1.2 : 1.0);
+  const bool in_range = (goal - self).norm() <= range;
+  const double gap = shooting ? in.robot.radius : keeper_gap;
+  bool on_target =
+      std::abs(crossing) <= half_mouth && (!keeper || std::abs(crossing - keeper->y()) >= gap);
+  // No opponent between the ball and the goal line along the shot: it would only block it.
+  for (const Vector2d& opponent : in.opponents) {
+    const Vector2d d = opponent - self;
+    const double ahead = d.dot(facing);
+    const double beside = std::abs(d.x() * facing.y() - d.y() * facing.x());
+    if (ahead > 0 && opponent.x() < goal.x() && beside < gap) on_target = false;
+  }
   // keep_goal clears the ball (a kick up the field) rather than dribbling out of its area.
   const bool clear = in.behavior == ir::Behavior::KeepGoal && facing.x() > 0.2;
-  if ((in_range && aligned) || clear) {
+  if ((in_range && on_target) || clear) {
     out.action = ActionType::Shoot;
     out.command.kick = true;
     out.command.kick_direction = facing;
     out.command.kick_speed = in.robot.kick_speed;
     out.command.heading = wrap_angle(in.self.heading);
-    out.target = goal;
+    // Creeping forward, so that a ball a little out of reach comes into it and the kick fires.
+    out.command.velocity = facing * (in.robot.dribble_speed / 2);
+    out.target = Vector2d(goal.x(), crossing);
     return out;
   }
   out.action = ActionType::Dribble;
-  const Vector2d aim = dribble_aim(in);
+  const Vector2d aim = dribble_aim(in, in_range ? Vector2d(goal.x(), aim_y) : goal);
   out.target = aim;
   const double heading = bearing(self, aim);
   out.command.heading = wrap_angle(heading);
@@ -339,6 +393,19 @@ BehaviorDecision seek(const BehaviorInput& in, const BehaviorParams& params, con
   return out;
 }
 
+// A field player that finds itself in our goal area leaves it first, by the nearest edge,
+// whatever else it is doing (three seconds there is a penalty; being pushed in happens).
+BehaviorDecision out_of_goal_area(BehaviorDecision out, const BehaviorInput& in) {
+  if (in.behavior == ir::Behavior::KeepGoal || !in_our_goal_area(in.self.position, in.field)) {
+    return out;
+  }
+  const Vector2d exit = outside_goal_area(in.self.position, in.field, in.robot.radius + kLineGap);
+  out.command.velocity = drive_to(in.self.position, exit, in.robot.max_speed, in.robot, 0.0);
+  out.command.dribble = false;
+  out.target = exit;
+  return out;
+}
+
 }  // namespace
 
 std::string_view name(ActionType action) {
@@ -368,6 +435,7 @@ FieldGeometry field_geometry(const physics::FieldSpec& field, const physics::Bal
   g.goal_width = field.goal_width;
   g.goal_area_depth = field.goal_area_depth;
   g.goal_area_width = field.goal_area_width;
+  g.margin = field.margin;
   g.ball_radius = ball.radius;
   return g;
 }
@@ -421,7 +489,7 @@ bool yields_to_teammate(const BehaviorInput& in, const BehaviorParams& params) {
 
 BehaviorDecision decide(const BehaviorInput& in, const BehaviorParams& params) {
   const Box region = region_box(in.region, in.field);
-  if (!in.ball.known) return seek(in, params, region);
+  if (!in.ball.known) return out_of_goal_area(seek(in, params, region), in);
   const bool chasing = goes_for_ball(in.previous_action);
   const bool in_region =
       region.contains(in.ball.position, chasing ? params.region_hysteresis : 0.0);
@@ -442,12 +510,12 @@ BehaviorDecision decide(const BehaviorInput& in, const BehaviorParams& params) {
   if (in.has_ball || (wanted && !yields_to_teammate(in, params))) {
     BehaviorDecision out = chase(in);
     out.ball_in_region = in_region;
-    return out;
+    return out_of_goal_area(out, in);
   }
   BehaviorDecision out = hold_or_move(in, params, position_for(in, params, region));
   out.ball_in_region = in_region;
   out.yielded = wanted;  // it wanted the ball, so it got here by yielding
-  return out;
+  return out_of_goal_area(out, in);
 }
 
 }  // namespace huddle::sim::behavior

@@ -70,6 +70,7 @@ struct FieldGeometry {
   double goal_width = 0.8;        // the goal mouth
   double goal_area_depth = 0.65;  // from the goal line into the field
   double goal_area_width = 1.3;   // across the field
+  double margin = 0.3;            // from each line to the outer wall: robots may stand there
   double ball_radius = 0.0425;    // physics::BallSpec::radius
 };
 FieldGeometry field_geometry(const physics::FieldSpec& field, const physics::BallSpec& ball);
@@ -107,7 +108,8 @@ struct BehaviorParams {
   // Fraction of the field length within which a robot with the ball shoots (legged: 2.1 m, about
   // what a 2.5 m/s kick rolls on carpet with some pace left).
   double shoot_range = 0.35;
-  // Fraction of the goal mouth the heading's line must cross the goal line within to shoot.
+  // Fraction of the goal mouth (less a ball radius at each post) the heading's line must cross
+  // the goal line within to shoot; it must also pass a seen goalkeeper by a robot's radius.
   double shoot_aim = 0.8;
   // s ahead that roam predicts the ball, and support/advance place themselves by.
   double roam_horizon = 1.0;
@@ -192,10 +194,13 @@ bool yields_to_teammate(const BehaviorInput& input, const BehaviorParams& params
 //  - ball unknown: Seek (turn on the spot for a full turn, then go to where the ball was last
 //    believed, turning as it goes); keep_goal and guard seek from their home position.
 //  - with the ball (has it and it is in front): dribble towards the centre of their goal at
-//    dribble speed; Shoot when within shoot_range and the heading's line crosses the goal mouth
-//    within shoot_aim of it.
+//    dribble speed, round an opponent in the way; within shoot_range, turn towards the open side
+//    of the mouth (away from an opponent seen in their goal area: the goalkeeper) and Shoot once
+//    the heading's line crosses the goal line within shoot_aim of the mouth and clear of that
+//    opponent. keep_goal clears the ball up the field instead.
 //  - ball wanted (wants_ball) and not yielding: Chase, approaching from behind the ball so that
-//    the robot ends up facing their goal.
+//    the robot ends up facing their goal (from beyond the field's lines if need be: a ball by a
+//    line is taken from between it and the wall).
 //  - otherwise a position in the region, never closer than `clearance` to the ball, facing it:
 //      keep_goal  on our goal line, tracking the ball's y within the goal mouth
 //      defend     on the line from our goal to the ball, defend_fraction of the way out

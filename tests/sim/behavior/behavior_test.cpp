@@ -510,6 +510,53 @@ TEST(WithBallTest, GoalkeeperClearsTheBall) {
   EXPECT_TRUE(d.command.kick);
 }
 
+TEST(WithBallTest, DoesNotShootIntoAnOpponentInTheWay) {
+  BehaviorInput in = holding({1.6, 0.1}, 0.0);  // in range and aimed, as above
+  const std::vector<Vector2d> blocker{{2.2, 0.12}};
+  in.opponents = blocker;
+  const BehaviorDecision d = decide(in);
+  EXPECT_EQ(d.action, ActionType::Dribble);
+  EXPECT_FALSE(d.command.kick);
+}
+
+TEST(WithBallTest, AimsPastTheGoalkeeper) {
+  // Their goalkeeper stands on the left half of the mouth: the robot turns to the right half.
+  BehaviorInput in = holding({1.6, 0.0}, 0.0);
+  const std::vector<Vector2d> keeper{{2.85, 0.12}};
+  in.opponents = keeper;
+  const BehaviorDecision d = decide(in);
+  EXPECT_EQ(d.action, ActionType::Dribble);
+  ASSERT_TRUE(d.command.heading.has_value());
+  EXPECT_LT(*d.command.heading, -0.05);
+  // Facing the open side, it shoots.
+  in.self.heading = std::atan2(-0.2, 1.4);
+  in.ball.position = in.self.position + perception::direction(in.self.heading) * 0.2025;
+  EXPECT_EQ(decide(in).action, ActionType::Shoot);
+}
+
+TEST(BehaviorTest, ChasesABallOnTheTouchlineFromBeyondIt) {
+  // The robot must get between the ball and the wall to push it up the field and in.
+  BehaviorInput in = input(ir::Behavior::Attack, region(-1, -1, 1, 1), {2.0, 1.2}, {2.8, 1.8});
+  const BehaviorDecision d = decide(in);
+  EXPECT_EQ(d.action, ActionType::Chase);
+  EXPECT_GT(d.target.y(), in.field.width / 2 - in.robot.radius);  // beyond what the lines allow
+  EXPECT_LE(d.target.y(), in.field.width / 2 + in.field.margin - in.robot.radius);
+}
+
+TEST(BehaviorTest, AFieldPlayerInOurGoalAreaLeavesItFirst) {
+  const FieldGeometry f;
+  // Pushed into the area; its position is on the other side of it.
+  BehaviorInput in = input(ir::Behavior::Defend, region(-1, -1, 0.1, 1), {-2.6, -0.45}, {-1.5, 0});
+  const BehaviorDecision d = decide(in);
+  EXPECT_FALSE(in_goal_area(d.target, f));
+  // Out by the nearer, side edge: not across the area towards its position.
+  EXPECT_LT(d.command.velocity.y(), 0);
+  // The goalkeeper stays.
+  BehaviorInput keeper =
+      input(ir::Behavior::KeepGoal, region(-1, -0.5, -0.7, 0.5), {-2.6, -0.3}, {-1.5, 0});
+  EXPECT_TRUE(in_goal_area(decide(keeper).target, f));
+}
+
 // --- Lost ball -------------------------------------------------------------------------------
 
 TEST(SeekTest, TurnsOnTheSpotThenGoesWhereTheBallWasLastBelieved) {
