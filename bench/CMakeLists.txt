@@ -6,3 +6,9 @@ add_executable(compile_bench compile_bench.cpp)
 target_link_libraries(compile_bench PRIVATE huddle_compiler huddle_warnings benchmark::benchmark)
 # The realistic playbooks are read from the source tree at start-up.
 target_compile_definitions(compile_bench PRIVATE HUDDLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# What a whole 2 x 10 minute match costs over raw Box2D stepping the same bodies (target 1.5x).
+add_executable(match_bench match_bench.cpp)
+target_link_libraries(match_bench PRIVATE huddle_match huddle_compiler huddle_physics
+                      huddle_warnings)
+target_compile_definitions(match_bench PRIVATE HUDDLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

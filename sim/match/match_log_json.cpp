@@ -78,27 +78,45 @@ class JsonOut {
     out_.append(buffer, result.ptr);
     return *this;
   }
-  // Rounded to `decimals` places, trailing zeros dropped, never "-0".
+  // Rounded to `decimals` places (0..6; halves away from zero), trailing zeros dropped, never
+  // "-0". Formatted from the rounded integer: a state record holds some 60 such numbers, and
+  // this is several times faster than to_chars' fixed format.
   JsonOut& fixed(double value, int decimals) {
     comma();
     if (!std::isfinite(value)) {
       out_.append("null");
       return *this;
     }
-    char buffer[64];
-    auto result = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed,
-                                decimals);
-    if (result.ec != std::errc()) {  // beyond 64 characters: no field of ours gets there
-      return number_unchecked(value);
+    static constexpr std::int64_t kPowers[] = {1, 10, 100, 1000, 10000, 100000, 1000000};
+    const std::int64_t unit = kPowers[decimals];
+    const double scaled = value * static_cast<double>(unit);
+    if (!(std::abs(scaled) < 9.0e15)) return number_unchecked(value);  // beyond exact integers
+    std::int64_t n = std::llround(scaled);
+    if (n < 0) {
+      out_.push_back('-');
+      n = -n;
+    } else if (n == 0) {
+      out_.push_back('0');
+      return *this;
     }
-    char* end = result.ptr;
-    if (decimals > 0) {
-      while (end[-1] == '0') --end;
-      if (end[-1] == '.') --end;
+    char buffer[24];
+    auto result = std::to_chars(buffer, buffer + sizeof buffer, n / unit);
+    out_.append(buffer, result.ptr);
+    std::int64_t fraction = n % unit;
+    if (fraction != 0) {
+      int digits = decimals;
+      while (fraction % 10 == 0) {
+        fraction /= 10;
+        --digits;
+      }
+      char text[8];
+      for (int i = digits - 1; i >= 0; --i) {
+        text[i] = static_cast<char>('0' + fraction % 10);
+        fraction /= 10;
+      }
+      out_.push_back('.');
+      out_.append(text, static_cast<std::size_t>(digits));
     }
-    std::string_view text(buffer, static_cast<std::size_t>(end - buffer));
-    if (text == "-0") text = "0";
-    out_.append(text);
     return *this;
   }
   JsonOut& string(std::string_view value) {
@@ -159,8 +177,20 @@ class JsonOut {
     }
   }
 
+  static bool plain(std::string_view text) {
+    for (char c : text) {
+      if (c == '"' || c == '\\' || static_cast<unsigned char>(c) < 0x20) return false;
+    }
+    return true;
+  }
+
   void quoted(std::string_view text) {
     out_.push_back('"');
+    if (plain(text)) {  // names and keys: nothing to escape
+      out_.append(text);
+      out_.push_back('"');
+      return;
+    }
     for (char c : text) {
       const auto u = static_cast<unsigned char>(c);
       switch (c) {

@@ -1,0 +1,146 @@
+// What a whole match costs over its physics (release preset):
+//   cmake --preset release && cmake --build --preset release --target match_bench
+//   build/release/bench/match_bench [--repeat N] [--seed N] [--half-seconds S]
+// A full 2 x 10 minute legged match, headless: the default match of `huddle run`
+// (cmpack_legged.play against clockwork_orange_2001.play), every one of the 8 agents perceiving,
+// believing, coordinating and acting at every 10 ms tick, both radios, the referee, and the log
+// formatted line by line into a sink that counts its bytes (a file or a socket would add their
+// own I/O). Then, in the same run, raw Box2D stepping the same bodies for the same number of
+// physics steps as the match took (sim/physics/raw_box2d_bench.h: a bare b2World, so this file
+// needs no Box2D), and PhysicsWorld stepping them likewise. Each figure is the best of --repeat
+// runs (default 3): the floor of what the machine does, not its noise.
+// Target: the match within 1.5x of the raw physics.
+#include <algorithm>
+#include <charconv>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <string_view>
+
+#include "compiler/compile.h"
+#include "compiler/diag/diagnostic.h"
+#include "sim/match/match.h"
+#include "sim/physics/raw_box2d_bench.h"
+
+namespace huddle {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::shared_ptr<const ir::Playbook> compile_play(const std::string& name) {
+  const std::filesystem::path path = std::filesystem::path(HUDDLE_SOURCE_DIR) / "plays" / name;
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  diag::SourceManager sources;
+  compiler::CompileOutput output = compiler::compile_text(sources, name, text.str());
+  if (!output.playbook) {
+    std::fprintf(stderr, "match_bench: %s does not compile\n", path.c_str());
+    std::exit(2);
+  }
+  return std::make_shared<const ir::Playbook>(std::move(*output.playbook));
+}
+
+struct MatchRun {
+  double seconds = 0;  // wall clock
+  std::int64_t ticks = 0;
+  std::int64_t physics_steps = 0;
+  std::uint64_t log_bytes = 0;
+  std::uint64_t log_lines = 0;
+  std::array<int, 2> score = {0, 0};
+};
+
+MatchRun play(const sim::match::MatchConfig& config) {
+  sim::match::CountingLogSink sink;
+  const auto start = Clock::now();
+  sim::match::Match match(config, &sink);
+  match.run();
+  const auto stop = Clock::now();
+  MatchRun run;
+  run.seconds = std::chrono::duration<double>(stop - start).count();
+  run.ticks = match.ticks();
+  run.physics_steps = match.physics_steps();
+  run.log_bytes = sink.bytes();
+  run.log_lines = sink.lines();
+  run.score = match.game_state().score;
+  return run;
+}
+
+bool parse_flag(std::string_view arg, std::string_view name, double& value) {
+  if (!arg.starts_with(name) || arg.size() <= name.size() || arg[name.size()] != '=') return false;
+  const std::string text(arg.substr(name.size() + 1));
+  char* end = nullptr;
+  value = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size() || !(value > 0)) {
+    std::fprintf(stderr, "match_bench: %.*s needs a positive number\n",
+                 static_cast<int>(name.size()), name.data());
+    std::exit(2);
+  }
+  return true;
+}
+
+}  // namespace
+}  // namespace huddle
+
+int main(int argc, char** argv) {
+  using namespace huddle;
+  double repeat = 3;
+  double seed = 1;
+  double half_seconds = 600;
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg = argv[i];
+    if (!parse_flag(arg, "--repeat", repeat) && !parse_flag(arg, "--seed", seed) &&
+        !parse_flag(arg, "--half-seconds", half_seconds)) {
+      std::fprintf(stderr,
+                   "usage: match_bench [--repeat=N] [--seed=N] [--half-seconds=S]\n");
+      return 2;
+    }
+  }
+
+  sim::match::MatchConfig config = sim::match::default_match_config("legged");
+  config.teams[0].playbook = compile_play("cmpack_legged.play");
+  config.teams[1].playbook = compile_play("clockwork_orange_2001.play");
+  config.seed = static_cast<std::uint64_t>(seed);
+  config.half_seconds = half_seconds;
+  const sim::physics::Profile profile = *sim::match::match_profile(config);
+
+  MatchRun best;
+  for (int r = 0; r < static_cast<int>(repeat); ++r) {
+    const MatchRun run = play(config);
+    if (r == 0 || run.seconds < best.seconds) best = run;
+  }
+  // The same bodies for the same number of steps; best of the same number of runs.
+  const auto steps = static_cast<int>(best.physics_steps);
+  double raw = 0;
+  double layered = 0;
+  for (int r = 0; r < static_cast<int>(repeat); ++r) {
+    raw = std::max(raw, sim::physics::raw_box2d_steps_per_second(profile, profile.team_size, steps));
+    layered = std::max(layered, sim::physics::physics_world_steps_per_second(
+                                    profile, profile.team_size, steps));
+  }
+  const double raw_seconds = steps / raw;
+  const double layered_seconds = steps / layered;
+
+  std::printf("match: %s vs %s, legged, %d a side, 2 x %g s, seed %llu; best of %d\n",
+              config.teams[0].playbook->source.c_str(), config.teams[1].playbook->source.c_str(),
+              profile.team_size, half_seconds, static_cast<unsigned long long>(config.seed),
+              static_cast<int>(repeat));
+  std::printf("  %lld ticks (%lld with physics), score %d-%d, log %.1f MB in %llu lines\n",
+              static_cast<long long>(best.ticks), static_cast<long long>(best.physics_steps),
+              best.score[0], best.score[1], static_cast<double>(best.log_bytes) / 1e6,
+              static_cast<unsigned long long>(best.log_lines));
+  std::printf("match (agents, radios, referee, log)  %8.3f s  %7.2f us/tick\n", best.seconds,
+              1e6 * best.seconds / static_cast<double>(best.ticks));
+  std::printf("raw Box2D, %d physics steps         %8.3f s  %7.2f us/step\n", steps,
+              raw_seconds, 1e6 / raw);
+  std::printf("PhysicsWorld, same steps              %8.3f s  %7.2f us/step\n", layered_seconds,
+              1e6 / layered);
+  std::printf("ratio match / raw Box2D               %8.2f x  (target <= 1.5 x)\n",
+              best.seconds / raw_seconds);
+  return 0;
+}
