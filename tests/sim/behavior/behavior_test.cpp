@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <ostream>
 #include <vector>
 
 #include "sim/common/random.h"
@@ -46,6 +47,8 @@ struct RegionCase {
   Vector2d inside;
   Vector2d outside;
 };
+
+void PrintTo(const RegionCase& c, std::ostream* os) { *os << c.name; }
 
 class RegionRuleTest : public testing::TestWithParam<RegionCase> {};
 
