@@ -1,0 +1,220 @@
+// The coach panel: the token, the coach commands and the playbook editor (editor.js).
+//
+// Every command button is enabled exactly when the server's latest `allowed` list (sent in
+// `hello` and in `allowed` messages, docs/protocol.md) names its command, and while the socket
+// is down nothing is allowed. The server stays the judge: a refused command's `error` message is
+// shown as it came.
+//
+// The token stays in this page's memory only. After a reconnect the panel signs in again with
+// it, so a coach whose server was restarted does not have to type it again.
+
+import { el } from './model.js';
+import { PlaybookEditor } from './editor.js';
+
+// The server closes the socket on a frame beyond 65 536 bytes (docs/protocol.md); a playbook
+// that would make one is refused here, with a message, instead.
+const FRAME_LIMIT = 65536;
+
+export class CoachPanel extends EventTarget {
+  constructor(conn, doc = document) {
+    super();
+    this.conn = conn;
+    this.$ = (id) => doc.getElementById(id);
+    this.allowed = [];
+    this.role = 'spectator';
+    this.team = null;
+    this.match = null;
+    this.token = null; // the last token the server accepted
+    this.authId = null;
+    this.reauthed = false;
+    this.editor = new PlaybookEditor({
+      textarea: this.$('editor-text'), gutter: this.$('editor-gutter'), marks: this.$('editor-marks'),
+      list: this.$('diagnostics'), status: this.$('editor-status'),
+    });
+    this.buttons = [...doc.querySelectorAll('.coach [data-command]')];
+
+    this.$('auth-form').addEventListener('submit', (e) => {
+      e.preventDefault();
+      const token = this.$('token').value.trim();
+      if (token) this.auth(token);
+    });
+    this.$('timeout-button').addEventListener('click', () => this.command({ type: 'timeout' }, 'timeout called'));
+    this.$('resume-button').addEventListener('click', () => this.command({ type: 'resume' }, 'play resumed'));
+    this.$('force-play-button').addEventListener('click', () => {
+      const play = this.$('force-play-select').value;
+      if (play) this.command({ type: 'force_play', play }, `play forced: ${play}`);
+    });
+    this.$('weights-button').addEventListener('click', () => this.sendWeights());
+    this.$('upload-button').addEventListener('click', () => this.upload());
+    this.$('editor-load').addEventListener('click', () => this.loadPlaybook(this.$('editor-team').value));
+
+    conn.addEventListener('message', (e) => this.onMessage(e.detail));
+    conn.addEventListener('open', () => { this.reauthed = false; });
+    conn.addEventListener('close', () => this.setAllowed([]));
+    this.setAllowed([]);
+  }
+
+  /** The match from `hello` or /api/match: fills the play choice and the weights. */
+  setMatch(match) {
+    this.match = match;
+    this.fillTeamControls();
+  }
+
+  onMessage(msg) {
+    if (msg.type === 'hello') {
+      this.role = msg.role;
+      this.team = msg.team;
+      if (msg.match) this.setMatch(msg.match);
+      this.setAllowed(msg.allowed || []);
+      this.showIdentity();
+      if (msg.role === 'coach') {
+        if (this.authId !== null) {
+          this.token = this.pendingToken;
+          this.log(`signed in as the ${teamName(msg.team)} coach`, true);
+          this.authId = null;
+          this.$('editor-team').value = teamName(msg.team);
+          if (!this.editor.text.trim()) this.loadPlaybook(teamName(msg.team));
+        }
+      } else if (this.token && !this.reauthed) {
+        // A new connection starts as a spectator: sign in again with the accepted token.
+        this.reauthed = true;
+        this.auth(this.token, true);
+      }
+    } else if (msg.type === 'allowed') {
+      this.setAllowed(msg.allowed || []);
+    } else if (msg.type === 'error' && msg.id !== undefined && msg.id === this.authId) {
+      this.authId = null;
+      this.log(`sign-in refused: ${msg.message || msg.code}`, false);
+    }
+  }
+
+  auth(token, quiet = false) {
+    if (!this.conn.connected) {
+      this.log('not connected to the server', false);
+      return;
+    }
+    this.pendingToken = token;
+    // The answer to `auth` is a new `hello` (or an `error`), matched in onMessage; a late or
+    // absent ack is of no interest, so the promise's outcome is ignored here.
+    const sent = this.conn.send({ type: 'auth', token });
+    this.authId = this.conn.nextId - 1;
+    sent.catch(() => {});
+    if (!quiet) this.log('signing in…', null);
+  }
+
+  setAllowed(allowed) {
+    this.allowed = allowed;
+    for (const b of this.buttons) b.disabled = !allowed.includes(b.dataset.command);
+    this.$('allowed-list').textContent = allowed.length ? allowed.join(', ') : 'nothing';
+  }
+
+  showIdentity() {
+    this.$('coach-identity').textContent = this.role === 'coach'
+      ? `Coach of ${teamName(this.team)}.` : 'Spectator: watching only.';
+    this.$('coach-identity').dataset.role = this.role;
+  }
+
+  /** The team whose plays the controls offer: the coach's, or home for a spectator. */
+  controlTeam() {
+    if (!this.match) return null;
+    const team = this.team === null || this.team === undefined ? 0 : this.team;
+    return (this.match.teams || []).find((t) => t.team === team) || null;
+  }
+
+  fillTeamControls() {
+    const t = this.controlTeam();
+    const plays = t ? t.plays || [] : [];
+    const select = this.$('force-play-select');
+    const chosen = select.value;
+    select.replaceChildren(...plays.map((p) => el('option', { value: p, text: p })));
+    if (plays.includes(chosen)) select.value = chosen;
+    const grid = this.$('weights-inputs');
+    grid.replaceChildren(...plays.flatMap((p, i) => {
+      const id = `weight-${i}`;
+      const w = t && Array.isArray(t.weights) ? t.weights[i] : undefined;
+      return [el('label', { for: id, text: p }),
+        el('input', { id, type: 'number', step: 'any', 'data-play': p, value: w ?? '' })];
+    }));
+  }
+
+  async command(cmd, success) {
+    try {
+      await this.conn.send(cmd);
+      this.log(success, true);
+      this.dispatchEvent(new CustomEvent('done', { detail: cmd }));
+    } catch (err) {
+      this.log(`${cmd.type} refused: ${err.message}`, false);
+    }
+  }
+
+  sendWeights() {
+    const weights = {};
+    for (const input of this.$('weights-inputs').querySelectorAll('input')) {
+      const w = Number(input.value);
+      if (input.value.trim() === '' || !Number.isFinite(w)) {
+        this.log(`the weight of ${input.dataset.play} is not a number`, false);
+        return;
+      }
+      weights[input.dataset.play] = w;
+    }
+    this.command({ type: 'set_weights', weights }, 'weights set');
+  }
+
+  async loadPlaybook(team) {
+    const status = this.$('editor-status');
+    try {
+      const res = await fetch(`/api/playbooks/${team}`);
+      if (!res.ok) throw new Error(`HTTP ${res.status}`);
+      const body = await res.json();
+      this.editor.setText(body.source || '');
+      status.textContent = `loaded the running ${team} playbook${body.path ? ` (${body.path})` : ''}`;
+      delete status.dataset.ok;
+    } catch (err) {
+      status.textContent = `could not load the ${team} playbook: ${err.message}`;
+      status.dataset.ok = 'false';
+    }
+  }
+
+  async upload() {
+    const status = this.$('editor-status');
+    const cmd = { type: 'upload_playbook', source: this.editor.text };
+    if (new TextEncoder().encode(JSON.stringify({ ...cmd, id: this.conn.nextId })).length > FRAME_LIMIT) {
+      status.textContent = 'the playbook is too large to upload (the limit is 64 KiB)';
+      status.dataset.ok = 'false';
+      return;
+    }
+    status.textContent = 'compiling on the server…';
+    delete status.dataset.ok;
+    try {
+      const result = await this.conn.send(cmd);
+      const d = result.diagnostics || {};
+      this.editor.setDiagnostics(d);
+      const counts = `${d.errors ?? 0} error(s), ${d.warnings ?? 0} warning(s)`;
+      if (result.ok) {
+        status.textContent = `accepted (${counts}): installed; the robots play it when play resumes`;
+        status.dataset.ok = 'true';
+        this.dispatchEvent(new CustomEvent('done', { detail: cmd }));
+      } else {
+        // A playbook without errors can still be refused (another TEAM than the match's): the
+        // server says why in `message`.
+        const why = result.message ? `: ${result.message}` : '';
+        status.textContent = `refused (${counts})${why}; the running playbook stays`;
+        status.dataset.ok = 'false';
+      }
+    } catch (err) {
+      status.textContent = `upload refused: ${err.message}`;
+      status.dataset.ok = 'false';
+    }
+  }
+
+  /** One line in the command results list, newest first; ok null is neutral. */
+  log(text, ok) {
+    const list = this.$('coach-log');
+    list.prepend(el('li', { 'data-ok': ok === null ? null : String(ok), text }));
+    while (list.children.length > 8) list.lastChild.remove();
+  }
+}
+
+function teamName(team) {
+  return team === 1 ? 'away' : 'home';
+}

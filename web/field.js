@@ -1,0 +1,276 @@
+// The field: a canvas drawn to scale from the match's field size, with goals, the robots (team
+// colour, number, role label), the ball and, for the selected robot, its camera's view cone and
+// what it believes (its own position and the ball's) against the truth.
+//
+// World coordinates are metres with the origin at the centre spot and home defending negative x
+// (docs/protocol.md); the canvas shows x to the right and y up, as a plan of the field.
+// Every frame also fills the accessible robots table and the canvas's data-robots-drawn
+// attribute, so what the picture shows can be read without looking at pixels.
+
+import { colourFor, el, teamColour } from './model.js';
+
+export class FieldView extends EventTarget {
+  constructor(canvas, table) {
+    super();
+    this.canvas = canvas;
+    this.table = table;
+    this.look = null;
+    this.frame = null;
+    this.selected = null; // {team, number}
+    canvas.addEventListener('click', (e) => this.onClick(e));
+    // Redraw at the new size when the layout changes (window resized, panels reflowed).
+    new ResizeObserver(() => this.resize()).observe(canvas.parentElement);
+  }
+
+  /** Sets the profile's look (model.js profileLook); the canvas takes the field's proportions. */
+  setLook(look) {
+    this.look = look;
+    this.resize();
+  }
+
+  resize() {
+    if (!this.look) return;
+    const { length, width } = this.look.field;
+    const m = this.look.margin; // the margin around the lines, deeper than the goals
+    this.extentX = length / 2 + m;
+    this.extentY = width / 2 + m;
+    const cssWidth = this.canvas.parentElement.clientWidth || 800;
+    const cssHeight = Math.round(cssWidth * this.extentY / this.extentX);
+    const dpr = window.devicePixelRatio || 1;
+    this.canvas.style.height = `${cssHeight}px`;
+    this.canvas.width = Math.round(cssWidth * dpr);
+    this.canvas.height = Math.round(cssHeight * dpr);
+    this.scale = (cssWidth * dpr) / (2 * this.extentX); // device pixels per metre
+    this.dpr = dpr;
+    this.draw();
+  }
+
+  // World metres -> canvas device pixels.
+  px(x) { return (x + this.extentX) * this.scale; }
+  py(y) { return (this.extentY - y) * this.scale; }
+
+  select(robot) {
+    this.selected = robot ? { team: robot.team, number: robot.number } : null;
+    this.draw();
+    this.dispatchEvent(new CustomEvent('select', { detail: this.selectedRobot() }));
+  }
+
+  selectedRobot() {
+    if (!this.selected || !this.frame) return null;
+    return (this.frame.robots || []).find(
+      (r) => r.team === this.selected.team && r.number === this.selected.number) || null;
+  }
+
+  onClick(e) {
+    if (!this.frame || !this.look) return;
+    const rect = this.canvas.getBoundingClientRect();
+    const x = ((e.clientX - rect.left) * this.dpr) / this.scale - this.extentX;
+    const y = this.extentY - ((e.clientY - rect.top) * this.dpr) / this.scale;
+    // The nearest robot within a generous radius (a legged robot is only a few pixels wide).
+    const reach = Math.max(this.look.robotRadius * 1.6, 12 * this.dpr / this.scale);
+    let best = null;
+    for (const r of this.frame.robots || []) {
+      const d = Math.hypot(r.x - x, r.y - y);
+      if (d <= reach && (!best || d < best.d)) best = { r, d };
+    }
+    this.select(best ? best.r : null);
+  }
+
+  /** Draws a state frame (or redraws the last one when called without). */
+  draw(frame) {
+    if (frame) this.frame = frame;
+    if (!this.look) return;
+    const ctx = this.canvas.getContext('2d');
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    this.drawPitch(ctx);
+    const f = this.frame;
+    let drawn = 0;
+    if (f) {
+      const sel = this.selectedRobot();
+      if (sel) this.drawSelection(ctx, sel, f);
+      for (const r of f.robots || []) {
+        this.drawRobot(ctx, r, sel === r);
+        drawn++;
+      }
+      if (f.ball) this.drawBall(ctx, f.ball);
+    }
+    this.canvas.dataset.robotsDrawn = String(drawn);
+    this.fillTable(f);
+  }
+
+  drawPitch(ctx) {
+    const L = this.look;
+    const { length, width, goal_width: goalWidth } = L.field;
+    const s = this.scale;
+    ctx.fillStyle = '#2e7d3a';
+    ctx.fillRect(0, 0, this.canvas.width, this.canvas.height);
+    // Mown stripes every metre make distances readable at a glance.
+    ctx.fillStyle = '#2a7335';
+    for (let x = -length / 2, i = 0; x < length / 2; x += 1, i++) {
+      if (i % 2) ctx.fillRect(this.px(x), this.py(width / 2), s * Math.min(1, length / 2 - x), s * width);
+    }
+    ctx.strokeStyle = '#f4f4f4';
+    ctx.lineWidth = Math.max(1.5, 0.025 * s);
+    ctx.strokeRect(this.px(-length / 2), this.py(width / 2), s * length, s * width);
+    ctx.beginPath();
+    ctx.moveTo(this.px(0), this.py(width / 2));
+    ctx.lineTo(this.px(0), this.py(-width / 2));
+    ctx.stroke();
+    ctx.beginPath();
+    ctx.arc(this.px(0), this.py(0), L.centreCircle * s, 0, 2 * Math.PI);
+    ctx.stroke();
+    for (const side of [-1, 1]) {
+      // Goal area, then the goal itself behind the line, in the colour of the team defending it.
+      const lineX = side * length / 2;
+      const ax = side < 0 ? lineX : lineX - L.goalAreaDepth;
+      ctx.strokeRect(this.px(ax), this.py(L.goalAreaWidth / 2), L.goalAreaDepth * s, L.goalAreaWidth * s);
+      const gx = side < 0 ? lineX - L.goalDepth : lineX;
+      ctx.fillStyle = side < 0 ? teamColour(0) : teamColour(1);
+      ctx.globalAlpha = 0.55;
+      ctx.fillRect(this.px(gx), this.py(goalWidth / 2), L.goalDepth * s, goalWidth * s);
+      ctx.globalAlpha = 1;
+      ctx.strokeRect(this.px(gx), this.py(goalWidth / 2), L.goalDepth * s, goalWidth * s);
+    }
+    // Which way each team plays: labels in the margin behind each goal line.
+    ctx.fillStyle = 'rgba(255,255,255,0.8)';
+    ctx.font = `${Math.round(11 * this.dpr)}px system-ui, sans-serif`;
+    ctx.textBaseline = 'top';
+    ctx.textAlign = 'left';
+    ctx.fillText('home goal', this.px(-length / 2) + 4 * this.dpr, this.py(width / 2) + 4 * this.dpr);
+    ctx.textAlign = 'right';
+    ctx.fillText('away goal', this.px(length / 2) - 4 * this.dpr, this.py(width / 2) + 4 * this.dpr);
+  }
+
+  drawRobot(ctx, r, isSelected) {
+    const s = this.scale;
+    const radius = this.look.robotRadius * s;
+    const x = this.px(r.x);
+    const y = this.py(r.y);
+    ctx.save();
+    // An inactive robot (penalised or crashed) is drawn faded with a dashed outline.
+    ctx.globalAlpha = r.active ? 1 : 0.35;
+    ctx.fillStyle = teamColour(r.team);
+    ctx.beginPath();
+    ctx.arc(x, y, radius, 0, 2 * Math.PI);
+    ctx.fill();
+    ctx.lineWidth = isSelected ? 3 * this.dpr : 1.2 * this.dpr;
+    ctx.strokeStyle = isSelected ? '#ffe14d' : '#0b0f14';
+    if (!r.active) ctx.setLineDash([4 * this.dpr, 3 * this.dpr]);
+    ctx.stroke();
+    ctx.setLineDash([]);
+    // Heading: a tick from the centre to the rim.
+    ctx.strokeStyle = '#ffffff';
+    ctx.lineWidth = Math.max(1.5 * this.dpr, radius * 0.18);
+    ctx.beginPath();
+    ctx.moveTo(x, y);
+    ctx.lineTo(x + Math.cos(r.heading) * radius, y - Math.sin(r.heading) * radius);
+    ctx.stroke();
+    // Number on the robot, the leader marked with a star.
+    ctx.fillStyle = '#ffffff';
+    ctx.textAlign = 'center';
+    ctx.textBaseline = 'middle';
+    ctx.font = `bold ${Math.round(Math.max(10 * this.dpr, radius * 0.95))}px system-ui, sans-serif`;
+    ctx.fillText(String(r.number) + (r.leader ? '★' : ''), x, y);
+    // Role label under the robot, on a chip of the role's colour.
+    const label = r.active ? (r.role || '(no role)') : (r.crashed ? 'crashed' : r.penalised ? 'penalised' : 'off');
+    ctx.font = `${Math.round(11 * this.dpr)}px system-ui, sans-serif`;
+    const w = ctx.measureText(label).width + 8 * this.dpr;
+    const h = 15 * this.dpr;
+    const ly = y + radius + 3 * this.dpr;
+    ctx.fillStyle = r.active && r.role ? colourFor('role', r.role) : '#555';
+    ctx.globalAlpha = r.active ? 0.92 : 0.6;
+    ctx.fillRect(x - w / 2, ly, w, h);
+    ctx.fillStyle = '#fff';
+    ctx.textBaseline = 'top';
+    ctx.fillText(label, x, ly + 2 * this.dpr);
+    ctx.restore();
+  }
+
+  drawBall(ctx, ball) {
+    const radius = Math.max(this.look.ballRadius * this.scale, 4 * this.dpr);
+    ctx.fillStyle = '#ff8a1c';
+    ctx.strokeStyle = '#5a2a00';
+    ctx.lineWidth = 1.2 * this.dpr;
+    ctx.beginPath();
+    ctx.arc(this.px(ball.x), this.py(ball.y), radius, 0, 2 * Math.PI);
+    ctx.fill();
+    ctx.stroke();
+  }
+
+  /** The selected robot's camera cone, and its beliefs joined to the truth by thin lines. */
+  drawSelection(ctx, r, f) {
+    const s = this.scale;
+    const x = this.px(r.x);
+    const y = this.py(r.y);
+    const half = this.look.cameraFov / 2;
+    ctx.save();
+    if (r.active) {
+      // Canvas angles run clockwise (y down): negate the world heading.
+      ctx.fillStyle = 'rgba(255, 236, 120, 0.22)';
+      ctx.strokeStyle = 'rgba(255, 236, 120, 0.85)';
+      ctx.lineWidth = 1.2 * this.dpr;
+      ctx.beginPath();
+      ctx.moveTo(x, y);
+      ctx.arc(x, y, this.look.cameraRange * s, -r.heading - half, -r.heading + half);
+      ctx.closePath();
+      ctx.fill();
+      ctx.stroke();
+    }
+    const dash = [5 * this.dpr, 4 * this.dpr];
+    if (r.believed) {
+      const bx = this.px(r.believed.x);
+      const by = this.py(r.believed.y);
+      ctx.strokeStyle = '#ffffff';
+      ctx.lineWidth = 1 * this.dpr;
+      ctx.beginPath();
+      ctx.moveTo(x, y);
+      ctx.lineTo(bx, by);
+      ctx.stroke();
+      ctx.setLineDash(dash);
+      ctx.strokeStyle = teamColour(r.team);
+      ctx.lineWidth = 2.5 * this.dpr;
+      ctx.beginPath();
+      ctx.arc(bx, by, this.look.robotRadius * s, 0, 2 * Math.PI);
+      ctx.stroke();
+      ctx.setLineDash([]);
+    }
+    if (r.believed_ball && f.ball) {
+      const bx = this.px(r.believed_ball.x);
+      const by = this.py(r.believed_ball.y);
+      ctx.strokeStyle = '#ffffff';
+      ctx.lineWidth = 1 * this.dpr;
+      ctx.beginPath();
+      ctx.moveTo(this.px(f.ball.x), this.py(f.ball.y));
+      ctx.lineTo(bx, by);
+      ctx.stroke();
+      ctx.strokeStyle = '#ff8a1c';
+      ctx.lineWidth = 2.5 * this.dpr;
+      ctx.beginPath();
+      ctx.arc(bx, by, Math.max(this.look.ballRadius * s * 1.6, 7 * this.dpr), 0, 2 * Math.PI);
+      ctx.stroke();
+    }
+    ctx.restore();
+  }
+
+  /** The accessible table: one row per drawn robot, then the ball. */
+  fillTable(f) {
+    const body = this.table.tBodies[0];
+    const rows = (f ? f.robots || [] : []).map((r) => el('tr',
+      { 'data-team': r.team, 'data-number': r.number, 'data-active': r.active },
+      el('td', { text: r.team === 0 ? 'home' : 'away' }),
+      el('td', { text: r.number }),
+      el('td', { text: r.role || '' }),
+      el('td', { text: r.play || '' }),
+      el('td', { text: r.action || '' }),
+      el('td', { text: r.x.toFixed(2) }),
+      el('td', { text: r.y.toFixed(2) }),
+      el('td', { text: r.active ? 'yes' : 'no' })));
+    body.replaceChildren(...rows);
+    const ballRow = this.table.querySelector('#ball-row');
+    const ball = f && f.ball;
+    ballRow.dataset.x = ball ? String(ball.x) : '';
+    ballRow.dataset.y = ball ? String(ball.y) : '';
+    ballRow.querySelector('.bx').textContent = ball ? ball.x.toFixed(2) : '';
+    ballRow.querySelector('.by').textContent = ball ? ball.y.toFixed(2) : '';
+  }
+}

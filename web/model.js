@@ -1,0 +1,151 @@
+// What the viewer's modules share: the league profiles' looks, colours for teams, roles and plays,
+// the one frame shape every view draws, and ball possession as the viewer derives it.
+//
+// The frame shape is the protocol's `state` message (docs/protocol.md). Replay turns each log
+// state record (docs/log.md) into the same shape with fromLogState(), so the field, the
+// scoreboard, the timeline and the tables never care whether a frame is live or replayed.
+
+// What a profile looks like, beyond the field size that `hello.match.field` gives: the figures of
+// sim/physics/profile.cpp (robot and ball radius, goal depth, goal area, centre circle, the
+// camera's horizontal field of view and range, the margin around the lines). The protocol does
+// not carry these, and they only change how things are drawn.
+export const PROFILES = {
+  legged: {
+    field: { length: 6.0, width: 4.0, goal_width: 0.8 },
+    goalDepth: 0.25, margin: 0.3, goalAreaDepth: 0.65, goalAreaWidth: 1.3, centreCircle: 0.18,
+    robotRadius: 0.15, ballRadius: 0.0425,
+    cameraFov: 56.9 * Math.PI / 180, cameraRange: 3.5,
+  },
+  midsize: {
+    field: { length: 12.0, width: 8.0, goal_width: 2.0 },
+    goalDepth: 0.5, margin: 1.0, goalAreaDepth: 0.75, goalAreaWidth: 3.5, centreCircle: 1.0,
+    robotRadius: 0.25, ballRadius: 0.11,
+    cameraFov: 90 * Math.PI / 180, cameraRange: 6.0,
+  },
+};
+
+/** The look of `profile`, with the field size from the server when it gave one. */
+export function profileLook(profile, field) {
+  const base = PROFILES[profile] || PROFILES.legged;
+  return { ...base, name: profile, field: { ...base.field, ...(field || {}) } };
+}
+
+export const TEAM_NAMES = ['home', 'away'];
+
+/** The CSS team colours (style.css is the one place they are defined). */
+export function teamColour(team) {
+  const css = getComputedStyle(document.documentElement);
+  return css.getPropertyValue(team === 0 ? '--home' : '--away').trim() || (team === 0 ? '#2f6fde' : '#d8412f');
+}
+
+// Categorical colours, readable with white text; a name keeps its colour for the whole session
+// (first come, first served), so a role is the same colour in the timeline, the legend and the
+// field's labels.
+const PALETTE = ['#1b9e77', '#d95f02', '#7570b3', '#e7298a', '#66a61e', '#a6761d', '#1f78b4',
+  '#b15928', '#6a3d9a', '#e31a1c', '#33a02c', '#ff7f00', '#8c564b', '#17becf', '#bcbd22', '#525252'];
+const assigned = { role: new Map(), play: new Map() };
+
+/** The colour of a role or play name (`kind` is 'role' or 'play'). */
+export function colourFor(kind, name) {
+  const map = assigned[kind];
+  if (!map.has(name)) {
+    // Plays start half-way through the palette so a play and a role rarely share a colour.
+    const offset = kind === 'play' ? 8 : 0;
+    map.set(name, PALETTE[(map.size + offset) % PALETTE.length]);
+  }
+  return map.get(name);
+}
+
+/** Gives the names of a match's playbooks their colours in playbook order (stable legends). */
+export function registerNames(match) {
+  for (const team of match.teams || []) {
+    for (const role of team.roles || []) colourFor('role', role);
+    for (const play of team.plays || []) colourFor('play', play);
+  }
+}
+
+const pair = (a) => (Array.isArray(a) ? { x: a[0], y: a[1] } : null);
+
+/**
+ * A log state record (docs/log.md) as a protocol state frame. The log has no per-team summary,
+ * so it is derived as the server derives it: the team's leader is the lowest-numbered active
+ * robot that leads itself (the log's `team_leader_change` rule), the team's play is the
+ * leader's, or with nobody leading (the utility and greedy schemes) the first active robot's;
+ * the robots with `fallback` set are the team's fallback list. The log has no network figures.
+ */
+export function fromLogState(rec) {
+  const robots = (rec.robots || []).map((r) => ({
+    team: r.team, number: r.number,
+    x: r.pose[0], y: r.pose[1], heading: r.pose[2],
+    active: r.active,
+    role: r.role || null, play: r.play || null, action: r.action, fallback: !!r.fallback,
+    leader: r.leader === r.number,
+    believed: pair(r.belief), believed_ball: pair(r.ball_belief),
+  }));
+  const teams = [0, 1].map((team) => {
+    const own = robots.filter((r) => r.team === team);
+    const leader = own.find((r) => r.active && r.leader);
+    const first = own.find((r) => r.active);
+    return {
+      team,
+      play: leader ? leader.play : first ? first.play : null,
+      leader: leader ? leader.number : null,
+      fallback: own.filter((r) => r.active && r.fallback).map((r) => r.number),
+      network: null,
+    };
+  });
+  return {
+    type: 'state', time: rec.t, phase: rec.phase, half: rec.half,
+    half_time_left: rec.half_left, game_time_left: rec.game_left, score: rec.score,
+    ball: pair(rec.ball), robots, teams,
+  };
+}
+
+/**
+ * Who has the ball, as the viewer sees it: neither the protocol nor the log says, so it is the
+ * robot whose edge is within 0.1 m of the ball's edge (0.29 m centre to centre on the legged
+ * field, 0.46 m on the middle-size one: about the "0.3 m" a kick reaches). When robots of both
+ * teams are that close the ball is contested and possession is unknown (null), as it is when
+ * nobody is close. Only active robots count.
+ * @returns {{team: number, number: number} | null}
+ */
+export function possessionOf(frame, look) {
+  if (!frame || !frame.ball) return null;
+  const reach = look.robotRadius + look.ballRadius + 0.1;
+  let best = null;
+  const teams = new Set();
+  for (const r of frame.robots || []) {
+    if (!r.active) continue;
+    const d = Math.hypot(r.x - frame.ball.x, r.y - frame.ball.y);
+    if (d > reach) continue;
+    teams.add(r.team);
+    if (!best || d < best.d) best = { team: r.team, number: r.number, d };
+  }
+  if (!best || teams.size > 1) return null;
+  return { team: best.team, number: best.number };
+}
+
+/** mm:ss of a number of seconds (rounded up, so 0:01 shows until the last second is gone). */
+export function clock(seconds) {
+  if (typeof seconds !== 'number' || !Number.isFinite(seconds)) return '--:--';
+  const s = Math.max(0, Math.ceil(seconds - 1e-6));
+  return `${String(Math.floor(s / 60)).padStart(2, '0')}:${String(s % 60).padStart(2, '0')}`;
+}
+
+/** A DOM element with attributes and children, so modules build markup without innerHTML. */
+export function el(tag, attrs = {}, ...children) {
+  const node = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs)) {
+    if (v === undefined || v === null || v === false) continue;
+    if (k === 'class') node.className = v;
+    else if (k === 'text') node.textContent = v;
+    else if (k === 'style') node.style.cssText = v;
+    else if (k.startsWith('on')) node.addEventListener(k.slice(2), v);
+    else node.setAttribute(k, v === true ? '' : String(v));
+  }
+  for (const c of children.flat()) {
+    if (c === null || c === undefined || c === false) continue;
+    node.append(c instanceof Node ? c : document.createTextNode(String(c)));
+  }
+  return node;
+}
