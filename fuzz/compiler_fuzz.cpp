@@ -33,7 +33,7 @@ std::uint32_t line_count(std::string_view text) {
 }
 
 // A diagnostic either concerns a whole file (no position) or points inside one of the files the
-// compilation was given: its lines exist and its span does not run backwards.
+// compilation was given: its lines and columns exist and its span runs forwards.
 void check_position(const Diagnostic& d, const SourceManager& sources) {
   if (!d.range.valid()) return;
   std::uint32_t lines = 0;
@@ -43,10 +43,23 @@ void check_position(const Diagnostic& d, const SourceManager& sources) {
     fail("diagnostic in a file that was never added");
   }
   if (d.range.line > lines || d.range.end_line > lines) fail("diagnostic past the last line");
-  if (d.range.column == 0) fail("diagnostic at column 0");
+  // Columns count code points; one past the last is where a caret at the end of a line goes.
+  const auto columns = [&](std::uint32_t line) {
+    std::uint32_t count = 1;
+    for (const char c : sources.line_text(d.range.file, line)) {
+      count += (static_cast<unsigned char>(c) & 0xC0) != 0x80 ? 1 : 0;
+    }
+    return count;
+  };
+  if (d.range.column == 0 || d.range.column > columns(d.range.line)) {
+    fail("diagnostic starts at a column its line does not have");
+  }
   if (d.range.end_line < d.range.line ||
       (d.range.end_line == d.range.line && d.range.end_column < d.range.column)) {
     fail("diagnostic span runs backwards");
+  }
+  if (d.range.end_column > columns(d.range.end_line) + 1) {
+    fail("diagnostic span ends past its line");
   }
 }
 

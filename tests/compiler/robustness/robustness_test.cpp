@@ -118,7 +118,26 @@ std::string position_problem(const diag::Diagnostic& d, const diag::SourceManage
     return d.code + " points at line " + std::to_string(d.range.line) + "-" +
            std::to_string(d.range.end_line) + " of a file of " + std::to_string(lines) + " lines";
   }
-  if (d.range.column == 0) return d.code + " points at column 0";
+  // Columns count code points; one past the last is where a caret at the end of a line goes.
+  const auto columns = [&](std::uint32_t line) {
+    const std::string_view text = sources.line_text(d.range.file, line);
+    return 1 + static_cast<std::uint32_t>(std::count_if(text.begin(), text.end(), [](char c) {
+             return (static_cast<unsigned char>(c) & 0xC0) != 0x80;
+           }));
+  };
+  const std::string at = " at " + std::to_string(d.range.line) + ":" +
+                         std::to_string(d.range.column) + "-" + std::to_string(d.range.end_line) +
+                         ":" + std::to_string(d.range.end_column);
+  if (d.range.column == 0 || d.range.column > columns(d.range.line)) {
+    return d.code + at + ": the start column is not on its line";
+  }
+  if (d.range.end_line < d.range.line ||
+      (d.range.end_line == d.range.line && d.range.end_column < d.range.column)) {
+    return d.code + at + ": the span ends before it starts";
+  }
+  if (d.range.end_column > columns(d.range.end_line) + 1) {
+    return d.code + at + ": the span ends past its line";
+  }
   return {};
 }
 
