@@ -1,0 +1,214 @@
+// The viewer, checked as a user would use it: a real `huddle serve` (match at 4x speed, fixed
+// coach tokens) and the page in headless Chromium. The steps share one server and one page and
+// run in order, like one coach's session: watch, call a timeout, upload a broken playbook, force
+// a play and resume, survive a server restart, then replay the first server's recorded match.
+// Screenshots go to <artefacts>/screenshots (support.mjs).
+//
+// Run: node --test (from web/tests), or ctest -R WebViewer from the build tree.
+
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import { after, before, test } from 'node:test';
+
+import { HuddleServer, TOKENS, freePort, launchBrowser, prepareArtifacts, screenshotPath } from './support.mjs';
+
+const STEP_TIMEOUT = 90000;
+let server;
+let context;
+let page;
+const pageErrors = [];
+
+before(async () => {
+  prepareArtifacts();
+  server = new HuddleServer(await freePort());
+  await server.start();
+  context = await launchBrowser();
+  page = await context.newPage();
+  page.on('pageerror', (e) => pageErrors.push(e.message));
+  page.setDefaultTimeout(30000);
+  await page.goto(server.url);
+});
+
+after(async () => {
+  if (context) await context.close();
+  if (server) await server.stop();
+});
+
+/** The text of the home team's "play" in the teams panel. */
+const homePlay = () => page.getAttribute('.team-card[data-team="0"] .team-play', 'data-play');
+
+test('the field renders every robot and the ball', { timeout: STEP_TIMEOUT }, async () => {
+  await page.waitForSelector('#connection[data-state="connected"]');
+  const teamSize = await page.evaluate(async () => (await (await fetch('/api/match')).json()).team_size);
+  const robots = 2 * teamSize;
+  // Drawn on the canvas and listed in the accessible table, one row each.
+  await page.waitForFunction((n) => document.getElementById('field').dataset.robotsDrawn === String(n), robots);
+  assert.equal(await page.locator('#robots-table tbody tr').count(), robots);
+  assert.equal(await page.locator('#robots-table tbody tr[data-team="0"]').count(), teamSize);
+  assert.notEqual(await page.getAttribute('#ball-row', 'data-x'), '');
+  // The field keeps the field's proportions (6 m x 4 m plus margins on the legged profile).
+  const box = await page.locator('#field').boundingBox();
+  assert.ok(box.width > 400 && box.height > 250, `the field is drawn at ${box.width}x${box.height}`);
+  // Select a robot: its details appear (the view cone is drawn with them).
+  const [x, y] = await page.evaluate(() => {
+    const row = document.querySelector('#robots-table tbody tr[data-team="0"][data-number="2"]');
+    return [Number(row.children[5].textContent), Number(row.children[6].textContent)];
+  });
+  const field = await page.evaluate(async () => (await (await fetch('/api/match')).json()).field);
+  const margin = 0.3;
+  await page.mouse.click(box.x + ((x + field.length / 2 + margin) / (field.length + 2 * margin)) * box.width,
+    box.y + ((field.width / 2 + margin - y) / (field.width + 2 * margin)) * box.height);
+  await page.waitForFunction(() => document.getElementById('selected').textContent.includes('home #2'));
+  await page.screenshot({ path: screenshotPath('01-live'), fullPage: true });
+});
+
+test('the clock advances', { timeout: STEP_TIMEOUT }, async () => {
+  const first = await page.textContent('#score-clock');
+  assert.match(first, /^\d\d:\d\d$/);
+  // At 4x a second of wall time is four of match time; the kickoff set-up may stop the clock
+  // for a moment, so allow for it.
+  await page.waitForFunction((t) => document.getElementById('score-clock').textContent !== t, first, { timeout: 30000 });
+  const later = await page.textContent('#score-clock');
+  const secs = (s) => Number(s.slice(0, 2)) * 60 + Number(s.slice(3));
+  assert.ok(secs(later) < secs(first), `the half's clock counts down: ${first} then ${later}`);
+});
+
+test('a coach calls a timeout and the buttons follow what the server allows', { timeout: STEP_TIMEOUT }, async () => {
+  // A spectator may only sign in.
+  assert.equal(await page.isDisabled('#timeout-button'), true);
+  assert.equal(await page.isDisabled('#auth-button'), false);
+  await page.fill('#token', 'not-a-real-token');
+  await page.click('#auth-button');
+  await page.waitForSelector('#coach-log li[data-ok="false"]');
+  assert.notEqual(await page.getAttribute('#coach-identity', 'data-role'), 'coach');
+
+  await page.fill('#token', TOKENS.home);
+  await page.click('#auth-button');
+  await page.waitForSelector('#coach-identity[data-role="coach"]');
+  assert.match(await page.textContent('#coach-identity'), /home/);
+  await page.waitForSelector('#timeout-button:enabled', { timeout: 60000 });
+  assert.equal(await page.isDisabled('#force-play-button'), true, 'no strategy change while playing');
+  await page.click('#timeout-button');
+  await page.waitForSelector('#score-phase[data-phase="timeout"]');
+  await page.waitForSelector('#force-play-button:enabled');
+  assert.equal(await page.isDisabled('#upload-button'), false);
+  assert.equal(await page.isDisabled('#resume-button'), false);
+  assert.equal(await page.isDisabled('#timeout-button'), true, 'the one timeout is used');
+});
+
+test('a bad playbook upload shows its error at the right line of the editor', { timeout: STEP_TIMEOUT }, async () => {
+  // Signing in loaded the running playbook into the editor; load it again explicitly.
+  await page.selectOption('#editor-team', 'home');
+  await page.click('#editor-load');
+  await page.waitForFunction(() => document.getElementById('editor-text').value.includes('PLAY'));
+  const source = await page.inputValue('#editor-text');
+  const lines = source.split('\n');
+  const bad = lines.findIndex((l) => /^\s*ROLES 1 /.test(l));
+  assert.ok(bad >= 0, 'the running playbook has a ROLES 1 line');
+  lines[bad] = lines[bad].replace(/ROLES 1 \w+/, 'ROLES 1 Golie');
+  await page.fill('#editor-text', lines.join('\n'));
+  await page.click('#upload-button');
+
+  const line = bad + 1;
+  const item = page.locator('#diagnostics li[data-code="PB202"]');
+  await item.waitFor();
+  assert.equal(await item.getAttribute('data-line'), String(line));
+  assert.match(await item.textContent(), /Golie/);
+  assert.equal(await page.getAttribute('#editor-status', 'data-ok'), 'false');
+  // The gutter marks that line as an error, and no other line.
+  assert.equal(await page.getAttribute(`#editor-gutter .ln[data-line="${line}"]`, 'data-level'), 'error');
+  assert.equal(await page.locator('#editor-gutter .ln[data-level="error"]').count(), 1);
+  // Clicking the message puts the cursor on that line, with the gutter scrolled alongside.
+  await page.evaluate(() => { document.getElementById('editor-text').selectionStart = 0; });
+  await item.locator('button').click();
+  const at = await page.evaluate(() => {
+    const ta = document.getElementById('editor-text');
+    return {
+      line: ta.value.slice(0, ta.selectionStart).split('\n').length,
+      selected: ta.value.slice(ta.selectionStart, ta.selectionEnd),
+      scroll: ta.scrollTop,
+      gutter: document.getElementById('editor-gutter').scrollTop,
+    };
+  });
+  assert.equal(at.line, line);
+  assert.equal(at.selected, 'Golie');
+  assert.equal(at.gutter, at.scroll);
+  await page.locator('.coach').screenshot({ path: screenshotPath('02-editor-diagnostics') });
+});
+
+test('forcing a play during the timeout and resuming changes the play shown', { timeout: STEP_TIMEOUT }, async () => {
+  const before = await homePlay();
+  const plays = await page.$$eval('#force-play-select option', (os) => os.map((o) => o.value));
+  const forced = plays.find((p) => p !== before);
+  assert.ok(forced, `another play than ${before} to force among ${plays}`);
+  await page.selectOption('#force-play-select', forced);
+  await page.click('#force-play-button');
+  await page.waitForSelector(`#coach-log li[data-ok="true"]:has-text("play forced: ${forced}")`);
+  await page.click('#resume-button');
+  await page.waitForFunction(() => document.getElementById('score-phase').dataset.phase !== 'timeout');
+  await page.waitForFunction((p) => document.querySelector('.team-card[data-team="0"] .team-play')?.dataset.play === p,
+    forced, { timeout: 30000 });
+  assert.notEqual(await homePlay(), before);
+  // The timeline's band and the tables catch up with it as well.
+  await page.waitForSelector(`.time-per-play[data-team="0"] tr[data-play="${forced}"]`, { timeout: 30000 });
+  await page.screenshot({ path: screenshotPath('03-forced-play'), fullPage: true });
+});
+
+test('the viewer reconnects after the server is restarted', { timeout: STEP_TIMEOUT }, async () => {
+  await server.stop();
+  await page.waitForSelector('#connection[data-state="disconnected"]');
+  await page.locator('.topbar').screenshot({ path: screenshotPath('04-disconnected') });
+  await server.start();
+  await page.waitForSelector('#connection[data-state="connected"]', { timeout: 30000 });
+  // Live again: frames of the new match arrive and the coach is signed in again by itself.
+  await page.waitForFunction(() => document.getElementById('field').dataset.robotsDrawn !== '0');
+  await page.waitForSelector('#coach-identity[data-role="coach"]');
+});
+
+test('replaying a recorded log moves the ball when the slider moves', { timeout: STEP_TIMEOUT }, async () => {
+  await page.click('#replay-refresh');
+  await page.waitForFunction(() => document.querySelectorAll('#replay-logs option').length >= 2);
+  // The first server's log is complete (it was stopped cleanly) and the longer of the two.
+  const logs = await page.evaluate(async () => (await (await fetch('/api/logs')).json()).logs);
+  const longest = logs.slice().sort((a, b) => b.bytes - a.bytes)[0];
+  await page.selectOption('#replay-logs', longest.name);
+  await page.click('#replay-load');
+  await page.waitForSelector('#replay-status[data-ok="true"]');
+  await page.waitForSelector('#mode-banner:not([hidden])');
+
+  // Click the slider where a user would; measured before each click, as the page may reflow.
+  const ballAt = async (fraction) => {
+    const slider = page.locator('#replay-slider');
+    await slider.scrollIntoViewIfNeeded();
+    const box = await slider.boundingBox();
+    const before = await page.textContent('#replay-time');
+    await page.mouse.click(box.x + box.width * fraction, box.y + box.height / 2);
+    await page.waitForFunction((t) => document.getElementById('replay-time').textContent !== t, before);
+    return {
+      time: await page.textContent('#replay-time'),
+      x: Number(await page.getAttribute('#ball-row', 'data-x')),
+      y: Number(await page.getAttribute('#ball-row', 'data-y')),
+    };
+  };
+  const early = await ballAt(0.3);
+  const late = await ballAt(0.7);
+  assert.notEqual(early.time, late.time);
+  assert.ok(Math.hypot(early.x - late.x, early.y - late.y) > 0.01,
+    `the ball moved between ${early.time} and ${late.time}: ${JSON.stringify(early)} ${JSON.stringify(late)}`);
+  assert.equal(await page.getAttribute('#field', 'data-robots-drawn'), String(
+    await page.locator('#robots-table tbody tr').count()));
+  await page.screenshot({ path: screenshotPath('05-replay'), fullPage: true });
+
+  // Play runs the slider forwards; back to live leaves the replay.
+  await page.click('#replay-play');
+  const t0 = Number((await page.textContent('#replay-time')).split(' ')[0]);
+  await page.waitForFunction((t) => Number(document.getElementById('replay-time').textContent.split(' ')[0]) > t, t0);
+  await page.click('#replay-play');
+  await page.click('#back-to-live');
+  await page.waitForSelector('#mode-banner[hidden]', { state: 'attached' });
+});
+
+test('the page raised no script error', () => {
+  assert.deepEqual(pageErrors, []);
+  assert.ok(fs.existsSync(screenshotPath('01-live')));
+});
