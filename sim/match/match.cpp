@@ -171,6 +171,11 @@ struct Match::Impl {
     }
     state_interval = std::max<std::int64_t>(
         1, std::llround(1.0 / (config.state_rate * profile.step_seconds)));
+    // A camera faster than the physics step (or a profile without a frame rate) sees every tick.
+    const double frame_step = profile.camera.frame_rate * profile.step_seconds;
+    ticks_per_frame = std::isfinite(frame_step) && frame_step > 0 && frame_step < 1
+                          ? 1.0 / frame_step
+                          : 1.0;
     state.robots.resize(robots);
     events.reserve(64);
     if (log) {
@@ -368,6 +373,12 @@ struct Match::Impl {
     pending_leader_crashes.clear();
   }
 
+  // The tick of camera frame `k` (match.h): floor(k x ticks per frame). The slack keeps a product
+  // that should be whole (3 x 10/3) from rounding down a tick.
+  std::int64_t frame_tick(std::int64_t k) const {
+    return static_cast<std::int64_t>(std::floor(static_cast<double>(k) * ticks_per_frame + 1e-9));
+  }
+
   void tick() {
     if (referee.finished()) return;
     // The coach's calls since the last tick lead this tick's events; the log has them already.
@@ -376,8 +387,42 @@ struct Match::Impl {
     coach_events.clear();
     const std::size_t carried = event_count;
 
-    // 1-2. The true state at `now`, as one view for every camera.
     const double t = now();
+    const bool frame = tick_count == next_frame_tick;
+    if (frame) {
+      decide(t);
+      ++frame_count;
+      next_frame_tick = std::max(tick_count + 1, frame_tick(frame_count));
+    }
+
+    // 7. Leader crashes asked for by the fault script.
+    resolve_leader_crashes(t);
+
+    // 8. At a frame, motion commands for the robots on the field; physics holds them until the
+    // next frame.
+    if (frame) {
+      const referee::GameState& current = referee.state();
+      for (std::size_t i = 0; i < agents.size(); ++i) {
+        if (!active(current, i)) continue;
+        world.set_command(id_at(i), physics_command(outputs[i].command));
+      }
+    }
+
+    // 9. The rules, and physics when the ball is in play.
+    referee.step();
+    ++tick_count;
+
+    // 10. The referee's events; a state record when due.
+    for (const referee::RefereeEvent& r : referee.poll_events()) referee_event(r);
+    if (log) {
+      for (std::size_t e = carried; e < event_count; ++e) log->write_event(events[e]);
+      if (tick_count % state_interval == 0) write_state();
+    }
+  }
+
+  // Steps 1-6 of a camera-frame tick: every robot sees, hears, decides and talks.
+  void decide(double t) {
+    // 1-2. The true state at `now`, as one view for every camera.
     const referee::GameState& game = referee.state();
     world.snapshot(truth);
     view.time = t;
@@ -452,27 +497,6 @@ struct Match::Impl {
         add(e, "to", robot_or_null(leader));
         last = leader;
       }
-    }
-
-    // 7. Leader crashes asked for by the fault script.
-    resolve_leader_crashes(t);
-
-    // 8. Motion commands for the robots on the field.
-    const referee::GameState& current = referee.state();
-    for (std::size_t i = 0; i < agents.size(); ++i) {
-      if (!active(current, i)) continue;
-      world.set_command(id_at(i), physics_command(outputs[i].command));
-    }
-
-    // 9. The rules, and physics when the ball is in play.
-    referee.step();
-    ++tick_count;
-
-    // 10. The referee's events; a state record when due.
-    for (const referee::RefereeEvent& r : referee.poll_events()) referee_event(r);
-    if (log) {
-      for (std::size_t e = carried; e < event_count; ++e) log->write_event(events[e]);
-      if (tick_count % state_interval == 0) write_state();
     }
   }
 
@@ -603,6 +627,9 @@ struct Match::Impl {
   LogState state;
   std::int64_t state_interval = 10;
   std::int64_t tick_count = 0;
+  double ticks_per_frame = 1;        // physics ticks per camera frame, >= 1
+  std::int64_t frame_count = 0;      // camera frames (decision ticks) so far
+  std::int64_t next_frame_tick = 0;  // tick_count of the next frame
   double last_state_time = -1;
   bool finished_log = false;
 };
@@ -625,6 +652,7 @@ bool Match::finished() const { return impl_->referee.finished(); }
 double Match::time() const { return impl_->now(); }
 std::int64_t Match::ticks() const { return impl_->tick_count; }
 std::int64_t Match::physics_steps() const { return impl_->world.steps(); }
+std::int64_t Match::decisions() const { return impl_->frame_count; }
 const referee::GameState& Match::game_state() const { return impl_->referee.state(); }
 
 std::span<const LogEvent> Match::recent_events() const {

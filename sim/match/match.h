@@ -1,7 +1,15 @@
 // A whole match: physics, referee, both teams' radios, every robot's camera and one Agent per
 // robot, stepped together in a fixed order, with the match log written as it goes.
 //
-// The tick (Profile::step_seconds, 10 ms), at match time `now`:
+// The tick (Profile::step_seconds, 10 ms), at match time `now`. Physics steps every tick, but the
+// robots see and decide only at their camera's frames (Profile::camera.frame_rate: legged 30 Hz,
+// middle-size 25 Hz), as a real robot does (an AIBO decides once per camera frame): frame k is
+// taken at tick floor(k x step_rate / frame_rate) (legged: ticks 0, 3, 6, 10, 13, 16, 20, ...,
+// exactly 30 frames a second with gaps of 3 or 4 ticks; middle-size: every 4th tick). A camera
+// at least as fast as the step sees every tick. Steps 1-6 and 8 run at frame ticks only; in
+// between, physics holds each robot's last motion command (an armed kick stays armed until it
+// fires, physics::MotionCommand), messages in the air wait for the next frame's delivery, and
+// the agents' 10 Hz message cap is kept by the agents themselves.
 //   1. the true state: the referee's GameState and the physics snapshot at `now`;
 //   2. one TrueWorldView of it, shared by the cameras;
 //   3. each robot's Observation: perception::observe on its own seeded stream;
@@ -11,15 +19,18 @@
 //   6. the messages the agents emitted are sent on their team's network (scripted outages are
 //      part of each network's configuration), after every agent has ticked, so no agent hears a
 //      teammate's message of the same tick;
+// Every tick:
 //   7. leader-crash requests of the fault script (raised by the referee in the previous tick)
 //      are resolved: the lowest-numbered robot on the field whose agent believes it leads (its
 //      status names itself as leader), else the lowest-numbered robot on the field, is crashed
 //      through referee.crash_robot;
+// At frame ticks:
 //   8. the agents' motion commands go to physics for every robot on the field;
+// Every tick:
 //   9. referee.step(): the rules, and a physics step when the ball is in play;
 //  10. events are collected: the agents' coordination events (in agent order), the team
 //      leaders' changes, the referee's events, all stamped `now + step`; then a state record if
-//      one is due (every 1/state_rate seconds).
+//      one is due (every 1/state_rate seconds of match time, whatever the frame rate).
 // The coach's calls between ticks (request_timeout, resume, force_play, set_weights,
 // replace_playbook) act at once and are logged as `coach` events at the current match time.
 //
@@ -109,6 +120,7 @@ class Match {
   double time() const;    // s, match time
   std::int64_t ticks() const;
   std::int64_t physics_steps() const;  // ticks in which physics stepped
+  std::int64_t decisions() const;      // camera-frame ticks: those at which the agents decided
 
   const referee::GameState& game_state() const;
   MatchSnapshot snapshot() const;

@@ -78,6 +78,24 @@ void WorldModel::integrate(const perception::Observation& observation) {
   self_pose_ = observation.self;
   if (observation.ball) integrate_own_sighting(*observation.ball);
   integrate_robots(observation);
+  update_control();
+}
+
+void WorldModel::update_control() {
+  // Only the positions move control: that the ball is unknown, or an opponent unseen for too
+  // long, is checked when possession is read, because it changes with time alone.
+  const Eigen::Vector2d ball = fused_.position();
+  const double release = std::max(config_.control_distance, config_.release_distance);
+  auto holds = [&](bool held, const Eigen::Vector2d& at) {
+    const double distance = (at - ball).norm();
+    return distance <= config_.control_distance || (held && distance <= release);
+  };
+  const bool known = ball_known();
+  self_control_ = known && holds(self_control_, self_pose_.position);
+  for (RobotTrack& track : opponents_) {
+    track.controls_ball = known && time_ - track.last_seen <= config_.possession_memory &&
+                          holds(track.controls_ball, track.position);
+  }
 }
 
 void WorldModel::integrate_own_sighting(const perception::Sighting& ball) {
@@ -113,13 +131,13 @@ void WorldModel::integrate_robots(const perception::Observation& observation) {
     }
     if (best == tracks.size()) {
       if (tracks.size() < kMaxTracks) {
-        tracks.push_back(RobotTrack{seen.team, 0, at, time_, 0, 1});
+        tracks.push_back(RobotTrack{seen.team, 0, at, time_, 0, 1, false});
       } else {
         const auto stalest = std::min_element(
             tracks.begin(), tracks.end(),
             [](const RobotTrack& a, const RobotTrack& b) { return a.last_seen < b.last_seen; });
         best = static_cast<std::size_t>(stalest - tracks.begin());
-        *stalest = RobotTrack{seen.team, 0, at, time_, 0, 1};
+        *stalest = RobotTrack{seen.team, 0, at, time_, 0, 1, false};
       }
     }
     RobotTrack& track = tracks[best];
@@ -159,6 +177,7 @@ void WorldModel::integrate(const TeammateReport& report, double received_at) {
   fused_.update(z, r);
   fused_sighting_at_[index] = sighting_at;
   last_evidence_ = std::max(last_evidence_, sighting_at);
+  update_control();
 }
 
 TeammateReport WorldModel::report() const {
@@ -210,10 +229,7 @@ double WorldModel::staleness(int number) const {
   return t.reported ? time_ - t.reported_at : std::numeric_limits<double>::infinity();
 }
 
-bool WorldModel::self_has_ball() const {
-  return ball_known() &&
-         (fused_.position() - self_pose_.position).norm() <= config_.control_distance;
-}
+bool WorldModel::self_has_ball() const { return self_control_ && ball_known(); }
 
 Possession WorldModel::possession() const {
   bool ours = self_has_ball();
@@ -223,8 +239,7 @@ Possession WorldModel::possession() const {
   bool theirs = false;
   if (ball_known()) {
     for (const RobotTrack& track : opponents_) {
-      if (time_ - track.last_seen <= config_.possession_memory &&
-          (track.position - fused_.position()).norm() <= config_.control_distance) {
+      if (track.controls_ball && time_ - track.last_seen <= config_.possession_memory) {
         theirs = true;
       }
     }

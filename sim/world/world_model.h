@@ -66,7 +66,15 @@ struct WorldModelConfig {
   double robot_decay = 1.0;           // s, time constant of a robot sighting's confidence
   double robot_forget_after = 3.0;    // s after its last sighting a seen robot is dropped
   double association_distance = 0.5;  // m: a sighting this close to a track updates it
-  double control_distance = 0.3;      // m, robot centre to ball: within it, the robot has it
+  double control_distance = 0.3;      // m, robot centre to ball: within it, a robot gains the ball
+  // m, robot centre to ball: a robot that has the ball (this one, or an opponent track) keeps it
+  // until the ball is farther than this. The dead band is the hysteresis of a real world model:
+  // this robot's pose and every sighting carry about 0.1 m of noise drawn afresh each camera
+  // frame, so a robot standing at the ball, its distance hovering around control_distance, would
+  // otherwise gain and lose it frame by frame, and with it the team's possession, play and roles
+  // (Clockwork Orange changed roles every 0.08 s without it). Below control_distance counts as
+  // control_distance (no dead band).
+  double release_distance = 0.45;
   double possession_memory = 0.5;     // s: an opponent seen this recently can hold the ball
 };
 
@@ -104,6 +112,9 @@ struct RobotTrack {
   double last_seen = 0;                                // s
   int sightings = 0;
   double confidence = 0;  // exp(-age / robot_decay), 1 just after a sighting
+  // Opponents: the track held the ball at its last update (gained within control_distance, kept
+  // within release_distance; WorldModelConfig).
+  bool controls_ball = false;
 };
 
 class WorldModel {
@@ -142,11 +153,14 @@ class WorldModel {
   std::span<const RobotTrack> opponents() const { return opponents_; }
   std::span<const RobotTrack> seen_teammates() const { return seen_teammates_; }
 
-  // The ball is within control_distance of this robot's own pose estimate.
+  // The ball is known and this robot controls it: it came within control_distance of this
+  // robot's own pose estimate and has not since been farther than release_distance (the
+  // hysteresis is updated at each observation and accepted report).
   bool self_has_ball() const;
   // Ours: this robot has the ball, or a teammate whose report is younger than teammate_timeout
-  // says it has. Theirs: the ball is known and an opponent seen within possession_memory is
-  // within control_distance of it. Both or neither: None (a contested ball is nobody's).
+  // says it has. Theirs: the ball is known and an opponent seen within possession_memory
+  // controls it (came within control_distance, not since beyond release_distance). Both or
+  // neither: None (a contested ball is nobody's).
   Possession possession() const;
   // time_to_reach() from `pose` to the believed ball.
   double time_to_ball(const Pose& pose, double max_speed, double max_turn_rate) const;
@@ -155,6 +169,9 @@ class WorldModel {
   void integrate_own_sighting(const perception::Sighting& ball);
   void integrate_robots(const perception::Observation& observation);
   const TeammateBelief& teammate(int number) const;
+  // Moves this robot's and each opponent track's ball control through the dead band
+  // (WorldModelConfig::release_distance) after the ball, the pose or a track has changed.
+  void update_control();
 
   WorldModelConfig config_;
   double time_ = 0;
@@ -169,6 +186,7 @@ class WorldModel {
   std::vector<double> fused_sighting_at_;
   std::vector<RobotTrack> opponents_;       // capacity kMaxTracks, reserved once
   std::vector<RobotTrack> seen_teammates_;  // capacity kMaxTracks, reserved once
+  bool self_control_ = false;  // ball control as of the last update_control()
 };
 
 }  // namespace huddle::sim::world

@@ -11,12 +11,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "compiler/ir/ir_json.h"
@@ -87,6 +89,53 @@ TEST(MatchLogShapeTest, HeaderNamesAndHashesThePlaybooks) {
   EXPECT_FALSE(events_of(log, "full_time").empty());
   for (std::size_t i = 1; i < log.events.size(); ++i) {
     ASSERT_LE(log.events[i - 1].time, log.events[i].time) << "events out of time order";
+  }
+}
+
+// --- the decision rate ------------------------------------------------------------------------
+
+// Physics steps at 100 Hz, but a robot sees and decides once per camera frame (legged: 30 Hz,
+// frame k at tick floor(k x 100 / 30); middle-size: 25 Hz, every 4th tick) and physics holds its
+// command in between; the radio still carries 10 messages a second from each robot.
+TEST(MatchDecisionRateTest, AgentsDecideOncePerCameraFrame) {
+  for (const auto& [profile, frame_rate] :
+       {std::pair<std::string, double>{"legged", 30.0}, {"midsize", 25.0}}) {
+    SCOPED_TRACE(profile);
+    MatchConfig config =
+        short_config("cmpack_legged.play", "clockwork_orange_2001.play", 5, profile);
+    Match match(std::move(config));
+    ASSERT_DOUBLE_EQ(match.profile().camera.frame_rate, frame_rate);
+    const double steps_per_frame = 1.0 / (frame_rate * match.profile().step_seconds);
+    std::vector<std::int64_t> decided_at;  // ticks at which robot 1/2 of the home team decided
+    double last_decision = -1;
+    while (match.time() < 4.0 - 1e-9) {
+      const std::int64_t tick = match.ticks();
+      match.tick();
+      const double decided = match.agent(physics::RobotId{0, 2}).status().time;
+      if (decided != last_decision) {
+        decided_at.push_back(tick);
+        last_decision = decided;
+      }
+    }
+    EXPECT_EQ(match.ticks(), 400);
+    ASSERT_EQ(static_cast<double>(decided_at.size()), 4.0 * frame_rate);
+    EXPECT_EQ(match.decisions(), static_cast<std::int64_t>(decided_at.size()));
+    for (std::size_t k = 0; k < decided_at.size(); ++k) {
+      ASSERT_EQ(decided_at[k],
+                static_cast<std::int64_t>(std::floor(static_cast<double>(k) * steps_per_frame +
+                                                     1e-9)))
+          << "frame " << k;
+    }
+  }
+
+  // Still 10 messages a second from every robot: messages go out from decisions only, and the
+  // agents' own cap holds.
+  const MatchLog log = read_log(play_to_log(golden_config()));
+  ASSERT_TRUE(log.end);
+  const double expected = 10.0 * 4 * log.end->time;
+  for (int team = 0; team < 2; ++team) {
+    const auto sent = static_cast<double>(log.end->network[static_cast<std::size_t>(team)].sent);
+    EXPECT_NEAR(sent, expected, 0.05 * expected) << "team " << team;
   }
 }
 

@@ -281,6 +281,65 @@ TEST(WorldModelTest, PossessionFollowsWhoIsAtTheBall) {
   EXPECT_EQ(other.possession(), Possession::None);
 }
 
+// A noisy camera puts an opponent at the ball at a distance that hovers around
+// control_distance from frame to frame: the ball must stay theirs until it is clearly gone.
+TEST(WorldModelTest, PossessionHoldsWhileASeenDistanceOscillatesInsideTheDeadBand) {
+  const Pose self{{0, 0}, 0};
+  const Eigen::Vector2d ball(1.0, 0.0);
+  // Seen distances of the opponent from the ball, frame after frame: gained at 0.25 m, then
+  // hovering between control_distance (0.3 m) and release_distance (0.45 m).
+  const std::vector<double> distances = {0.25, 0.35, 0.28, 0.42, 0.31, 0.44, 0.29, 0.4, 0.36};
+  auto play = [&](const WorldModelConfig& config) {
+    WorldModel model(config);
+    std::vector<Possession> seen;
+    for (std::size_t k = 0; k < distances.size(); ++k) {
+      const RobotSighting opponent{1, 0, at({ball.x() + distances[k], 0.0})};
+      model.integrate(observation(static_cast<double>(k) * kFrame, self, ball, {opponent}));
+      seen.push_back(model.possession());
+    }
+    // Then clearly away from it: released.
+    const RobotSighting gone{1, 0, at({ball.x() + 0.5, 0.0})};
+    model.integrate(observation(static_cast<double>(distances.size()) * kFrame, self, ball, {gone}));
+    seen.push_back(model.possession());
+    return seen;
+  };
+
+  const std::vector<Possession> with_band = play(robot(1));
+  for (std::size_t k = 0; k < distances.size(); ++k) {
+    EXPECT_EQ(with_band[k], Possession::Theirs) << "frame " << k << ", seen " << distances[k]
+                                                << " m from the ball";
+  }
+  EXPECT_EQ(with_band.back(), Possession::None) << "beyond release_distance the ball is free";
+
+  // Without the dead band the same frames flip possession (what the band is for).
+  WorldModelConfig no_band = robot(1);
+  no_band.release_distance = no_band.control_distance;
+  const std::vector<Possession> flicker = play(no_band);
+  int flips = 0;
+  for (std::size_t k = 1; k < distances.size(); ++k) flips += flicker[k] != flicker[k - 1];
+  EXPECT_GE(flips, 5);
+}
+
+// This robot's own localisation jitters around the ball it stands at: it keeps the ball, tells
+// its teammates so every time, and loses it only beyond release_distance.
+TEST(WorldModelTest, OwnControlHoldsThroughLocalisationNoiseInsideTheDeadBand) {
+  const Eigen::Vector2d ball(1.0, 0.0);
+  WorldModel model(robot(2));
+  const std::vector<double> offsets = {0.2, 0.38, 0.26, 0.43, 0.32, 0.41};
+  for (std::size_t k = 0; k < offsets.size(); ++k) {
+    const Pose self{{ball.x() - offsets[k], 0.0}, 0};
+    // Only the pose estimate moves; the ball is seen at the same place.
+    model.integrate(observation(static_cast<double>(k) * kFrame, self, ball));
+    EXPECT_TRUE(model.self_has_ball()) << "frame " << k << ", " << offsets[k] << " m off";
+    EXPECT_TRUE(model.report().has_ball);
+    EXPECT_EQ(model.possession(), Possession::Ours);
+  }
+  model.integrate(observation(static_cast<double>(offsets.size()) * kFrame,
+                              Pose{{ball.x() - 0.5, 0.0}, 0}, ball));
+  EXPECT_FALSE(model.self_has_ball());
+  EXPECT_EQ(model.possession(), Possession::None);
+}
+
 TEST(WorldModelTest, SeenRobotsAreTrackedDecayAndAreForgotten) {
   WorldModel model(robot(1));
   const Pose self{{0, 0}, 0};
