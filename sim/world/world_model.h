@@ -69,12 +69,13 @@ struct WorldModelConfig {
   double control_distance = 0.3;      // m, robot centre to ball: within it, a robot gains the ball
   // m, robot centre to ball: a robot that has the ball (this one, or an opponent track) keeps it
   // until the ball is farther than this. The dead band is the hysteresis of a real world model:
-  // this robot's pose and every sighting carry about 0.1 m of noise drawn afresh each camera
-  // frame, so a robot standing at the ball, its distance hovering around control_distance, would
-  // otherwise gain and lose it frame by frame, and with it the team's possession, play and roles
-  // (Clockwork Orange changed roles every 0.08 s without it). Below control_distance counts as
-  // control_distance (no dead band).
-  double release_distance = 0.45;
+  // the distance is the difference of two estimates (the robot's pose or a sighting, and the
+  // ball), each with 0.1-0.15 m of noise drawn afresh at every camera frame, so it scatters by
+  // about 0.15 m; a robot standing at the ball would otherwise gain and lose it frame by frame,
+  // and with it the team's possession, play and roles (Clockwork Orange changed roles every
+  // 0.03-0.08 s without it). Two standard deviations above control_distance. Below
+  // control_distance counts as control_distance (no dead band).
+  double release_distance = 0.6;
   double possession_memory = 0.5;     // s: an opponent seen this recently can hold the ball
 };
 

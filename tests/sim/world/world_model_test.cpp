@@ -287,8 +287,8 @@ TEST(WorldModelTest, PossessionHoldsWhileASeenDistanceOscillatesInsideTheDeadBan
   const Pose self{{0, 0}, 0};
   const Eigen::Vector2d ball(1.0, 0.0);
   // Seen distances of the opponent from the ball, frame after frame: gained at 0.25 m, then
-  // hovering between control_distance (0.3 m) and release_distance (0.45 m).
-  const std::vector<double> distances = {0.25, 0.35, 0.28, 0.42, 0.31, 0.44, 0.29, 0.4, 0.36};
+  // hovering between control_distance (0.3 m) and release_distance (0.6 m).
+  const std::vector<double> distances = {0.25, 0.45, 0.28, 0.55, 0.31, 0.58, 0.29, 0.4, 0.36};
   auto play = [&](const WorldModelConfig& config) {
     WorldModel model(config);
     std::vector<Possession> seen;
@@ -298,7 +298,7 @@ TEST(WorldModelTest, PossessionHoldsWhileASeenDistanceOscillatesInsideTheDeadBan
       seen.push_back(model.possession());
     }
     // Then clearly away from it: released.
-    const RobotSighting gone{1, 0, at({ball.x() + 0.5, 0.0})};
+    const RobotSighting gone{1, 0, at({ball.x() + 0.7, 0.0})};
     model.integrate(observation(static_cast<double>(distances.size()) * kFrame, self, ball, {gone}));
     seen.push_back(model.possession());
     return seen;
@@ -325,7 +325,7 @@ TEST(WorldModelTest, PossessionHoldsWhileASeenDistanceOscillatesInsideTheDeadBan
 TEST(WorldModelTest, OwnControlHoldsThroughLocalisationNoiseInsideTheDeadBand) {
   const Eigen::Vector2d ball(1.0, 0.0);
   WorldModel model(robot(2));
-  const std::vector<double> offsets = {0.2, 0.38, 0.26, 0.43, 0.32, 0.41};
+  const std::vector<double> offsets = {0.2, 0.48, 0.26, 0.57, 0.32, 0.41};
   for (std::size_t k = 0; k < offsets.size(); ++k) {
     const Pose self{{ball.x() - offsets[k], 0.0}, 0};
     // Only the pose estimate moves; the ball is seen at the same place.
@@ -335,7 +335,7 @@ TEST(WorldModelTest, OwnControlHoldsThroughLocalisationNoiseInsideTheDeadBand) {
     EXPECT_EQ(model.possession(), Possession::Ours);
   }
   model.integrate(observation(static_cast<double>(offsets.size()) * kFrame,
-                              Pose{{ball.x() - 0.5, 0.0}, 0}, ball));
+                              Pose{{ball.x() - 0.7, 0.0}, 0}, ball));
   EXPECT_FALSE(model.self_has_ball());
   EXPECT_EQ(model.possession(), Possession::None);
 }
