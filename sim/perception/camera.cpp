@@ -14,12 +14,18 @@ namespace {
 // Where the camera puts an object at `target`, or nothing when it is outside the cone, beyond
 // range, or missed. Range and bearing come from the true pose (that is the physics of the
 // camera); the field position from the estimated pose (that is what the robot can compute).
-std::optional<Sighting> sight(const Pose& truth, const Observation& seer,
+// `facing` is the unit vector of the true heading and `cos_half_fov` the cosine of half the field
+// of view, computed once per observation: most objects are outside the narrow cone, and a dot
+// product rejects them before any trigonometry. The margin leaves the objects on the cone's edge
+// to the exact bearing test, so rounding never decides differently from it.
+std::optional<Sighting> sight(const Pose& truth, const Eigen::Vector2d& facing,
+                              double cos_half_fov, const Observation& seer,
                               const Eigen::Vector2d& target, const CameraModel& model,
                               Random& random) {
   const Eigen::Vector2d offset = target - truth.position;
   const double range = offset.norm();
   if (range > model.range) return std::nullopt;
+  if (offset.dot(facing) < range * cos_half_fov - 1e-9 * (1 + range)) return std::nullopt;
   const double bearing = wrap_angle(std::atan2(offset.y(), offset.x()) - truth.heading);
   if (std::abs(bearing) > model.field_of_view / 2) return std::nullopt;
   if (random.chance(model.miss_probability)) return std::nullopt;
@@ -105,12 +111,14 @@ void observe(const TrueWorldView& view, RobotId self, const CameraModel& model, 
   out.self_position_stddev = model.self_position_noise;
   out.self_heading_stddev = model.self_heading_noise;
 
-  out.ball = sight(truth, out, view.ball_position, model, random);
+  const Eigen::Vector2d facing = direction(truth.heading);
+  const double cos_half_fov = std::cos(model.field_of_view / 2);
+  out.ball = sight(truth, facing, cos_half_fov, out, view.ball_position, model, random);
 
   out.robots.clear();
   for (const TrueRobot& robot : view.robots) {
     if (robot.id == self || !robot.active) continue;
-    if (auto s = sight(truth, out, robot.pose.position, model, random)) {
+    if (auto s = sight(truth, facing, cos_half_fov, out, robot.pose.position, model, random)) {
       out.robots.push_back({robot.id.team, model.identifies_numbers ? robot.id.number : 0, *s});
     }
   }

@@ -1,6 +1,6 @@
 #include "sim/world/ball_filter.h"
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <algorithm>
 
 namespace huddle::sim::world {
@@ -28,22 +28,38 @@ void BallFilter::predict(double dt) {
   covariance_ = f * covariance_ * f.transpose() + noise;
 }
 
+namespace {
+
+// The inverse of a symmetric positive definite 2 x 2 matrix in closed form: S = P + R with R a
+// measurement covariance is never singular, and a general solver (LDLT) costs several times as
+// much for the same four numbers.
+Eigen::Matrix2d inverse_spd(const Eigen::Matrix2d& s) {
+  const double a = s(0, 0);
+  const double b = (s(0, 1) + s(1, 0)) / 2;
+  const double d = s(1, 1);
+  const double det = a * d - b * b;
+  Eigen::Matrix2d inverse;
+  inverse << d / det, -b / det, -b / det, a / det;
+  return inverse;
+}
+
+}  // namespace
+
 double BallFilter::distance_squared(const Eigen::Vector2d& z, const Eigen::Matrix2d& r) const {
   const Eigen::Vector2d innovation = z - position();
-  const Eigen::Matrix2d s = position_covariance() + r;
-  return innovation.dot(s.ldlt().solve(innovation));
+  const Eigen::Matrix2d s_inverse = inverse_spd(position_covariance() + r);
+  return innovation.dot(s_inverse * innovation);
 }
 
 void BallFilter::update(const Eigen::Vector2d& z, const Eigen::Matrix2d& r) {
-  Eigen::Matrix<double, 2, 4> h = Eigen::Matrix<double, 2, 4>::Zero();
-  h(0, 0) = 1;
-  h(1, 1) = 1;
-  const Eigen::Matrix2d s = position_covariance() + r;
-  // K = P Hᵀ S⁻¹, computed as a solve against the symmetric S.
-  const Eigen::Matrix<double, 4, 2> gain = s.ldlt().solve(h * covariance_).transpose();
+  const Eigen::Matrix2d s_inverse = inverse_spd(position_covariance() + r);
+  // K = P Hᵀ S⁻¹; with H picking the position, P Hᵀ is P's first two columns.
+  const Eigen::Matrix<double, 4, 2> gain = covariance_.leftCols<2>() * s_inverse;
   state_ += gain * (z - position());
   // Joseph form: stays symmetric positive definite under rounding, unlike (I - KH) P.
-  const Eigen::Matrix4d i_kh = Eigen::Matrix4d::Identity() - gain * h;
+  // (I - KH) is the identity with -K in its first two columns.
+  Eigen::Matrix4d i_kh = Eigen::Matrix4d::Identity();
+  i_kh.leftCols<2>() -= gain;
   covariance_ = i_kh * covariance_ * i_kh.transpose() + gain * r * gain.transpose();
   covariance_ = (covariance_ + covariance_.transpose()) / 2;
 }
