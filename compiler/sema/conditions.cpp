@@ -452,12 +452,19 @@ class ConditionChecker {
         clash.push_back(hole->second);
         return clash;
       }
+      // Beyond 2^53 a double no longer holds every whole number, so `v + 1 == v` and a search
+      // counted in doubles would never end: count the steps with an integer instead.
+      constexpr double kExactWholeNumbers = 9007199254740992.0;  // 2^53
       if (!t.whole || !std::isfinite(t.low.value) || !std::isfinite(t.high.value) ||
+          std::fabs(t.low.value) >= kExactWholeNumbers ||
+          std::fabs(t.high.value) >= kExactWholeNumbers ||
           t.high.value - t.low.value > kMaxHoleSearch) {
         continue;
       }
       bool every_value_excluded = true;
-      for (double v = t.low.value; v <= t.high.value && every_value_excluded; v += 1) {
+      const auto steps = static_cast<std::int64_t>(t.high.value - t.low.value);
+      for (std::int64_t step = 0; step <= steps && every_value_excluded; ++step) {
+        const double v = t.low.value + static_cast<double>(step);
         const auto hole = hole_at(v);
         if (hole == t.holes.end()) {
           every_value_excluded = false;

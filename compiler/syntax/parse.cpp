@@ -10,6 +10,7 @@
 #include "PlaybookLexer.h"
 #include "PlaybookParser.h"
 #include "antlr4-runtime.h"
+#include "compiler/syntax/scanner.h"
 
 namespace huddle::syntax {
 namespace {
@@ -188,8 +189,10 @@ bool check_tokens(antlr4::CommonTokenStream& tokens, diag::FileId file,
 
 class AstBuilder {
  public:
-  AstBuilder(diag::FileId file, diag::Diagnostics& diagnostics)
-      : file_(file), diagnostics_(diagnostics) {}
+  // `recovered`: the tree comes from error recovery, so it may hold error nodes and conjured
+  // tokens; a tree from the bail-out fast path holds neither, and the checks are skipped.
+  AstBuilder(diag::FileId file, diag::Diagnostics& diagnostics, bool recovered)
+      : file_(file), diagnostics_(diagnostics), recovered_(recovered) {}
 
   // playbook : declaration* EOF
   ast::Playbook build(PlaybookParser::PlaybookContext* ctx) {
@@ -214,8 +217,10 @@ class AstBuilder {
     return diag::join(start, range(stop));
   }
 
-  static bool usable(antlr4::tree::TerminalNode* node) {
-    return node != nullptr && dynamic_cast<antlr4::tree::ErrorNode*>(node) == nullptr &&
+  bool usable(antlr4::tree::TerminalNode* node) const {
+    if (node == nullptr) return false;
+    if (!recovered_) return true;
+    return dynamic_cast<antlr4::tree::ErrorNode*>(node) == nullptr &&
            is_real_token(node->getSymbol());
   }
 
@@ -561,6 +566,7 @@ class AstBuilder {
 
   diag::FileId file_;
   diag::Diagnostics& diagnostics_;
+  bool recovered_;
   bool depth_reported_ = false;
 };
 
@@ -628,7 +634,7 @@ ast::Playbook parse(const diag::SourceManager& sources, diag::FileId file,
                        {std::to_string(text.size()), std::to_string(kMaxFileBytes)});
     return empty;
   }
-  // ANTLR's input stream throws on invalid UTF-8; say where instead.
+  // The scanner (like ANTLR's input stream) reads only valid UTF-8; say where it is not.
   if (const std::size_t bad = find_invalid_utf8(text); bad != std::string_view::npos) {
     diagnostics.report(DiagKind::InvalidUtf8, offset_range(text, file, bad),
                        {std::to_string(bad)});
@@ -636,10 +642,8 @@ ast::Playbook parse(const diag::SourceManager& sources, diag::FileId file,
   }
 
   try {
-    antlr4::ANTLRInputStream input(text);
-    PlaybookLexer lexer(&input);
-    lexer.removeErrorListeners();  // the lexer cannot fail: UNEXPECTED_CHAR takes any character
-    antlr4::CommonTokenStream tokens(&lexer);
+    ScannedTokenSource source(text);
+    antlr4::CommonTokenStream tokens(&source);
     tokens.fill();
     SyntaxErrorCollector collector(file, diagnostics);
     if (!check_tokens(tokens, file, collector, diagnostics)) return empty;
@@ -658,7 +662,8 @@ ast::Playbook parse(const diag::SourceManager& sources, diag::FileId file,
     } catch (const antlr4::ParseCancellationException&) {
       tree = nullptr;
     }
-    if (tree == nullptr) {
+    const bool recovered = tree == nullptr;
+    if (recovered) {
       tokens.seek(0);
       parser.reset();
       parser.getInterpreter<antlr4::atn::ParserATNSimulator>()->setPredictionMode(
@@ -672,7 +677,7 @@ ast::Playbook parse(const diag::SourceManager& sources, diag::FileId file,
       }
       parser.removeErrorListeners();
     }
-    AstBuilder builder(file, diagnostics);
+    AstBuilder builder(file, diagnostics, recovered);
     return builder.build(tree);
   } catch (const std::exception& error) {
     // A failure inside the ANTLR runtime is our bug, never the user's; report it as an error at

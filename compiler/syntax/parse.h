@@ -8,7 +8,9 @@
 namespace huddle::syntax {
 
 // Limits that keep every input cheap to reject: beyond them the file gets a clear error.
-inline constexpr std::size_t kMaxFileBytes = 64u << 20;  // 64 MiB
+// 4 MiB: twice the 10 000-play benchmark playbook, far beyond any real one; parse trees of
+// pathological inputs grow to hundreds of bytes per input byte, so the cap bounds memory too.
+inline constexpr std::size_t kMaxFileBytes = 4u << 20;
 inline constexpr int kMaxNesting = 128;     // parentheses and prefix operators, nested
 inline constexpr int kMaxExprDepth = 256;   // operators in one expression's deepest path
 inline constexpr int kMaxSyntaxErrors = 100;
