@@ -36,7 +36,6 @@ std::optional<Sighting> sight(const Pose& truth, const Eigen::Vector2d& facing,
   s.bearing = wrap_angle(random.normal(bearing, model.bearing_noise));
   const double angle = seer.self.heading + s.bearing;
   const Eigen::Vector2d along = direction(angle);
-  const Eigen::Vector2d across(-along.y(), along.x());
   s.position = seer.self.position + s.range * along;
   // First-order covariance as the robot's own model gives it, from the *measured* range: the
   // localisation error shifts the point, range error acts along the line of sight, bearing and
@@ -44,10 +43,14 @@ std::optional<Sighting> sight(const Pose& truth, const Eigen::Vector2d& facing,
   const double measured_range_stddev = model.range_noise * s.range;
   const double angle_variance = model.bearing_noise * model.bearing_noise +
                                 seer.self_heading_stddev * seer.self_heading_stddev;
-  s.covariance =
-      seer.self_position_stddev * seer.self_position_stddev * Eigen::Matrix2d::Identity() +
-      measured_range_stddev * measured_range_stddev * along * along.transpose() +
-      s.range * s.range * angle_variance * across * across.transpose();
+  // Written out (across is along turned a quarter): a I + b along alongᵀ + c across acrossᵀ.
+  const double a = seer.self_position_stddev * seer.self_position_stddev;
+  const double b = measured_range_stddev * measured_range_stddev;
+  const double c = s.range * s.range * angle_variance;
+  const double xx = along.x() * along.x();
+  const double yy = along.y() * along.y();
+  const double xy = along.x() * along.y();
+  s.covariance << a + b * xx + c * yy, (b - c) * xy, (b - c) * xy, a + b * yy + c * xx;
   return s;
 }
 

@@ -13,19 +13,20 @@ BallFilter::BallFilter(double process_noise, const Eigen::Vector2d& position,
 
 void BallFilter::predict(double dt) {
   if (!(dt > 0)) return;
-  Eigen::Matrix4d f = Eigen::Matrix4d::Identity();
-  f(0, 2) = dt;
-  f(1, 3) = dt;
+  // x' = F x and P' = F P Fᵀ + Q with F = [[I, dt I], [0, I]], written out: F adds dt times the
+  // velocity rows to the position rows, Fᵀ the same for columns. The world model predicts at
+  // every decision of every robot, and two 4 x 4 products cost several times this.
+  state_.head<2>() += dt * state_.tail<2>();
+  covariance_.topRows<2>() += dt * covariance_.bottomRows<2>();
+  covariance_.leftCols<2>() += dt * covariance_.rightCols<2>();
   // Discrete white-noise-acceleration model, per axis [[dt³/3, dt²/2], [dt²/2, dt]] * q.
   const double q = process_noise_;
-  Eigen::Matrix4d noise = Eigen::Matrix4d::Zero();
   for (int axis = 0; axis < 2; ++axis) {
-    noise(axis, axis) = q * dt * dt * dt / 3;
-    noise(axis, axis + 2) = noise(axis + 2, axis) = q * dt * dt / 2;
-    noise(axis + 2, axis + 2) = q * dt;
+    covariance_(axis, axis) += q * dt * dt * dt / 3;
+    covariance_(axis, axis + 2) += q * dt * dt / 2;
+    covariance_(axis + 2, axis) += q * dt * dt / 2;
+    covariance_(axis + 2, axis + 2) += q * dt;
   }
-  state_ = f * state_;
-  covariance_ = f * covariance_ * f.transpose() + noise;
 }
 
 namespace {
