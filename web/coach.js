@@ -197,8 +197,7 @@ export class CoachPanel extends EventTarget {
       } else {
         // A playbook without errors can still be refused (another TEAM than the match's): the
         // server says why in `message`.
-        const why = result.message ? `: ${result.message}` : '';
-        status.textContent = `refused (${counts})${why}; the running playbook stays`;
+        status.textContent = `refused (${counts}): ${result.message || 'the running playbook stays'}`;
         status.dataset.ok = 'false';
       }
     } catch (err) {
