@@ -97,7 +97,7 @@ export class CoachPanel extends EventTarget {
     // The answer to `auth` is a new `hello` (or an `error`), matched in onMessage; a late or
     // absent ack is of no interest, so the promise's outcome is ignored here.
     const sent = this.conn.send({ type: 'auth', token });
-    this.authId = this.conn.nextId - 1;
+    this.authId = this.conn.lastSentId;
     sent.catch(() => {});
     if (!quiet) this.log('signing in…', null);
   }
@@ -178,7 +178,7 @@ export class CoachPanel extends EventTarget {
   async upload() {
     const status = this.$('editor-status');
     const cmd = { type: 'upload_playbook', source: this.editor.text };
-    if (new TextEncoder().encode(JSON.stringify({ ...cmd, id: this.conn.nextId })).length > FRAME_LIMIT) {
+    if (new TextEncoder().encode(JSON.stringify({ ...cmd, id: Number.MAX_SAFE_INTEGER })).length > FRAME_LIMIT) {
       status.textContent = 'the playbook is too large to upload (the limit is 64 KiB)';
       status.dataset.ok = 'false';
       return;

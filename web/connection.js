@@ -116,6 +116,7 @@ export class Connection extends EventTarget {
       return Promise.reject(err);
     }
     const id = this.nextId++;
+    this.lastSentId = id;
     const msg = { ...command, id };
     return new Promise((resolve, reject) => {
       const timer = setTimeout(() => {

@@ -36,8 +36,7 @@ export class Stats {
   }
 
   add(frame) {
-    const prev = this.prev;
-    if (prev && frame.time < prev.time) this.reset(); // a new match
+    if (this.prev && frame.time < this.prev.time) this.reset(); // a new match
     if (this.firstTime === null) this.firstTime = frame.time;
     const p = this.prev;
     if (p) {
