@@ -2,14 +2,17 @@
 //   cmake --preset release && cmake --build --preset release --target match_bench
 //   build/release/bench/match_bench [--repeat N] [--seed N] [--half-seconds S]
 // A full 2 x 10 minute legged match, headless: the default match of `huddle run`
-// (cmpack_legged.play against clockwork_orange_2001.play), every one of the 8 agents perceiving,
-// believing, coordinating and acting at every 10 ms tick, both radios, the referee, and the log
+// (cmpack_legged.play against clockwork_orange_2001.play), physics at every 10 ms tick and every
+// one of the 8 agents perceiving, believing, coordinating and acting at each 30 Hz camera frame
+// (sim/match/match.h), both radios, the referee, and the log
 // formatted line by line into a sink that counts its bytes (a file or a socket would add their
 // own I/O). Then, in the same run, raw Box2D stepping the same bodies for the same number of
 // physics steps as the match took (sim/physics/raw_box2d_bench.h: a bare b2World, so this file
 // needs no Box2D), and PhysicsWorld stepping them likewise. Each figure is the best of --repeat
 // runs (default 3): the floor of what the machine does, not its noise.
-// Target: the match within 1.5x of the raw physics.
+// Target: the match within 1.5x of the raw physics. For figures that a loaded machine does not
+// blur, count instructions on a shorter match instead:
+//   valgrind --tool=callgrind match_bench --repeat=1 --half-seconds=60
 #include <algorithm>
 #include <charconv>
 #include <chrono>
