@@ -12,3 +12,10 @@ add_executable(match_bench match_bench.cpp)
 target_link_libraries(match_bench PRIVATE huddle_match huddle_compiler huddle_physics
                       huddle_warnings)
 target_compile_definitions(match_bench PRIVATE HUDDLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# How many viewers `huddle serve` holds at 30 Hz: frames/s, frame delay, memory, tick rate.
+if(TARGET huddle_server)
+  add_executable(load_bench load_bench.cpp)
+  target_link_libraries(load_bench PRIVATE huddle_server huddle_warnings)
+  target_compile_definitions(load_bench PRIVATE HUDDLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

@@ -10,7 +10,7 @@
 namespace huddle::cli {
 
 std::span<const Command> commands() {
-  static const std::array<Command, 3> kCommands = {{
+  static const std::array<Command, 4> kCommands = {{
       {"check", "check playbooks and report their diagnostics",
        "usage: huddle check [--format=text|json] FILE...\n"
        "\n"
@@ -57,6 +57,38 @@ std::span<const Command> commands() {
        "Exit status: 0 after a match, 1 when a playbook has errors (its diagnostics are\n"
        "printed), 2 on a usage or I/O error.\n",
        run_run},
+      {"serve", "serve a live match to browsers, with coach controls",
+       "usage: huddle serve [--home FILE] [--away FILE] [--port N] [--bind ADDR] [--speed X]\n"
+       "                    [--seed N] [--profile legged|midsize] [--latency S] [--jitter S]\n"
+       "                    [--loss F] [--rate HZ] [--half-seconds S] [--log-dir DIR]\n"
+       "                    [--web-root DIR] [--home-token T] [--away-token T]\n"
+       "\n"
+       "Compiles both playbooks, plays one match between them in real time and serves it: the\n"
+       "viewer's files, a JSON API and a WebSocket that streams state and events\n"
+       "(docs/protocol.md). Each team's coach token is printed at start-up; a coach connects\n"
+       "with it to call the team's timeout and, at halftime or during a timeout, force a play,\n"
+       "change weights or upload a new playbook. After full time the final state stays on.\n"
+       "SIGINT or SIGTERM stops the server, with the match log complete.\n"
+       "\n"
+       "  --home FILE, --away FILE  the playbooks (default: plays/cmpack_legged.play against\n"
+       "                            plays/clockwork_orange_2001.play); both the same TEAM\n"
+       "  --port N                  the TCP port (default 8080; 0: any free port)\n"
+       "  --bind ADDR               the address to listen on (default 127.0.0.1)\n"
+       "  --speed X                 match seconds per second of wall time (default 1)\n"
+       "  --seed N                  the match seed (default 1)\n"
+       "  --profile NAME            legged (default) or midsize\n"
+       "  --latency S, --jitter S   both radios' one-way delay and its jitter\n"
+       "  --loss F                  fraction of radio messages lost, 0 to 1\n"
+       "  --rate HZ                 state frames per second to viewers, 1 to 60 (default 20)\n"
+       "  --half-seconds S          seconds of play per half (default: the profile's 600)\n"
+       "  --log-dir DIR             where match logs go (default ./logs)\n"
+       "  --web-root DIR            the viewer's files (default: $HUDDLE_WEB_ROOT, else the\n"
+       "                            source tree's web/)\n"
+       "  --home-token T, --away-token T  the coaches' secret tokens (default: random)\n"
+       "\n"
+       "Exit status: 0 after a clean stop, 1 when a playbook has errors (its diagnostics are\n"
+       "printed), 2 on a usage error or when the server cannot start.\n",
+       run_serve},
   }};
   return kCommands;
 }

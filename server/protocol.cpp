@@ -1,0 +1,397 @@
+#include "server/protocol.h"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "compiler/ir/names.h"
+#include "sim/behavior/behavior.h"
+
+namespace huddle::server::protocol {
+
+namespace {
+
+using nlohmann::json;
+
+// Positions to 0.1 mm, angles to 0.1 mrad, times to 1 ms: short frames, and more than any viewer
+// can show.
+double round_to(double value, double unit) {
+  if (!std::isfinite(value)) return 0;
+  return std::round(value / unit) * unit;
+}
+double metres(double v) { return round_to(v, 1e-4); }
+double seconds(double v) { return round_to(v, 1e-3); }
+
+// A whole number prints as one ("id": 7, not 7.0).
+json number_json(double value) {
+  if (std::floor(value) == value && std::fabs(value) < 9.0e15) {
+    return json(static_cast<std::int64_t>(value));
+  }
+  return json(value);
+}
+
+json value_json(const sim::match::LogValue& value) {
+  return std::visit(
+      [](const auto& v) -> json {
+        using T = std::decay_t<decltype(v)>;
+        if constexpr (std::is_same_v<T, std::monostate>) {
+          return nullptr;
+        } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+          json list = json::array();
+          for (double d : v) list.push_back(d);
+          return list;
+        } else {
+          return v;
+        }
+      },
+      value);
+}
+
+const char* json_type(const json& value) {
+  switch (value.type()) {
+    case json::value_t::null: return "null";
+    case json::value_t::boolean: return "a boolean";
+    case json::value_t::string: return "a string";
+    case json::value_t::array: return "an array";
+    case json::value_t::object: return "an object";
+    case json::value_t::discarded: return "nothing";
+    default: return "a number";
+  }
+}
+
+Error bad_field(std::string message) { return {"bad_field", std::move(message)}; }
+
+// The string field `key` of `object`, or an error naming it.
+std::optional<std::string> string_field(const json& object, const char* key,
+                                        std::string_view command, Error& error) {
+  const auto it = object.find(key);
+  if (it == object.end()) {
+    error = bad_field("`" + std::string(command) + "` needs the field `" + key + "` (a string)");
+    return std::nullopt;
+  }
+  if (!it->is_string()) {
+    error = bad_field("the field `" + std::string(key) + "` must be a string, not " +
+                      json_type(*it));
+    return std::nullopt;
+  }
+  return it->get<std::string>();
+}
+
+}  // namespace
+
+std::string_view command_name(const CommandBody& body) {
+  struct Names {
+    std::string_view operator()(const Auth&) const { return "auth"; }
+    std::string_view operator()(const Timeout&) const { return "timeout"; }
+    std::string_view operator()(const ForcePlay&) const { return "force_play"; }
+    std::string_view operator()(const SetWeights&) const { return "set_weights"; }
+    std::string_view operator()(const UploadPlaybook&) const { return "upload_playbook"; }
+    std::string_view operator()(const Resume&) const { return "resume"; }
+  };
+  return std::visit(Names{}, body);
+}
+
+ParseResult parse_command(std::string_view text) {
+  ParseResult result;
+  json message = json::parse(text.begin(), text.end(), nullptr, false);
+  if (message.is_discarded()) {
+    result.error = {"bad_json", "the frame is not JSON"};
+    return result;
+  }
+  if (!message.is_object()) {
+    result.error = {"bad_json", std::string("the frame must be a JSON object, not ") +
+                                    json_type(message)};
+    return result;
+  }
+  if (const auto id = message.find("id"); id != message.end()) {
+    if (!id->is_number()) {
+      result.error = bad_field(std::string("the field `id` must be a number, not ") +
+                               json_type(*id));
+      return result;
+    }
+    const double value = id->get<double>();
+    if (!std::isfinite(value)) {
+      result.error = bad_field("the field `id` must be a finite number");
+      return result;
+    }
+    result.id = value;
+  }
+  const auto type = message.find("type");
+  if (type == message.end()) {
+    result.error = {"unknown_type", "the message has no `type`"};
+    return result;
+  }
+  if (!type->is_string()) {
+    result.error = {"unknown_type",
+                    std::string("`type` must be a string, not ") + json_type(*type)};
+    return result;
+  }
+  const std::string name = type->get<std::string>();
+  Error& error = result.error;
+  Command command;
+  command.id = result.id;
+  if (name == "auth") {
+    auto token = string_field(message, "token", name, error);
+    if (!token) return result;
+    command.body = Auth{std::move(*token)};
+  } else if (name == "timeout") {
+    command.body = Timeout{};
+  } else if (name == "resume") {
+    command.body = Resume{};
+  } else if (name == "force_play") {
+    auto play = string_field(message, "play", name, error);
+    if (!play) return result;
+    command.body = ForcePlay{std::move(*play)};
+  } else if (name == "upload_playbook") {
+    auto source = string_field(message, "source", name, error);
+    if (!source) return result;
+    command.body = UploadPlaybook{std::move(*source)};
+  } else if (name == "set_weights") {
+    const auto weights = message.find("weights");
+    if (weights == message.end()) {
+      error = bad_field("`set_weights` needs the field `weights` (an object: play name -> number)");
+      return result;
+    }
+    if (!weights->is_object()) {
+      error = bad_field(std::string("the field `weights` must be an object (play name -> "
+                                    "number), not ") + json_type(*weights));
+      return result;
+    }
+    SetWeights body;
+    for (const auto& [play, weight] : weights->items()) {
+      if (!weight.is_number() || !std::isfinite(weight.get<double>())) {
+        error = bad_field("the weight of `" + play + "` in `weights` must be a finite number, not " +
+                          json_type(weight));
+        return result;
+      }
+      body.weights.emplace_back(play, weight.get<double>());
+    }
+    command.body = std::move(body);
+  } else {
+    error = {"unknown_type", "unknown command `" + name + "`"};
+    return result;
+  }
+  result.command = std::move(command);
+  return result;
+}
+
+std::string phase_name(sim::referee::GamePhase phase) {
+  return std::string(sim::referee::to_string(phase));
+}
+
+std::string match_info_json(const sim::match::Match& match, double state_rate) {
+  const sim::physics::Profile& profile = match.profile();
+  const sim::match::MatchConfig& config = match.config();
+  json info;
+  info["profile"] = profile.name;
+  info["seed"] = config.seed;
+  info["field"] = {{"length", profile.field.length},
+                   {"width", profile.field.width},
+                   {"goal_width", profile.field.goal_width}};
+  info["half_seconds"] = profile.half_seconds;
+  info["team_size"] = profile.team_size;
+  info["step_seconds"] = profile.step_seconds;
+  info["state_rate"] = state_rate;
+  json teams = json::array();
+  for (int team = 0; team < 2; ++team) {
+    const ir::Playbook& playbook = match.playbook(team);
+    const auto& setup = config.teams[static_cast<std::size_t>(team)];
+    json t;
+    t["team"] = team;
+    t["name"] = team == 0 ? "home" : "away";
+    t["playbook"] = playbook.source;
+    t["scheme"] = std::string(ir::name(setup.scheme ? *setup.scheme : playbook.scheme));
+    json plays = json::array();
+    json weights = json::array();
+    for (const ir::Play& play : playbook.plays) {
+      plays.push_back(play.name);
+      weights.push_back(play.weight);
+    }
+    json roles = json::array();
+    for (const ir::Role& role : playbook.roles) roles.push_back(role.name);
+    t["plays"] = std::move(plays);
+    t["roles"] = std::move(roles);
+    t["weights"] = std::move(weights);
+    t["default_play"] = playbook.plays.empty()
+                            ? json(nullptr)
+                            : json(playbook.plays[static_cast<std::size_t>(
+                                  playbook.default_play)].name);
+    teams.push_back(std::move(t));
+  }
+  info["teams"] = std::move(teams);
+  return info.dump();
+}
+
+std::vector<std::string> allowed_commands(const Role& role,
+                                          const sim::match::CoachPermissions* permissions) {
+  std::vector<std::string> allowed = {"auth"};
+  if (!role.coach() || permissions == nullptr) return allowed;
+  if (permissions->timeout) allowed.emplace_back("timeout");
+  if (permissions->resume) allowed.emplace_back("resume");
+  if (permissions->change_strategy) {
+    allowed.emplace_back("force_play");
+    allowed.emplace_back("set_weights");
+    allowed.emplace_back("upload_playbook");
+  }
+  return allowed;
+}
+
+std::string hello(const Role& role, double state_rate, std::string_view match_info,
+                  std::span<const std::string> allowed) {
+  json message;
+  message["type"] = "hello";
+  message["protocol"] = kVersion;
+  message["role"] = role.coach() ? "coach" : "spectator";
+  message["team"] = role.coach() ? json(role.team) : json(nullptr);
+  message["state_rate"] = number_json(state_rate);
+  message["match"] = json::parse(match_info);
+  message["allowed"] = json(std::vector<std::string>(allowed.begin(), allowed.end()));
+  return message.dump();
+}
+
+std::string allowed(std::span<const std::string> allowed, std::string_view phase) {
+  json message;
+  message["type"] = "allowed";
+  message["allowed"] = json(std::vector<std::string>(allowed.begin(), allowed.end()));
+  message["phase"] = phase;
+  return message.dump();
+}
+
+std::string state(std::int64_t seq, const sim::match::MatchSnapshot& s,
+                  const std::array<TeamExtra, 2>& extra, double sent_at) {
+  json message;
+  message["type"] = "state";
+  message["seq"] = seq;
+  message["time"] = seconds(s.time);
+  message["sent_at"] = round_to(sent_at, 1e-6);
+  message["phase"] = phase_name(s.game.phase);
+  message["half"] = s.game.half;
+  message["half_time_left"] = seconds(s.game.half_time_left);
+  message["game_time_left"] = seconds(s.game.game_time_left);
+  message["pause_time_left"] = seconds(s.game.pause_time_left);
+  message["score"] = {s.game.score[0], s.game.score[1]};
+  message["ball"] = {{"x", metres(s.ball.position.x())}, {"y", metres(s.ball.position.y())}};
+  json robots = json::array();
+  for (const sim::match::RobotSnapshot& r : s.robots) {
+    json robot;
+    robot["team"] = r.id.team;
+    robot["number"] = r.id.number;
+    robot["x"] = metres(r.pose.position.x());
+    robot["y"] = metres(r.pose.position.y());
+    robot["heading"] = round_to(r.pose.heading, 1e-4);
+    robot["active"] = r.active;
+    robot["penalised"] = r.penalised;
+    robot["crashed"] = r.crashed;
+    robot["role"] = r.role.empty() ? json(nullptr) : json(r.role);
+    robot["play"] = r.play.empty() ? json(nullptr) : json(r.play);
+    robot["action"] = std::string(sim::behavior::name(r.status.action));
+    robot["fallback"] = r.status.fallback;
+    robot["leader"] = r.status.leader == r.id.number;
+    robot["believed"] = {{"x", metres(r.status.pose.position.x())},
+                         {"y", metres(r.status.pose.position.y())}};
+    robot["believed_ball"] =
+        r.status.ball_known
+            ? json{{"x", metres(r.status.ball.x())}, {"y", metres(r.status.ball.y())}}
+            : json(nullptr);
+    robots.push_back(std::move(robot));
+  }
+  message["robots"] = std::move(robots);
+  json teams = json::array();
+  for (int team = 0; team < 2; ++team) {
+    const auto t = static_cast<std::size_t>(team);
+    const int leader = s.leader[t];
+    std::string play;
+    json fallback = json::array();
+    for (const sim::match::RobotSnapshot& r : s.robots) {
+      if (r.id.team != team) continue;
+      if (r.active && r.status.fallback) fallback.push_back(r.id.number);
+      if (r.id.number == leader) play = r.play;
+    }
+    if (play.empty()) {  // nobody leads: the play of the first robot on the field
+      for (const sim::match::RobotSnapshot& r : s.robots) {
+        if (r.id.team == team && r.active && !r.play.empty()) {
+          play = r.play;
+          break;
+        }
+      }
+    }
+    const sim::net::TeamNetworkStats& net = s.network[t];
+    json entry;
+    entry["team"] = team;
+    entry["playbook"] = s.playbook[t];
+    entry["play"] = play.empty() ? json(nullptr) : json(play);
+    entry["leader"] = leader >= 1 ? json(leader) : json(nullptr);
+    entry["fallback"] = std::move(fallback);
+    entry["timeout_used"] = s.game.timeout_used[t];
+    entry["network"] = {{"delivered", net.delivered},
+                        {"lost", net.lost + net.blacked_out + net.overflowed},
+                        {"mean_latency", round_to(net.mean_latency(), 1e-4)},
+                        {"since_last_delivery", seconds(extra[t].since_last_delivery)}};
+    teams.push_back(std::move(entry));
+  }
+  message["teams"] = std::move(teams);
+  return message.dump();
+}
+
+std::string event(const sim::match::LogEvent& e) {
+  json message;
+  message["type"] = "event";
+  message["time"] = seconds(e.time);
+  message["kind"] = e.kind;
+  for (const sim::match::LogField& field : e.fields) {
+    if (field.key == "type" || field.key == "time" || field.key == "kind") continue;
+    message[field.key] = value_json(field.value);
+  }
+  return message.dump();
+}
+
+std::string ack(std::optional<double> id, std::string_view command) {
+  json message;
+  message["type"] = "ack";
+  message["id"] = id ? number_json(*id) : json(nullptr);
+  message["command"] = command;
+  return message.dump();
+}
+
+std::string error(std::optional<double> id, const Error& e) {
+  json message;
+  message["type"] = "error";
+  message["id"] = id ? number_json(*id) : json(nullptr);
+  message["code"] = e.code;
+  message["message"] = e.message;
+  return message.dump();
+}
+
+std::string upload_result(std::optional<double> id, bool ok, std::string_view diagnostics_json,
+                          std::string_view message_text) {
+  json message;
+  message["type"] = "upload_result";
+  message["id"] = id ? number_json(*id) : json(nullptr);
+  message["ok"] = ok;
+  message["diagnostics"] = json::parse(diagnostics_json, nullptr, false);
+  if (!message_text.empty()) message["message"] = message_text;
+  return message.dump();
+}
+
+std::string http_error(std::string_view text) {
+  json message;
+  message["error"] = text;
+  return message.dump();
+}
+
+std::string playbook_json(int team, std::string_view source, std::string_view path) {
+  json message;
+  message["team"] = team;
+  message["source"] = source;
+  message["path"] = path;
+  return message.dump();
+}
+
+std::string logs_json(std::span<const LogFile> logs) {
+  json list = json::array();
+  for (const LogFile& log : logs) list.push_back({{"name", log.name}, {"bytes", log.bytes}});
+  json message;
+  message["logs"] = std::move(list);
+  return message.dump();
+}
+
+}  // namespace huddle::server::protocol

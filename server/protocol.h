@@ -1,0 +1,116 @@
+// The viewer protocol (docs/protocol.md, version 1): the only JSON of the server. Commands are
+// parsed into typed structs with precise errors; every server message is serialised here, once,
+// and shared as an immutable string by every session that sends it.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "sim/match/match.h"
+
+namespace huddle::server::protocol {
+
+inline constexpr int kVersion = 1;
+// The largest frame a client may send; larger ones close the connection with 1009.
+inline constexpr std::size_t kMaxMessageBytes = 65536;
+inline constexpr std::string_view kTooBigReason = "message too big (limit 65536 bytes)";
+
+// --- client -> server -------------------------------------------------------------------------
+
+struct Auth {
+  std::string token;
+};
+struct Timeout {};
+struct ForcePlay {
+  std::string play;
+};
+struct SetWeights {
+  std::vector<std::pair<std::string, double>> weights;  // play name -> weight, as sent
+};
+struct UploadPlaybook {
+  std::string source;
+};
+struct Resume {};
+
+using CommandBody = std::variant<Auth, Timeout, ForcePlay, SetWeights, UploadPlaybook, Resume>;
+
+struct Command {
+  std::optional<double> id;  // echoed in the answer
+  CommandBody body;
+};
+
+// The name of a command as the protocol spells it ("auth", "timeout", …).
+std::string_view command_name(const CommandBody& body);
+
+// A refusal: the `error` message's code and message.
+struct Error {
+  std::string code;  // bad_json, binary_frame, unknown_type, bad_field, not_authorised, …
+  std::string message;
+};
+
+struct ParseResult {
+  std::optional<Command> command;  // set on success
+  std::optional<double> id;        // the id, when it could be read, also on failure
+  Error error;                     // when !command
+};
+
+// Parses one text frame.
+ParseResult parse_command(std::string_view text);
+
+// --- server -> client -------------------------------------------------------------------------
+
+// Who a client is: a spectator or the coach of a team.
+struct Role {
+  int team = -1;  // -1: spectator
+  bool coach() const { return team >= 0; }
+};
+
+// What the match is, for `hello` and GET /api/match: built from the Match on its thread.
+std::string match_info_json(const sim::match::Match& match, double state_rate);
+
+// The commands a client with `permissions` may send now (a spectator: only auth).
+std::vector<std::string> allowed_commands(const Role& role,
+                                          const sim::match::CoachPermissions* permissions);
+
+std::string hello(const Role& role, double state_rate, std::string_view match_info,
+                  std::span<const std::string> allowed);
+std::string allowed(std::span<const std::string> allowed, std::string_view phase);
+
+// Per team, what the state frame says beyond the snapshot.
+struct TeamExtra {
+  double since_last_delivery = 0;  // s of match time since the team's radio last delivered
+};
+
+// A state frame. `sent_at` is the server's wall clock (s since the Unix epoch) when it was
+// serialised: an added field, for measuring delivery delay.
+std::string state(std::int64_t seq, const sim::match::MatchSnapshot& snapshot,
+                  const std::array<TeamExtra, 2>& extra, double sent_at);
+std::string event(const sim::match::LogEvent& event);
+std::string ack(std::optional<double> id, std::string_view command);
+std::string error(std::optional<double> id, const Error& error);
+// `diagnostics_json` is the document of `huddle check --format=json`; `message` (optional) says
+// why a playbook without errors was still refused.
+std::string upload_result(std::optional<double> id, bool ok, std::string_view diagnostics_json,
+                          std::string_view message);
+
+// --- HTTP API ---------------------------------------------------------------------------------
+
+std::string http_error(std::string_view message);
+std::string playbook_json(int team, std::string_view source, std::string_view path);
+struct LogFile {
+  std::string name;
+  std::uint64_t bytes = 0;
+};
+std::string logs_json(std::span<const LogFile> logs);
+
+// "playing", "half_time", … (the log's names of referee::GamePhase).
+std::string phase_name(sim::referee::GamePhase phase);
+
+}  // namespace huddle::server::protocol

@@ -1,0 +1,252 @@
+#include "server/serve.h"
+
+#include <algorithm>
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/ip/address.hpp>
+#include <boost/asio/signal_set.hpp>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+#include <vector>
+
+#include "compiler/compile.h"
+#include "server/coach.h"
+#include "server/context.h"
+#include "server/hub.h"
+#include "server/listener.h"
+#include "server/log_file.h"
+#include "server/match_runner.h"
+#include "sim/match/match.h"
+
+#ifndef HUDDLE_DEFAULT_WEB_ROOT
+#error "HUDDLE_DEFAULT_WEB_ROOT must name the source tree's web/ folder (server/CMakeLists.txt)"
+#endif
+
+namespace huddle::server {
+
+namespace net = boost::asio;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Playbook {
+  std::shared_ptr<const ir::Playbook> ir;
+  std::string source;
+};
+
+Playbook load_playbook(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ServeError(2, "cannot read " + path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  diag::SourceManager sources;
+  const diag::FileId file = sources.add(path, text.str());
+  compiler::CompileOutput output = compiler::compile(sources, file);
+  if (!output.playbook) {
+    std::string diagnostics;
+    for (const diag::Diagnostic& d : output.diagnostics.all()) {
+      diagnostics += diag::render_console(d, sources);
+    }
+    throw ServeError(1, diagnostics);
+  }
+  return {std::make_shared<const ir::Playbook>(std::move(*output.playbook)), text.str()};
+}
+
+// logs/match-YYYYMMDD-HHMMSS-seedN.jsonl, made unique with a counter.
+fs::path new_log_path(const fs::path& dir, std::uint64_t seed) {
+  const std::time_t now = std::time(nullptr);
+  std::tm local{};
+  localtime_r(&now, &local);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &local);
+  const std::string base = std::string("match-") + stamp + "-seed" + std::to_string(seed);
+  fs::path path = dir / (base + ".jsonl");
+  for (int n = 2; fs::exists(path); ++n) path = dir / (base + "-" + std::to_string(n) + ".jsonl");
+  return path;
+}
+
+}  // namespace
+
+std::string resolve_web_root(const ServeOptions& options) {
+  if (!options.web_root.empty()) return options.web_root;
+  if (const char* env = std::getenv("HUDDLE_WEB_ROOT"); env != nullptr && *env != '\0') {
+    return env;
+  }
+  return HUDDLE_DEFAULT_WEB_ROOT;
+}
+
+struct Server::Impl {
+  explicit Impl(const ServeOptions& options)
+      : tokens(options.home_token, options.away_token) {
+    if (!(options.speed > 0) || !std::isfinite(options.speed)) {
+      throw ServeError(2, "the speed must be a number > 0");
+    }
+    if (!(options.rate >= 1 && options.rate <= 60)) {
+      throw ServeError(2, "the state rate must be 1..60 Hz");
+    }
+    if (options.home_token == options.away_token && !options.home_token.empty()) {
+      throw ServeError(2, "the two teams' tokens must differ");
+    }
+    Playbook home = load_playbook(options.home);
+    Playbook away = load_playbook(options.away);
+
+    std::error_code ec;
+    web_root = fs::weakly_canonical(resolve_web_root(options), ec);
+    if (ec || !fs::is_directory(web_root)) {
+      throw ServeError(2, "the web root " + resolve_web_root(options) + " is not a folder");
+    }
+    log_dir = options.log_dir;
+    fs::create_directories(log_dir, ec);
+    if (ec) throw ServeError(2, "cannot create the log folder " + options.log_dir + ": " +
+                                ec.message());
+    log = std::make_unique<LogFile>(new_log_path(log_dir, options.seed).string());
+    if (!log->ok()) throw ServeError(2, "cannot write the log " + log->path());
+
+    sim::match::MatchConfig config = sim::match::default_match_config(options.profile);
+    config.teams[0].playbook = home.ir;
+    config.teams[1].playbook = away.ir;
+    config.seed = options.seed;
+    config.half_seconds = options.half_seconds;
+    for (auto& network : config.network) {
+      if (options.latency) network.latency = *options.latency;
+      if (options.jitter) network.jitter = *options.jitter;
+      if (options.loss) network.loss = *options.loss;
+    }
+    if (const auto problems = sim::match::match_config_problems(config); !problems.empty()) {
+      std::string message = "the match cannot be played:";
+      for (const std::string& p : problems) message += "\n  " + p;
+      throw ServeError(2, message);
+    }
+    std::unique_ptr<sim::match::Match> match;
+    try {
+      match = std::make_unique<sim::match::Match>(std::move(config), log.get());
+    } catch (const std::exception& e) {
+      throw ServeError(2, std::string("the match cannot be played: ") + e.what());
+    }
+    hub.set_playbook(0, std::move(home.source), home.ir->source);
+    hub.set_playbook(1, std::move(away.source), away.ir->source);
+    RunnerOptions runner_options;
+    runner_options.speed = options.speed;
+    runner_options.rate = options.rate;
+    runner_options.flush = [this] { log->flush(); };
+    runner = std::make_unique<MatchRunner>(std::move(match), hub, std::move(runner_options));
+    context = std::make_unique<Context>(Context{hub, *runner, tokens, web_root, log_dir});
+
+    boost::system::error_code address_ec;
+    const auto address = net::ip::make_address(options.bind, address_ec);
+    if (address_ec) throw ServeError(2, "`" + options.bind + "` is not an IP address");
+    try {
+      listener = std::make_shared<Listener>(io, net::ip::tcp::endpoint(address, options.port),
+                                            *context);
+    } catch (const boost::system::system_error& e) {
+      throw ServeError(2, "cannot listen on " + options.bind + ":" +
+                              std::to_string(options.port) + ": " + e.code().message());
+    }
+    threads = options.io_threads > 0
+                  ? options.io_threads
+                  : std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 4);
+  }
+
+  Hub hub;
+  CoachTokens tokens;
+  fs::path web_root;
+  fs::path log_dir;
+  std::unique_ptr<LogFile> log;
+  std::unique_ptr<MatchRunner> runner;
+  std::unique_ptr<Context> context;
+  net::io_context io;
+  std::shared_ptr<Listener> listener;
+  int threads = 1;
+  std::vector<std::thread> pool;
+  bool started = false;
+  bool stopped = false;
+};
+
+Server::Server(const ServeOptions& options) : impl_(std::make_unique<Impl>(options)) {}
+
+Server::~Server() { stop(); }
+
+void Server::start() {
+  Impl& s = *impl_;
+  if (s.started) return;
+  s.started = true;
+  s.runner->start();
+  s.listener->run();
+  for (int i = 0; i < s.threads; ++i) s.pool.emplace_back([&s] { s.io.run(); });
+}
+
+void Server::stop() {
+  Impl& s = *impl_;
+  if (s.stopped) return;
+  s.stopped = true;
+  // The match first: its end record is written and the log closed complete whatever the
+  // sockets do next.
+  s.runner->stop();
+  s.log->flush();
+  s.log->close();
+  if (s.started) {
+    s.listener->close();
+    // A second for the close handshakes (1001), then every remaining socket is dropped, and a
+    // moment for the sessions to notice.
+    const auto wait_for_sessions = [&s](std::chrono::milliseconds limit) {
+      const auto deadline = std::chrono::steady_clock::now() + limit;
+      while (s.hub.size() > 0 && std::chrono::steady_clock::now() < deadline) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      }
+    };
+    s.hub.shut_down_all();
+    wait_for_sessions(std::chrono::milliseconds(1000));
+    s.hub.drop_all();
+    wait_for_sessions(std::chrono::milliseconds(500));
+    s.io.stop();
+    for (std::thread& t : s.pool) t.join();
+    s.pool.clear();
+  }
+}
+
+std::uint16_t Server::port() const { return impl_->listener->port(); }
+const std::string& Server::token(int team) const { return impl_->tokens.token(team); }
+const std::string& Server::log_path() const { return impl_->log->path(); }
+std::int64_t Server::ticks() const { return impl_->runner->ticks(); }
+std::int64_t Server::frames() const { return impl_->runner->frames(); }
+std::size_t Server::sessions() const { return impl_->hub.size(); }
+std::uint64_t Server::replaced_states() const { return impl_->hub.replaced_states(); }
+
+int serve(const ServeOptions& options) {
+  // Signals are caught before any thread starts, so every thread inherits the handling.
+  net::io_context signals_io;
+  net::signal_set signals(signals_io, SIGINT, SIGTERM);
+  std::unique_ptr<Server> server;
+  try {
+    server = std::make_unique<Server>(options);
+  } catch (const ServeError& e) {
+    std::fprintf(stderr, "%s%s", e.what(),
+                 std::string_view(e.what()).ends_with('\n') ? "" : "\n");
+    return e.exit_code();
+  }
+  std::printf("coach token home: %s\ncoach token away: %s\n", server->token(0).c_str(),
+              server->token(1).c_str());
+  server->start();
+  std::printf("Huddle serving http://%s:%u/\n", options.bind.c_str(),
+              static_cast<unsigned>(server->port()));
+  std::fflush(stdout);
+  int caught = 0;
+  signals.async_wait([&](const boost::system::error_code& ec, int signal) {
+    if (!ec) caught = signal;
+  });
+  signals_io.run();
+  std::printf("huddle serve: signal %d, stopping; the match log is %s\n", caught,
+              server->log_path().c_str());
+  server->stop();
+  std::fflush(stdout);
+  return 0;
+}
+
+}  // namespace huddle::server

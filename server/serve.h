@@ -1,0 +1,92 @@
+// `huddle serve`: a match between two playbooks, streamed to browsers (docs/protocol.md).
+// Beast-free, so that the cli can call it without compiling Beast.
+//
+// Threads: the match runner's thread (the Match, paced; coach commands run there), and
+// `io_threads` threads running the sockets (every session on its own strand). SIGINT/SIGTERM
+// (serve) or Server::stop() stop cleanly: the runner writes the match log's end record, the log
+// is flushed and closed, every WebSocket is closed with 1001 (going away).
+//
+// After full time the server keeps serving: the final state keeps streaming so that viewers
+// show the result, and the logs stay available; a new match needs a new `huddle serve`.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+namespace huddle::server {
+
+struct ServeOptions {
+  // Both TEAM 4 and the legged league's: the CMPack-style playbook against Clockwork Orange's
+  // 2001 plays, relative to the working directory (the repository root).
+  std::string home = "plays/cmpack_legged.play";
+  std::string away = "plays/clockwork_orange_2001.play";
+  std::uint16_t port = 8080;  // 0: any free port (Server::port() tells which)
+  std::string bind = "127.0.0.1";
+  double speed = 1.0;  // match seconds per second, > 0
+  std::uint64_t seed = 1;
+  std::string profile = "legged";
+  std::optional<double> latency;  // both radios; unset: the defaults of sim/net
+  std::optional<double> jitter;
+  std::optional<double> loss;
+  std::optional<double> half_seconds;  // unset: the profile's
+  double rate = 20;                // state frames per second, 1..60
+  std::string log_dir = "logs";    // created when missing
+  std::string web_root;            // empty: $HUDDLE_WEB_ROOT, else the source tree's web/
+  std::string home_token;          // empty: random
+  std::string away_token;
+  int io_threads = 0;  // 0: one per core, at most 4
+};
+
+// Why a server could not start: exit code 1 for a playbook with errors (the message is its
+// diagnostics, as `huddle check` prints them), 2 for anything else.
+class ServeError : public std::runtime_error {
+ public:
+  ServeError(int exit_code, const std::string& message)
+      : std::runtime_error(message), exit_code_(exit_code) {}
+  int exit_code() const { return exit_code_; }
+
+ private:
+  int exit_code_;
+};
+
+// The web root that `options` resolves to: --web-root, else $HUDDLE_WEB_ROOT, else the
+// source tree's web/ folder.
+std::string resolve_web_root(const ServeOptions& options);
+
+// One running server (tests and benchmarks run it in-process).
+class Server {
+ public:
+  // Compiles both playbooks, opens the log, builds the match and binds the port. Throws
+  // ServeError.
+  explicit Server(const ServeOptions& options);
+  ~Server();  // stop()
+  Server(const Server&) = delete;
+  Server& operator=(const Server&) = delete;
+
+  // Starts the match and the socket threads.
+  void start();
+  // Stops cleanly (see the header comment). Idempotent; callable from any thread but the
+  // server's own.
+  void stop();
+
+  std::uint16_t port() const;
+  const std::string& token(int team) const;
+  const std::string& log_path() const;
+  std::int64_t ticks() const;   // match ticks so far
+  std::int64_t frames() const;  // state frames published so far
+  std::size_t sessions() const;  // WebSocket sessions connected
+  std::uint64_t replaced_states() const;  // state frames dropped for slow viewers
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Runs a server until SIGINT or SIGTERM; prints each team's coach token and
+// `Huddle serving http://ADDR:PORT/` on stdout. Returns the exit code (0, or ServeError's).
+int serve(const ServeOptions& options);
+
+}  // namespace huddle::server

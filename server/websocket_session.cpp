@@ -1,0 +1,205 @@
+#include "server/websocket_session.h"
+
+#include <cstdio>
+
+#include "server/protocol.h"
+
+namespace huddle::server {
+
+namespace beast = boost::beast;
+namespace http = beast::http;
+namespace net = boost::asio;
+namespace websocket = beast::websocket;
+
+WebSocketSession::WebSocketSession(net::ip::tcp::socket&& socket, Context& context)
+    : ws_(std::move(socket)), context_(context) {
+  // A modest kernel buffer: a viewer that stops reading fills it within a second or two, and
+  // from then on it gets only the newest state instead of seconds of stale frames.
+  beast::error_code ignored;
+  beast::get_lowest_layer(ws_).socket().set_option(
+      net::socket_base::send_buffer_size(kSendBufferBytes), ignored);
+}
+
+WebSocketSession::~WebSocketSession() {
+  if (joined_) context_.hub.leave(this);
+}
+
+void WebSocketSession::run(http::request<http::string_body> request) {
+  ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
+  ws_.set_option(websocket::stream_base::decorator([](websocket::response_type& response) {
+    response.set(http::field::server, "huddle");
+  }));
+  ws_.auto_fragment(false);
+  // Messages are read in chunks and limited by this session (with the protocol's close reason);
+  // Beast's own limit only stops a frame far past ours.
+  ws_.read_message_max(protocol::kMaxMessageBytes * 16);
+  ws_.async_accept(request, beast::bind_front_handler(&WebSocketSession::on_accept,
+                                                      shared_from_this()));
+}
+
+void WebSocketSession::fail(beast::error_code ec, const char* what) {
+  if (ec == net::error::operation_aborted || ec == websocket::error::closed ||
+      ec == net::error::eof || ec == beast::error::timeout ||
+      ec == net::error::connection_reset || ec == net::error::broken_pipe) {
+    return;
+  }
+  std::fprintf(stderr, "huddle serve: websocket %s: %s\n", what, ec.message().c_str());
+}
+
+void WebSocketSession::on_accept(beast::error_code ec) {
+  if (ec) return fail(ec, "accept");
+  context_.hub.join(shared_from_this());
+  joined_ = true;
+  const std::vector<std::string> allowed = context_.hub.allowed(-1);
+  reply(protocol::hello({-1}, context_.runner.state_rate(), context_.hub.match_info(), allowed));
+  if (Frame state = context_.hub.latest_state()) on_send(std::move(state), FrameKind::State);
+  do_read();
+}
+
+void WebSocketSession::do_read() {
+  ws_.async_read_some(net::buffer(chunk_), beast::bind_front_handler(&WebSocketSession::on_read,
+                                                                     shared_from_this()));
+}
+
+void WebSocketSession::on_read(beast::error_code ec, std::size_t bytes) {
+  if (ec) return fail(ec, "read");
+  if (closing_) return;
+  message_.append(chunk_.data(), bytes);
+  if (message_.size() > protocol::kMaxMessageBytes) {
+    message_.clear();
+    message_.shrink_to_fit();
+    return do_close({websocket::close_code::too_big, std::string(protocol::kTooBigReason)});
+  }
+  if (ws_.is_message_done()) {
+    if (ws_.got_binary()) {
+      reply(protocol::error(std::nullopt, {"binary_frame", "only text frames are read"}));
+    } else {
+      handle(message_);
+    }
+    message_.clear();
+    if (message_.capacity() > 2 * chunk_.size()) message_.shrink_to_fit();
+  }
+  do_read();
+}
+
+void WebSocketSession::handle(const std::string& text) {
+  protocol::ParseResult parsed = protocol::parse_command(text);
+  if (!parsed.command) return reply(protocol::error(parsed.id, parsed.error));
+  protocol::Command& command = *parsed.command;
+  if (const auto* auth = std::get_if<protocol::Auth>(&command.body)) {
+    const std::optional<int> team = context_.tokens.team_of(auth->token);
+    if (!team) {
+      return reply(protocol::error(command.id, {"bad_token", "the token is no team's"}));
+    }
+    team_.store(*team, std::memory_order_relaxed);
+    const std::vector<std::string> allowed = context_.hub.allowed(*team);
+    return reply(protocol::hello({*team}, context_.runner.state_rate(),
+                                 context_.hub.match_info(), allowed));
+  }
+  const int team = team_.load(std::memory_order_relaxed);
+  if (team < 0) {
+    return reply(protocol::error(
+        command.id, {"not_authorised", "`" + std::string(protocol::command_name(command.body)) +
+                                           "` is a coach command: send `auth` with your "
+                                           "team's token first"}));
+  }
+  context_.runner.submit(team, std::move(command), weak_from_this());
+}
+
+void WebSocketSession::reply(std::string frame) {
+  on_send(std::make_shared<const std::string>(std::move(frame)), FrameKind::Message);
+}
+
+void WebSocketSession::send(Frame frame, FrameKind kind) {
+  net::post(ws_.get_executor(), [self = shared_from_this(), frame = std::move(frame), kind] {
+    self->on_send(frame, kind);
+  });
+}
+
+void WebSocketSession::on_send(Frame frame, FrameKind kind) {
+  if (closing_) return;
+  if (kind == FrameKind::State) {
+    // Replace a waiting state frame (not the one being written) by the newer one.
+    for (std::size_t i = writing_ ? 1 : 0; i < queue_.size(); ++i) {
+      if (queue_[i].kind == FrameKind::State) {
+        queue_[i].frame = std::move(frame);
+        context_.hub.count_replaced_state();
+        return;
+      }
+    }
+  } else {
+    if (queued_messages_ >= kMaxQueuedMessages) {
+      return do_close({websocket::close_code::policy_error,
+                       "too slow: more than 256 messages waiting"});
+    }
+    ++queued_messages_;
+  }
+  queue_.push_back({std::move(frame), kind});
+  if (!writing_) do_write();
+}
+
+void WebSocketSession::do_write() {
+  writing_ = true;
+  ws_.text(true);
+  ws_.async_write(net::buffer(*queue_.front().frame),
+                  beast::bind_front_handler(&WebSocketSession::on_write, shared_from_this()));
+}
+
+void WebSocketSession::on_write(beast::error_code ec, std::size_t) {
+  writing_ = false;
+  if (ec) return fail(ec, "write");
+  if (!queue_.empty()) {
+    if (queue_.front().kind == FrameKind::Message) --queued_messages_;
+    queue_.pop_front();
+  }
+  if (closing_) {
+    if (!close_sent_) do_close(pending_close_);
+    return;
+  }
+  if (!queue_.empty()) do_write();
+}
+
+void WebSocketSession::do_close(websocket::close_reason reason) {
+  if (close_sent_) return;
+  const bool was_closing = closing_;
+  closing_ = true;
+  pending_close_ = reason;
+  // Only the frame being written stays; the rest is never sent.
+  while (queue_.size() > (writing_ ? 1u : 0u)) queue_.pop_back();
+  if (writing_) {
+    // A write that never completes (a peer that stopped reading) would keep the close waiting
+    // for ever: when already closing, or too slow, drop the connection instead.
+    if (was_closing || reason.code == websocket::close_code::policy_error) {
+      beast::error_code ignored;
+      beast::get_lowest_layer(ws_).socket().shutdown(net::ip::tcp::socket::shutdown_both,
+                                                     ignored);
+      beast::get_lowest_layer(ws_).socket().close(ignored);
+    }
+    return;  // on_write closes
+  }
+  close_sent_ = true;
+  ws_.async_close(reason, beast::bind_front_handler(&WebSocketSession::on_close,
+                                                    shared_from_this()));
+}
+
+void WebSocketSession::on_close(beast::error_code ec) {
+  if (ec) fail(ec, "close");
+}
+
+void WebSocketSession::drop() {
+  net::post(ws_.get_executor(), [self = shared_from_this()] {
+    self->closing_ = true;
+    beast::error_code ignored;
+    beast::get_lowest_layer(self->ws_).socket().shutdown(net::ip::tcp::socket::shutdown_both,
+                                                         ignored);
+    beast::get_lowest_layer(self->ws_).socket().close(ignored);
+  });
+}
+
+void WebSocketSession::shut_down() {
+  net::post(ws_.get_executor(), [self = shared_from_this()] {
+    self->do_close({websocket::close_code::going_away, "the server is shutting down"});
+  });
+}
+
+}  // namespace huddle::server

@@ -1,0 +1,589 @@
+// The server as a user meets it: a real server on an ephemeral loopback port, in-process, and
+// real WebSocket and HTTP clients (Beast). Each test checks behaviour a viewer or a coach would
+// notice; timing bounds are generous (a Debug build on a shared machine).
+#include "server/serve.h"
+
+#include <gtest/gtest.h>
+#include <boost/asio/connect.hpp>
+#include <boost/asio/ip/tcp.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/http.hpp>
+#include <boost/beast/websocket.hpp>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+#include "sim/match/match_log.h"
+
+namespace huddle::server {
+namespace {
+
+namespace beast = boost::beast;
+namespace http = beast::http;
+namespace net = boost::asio;
+namespace websocket = beast::websocket;
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+using Clock = std::chrono::steady_clock;
+
+constexpr const char* kHomeToken = "home-secret-0123456789";
+constexpr const char* kAwayToken = "away-secret-9876543210";
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// A folder of its own per test: a small web root (with a secret file beside it, outside the
+// root) and the log folder.
+fs::path test_folder() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  fs::path dir = fs::path(HUDDLE_BINARY_DIR) / "server-test" / info->name();
+  fs::remove_all(dir);
+  fs::create_directories(dir / "web" / "js");
+  std::ofstream(dir / "web" / "index.html") << "<!doctype html><title>Huddle</title>\n";
+  std::ofstream(dir / "web" / "js" / "app.js") << "console.log('huddle');\n";
+  std::ofstream(dir / "secret.txt") << "outside the web root\n";
+  return dir;
+}
+
+ServeOptions test_options(const fs::path& dir) {
+  ServeOptions o;
+  o.home = std::string(HUDDLE_SOURCE_DIR) + "/plays/cmpack_legged.play";
+  o.away = std::string(HUDDLE_SOURCE_DIR) + "/plays/clockwork_orange_2001.play";
+  o.port = 0;
+  o.bind = "127.0.0.1";
+  o.log_dir = (dir / "logs").string();
+  o.web_root = (dir / "web").string();
+  o.home_token = kHomeToken;
+  o.away_token = kAwayToken;
+  o.io_threads = 2;
+  return o;
+}
+
+// A WebSocket client whose reads time out (an async read run for at most 10 s), so a missing
+// message fails the test instead of hanging it.
+class Client {
+ public:
+  explicit Client(std::uint16_t port, int receive_buffer = 0) : ws_(io_) {
+    net::ip::tcp::socket& socket = ws_.next_layer();
+    socket.open(net::ip::tcp::v4());
+    if (receive_buffer > 0) {
+      socket.set_option(net::socket_base::receive_buffer_size(receive_buffer));
+    }
+    socket.connect({net::ip::make_address("127.0.0.1"), port});
+    ws_.handshake("127.0.0.1:" + std::to_string(port), "/ws");
+  }
+
+  json next() {
+    beast::flat_buffer buffer;
+    const beast::error_code ec = read(buffer);
+    if (ec) throw std::runtime_error("read: " + ec.message());
+    last_text_ = beast::buffers_to_string(buffer.data());
+    return json::parse(last_text_);
+  }
+  // Reads until the server closes the connection; the error of the last read.
+  beast::error_code read_until_closed() {
+    for (;;) {
+      beast::flat_buffer buffer;
+      if (const beast::error_code ec = read(buffer)) return ec;
+    }
+  }
+  // Reads until a message satisfies `match` (skipping state frames, events…).
+  json next_where(const std::function<bool(const json&)>& match,
+                  std::chrono::seconds limit = std::chrono::seconds(10)) {
+    const auto end = Clock::now() + limit;
+    while (Clock::now() < end) {
+      json message = next();
+      if (match(message)) return message;
+    }
+    ADD_FAILURE() << "no matching message within " << limit.count() << " s";
+    return json{{"type", "none"}, {"code", "none"}, {"message", ""}};
+  }
+  json next_of(const std::string& type) {
+    return next_where([&](const json& m) { return m["type"] == type; });
+  }
+  // The answer to a command: the next ack, error or upload_result.
+  json answer() {
+    return next_where([](const json& m) {
+      return m["type"] == "ack" || m["type"] == "error" || m["type"] == "upload_result";
+    });
+  }
+  void send(const json& message) { send_text(message.dump()); }
+  void send_text(const std::string& text) {
+    ws_.text(true);
+    ws_.write(net::buffer(text));
+  }
+  void send_binary(const std::string& bytes) {
+    ws_.binary(true);
+    ws_.write(net::buffer(bytes));
+  }
+  json command(const json& message) {
+    send(message);
+    return answer();
+  }
+  void auth(const std::string& token) {
+    send({{"type", "auth"}, {"token", token}});
+    const json hello = next_where([](const json& m) {
+      return (m["type"] == "hello" && m["role"] == "coach") || m["type"] == "error";
+    });
+    ASSERT_EQ(hello["type"], "hello") << hello.dump();
+  }
+  // State frames received in `window`.
+  int count_states(std::chrono::milliseconds window) {
+    const auto end = Clock::now() + window;
+    int states = 0;
+    while (Clock::now() < end) {
+      if (next()["type"] == "state") ++states;
+    }
+    return states;
+  }
+  // Reads state frames until one satisfies `match`.
+  json state_where(const std::function<bool(const json&)>& match) {
+    return next_where([&](const json& m) { return m["type"] == "state" && match(m); },
+                      std::chrono::seconds(20));
+  }
+  const std::string& last_text() const { return last_text_; }
+  websocket::close_reason reason() const { return ws_.reason(); }
+  websocket::stream<net::ip::tcp::socket>& stream() { return ws_; }
+
+ private:
+  beast::error_code read(beast::flat_buffer& buffer) {
+    beast::error_code result;
+    bool done = false;
+    ws_.async_read(buffer, [&](beast::error_code ec, std::size_t) {
+      result = ec;
+      done = true;
+    });
+    io_.restart();
+    io_.run_for(std::chrono::seconds(10));
+    if (!done) {
+      beast::error_code ignored;
+      ws_.next_layer().cancel(ignored);
+      io_.restart();
+      io_.run();
+      throw std::runtime_error("no message within 10 s");
+    }
+    return result;
+  }
+
+  net::io_context io_;
+  websocket::stream<net::ip::tcp::socket> ws_;
+  std::string last_text_;
+};
+
+struct HttpAnswer {
+  unsigned status = 0;
+  std::string content_type;
+  std::string body;
+};
+
+HttpAnswer http_request(std::uint16_t port, http::verb method, const std::string& target) {
+  net::io_context io;
+  beast::tcp_stream stream(io);
+  stream.connect({net::ip::make_address("127.0.0.1"), port});
+  http::request<http::string_body> request{method, target, 11};
+  request.set(http::field::host, "127.0.0.1");
+  request.prepare_payload();
+  http::write(stream, request);
+  beast::flat_buffer buffer;
+  http::response<http::string_body> response;
+  http::read(stream, buffer, response);
+  beast::error_code ignored;
+  stream.socket().shutdown(net::ip::tcp::socket::shutdown_both, ignored);
+  return {response.result_int(), std::string(response[http::field::content_type]),
+          response.body()};
+}
+
+HttpAnswer http_get(std::uint16_t port, const std::string& target) {
+  return http_request(port, http::verb::get, target);
+}
+
+class ServerTest : public ::testing::Test {
+ protected:
+  void SetUp() override { dir_ = test_folder(); }
+  void start(const std::function<void(ServeOptions&)>& adjust = {}) {
+    ServeOptions options = test_options(dir_);
+    if (adjust) adjust(options);
+    server_ = std::make_unique<Server>(options);
+    server_->start();
+  }
+  std::uint16_t port() const { return server_->port(); }
+
+  // A coach of `team` that has called its timeout (after the answer, in the timeout).
+  std::unique_ptr<Client> coach_in_timeout(int team) {
+    auto coach = std::make_unique<Client>(port());
+    coach->auth(team == 0 ? kHomeToken : kAwayToken);
+    const json ack = coach->command({{"type", "timeout"}, {"id", 1}});
+    EXPECT_EQ(ack["type"], "ack") << ack.dump();
+    return coach;
+  }
+
+  fs::path dir_;
+  std::unique_ptr<Server> server_;
+};
+
+std::string playbook_text(const char* name) {
+  return read_text(fs::path(HUDDLE_SOURCE_DIR) / "plays" / name);
+}
+
+TEST_F(ServerTest, HelloNamesTheRoleTheMatchAndWhatASpectatorMayDo) {
+  start();
+  Client viewer(port());
+  const json hello = viewer.next();
+  EXPECT_EQ(hello["type"], "hello");
+  EXPECT_EQ(hello["protocol"], 1);
+  EXPECT_EQ(hello["role"], "spectator");
+  EXPECT_TRUE(hello["team"].is_null());
+  EXPECT_EQ(hello["allowed"], json::array({"auth"}));
+  EXPECT_EQ(hello["state_rate"], 20);
+  const json& match = hello["match"];
+  EXPECT_EQ(match["profile"], "legged");
+  EXPECT_EQ(match["team_size"], 4);
+  EXPECT_EQ(match["field"]["length"], 6.0);
+  ASSERT_EQ(match["teams"].size(), 2u);
+  EXPECT_EQ(match["teams"][0]["playbook"], "cmpack_legged.play");
+  EXPECT_EQ(match["teams"][1]["playbook"], "clockwork_orange_2001.play");
+  EXPECT_EQ(match["teams"][0]["plays"][0], "Balanced");
+  EXPECT_EQ(match["teams"][0]["weights"].size(), match["teams"][0]["plays"].size());
+  EXPECT_EQ(viewer.last_text().find(kHomeToken), std::string::npos);
+  EXPECT_EQ(viewer.last_text().find(kAwayToken), std::string::npos);
+
+  viewer.send({{"type", "auth"}, {"token", kAwayToken}});
+  const json coach = viewer.next_of("hello");  // the first was read above: this is auth's
+  EXPECT_EQ(coach["role"], "coach");
+  EXPECT_EQ(coach["team"], 1);
+  EXPECT_NE(std::find(coach["allowed"].begin(), coach["allowed"].end(), "timeout"),
+            coach["allowed"].end());
+  EXPECT_EQ(viewer.last_text().find(kAwayToken), std::string::npos);
+  EXPECT_EQ(viewer.last_text().find(kHomeToken), std::string::npos);
+}
+
+TEST_F(ServerTest, StateFramesArriveAtAboutTheConfiguredRate) {
+  start([](ServeOptions& o) { o.rate = 25; });
+  Client viewer(port());
+  viewer.next_of("state");
+  const int states = viewer.count_states(std::chrono::milliseconds(2000));
+  EXPECT_GE(states, 35);  // 50 expected
+  EXPECT_LE(states, 62);
+  const json a = viewer.next_of("state");
+  const json b = viewer.next_of("state");
+  EXPECT_EQ(b["seq"].get<int>(), a["seq"].get<int>() + 1);
+  EXPECT_EQ(a["robots"].size(), 8u);
+  EXPECT_EQ(a["teams"].size(), 2u);
+  EXPECT_TRUE(a["sent_at"].is_number());
+}
+
+TEST_F(ServerTest, AWrongTokenIsRefusedAndCoachCommandsNeedAuth) {
+  start();
+  Client viewer(port());
+  const json refused = viewer.command({{"type", "auth"}, {"token", "guess"}, {"id", 4}});
+  EXPECT_EQ(refused["code"], "bad_token");
+  EXPECT_EQ(refused["id"], 4);
+  const json unauthorised = viewer.command({{"type", "timeout"}, {"id", 5}});
+  EXPECT_EQ(unauthorised["code"], "not_authorised");
+  EXPECT_EQ(unauthorised["id"], 5);
+  // Neither was carried out: the home team still has its timeout.
+  const json state = viewer.next_of("state");
+  EXPECT_EQ(state["teams"][0]["timeout_used"], false);
+  EXPECT_EQ(state["teams"][1]["timeout_used"], false);
+}
+
+TEST_F(ServerTest, OneTeamsTokenCannotCommandTheOtherTeam) {
+  start();
+  auto home = coach_in_timeout(0);
+  Client away(port());
+  away.auth(kAwayToken);
+  // The away coach cannot end home's timeout, nor change strategy for home: its commands act on
+  // its own team only.
+  const json resume = away.command({{"type", "resume"}, {"id", 2}});
+  EXPECT_EQ(resume["code"], "not_allowed");
+  EXPECT_NE(resume["message"].get<std::string>().find("only the team that called the timeout"),
+            std::string::npos)
+      << resume.dump();
+  EXPECT_EQ(away.command({{"type", "force_play"}, {"play", "Balanced"}})["code"], "unknown_play")
+      << "Balanced is home's play; the away coach's force_play names away's plays";
+  const json state = away.next_of("state");
+  EXPECT_EQ(state["phase"], "timeout");
+  EXPECT_EQ(home->command({{"type", "resume"}, {"id", 3}})["type"], "ack");
+}
+
+TEST_F(ServerTest, ATimeoutIsAcceptedOnceAndRefusedTheSecondTime) {
+  start();
+  auto home = coach_in_timeout(0);
+  const json allowed = home->next_of("allowed");
+  EXPECT_EQ(allowed["phase"], "timeout");
+  home->state_where([](const json& s) { return s["phase"] == "timeout"; });
+  EXPECT_EQ(home->command({{"type", "resume"}})["type"], "ack");
+  const json again = home->command({{"type", "timeout"}, {"id", 9}});
+  EXPECT_EQ(again["type"], "error");
+  EXPECT_EQ(again["code"], "not_allowed");
+  EXPECT_EQ(again["id"], 9);
+  EXPECT_NE(again["message"].get<std::string>().find("already used"), std::string::npos)
+      << again.dump();
+  const json state = home->state_where([](const json& s) { return s["phase"] != "timeout"; });
+  EXPECT_EQ(state["teams"][0]["timeout_used"], true);
+}
+
+TEST_F(ServerTest, StrategyCommandsAreRefusedDuringPlayAndAcceptedInATimeout) {
+  start();
+  Client home(port());
+  home.auth(kHomeToken);
+  const std::string kWhy = "only at halftime or during a timeout";
+  for (const json& command :
+       {json{{"type", "force_play"}, {"play", "Pressure"}},
+        json{{"type", "set_weights"}, {"weights", {{"Pressure", 7}}}},
+        json{{"type", "upload_playbook"}, {"source", playbook_text("cmpack_legged.play")}}}) {
+    const json refused = home.command(command);
+    EXPECT_EQ(refused["code"], "not_allowed") << command["type"];
+    EXPECT_NE(refused["message"].get<std::string>().find(kWhy), std::string::npos)
+        << refused.dump();
+  }
+  EXPECT_EQ(home.command({{"type", "timeout"}})["type"], "ack");
+  const json allowed = home.next_of("allowed");
+  EXPECT_EQ(allowed["allowed"], json::array({"auth", "resume", "force_play", "set_weights",
+                                             "upload_playbook"}));
+  const json weights = home.command({{"type", "set_weights"}, {"weights", {{"Pressure", 7}}}});
+  EXPECT_EQ(weights["type"], "ack") << weights.dump();
+  EXPECT_EQ(home.command({{"type", "set_weights"}, {"weights", {{"Nonsense", 1}}}})["code"],
+            "unknown_play");
+  // Forced last: a later strategy change would end the forced play's hold.
+  EXPECT_EQ(home.command({{"type", "force_play"}, {"play", "Pressure"}, {"id", 11}})["type"],
+            "ack");
+  EXPECT_EQ(home.command({{"type", "force_play"}, {"play", "Nonsense"}})["code"], "unknown_play");
+  const HttpAnswer match = http_get(port(), "/api/match");
+  EXPECT_EQ(json::parse(match.body)["teams"][0]["weights"][1], 7.0);
+  // The forced play shows in the state frames once play resumes.
+  EXPECT_EQ(home.command({{"type", "resume"}})["type"], "ack");
+  const json state = home.state_where([](const json& s) { return s["phase"] == "playing"; });
+  for (const json& robot : state["robots"]) {
+    if (robot["team"] == 0 && robot["active"] == true) {
+      EXPECT_EQ(robot["play"], "Pressure") << robot.dump();
+    }
+  }
+}
+
+TEST_F(ServerTest, ABadUploadReturnsDiagnosticsAtTheLineAndTheRunningPlaybookStays) {
+  start();
+  auto home = coach_in_timeout(0);
+  std::string source = playbook_text("cmpack_legged.play");
+  const std::string line = "ROLES 4 Goalkeeper Defender Midfielder Striker";
+  const std::size_t at = source.find(line);
+  ASSERT_NE(at, std::string::npos);
+  const int line_number = 1 + static_cast<int>(std::count(source.begin(), source.begin() +
+                                                          static_cast<std::ptrdiff_t>(at), '\n'));
+  source.replace(at, line.size(), "ROLES 4 Goalie Defender Midfielder Striker");
+  const json result = home->command({{"type", "upload_playbook"}, {"source", source}, {"id", 8}});
+  ASSERT_EQ(result["type"], "upload_result") << result.dump();
+  EXPECT_EQ(result["id"], 8);
+  EXPECT_EQ(result["ok"], false);
+  const json& diagnostics = result["diagnostics"];
+  EXPECT_GE(diagnostics["errors"].get<int>(), 1);
+  bool at_line = false;
+  for (const json& d : diagnostics["diagnostics"]) {
+    if (d["level"] == "error" && !d["spans"].empty() &&
+        d["spans"][0]["line_start"] == line_number) {
+      at_line = true;
+    }
+  }
+  EXPECT_TRUE(at_line) << "no error at line " << line_number << ": " << diagnostics.dump();
+  const json running = json::parse(http_get(port(), "/api/playbooks/home").body);
+  EXPECT_EQ(running["source"], playbook_text("cmpack_legged.play"));
+  EXPECT_EQ(home->command({{"type", "resume"}})["type"], "ack");
+  const json state = home->state_where([](const json& s) { return s["phase"] == "playing"; });
+  EXPECT_EQ(state["teams"][0]["playbook"], "cmpack_legged.play");
+}
+
+TEST_F(ServerTest, AValidUploadTakesEffectOnResume) {
+  start();
+  auto home = coach_in_timeout(0);
+  // The same playbook with every play renamed: any play the home team runs later must come from
+  // the upload.
+  std::string source = playbook_text("cmpack_legged.play");
+  for (const char* play : {"Balanced", "Pressure", "StrongDefense", "ShortHanded", "AllOutAttack"}) {
+    source = std::regex_replace(source, std::regex(std::string("\\b") + play + "\\b"),
+                                std::string(play) + "Two");
+  }
+  const json result = home->command({{"type", "upload_playbook"}, {"source", source}});
+  ASSERT_EQ(result["type"], "upload_result") << result.dump();
+  EXPECT_EQ(result["ok"], true) << result.dump();
+  EXPECT_EQ(json::parse(http_get(port(), "/api/playbooks/home").body)["source"], source);
+  EXPECT_EQ(json::parse(http_get(port(), "/api/match").body)["teams"][0]["plays"][0],
+            "BalancedTwo");
+  EXPECT_EQ(home->command({{"type", "resume"}})["type"], "ack");
+  const json state = home->state_where([](const json& s) {
+    if (s["phase"] != "playing") return false;
+    for (const json& r : s["robots"]) {
+      if (r["team"] == 0 && r["active"] == true && r["play"].is_string()) return true;
+    }
+    return false;
+  });
+  for (const json& robot : state["robots"]) {
+    if (robot["team"] != 0 || !robot["play"].is_string()) continue;
+    const std::string play = robot["play"];
+    EXPECT_TRUE(play.ends_with("Two")) << play;
+  }
+}
+
+TEST_F(ServerTest, BadInputGetsAnErrorWhileTheMatchAndOtherClientsCarryOn) {
+  start();
+  Client other(port());
+  Client bad(port());
+  bad.next_of("state");
+  const auto expect_error = [&](const std::string& text, const std::string& code) {
+    bad.send_text(text);
+    const json reply = bad.answer();
+    EXPECT_EQ(reply["type"], "error") << text;
+    EXPECT_EQ(reply["code"], code) << text << " -> " << reply.dump();
+    return reply;
+  };
+  expect_error("{not json", "bad_json");
+  expect_error("[1,2,3]", "bad_json");
+  expect_error(R"({"id":1})", "unknown_type");
+  expect_error(R"({"type":"launch"})", "unknown_type");
+  const json missing = expect_error(R"({"type":"auth","id":2})", "bad_field");
+  EXPECT_EQ(missing["id"], 2);
+  EXPECT_NE(missing["message"].get<std::string>().find("`token`"), std::string::npos);
+  const json mistyped = expect_error(R"({"type":"set_weights","weights":"heavy"})", "bad_field");
+  EXPECT_NE(mistyped["message"].get<std::string>().find("`weights`"), std::string::npos);
+  bad.send_binary(std::string("\x01\x02\x03", 3));
+  EXPECT_EQ(bad.answer()["code"], "binary_frame");
+  // Still connected and served; the other client and the match never noticed.
+  const std::int64_t seq = bad.next_of("state")["seq"];
+  EXPECT_GT(bad.next_of("state")["seq"].get<std::int64_t>(), seq);
+  EXPECT_GE(other.count_states(std::chrono::milliseconds(500)), 5);
+}
+
+TEST_F(ServerTest, AnOversizedFrameClosesWith1009AndTheReason) {
+  start();
+  Client other(port());
+  Client big(port());
+  big.next_of("state");
+  big.send_text(std::string(70000, ' '));
+  const beast::error_code ec = big.read_until_closed();
+  EXPECT_EQ(ec, websocket::error::closed) << ec.message();
+  EXPECT_EQ(big.reason().code, websocket::close_code::too_big);
+  EXPECT_EQ(std::string(big.reason().reason.c_str()),
+            "message too big (limit 65536 bytes)");
+  const std::int64_t ticks = server_->ticks();
+  EXPECT_GE(other.count_states(std::chrono::milliseconds(500)), 5);
+  EXPECT_GT(server_->ticks(), ticks);
+  // A frame just under the limit is only bad JSON.
+  Client fine(port());
+  fine.send_text(std::string(65000, 'x'));
+  EXPECT_EQ(fine.answer()["code"], "bad_json");
+}
+
+long resident_kib() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
+  }
+  return 0;
+}
+
+TEST_F(ServerTest, ASlowReaderSlowsNeitherTheOthersNorTheSimulation) {
+  start([](ServeOptions& o) { o.rate = 60; });
+  Client fast(port());
+  fast.next_of("state");
+  const auto a0 = Clock::now();
+  const std::int64_t ticks_alone = server_->ticks();
+  const int alone = fast.count_states(std::chrono::milliseconds(1500));
+  const double alone_tick_rate = static_cast<double>(server_->ticks() - ticks_alone) /
+                                 std::chrono::duration<double>(Clock::now() - a0).count();
+  const std::int64_t ticks_before = server_->ticks();
+  // A viewer with a tiny receive buffer that never reads after the handshake.
+  Client slow(port(), 4096);
+  const long rss_before = resident_kib();
+  const auto t0 = Clock::now();
+  const int with_slow = fast.count_states(std::chrono::milliseconds(3000));
+  const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  const std::int64_t ticks = server_->ticks() - ticks_before;
+  EXPECT_GE(with_slow, static_cast<int>(0.7 * alone * 2)) << "alone " << alone;
+  EXPECT_GE(with_slow, 100);  // 180 expected at 60 Hz
+  // 100 ticks a second of wall time at speed 1, as many as without the slow viewer.
+  EXPECT_GE(static_cast<double>(ticks) / seconds, 0.8 * alone_tick_rate);
+  EXPECT_GE(static_cast<double>(ticks) / seconds, 60.0);
+  // The slow viewer gets only the newest state: frames were replaced, not piled up.
+  EXPECT_GT(server_->replaced_states(), 0u);
+  EXPECT_LT(resident_kib() - rss_before, 32 * 1024);
+}
+
+TEST_F(ServerTest, HttpServesTheViewerAndTheApiAndNothingOutsideTheRoot) {
+  start();
+  const HttpAnswer index = http_get(port(), "/");
+  EXPECT_EQ(index.status, 200u);
+  EXPECT_EQ(index.content_type, "text/html; charset=utf-8");
+  EXPECT_NE(index.body.find("<title>Huddle</title>"), std::string::npos);
+  const HttpAnswer script = http_get(port(), "/js/app.js");
+  EXPECT_EQ(script.status, 200u);
+  EXPECT_EQ(script.content_type, "text/javascript; charset=utf-8");
+  for (const char* outside : {"/../secret.txt", "/%2e%2e/secret.txt", "/js/../../secret.txt",
+                              "/js/%2E%2E/%2e%2e/secret.txt", "/missing.html"}) {
+    const HttpAnswer refused = http_get(port(), outside);
+    EXPECT_EQ(refused.status, 404u) << outside;
+    EXPECT_EQ(refused.body.find("outside the web root"), std::string::npos) << outside;
+    EXPECT_TRUE(json::parse(refused.body).contains("error")) << outside;
+  }
+  const HttpAnswer match = http_get(port(), "/api/match");
+  EXPECT_EQ(match.status, 200u);
+  EXPECT_EQ(match.content_type, "application/json");
+  const json info = json::parse(match.body);
+  EXPECT_EQ(info["profile"], "legged");
+  EXPECT_EQ(info["seed"], 1);
+  EXPECT_EQ(info["half_seconds"], 600.0);
+  EXPECT_EQ(info["teams"][1]["name"], "away");
+  EXPECT_EQ(info["field"]["goal_width"], 0.8);
+  EXPECT_EQ(http_request(port(), http::verb::post, "/api/match").status, 405u);
+  EXPECT_EQ(http_get(port(), "/api/nothing").status, 404u);
+  const json logs = json::parse(http_get(port(), "/api/logs").body);
+  ASSERT_EQ(logs["logs"].size(), 1u);
+  const std::string name = logs["logs"][0]["name"];
+  const HttpAnswer log = http_get(port(), "/api/logs/" + name);
+  EXPECT_EQ(log.status, 200u);
+  EXPECT_EQ(log.content_type, "application/x-ndjson");
+  EXPECT_EQ(http_get(port(), "/api/logs/..%2fsecret.txt").status, 404u);
+  const json playbook = json::parse(http_get(port(), "/api/playbooks/away").body);
+  EXPECT_EQ(playbook["team"], 1);
+  EXPECT_EQ(playbook["path"], "clockwork_orange_2001.play");
+}
+
+TEST_F(ServerTest, StoppingLeavesACompleteLogAndClosesViewersGoingAway) {
+  start();
+  Client viewer(port());
+  viewer.auth(kHomeToken);
+  EXPECT_EQ(viewer.command({{"type", "timeout"}})["type"], "ack");
+  viewer.next_of("state");
+  const std::string path = server_->log_path();
+  std::thread stopper([&] { server_->stop(); });  // as SIGTERM does
+  const beast::error_code ec = viewer.read_until_closed();
+  stopper.join();
+  EXPECT_EQ(ec, websocket::error::closed) << ec.message();
+  EXPECT_EQ(viewer.reason().code, websocket::close_code::going_away);
+  std::string error;
+  const auto log = sim::match::read_match_log(read_text(path), error);
+  ASSERT_TRUE(log) << error;
+  ASSERT_TRUE(log->end.has_value()) << "no end record";
+  EXPECT_FALSE(log->end->finished);
+  bool coach_logged = false;
+  for (const auto& e : log->events) {
+    if (e.kind == "coach" && e.text("action") == "timeout" && e.flag("accepted")) {
+      coach_logged = true;
+    }
+  }
+  EXPECT_TRUE(coach_logged);
+}
+
+}  // namespace
+}  // namespace huddle::server
