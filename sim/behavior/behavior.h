@@ -49,19 +49,9 @@ constexpr bool goes_for_ball(ActionType action) {
          action == ActionType::Shoot;
 }
 
-// What the robot's motion layer is asked to do: field for field physics::MotionCommand (which
-// lives beside the physics world, a header agents do not include), so the match runner copies it
-// across. Frames: decide() gives it in the team frame; the agent turns it into field coordinates.
-struct MotionCommand {
-  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // m/s, desired, holonomic
-  double turn_rate = 0;                                // rad/s, used when `heading` is unset
-  std::optional<double> heading;                       // rad: turn towards it at the max rate
-  bool kick = false;                                   // armed until it fires or is replaced
-  Eigen::Vector2d kick_direction = Eigen::Vector2d::UnitX();  // any length > 0
-  double kick_speed = 0;                                      // m/s, <= RobotSpec::kick_speed
-  bool dribble = false;  // hold the ball in front while it is within dribble_distance
-  friend bool operator==(const MotionCommand&, const MotionCommand&) = default;
-};
+// What the robot's motion layer is asked to do (sim/common/robot.h, the type physics takes).
+// Frames: decide() gives it in the team frame; the agent turns it into field coordinates.
+using sim::MotionCommand;
 
 // The field as the rules give it (physics::FieldSpec), the part behaviours use. Metres.
 struct FieldGeometry {

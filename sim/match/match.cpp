@@ -30,18 +30,6 @@ agent::GamePhase agent_phase(referee::GamePhase phase) {
   return agent::GamePhase::FullTime;
 }
 
-physics::MotionCommand physics_command(const behavior::MotionCommand& c) {
-  physics::MotionCommand out;
-  out.velocity = c.velocity;
-  out.turn_rate = c.turn_rate;
-  out.heading = c.heading;
-  out.kick = c.kick;
-  out.kick_direction = c.kick_direction;
-  out.kick_speed = c.kick_speed;
-  out.dribble = c.dribble;
-  return out;
-}
-
 LogPose log_pose(const Eigen::Vector2d& position, double heading) {
   return {position.x(), position.y(), heading};
 }
@@ -404,7 +392,7 @@ struct Match::Impl {
       const referee::GameState& current = referee.state();
       for (std::size_t i = 0; i < agents.size(); ++i) {
         if (!active(current, i)) continue;
-        world.set_command(id_at(i), physics_command(outputs[i].command));
+        world.set_command(id_at(i), outputs[i].command);
       }
     }
 

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "sim/common/random.h"
+#include "sim/common/robot.h"
 
 namespace huddle::sim::net {
 
@@ -29,11 +30,7 @@ inline constexpr int kTeams = 2;
 // team's size, comfortably above both leagues' four.
 inline constexpr int kMaxRobotsPerTeam = 11;
 
-struct RobotId {
-  int team = 0;    // 0 or 1
-  int number = 1;  // 1..team size
-  friend auto operator<=>(const RobotId&, const RobotId&) = default;
-};
+using sim::RobotId;
 
 // Every message of `team` whose transit overlaps [start, end) is lost: nothing of that team is
 // received during the window and nothing sent in it ever arrives. Other teams are unaffected.

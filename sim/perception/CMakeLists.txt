@@ -2,4 +2,4 @@
 # out (TrueWorldView -> Observation); the match runner fills the view from physics, so nothing
 # here knows Box2D.
 add_library(huddle_perception STATIC camera.cpp)
-target_link_libraries(huddle_perception PUBLIC Eigen3::Eigen PRIVATE huddle_warnings)
+target_link_libraries(huddle_perception PUBLIC huddle_sim_common PRIVATE huddle_warnings)

@@ -10,11 +10,7 @@
 
 namespace huddle::sim::perception {
 
-struct RobotId {
-  int team = 0;    // 0 or 1
-  int number = 1;  // 1..team size
-  friend bool operator==(const RobotId&, const RobotId&) = default;
-};
+using sim::RobotId;
 
 struct TrueRobot {
   RobotId id;

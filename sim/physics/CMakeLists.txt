@@ -6,4 +6,4 @@ add_library(huddle_physics STATIC
   physics_world.cpp
   raw_box2d_bench.cpp
   internal/box2d_bodies.cpp)
-target_link_libraries(huddle_physics PUBLIC Eigen3::Eigen PRIVATE box2d::box2d huddle_warnings)
+target_link_libraries(huddle_physics PUBLIC huddle_sim_common PRIVATE box2d::box2d huddle_warnings)

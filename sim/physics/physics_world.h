@@ -21,50 +21,21 @@
 #include <span>
 #include <vector>
 
+#include "sim/common/robot.h"
 #include "sim/physics/profile.h"
 
 namespace huddle::sim::physics {
 
-inline constexpr int kHome = 0;  // defends negative x
-inline constexpr int kAway = 1;  // defends positive x
+using sim::kAway;
+using sim::kHome;
 
 // +1 for the home team (it attacks towards positive x), -1 for the away team.
 constexpr double attack_direction(int team) { return team == kHome ? 1.0 : -1.0; }
 constexpr int other_team(int team) { return 1 - team; }
 
-struct RobotId {
-  int team = kHome;  // kHome or kAway
-  int number = 1;    // 1..Profile::team_size, as the playbook's FIXED and selfNumber count
-  friend auto operator<=>(const RobotId&, const RobotId&) = default;
-};
-
-struct Pose {
-  Eigen::Vector2d position = Eigen::Vector2d::Zero();  // m
-  double heading = 0;                                  // rad, counter-clockwise from +x
-};
-
-// What a robot's motion layer is asked to do. Commands persist until replaced, so an agent that
-// decides at 10 Hz drives physics stepping at 100 Hz. Limits come from the robot's RobotSpec:
-// speed and acceleration are clamped (the acceleration limit is the drive and the floor friction:
-// a robot told to stop brakes at max_acceleration), turn rate too. Robots are holonomic: the
-// velocity need not point along the heading (AIBOs walk sideways; middle-size bases of the time
-// were often omnidirectional), which keeps this layer independent of gait.
-struct MotionCommand {
-  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // m/s, world frame, desired
-  double turn_rate = 0;                                // rad/s, desired, used without `heading`
-  std::optional<double> heading;                       // rad: turn towards it (at max turn rate)
-  // A kick: armed until it fires or the command is replaced. It fires at the first step at which
-  // the ball is within kick_reach of the robot's surface, inside kick_half_angle of its heading,
-  // and `kick_direction` points away from the robot (it cannot kick the ball through itself).
-  bool kick = false;
-  Eigen::Vector2d kick_direction = Eigen::Vector2d::UnitX();  // world frame, any length > 0
-  double kick_speed = 0;  // m/s given to the ball, clamped to RobotSpec::kick_speed
-  // Dribble: while the ball is within dribble_distance in front, it is held just in front of the
-  // robot, and the robot is limited to dribble_speed.
-  // When several robots could kick or hold the ball in one step, only the nearest does (exact
-  // ties alternate between steps); the others' kicks stay armed.
-  bool dribble = false;
-};
+using sim::MotionCommand;
+using sim::Pose;
+using sim::RobotId;
 
 struct RobotState {
   RobotId id;
