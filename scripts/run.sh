@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# The README's first command: installs what is missing, builds the release preset, and runs the
-# main job. Until the server exists the main job is the compiler on the example playbooks: it
-# checks every file in plays/ and compiles each to its IR under build/release/ir/.
+# The README's first command: installs what is missing, builds the release preset, and starts
+# the main job: `huddle serve` on the default match (plays/cmpack_legged.play against
+# plays/clockwork_orange_2001.play). Open http://127.0.0.1:8080/ to watch; the coach tokens are
+# printed at start-up. Extra arguments go to `huddle serve` (see `huddle serve --help`).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -9,12 +10,5 @@ scripts/install-deps.sh
 cmake --preset release >/dev/null
 cmake --build --preset release -j "$(nproc)"
 
-huddle=build/release/huddle
-echo "== huddle check plays/*.play"
-"$huddle" check plays/*.play
-mkdir -p build/release/ir
-for play in plays/*.play; do
-  out="build/release/ir/$(basename "${play%.play}").ir.json"
-  "$huddle" compile "$play" -o "$out"
-  echo "compiled $play -> $out"
-done
+echo "Open http://127.0.0.1:8080/ in a browser (Ctrl-C stops the server; the match log stays in logs/)."
+exec build/release/huddle serve "$@"
