@@ -17,7 +17,13 @@ done
 
 packages=(cmake ninja-build g++ antlr4 libantlr4-runtime-dev libboost-dev nlohmann-json3-dev
           libeigen3-dev libbox2d-dev googletest libgtest-dev libbenchmark-dev)
-[ "$want_browser" = 1 ] && packages+=(chromium nodejs npm)
+if [ "$want_browser" = 1 ]; then
+  packages+=(chromium)
+  # Node and npm may come from elsewhere (NodeSource's nodejs bundles npm and conflicts with
+  # Debian's npm package): install Debian's only where the commands are missing.
+  command -v node >/dev/null || packages+=(nodejs)
+  command -v npm >/dev/null || packages+=(npm)
+fi
 [ "$want_fuzz" = 1 ] && packages+=(clang-14 libclang-rt-14-dev)
 
 missing=()
