@@ -16,6 +16,9 @@
 #include <algorithm>
 #include <atomic>
 #include <boost/asio/connect.hpp>
+#include <boost/asio/executor_work_guard.hpp>
+#include <boost/asio/post.hpp>
+#include <boost/asio/strand.hpp>
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/websocket.hpp>
@@ -75,7 +78,7 @@ class Viewer : public std::enable_shared_from_this<Viewer> {
   void close() {
     net::post(ws_.get_executor(), [self = shared_from_this()] {
       beast::error_code ignored;
-      beast::get_lowest_layer(self->ws_).close(ignored);
+      beast::get_lowest_layer(self->ws_).socket().close(ignored);
     });
   }
 
