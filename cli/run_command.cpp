@@ -15,6 +15,7 @@
 
 #include "cli/command.h"
 #include "cli/diagnostic_output.h"
+#include "cli/flags.h"
 #include "compiler/compile.h"
 #include "sim/match/match.h"
 #include "sim/match/metrics.h"
@@ -43,35 +44,14 @@ struct Options {
   bool json = false;
 };
 
-std::optional<double> parse_number(std::string_view text) {
-  const std::string copy(text);
-  char* end = nullptr;
-  const double value = std::strtod(copy.c_str(), &end);
-  if (copy.empty() || end != copy.c_str() + copy.size() || !std::isfinite(value)) {
-    return std::nullopt;
-  }
-  return value;
-}
-
-std::optional<std::uint64_t> parse_seed(std::string_view text) {
-  std::uint64_t value = 0;
-  const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (result.ec != std::errc() || result.ptr != text.data() + text.size()) return std::nullopt;
-  return value;
-}
-
 // Parses the flags; on a usage error prints it and returns nullopt.
 std::optional<Options> parse(std::span<const std::string_view> args) {
   Options o;
   for (std::size_t i = 0; i < args.size(); ++i) {
-    std::string_view flag = args[i];
-    std::optional<std::string_view> value;
-    if (const auto equals = flag.find('='); flag.starts_with("--") && equals != flag.npos) {
-      value = flag.substr(equals + 1);
-      flag = flag.substr(0, equals);
-    }
+    const FlagArgument argument = split_flag(args[i]);
+    const std::string_view flag = argument.flag;
     if (flag == "--json") {
-      if (value) {
+      if (argument.value) {
         usage_error(kName, "`--json` takes no value");
         return std::nullopt;
       }
@@ -83,24 +63,14 @@ std::optional<Options> parse(std::span<const std::string_view> args) {
                        flag == "--halftime-seconds" || flag == "--latency" ||
                        flag == "--jitter" || flag == "--loss" || flag == "--log";
     if (!known) {
-      if (flag.starts_with("-")) {
-        usage_error(kName, "unknown option `" + std::string(flag) + "`");
-      } else {
-        usage_error(kName, "unexpected argument `" + std::string(flag) +
-                               "` (playbooks are given with --home and --away)");
-      }
+      unknown_argument(kName, flag);
       return std::nullopt;
     }
-    if (!value) {
-      if (i + 1 >= args.size()) {
-        usage_error(kName, "`" + std::string(flag) + "` needs a value");
-        return std::nullopt;
-      }
-      value = args[++i];
-    }
+    const std::optional<std::string_view> value = flag_value(kName, argument, args, i);
+    if (!value) return std::nullopt;
     const std::string text(*value);
     const auto bad = [&](const char* what) {
-      usage_error(kName, "`" + std::string(flag) + "` needs " + what + ", not `" + text + "`");
+      bad_value(kName, flag, what, text);
       return std::nullopt;
     };
     if (flag == "--home") {
@@ -111,7 +81,7 @@ std::optional<Options> parse(std::span<const std::string_view> args) {
       if (sim::physics::find_profile(text) == nullptr) return bad("legged or midsize");
       o.profile = text;
     } else if (flag == "--seed") {
-      const auto seed = parse_seed(text);
+      const auto seed = parse_whole<std::uint64_t>(text);
       if (!seed) return bad("a whole number >= 0");
       o.seed = *seed;
     } else if (flag == "--half-seconds") {

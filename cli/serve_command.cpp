@@ -12,6 +12,7 @@
 #include <string>
 
 #include "cli/command.h"
+#include "cli/flags.h"
 #include "server/serve.h"
 #include "sim/physics/profile.h"
 
@@ -21,33 +22,11 @@ namespace {
 
 constexpr std::string_view kName = "serve";
 
-std::optional<double> parse_number(std::string_view text) {
-  const std::string copy(text);
-  char* end = nullptr;
-  const double value = std::strtod(copy.c_str(), &end);
-  if (copy.empty() || end != copy.c_str() + copy.size() || !std::isfinite(value)) {
-    return std::nullopt;
-  }
-  return value;
-}
-
-template <class T>
-std::optional<T> parse_whole(std::string_view text) {
-  T value = 0;
-  const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (result.ec != std::errc() || result.ptr != text.data() + text.size()) return std::nullopt;
-  return value;
-}
-
 std::optional<server::ServeOptions> parse(std::span<const std::string_view> args) {
   server::ServeOptions o;
   for (std::size_t i = 0; i < args.size(); ++i) {
-    std::string_view flag = args[i];
-    std::optional<std::string_view> value;
-    if (const auto equals = flag.find('='); flag.starts_with("--") && equals != flag.npos) {
-      value = flag.substr(equals + 1);
-      flag = flag.substr(0, equals);
-    }
+    const FlagArgument argument = split_flag(args[i]);
+    const std::string_view flag = argument.flag;
     const bool known = flag == "--home" || flag == "--away" || flag == "--port" ||
                        flag == "--bind" || flag == "--speed" || flag == "--seed" ||
                        flag == "--profile" || flag == "--latency" || flag == "--jitter" ||
@@ -55,22 +34,14 @@ std::optional<server::ServeOptions> parse(std::span<const std::string_view> args
                        flag == "--log-dir" || flag == "--web-root" || flag == "--home-token" ||
                        flag == "--away-token";
     if (!known) {
-      usage_error(kName, flag.starts_with("-")
-                             ? "unknown option `" + std::string(flag) + "`"
-                             : "unexpected argument `" + std::string(flag) +
-                                   "` (playbooks are given with --home and --away)");
+      unknown_argument(kName, flag);
       return std::nullopt;
     }
-    if (!value) {
-      if (i + 1 >= args.size()) {
-        usage_error(kName, "`" + std::string(flag) + "` needs a value");
-        return std::nullopt;
-      }
-      value = args[++i];
-    }
+    const std::optional<std::string_view> value = flag_value(kName, argument, args, i);
+    if (!value) return std::nullopt;
     const std::string text(*value);
     const auto bad = [&](const char* what) {
-      usage_error(kName, "`" + std::string(flag) + "` needs " + what + ", not `" + text + "`");
+      bad_value(kName, flag, what, text);
       return std::nullopt;
     };
     if (flag == "--home") {
