@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 
 scripts/install-deps.sh
 cmake --preset release >/dev/null
-cmake --build --preset release -j "$(nproc)"
+cmake --build --preset release -j "$(nproc)" --target huddle
 
 echo "Open http://127.0.0.1:8080/ in a browser (Ctrl-C stops the server; the match log stays in logs/)."
 exec build/release/huddle serve "$@"

@@ -1,3 +1,8 @@
+// This file replaces the global operator new/delete to count allocations. GCC 12 at -O2 inlines
+// the replacements into library code and takes the malloc/free pair behind them for a
+// mismatched new/delete; they are a matched pair by construction.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
 #include "compiler/ir/eval.h"
 
 #include <gtest/gtest.h>

@@ -2,6 +2,11 @@
 // state it must not touch the heap. This executable replaces the global operator new to count
 // allocations made while coordinators step, through play changes, team changes, broadcasts and
 // fallbacks, under each scheme.
+// This file replaces the global operator new/delete to count allocations. GCC 12 at -O2 inlines
+// the replacements into library code and takes the malloc/free pair behind them for a
+// mismatched new/delete; they are a matched pair by construction.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
 #include <gtest/gtest.h>
 
 #include <cstddef>
