@@ -10,5 +10,6 @@ scripts/install-deps.sh
 cmake --preset release >/dev/null
 cmake --build --preset release -j "$(nproc)" --target huddle
 
-echo "Open http://127.0.0.1:8080/ in a browser (Ctrl-C stops the server; the match log stays in logs/)."
+echo "Starting huddle serve: open the address it prints (http://127.0.0.1:8080/ by default)."
+echo "Ctrl-C stops it; the match log stays in logs/."
 exec build/release/huddle serve "$@"
