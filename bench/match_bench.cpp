@@ -6,12 +6,21 @@
 // one of the 8 agents perceiving, believing, coordinating and acting at each 30 Hz camera frame
 // (sim/match/match.h), both radios, the referee, and the log
 // formatted line by line into a sink that counts its bytes (a file or a socket would add their
-// own I/O). Then, in the same run, raw Box2D stepping the same bodies for the same number of
-// physics steps as the match took (sim/physics/raw_box2d_bench.h: a bare b2World, so this file
-// needs no Box2D), and PhysicsWorld stepping them likewise. Each figure is the best of --repeat
-// runs (default 3): the floor of what the machine does, not its noise.
-// Target: the match within 1.5x of the raw physics. For figures that a loaded machine does not
-// blur, count instructions on a shorter match instead:
+// own I/O). Then, in the same run, two baselines of raw Box2D stepping the same bodies for the
+// same number of physics steps as the match took, each a bare b2World built by the same code
+// (sim/physics/raw_box2d_bench.h, so this file needs no Box2D):
+//   - replayed: the match played once more, untimed, recording what it did to the bodies each
+//     step (velocities, kicks, dribbling, teleports: sim/physics/physics_recording.h); the bare
+//     world is put through exactly that, and the bench checks step by step that it reproduces
+//     the match (body states and contacts);
+//   - scripted: the robots under a fixed drive that keeps them roaming apart (bench_drive).
+// and PhysicsWorld under the scripted drive. Each figure is the best of --repeat runs
+// (default 3): the floor of what the machine does, not its noise.
+// Target: the match within 1.5x of the replayed raw physics. The replay is the honest floor:
+// in a match the robots cluster at the ball and push each other, and Box2D pays for every
+// contact; the scripted drive has few, so its ratio also charges the match for physics that any
+// simulation of that play must do. Both ratios are printed. For figures that a loaded machine
+// does not blur, count instructions on a shorter match instead:
 //   valgrind --tool=callgrind match_bench --repeat=1 --half-seconds=60
 #include <algorithm>
 #include <charconv>
@@ -28,6 +37,7 @@
 #include "compiler/compile.h"
 #include "compiler/diag/diagnostic.h"
 #include "sim/match/match.h"
+#include "sim/physics/physics_recording.h"
 #include "sim/physics/raw_box2d_bench.h"
 
 namespace huddle {
@@ -58,10 +68,11 @@ struct MatchRun {
   std::array<int, 2> score = {0, 0};
 };
 
-MatchRun play(const sim::match::MatchConfig& config) {
+MatchRun play(const sim::match::MatchConfig& config,
+             sim::physics::PhysicsRecording* recording = nullptr) {
   sim::match::CountingLogSink sink;
   const auto start = Clock::now();
-  sim::match::Match match(config, &sink);
+  sim::match::Match match(config, &sink, recording);
   match.run();
   const auto stop = Clock::now();
   MatchRun run;
@@ -112,22 +123,39 @@ int main(int argc, char** argv) {
   config.half_seconds = half_seconds;
   const sim::physics::Profile profile = *sim::match::match_profile(config);
 
+  // The recorded match, untimed: recording costs a little, and the timed runs record nothing.
+  sim::physics::PhysicsRecording recording;
+  const MatchRun recorded = play(config, &recording);
+  const sim::physics::ReplayComparison replay_check = sim::physics::compare_replay(recording);
+
   MatchRun best;
   for (int r = 0; r < static_cast<int>(repeat); ++r) {
     const MatchRun run = play(config);
     if (r == 0 || run.seconds < best.seconds) best = run;
   }
+  if (recorded.physics_steps != best.physics_steps || recording.steps != best.physics_steps) {
+    std::fprintf(stderr, "match_bench: the recorded match took %lld steps, the timed one %lld\n",
+                 static_cast<long long>(recording.steps),
+                 static_cast<long long>(best.physics_steps));
+    return 1;
+  }
   // The same bodies for the same number of steps; best of the same number of runs.
   const auto steps = static_cast<int>(best.physics_steps);
   double raw = 0;
   double layered = 0;
+  double replayed = 0;
   for (int r = 0; r < static_cast<int>(repeat); ++r) {
+    replayed = std::max(replayed, sim::physics::replayed_box2d_steps_per_second(recording));
     raw = std::max(raw, sim::physics::raw_box2d_steps_per_second(profile, profile.team_size, steps));
     layered = std::max(layered, sim::physics::physics_world_steps_per_second(
                                     profile, profile.team_size, steps));
   }
+  const double replayed_seconds = steps / replayed;
   const double raw_seconds = steps / raw;
   const double layered_seconds = steps / layered;
+  const double scripted_contacts =
+      static_cast<double>(sim::physics::raw_box2d_touching_contacts(profile, profile.team_size,
+                                                                    steps)) / steps;
 
   std::printf("match: %s vs %s, legged, %d a side, 2 x %g s, seed %llu; best of %d\n",
               config.teams[0].playbook->source.c_str(), config.teams[1].playbook->source.c_str(),
@@ -137,13 +165,24 @@ int main(int argc, char** argv) {
               static_cast<long long>(best.ticks), static_cast<long long>(best.physics_steps),
               best.score[0], best.score[1], static_cast<double>(best.log_bytes) / 1e6,
               static_cast<unsigned long long>(best.log_lines));
+  std::printf("  recording %.1f MB; replay reproduces %lld of %lld steps (first mismatch %lld); "
+              "touching contacts a step: match %.2f, replay %.2f, scripted %.2f\n",
+              static_cast<double>(recording.bytes()) / 1e6,
+              static_cast<long long>(replay_check.steps - replay_check.mismatched_steps),
+              static_cast<long long>(replay_check.steps),
+              static_cast<long long>(replay_check.first_mismatch),
+              static_cast<double>(replay_check.recorded_contacts) / steps,
+              static_cast<double>(replay_check.replayed_contacts) / steps, scripted_contacts);
   std::printf("match (agents, radios, referee, log)  %8.3f s  %7.2f us/tick\n", best.seconds,
               1e6 * best.seconds / static_cast<double>(best.ticks));
-  std::printf("raw Box2D, %d physics steps         %8.3f s  %7.2f us/step\n", steps,
-              raw_seconds, 1e6 / raw);
-  std::printf("PhysicsWorld, same steps              %8.3f s  %7.2f us/step\n", layered_seconds,
+  std::printf("raw Box2D replaying the match          %8.3f s  %7.2f us/step\n",
+              replayed_seconds, 1e6 / replayed);
+  std::printf("raw Box2D, scripted drive              %8.3f s  %7.2f us/step\n", raw_seconds,
+              1e6 / raw);
+  std::printf("PhysicsWorld, scripted drive           %8.3f s  %7.2f us/step\n", layered_seconds,
               1e6 / layered);
-  std::printf("ratio match / raw Box2D               %8.2f x  (target <= 1.5 x)\n",
-              best.seconds / raw_seconds);
-  return 0;
+  std::printf("ratio match / replayed raw Box2D       %8.2f x  (target <= 1.5 x)\n",
+              best.seconds / replayed_seconds);
+  std::printf("ratio match / scripted raw Box2D       %8.2f x\n", best.seconds / raw_seconds);
+  return replay_check.mismatched_steps == 0 ? 0 : 1;
 }

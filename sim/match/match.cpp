@@ -115,10 +115,10 @@ LogHeader match_log_header(const MatchConfig& config, const physics::Profile& pr
 // ---------------------------------------------------------------------------------------------
 
 struct Match::Impl {
-  Impl(MatchConfig c, LogSink* sink)
+  Impl(MatchConfig c, LogSink* sink, physics::PhysicsRecording* recording)
       : config(std::move(c)),
         profile(checked_profile(config)),
-        world(profile),
+        world(profile, recording),
         referee(world, referee_config(), config.faults),
         camera(config.camera ? *config.camera : profile_camera(config.profile)),
         log(sink != nullptr ? std::optional<LogWriter>(std::in_place, *sink) : std::nullopt) {
@@ -622,8 +622,8 @@ struct Match::Impl {
   bool finished_log = false;
 };
 
-Match::Match(MatchConfig config, LogSink* log)
-    : impl_(std::make_unique<Impl>(std::move(config), log)) {}
+Match::Match(MatchConfig config, LogSink* log, physics::PhysicsRecording* physics_recording)
+    : impl_(std::make_unique<Impl>(std::move(config), log, physics_recording)) {}
 
 Match::~Match() = default;
 

@@ -3,6 +3,7 @@
 #include <box2d/box2d.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -22,8 +23,6 @@ constexpr double kHoldGap = 0.005;
 // Fraction of the distance to the hold point a dribbled ball covers per step: it settles in a few
 // steps instead of jumping there.
 constexpr double kHoldGain = 0.5;
-// 0..1, the bounce of the ball off a goal's net (see PreSolve).
-constexpr float kNetRestitution = 0.1f;
 // rad, a body's angle is folded back into (-pi, pi] beyond this, so float precision stays
 // millimetric after hours of spinning.
 constexpr double kAngleFoldLimit = 64.0;
@@ -73,7 +72,8 @@ struct Robot {
 }  // namespace
 
 struct PhysicsWorld::Impl final : b2ContactListener {
-  explicit Impl(const Profile& p) : profile(p), world(b2Vec2(0.0f, 0.0f)) {
+  Impl(const Profile& p, PhysicsRecording* r)
+      : profile(p), world(b2Vec2(0.0f, 0.0f)), recording(r) {
     if (profile.team_size < 1) throw std::invalid_argument("profile team_size must be at least 1");
     if (!(profile.step_seconds > 0)) throw std::invalid_argument("profile step must be positive");
     if (!(profile.field.margin > profile.field.goal_depth)) {
@@ -87,6 +87,11 @@ struct PhysicsWorld::Impl final : b2ContactListener {
     pending.reserve(64);
     polled.reserve(64);
     ids.reserve(robots.size());
+    if (recording != nullptr) {
+      *recording = PhysicsRecording{};
+      recording->profile = profile;
+      shadow.resize(robots.size() + 1);  // the robots, then the ball
+    }
   }
 
   Impl(const Impl&) = delete;
@@ -133,15 +138,8 @@ struct PhysicsWorld::Impl final : b2ContactListener {
     pending.push_back(e);
   }
 
-  // A net swallows a shot: Box2D mixes restitution as the larger of the two, so the ball's own
-  // bounce would fire it back out of the goal; the contact's bounce is set here instead.
   void PreSolve(b2Contact* contact, const b2Manifold* /*old_manifold*/) override {
-    const FixtureKind a = internal::fixture_kind(contact->GetFixtureA()->GetUserData().pointer);
-    const FixtureKind b = internal::fixture_kind(contact->GetFixtureB()->GetUserData().pointer);
-    if ((a == FixtureKind::GoalNet && b == FixtureKind::Ball) ||
-        (a == FixtureKind::Ball && b == FixtureKind::GoalNet)) {
-      contact->SetRestitution(kNetRestitution);
-    }
+    internal::set_contact_materials(contact);
   }
 
   // Box2D reports a contact that begins during Step; we only record it.
@@ -325,6 +323,64 @@ struct PhysicsWorld::Impl final : b2ContactListener {
     ball_over_line = true;
   }
 
+  // --- recording (physics_recording.h); every helper is called only with a recording ---------
+
+  using Op = PhysicsRecording::Op;
+  using OpKind = PhysicsRecording::OpKind;
+
+  static std::uint8_t op_body(std::size_t robot_index) {
+    return static_cast<std::uint8_t>(robot_index);
+  }
+  void record(OpKind kind, std::uint8_t body, float x = 0, float y = 0, float a = 0) {
+    recording->ops.push_back(Op{kind, body, 0, x, y, a});
+  }
+  void record_transform(std::uint8_t body, const b2Body* b) {
+    record(OpKind::Transform, body, b->GetPosition().x, b->GetPosition().y, b->GetAngle());
+  }
+  // The body's velocity as of the last op or step: what a replay's body holds at this point.
+  struct Shadow {
+    std::uint32_t vx = 0, vy = 0, w = 0;  // float bits; a new body is at rest (+0)
+  };
+  static Shadow shadow_of(const b2Body* b) {
+    return Shadow{std::bit_cast<std::uint32_t>(b->GetLinearVelocity().x),
+                  std::bit_cast<std::uint32_t>(b->GetLinearVelocity().y),
+                  std::bit_cast<std::uint32_t>(b->GetAngularVelocity())};
+  }
+  // Before a step: the velocities set since the last one, where they changed.
+  void record_velocities() {
+    auto note = [&](std::uint8_t body, const b2Body* b, Shadow& last) {
+      const Shadow now = shadow_of(b);
+      if (now.vx == last.vx && now.vy == last.vy && now.w == last.w) return;
+      record(OpKind::Velocity, body, b->GetLinearVelocity().x, b->GetLinearVelocity().y,
+             b->GetAngularVelocity());
+      last = now;
+    };
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      if (robots[i].body != nullptr) note(op_body(i), robots[i].body, shadow[i]);
+    }
+    note(PhysicsRecording::kBall, ball, shadow.back());
+  }
+  void record_step() {
+    std::vector<Op>& ops = recording->ops;
+    if (!ops.empty() && ops.back().kind == OpKind::Steps && ops.back().steps < 0xffff) {
+      ++ops.back().steps;
+    } else {
+      ops.push_back(Op{OpKind::Steps, 0, 1, 0, 0, 0});
+    }
+    ++recording->steps;
+  }
+  // After a step: what the bodies hold now, as the next step's baseline and as the check.
+  void record_after_step() {
+    check_bodies.clear();
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      check_bodies.push_back(robots[i].body);
+      if (robots[i].body != nullptr) shadow[i] = shadow_of(robots[i].body);
+    }
+    shadow.back() = shadow_of(ball);
+    recording->checks.push_back(PhysicsRecording::Check{
+        internal::body_state_hash(ball, check_bodies), internal::touching_contacts(world)});
+  }
+
   void step() {
     const double dt = profile.step_seconds;
     event_time = static_cast<double>(steps + 1) * dt;
@@ -348,16 +404,23 @@ struct PhysicsWorld::Impl final : b2ContactListener {
     }
     ball->SetLinearVelocity(to_b2(ball_velocity));
 
+    if (recording != nullptr) {
+      record_velocities();
+      record_step();
+    }
     world.Step(static_cast<float>(dt), profile.velocity_iterations, profile.position_iterations);
     ++steps;
 
-    for (Robot& r : robots) {
-      if (r.body == nullptr) continue;
-      const double a = r.body->GetAngle();
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      b2Body* body = robots[i].body;
+      if (body == nullptr) continue;
+      const double a = body->GetAngle();
       if (std::abs(a) > kAngleFoldLimit) {
-        r.body->SetTransform(r.body->GetPosition(), static_cast<float>(wrap_angle(a)));
+        body->SetTransform(body->GetPosition(), static_cast<float>(wrap_angle(a)));
+        if (recording != nullptr) record_transform(op_body(i), body);
       }
     }
+    if (recording != nullptr) record_after_step();
     detect_crossing(ball_before, from_b2(ball->GetPosition()));
   }
 
@@ -372,9 +435,13 @@ struct PhysicsWorld::Impl final : b2ContactListener {
   double event_time = 0;
   // The ball is wholly over a line and that was reported; no new crossing until it is back in.
   bool ball_over_line = false;
+  PhysicsRecording* recording = nullptr;  // not owned; null: not recording
+  std::vector<Shadow> shadow;             // recording: the robots' (dense), then the ball's
+  std::vector<const b2Body*> check_bodies;  // recording: scratch for the check's hash
 };
 
-PhysicsWorld::PhysicsWorld(const Profile& profile) : impl_(std::make_unique<Impl>(profile)) {}
+PhysicsWorld::PhysicsWorld(const Profile& profile, PhysicsRecording* recording)
+    : impl_(std::make_unique<Impl>(profile, recording)) {}
 PhysicsWorld::~PhysicsWorld() = default;
 PhysicsWorld::PhysicsWorld(PhysicsWorld&&) noexcept = default;
 PhysicsWorld& PhysicsWorld::operator=(PhysicsWorld&&) noexcept = default;
@@ -396,6 +463,10 @@ void PhysicsWorld::add_robot(RobotId id, const Pose& pose) {
       internal::fixture_tag(FixtureKind::Robot, static_cast<std::uint32_t>(index)));
   r.active = true;
   m.ids.insert(std::upper_bound(m.ids.begin(), m.ids.end(), id), id);
+  if (m.recording != nullptr) {
+    m.record(PhysicsRecording::OpKind::AddRobot, Impl::op_body(index), r.body->GetPosition().x,
+             r.body->GetPosition().y, r.body->GetAngle());
+  }
 }
 
 bool PhysicsWorld::has_robot(RobotId id) const {
@@ -438,6 +509,7 @@ WorldSnapshot PhysicsWorld::snapshot() const {
 void PhysicsWorld::place_ball(const Eigen::Vector2d& position, const Eigen::Vector2d& velocity) {
   Impl& m = *impl_;
   m.ball->SetTransform(to_b2(finite_or_zero(position)), 0.0f);
+  if (m.recording != nullptr) m.record_transform(PhysicsRecording::kBall, m.ball);
   m.ball->SetLinearVelocity(to_b2(finite_or_zero(velocity)));
   m.ball->SetAngularVelocity(0.0f);
   m.ball_over_line = false;
@@ -445,16 +517,21 @@ void PhysicsWorld::place_ball(const Eigen::Vector2d& position, const Eigen::Vect
 }
 
 void PhysicsWorld::place_robot(RobotId id, const Pose& pose) {
-  Robot& r = impl_->robot(id);
+  Impl& m = *impl_;
+  const std::size_t index = m.added_index(id);
+  Robot& r = m.robots[index];
   r.body->SetTransform(to_b2(finite_or_zero(pose.position)),
                        static_cast<float>(wrap_angle(finite_or_zero(pose.heading))));
+  if (m.recording != nullptr) m.record_transform(Impl::op_body(index), r.body);
   r.body->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
   r.body->SetAngularVelocity(0.0f);
   r.dribbling = false;
 }
 
 void PhysicsWorld::set_robot_active(RobotId id, bool active) {
-  Robot& r = impl_->robot(id);
+  Impl& m = *impl_;
+  const std::size_t index = m.added_index(id);
+  Robot& r = m.robots[index];
   if (r.active == active) return;
   r.active = active;
   r.command = MotionCommand{};
@@ -462,6 +539,10 @@ void PhysicsWorld::set_robot_active(RobotId id, bool active) {
   r.body->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
   r.body->SetAngularVelocity(0.0f);
   r.body->SetEnabled(active);
+  if (m.recording != nullptr) {
+    m.record(active ? PhysicsRecording::OpKind::Enable : PhysicsRecording::OpKind::Disable,
+             Impl::op_body(index));
+  }
 }
 
 double PhysicsWorld::time() const {

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "sim/common/robot.h"
+#include "sim/physics/physics_recording.h"
 #include "sim/physics/profile.h"
 
 namespace huddle::sim::physics {
@@ -81,8 +82,10 @@ struct PhysicsEvent {
 class PhysicsWorld {
  public:
   // The world keeps its own copy of the profile. Builds the field, goals and ball (at the centre
-  // spot, at rest); robots are added with add_robot.
-  explicit PhysicsWorld(const Profile& profile);
+  // spot, at rest); robots are added with add_robot. With a `recording` (which must outlive the
+  // world), everything done to the bodies is recorded into it from the start, for a benchmark to
+  // replay in a bare Box2D world (physics_recording.h); it changes nothing in the simulation.
+  explicit PhysicsWorld(const Profile& profile, PhysicsRecording* recording = nullptr);
   ~PhysicsWorld();
   PhysicsWorld(const PhysicsWorld&) = delete;
   PhysicsWorld& operator=(const PhysicsWorld&) = delete;

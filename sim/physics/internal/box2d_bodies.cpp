@@ -1,6 +1,7 @@
 #include "sim/physics/internal/box2d_bodies.h"
 
 #include <array>
+#include <bit>
 #include <numbers>
 
 namespace huddle::sim::physics::internal {
@@ -133,6 +134,59 @@ b2Body* make_ball(b2World& world, const BallSpec& spec, b2Vec2 position) {
   fixture.userData.pointer = fixture_tag(FixtureKind::Ball, 0);
   body->CreateFixture(&fixture);
   return body;
+}
+
+// 0..1, the bounce of the ball off a goal's net.
+constexpr float kNetRestitution = 0.1f;
+
+void set_contact_materials(b2Contact* contact) {
+  const FixtureKind a = fixture_kind(contact->GetFixtureA()->GetUserData().pointer);
+  const FixtureKind b = fixture_kind(contact->GetFixtureB()->GetUserData().pointer);
+  if ((a == FixtureKind::GoalNet && b == FixtureKind::Ball) ||
+      (a == FixtureKind::Ball && b == FixtureKind::GoalNet)) {
+    contact->SetRestitution(kNetRestitution);
+  }
+}
+
+namespace {
+
+struct Fnv {
+  std::uint64_t h = 14695981039346656037ULL;
+  void add(float v) {
+    std::uint32_t bits = std::bit_cast<std::uint32_t>(v);
+    for (int i = 0; i < 4; ++i) {
+      h ^= bits & 0xffU;
+      h *= 1099511628211ULL;
+      bits >>= 8;
+    }
+  }
+  void add(const b2Body* body) {
+    add(body->GetPosition().x);
+    add(body->GetPosition().y);
+    add(body->GetAngle());
+    add(body->GetLinearVelocity().x);
+    add(body->GetLinearVelocity().y);
+    add(body->GetAngularVelocity());
+  }
+};
+
+}  // namespace
+
+std::uint64_t body_state_hash(const b2Body* ball, std::span<const b2Body* const> robots) {
+  Fnv fnv;
+  fnv.add(ball);
+  for (const b2Body* robot : robots) {
+    if (robot != nullptr) fnv.add(robot);
+  }
+  return fnv.h;
+}
+
+std::uint32_t touching_contacts(const b2World& world) {
+  std::uint32_t n = 0;
+  for (const b2Contact* c = world.GetContactList(); c != nullptr; c = c->GetNext()) {
+    if (c->IsTouching()) ++n;
+  }
+  return n;
 }
 
 }  // namespace huddle::sim::physics::internal

@@ -6,6 +6,7 @@
 #include <box2d/box2d.h>
 
 #include <cstdint>
+#include <span>
 
 #include "sim/physics/profile.h"
 
@@ -45,5 +46,25 @@ b2Body* make_robot(b2World& world, const RobotSpec& spec, b2Vec2 position, float
 // The ball: a dynamic bullet circle (a shot must not tunnel through a robot) with the spec's
 // damping and bounce.
 b2Body* make_ball(b2World& world, const BallSpec& spec, b2Vec2 position);
+
+// The materials of a contact that Box2D's mixing rules get wrong, set in PreSolve: a net
+// swallows a shot (Box2D mixes restitution as the larger of the two, so the ball's own bounce
+// would fire it back out of the goal). Every world stepping our bodies calls this.
+void set_contact_materials(b2Contact* contact);
+
+// The contact listener of a world that only steps our bodies (the benchmarks' replay): the
+// materials above and nothing else.
+class MaterialsListener final : public b2ContactListener {
+ public:
+  void PreSolve(b2Contact* contact, const b2Manifold* /*old_manifold*/) override {
+    set_contact_materials(contact);
+  }
+};
+
+// What a world holds, for checking that a replay reproduces a recorded match (PhysicsRecording):
+// FNV-1a 64 over the bits of the ball's and then each robot's position, angle, linear and angular
+// velocity (robots in dense order; null entries skipped), and the number of touching contacts.
+std::uint64_t body_state_hash(const b2Body* ball, std::span<const b2Body* const> robots);
+std::uint32_t touching_contacts(const b2World& world);
 
 }  // namespace huddle::sim::physics::internal

@@ -25,6 +25,7 @@
 #include "match_test_support.h"
 #include "sim/match/match.h"
 #include "sim/match/metrics.h"
+#include "sim/physics/raw_box2d_bench.h"
 
 namespace huddle::sim::match {
 namespace {
@@ -69,6 +70,27 @@ TEST(MatchDeterminismTest, LogMatchesTheGoldenHash) {
                                << "; run with UPDATE_GOLDEN=1 to record one";
   EXPECT_EQ(hash, golden) << "the match log changed; if the simulation changed on purpose, "
                              "regenerate with UPDATE_GOLDEN=1 (see this file's header)";
+}
+
+// The match benchmark's baseline (bench/match_bench.cpp): a bare Box2D world replaying what a
+// recorded match did to its bodies must reproduce the match step by step, contacts included (the
+// robots' pushing at the ball is what makes a match's physics dearer than a scripted drive's),
+// and recording must not change the match.
+TEST(MatchPhysicsReplayTest, ReplayReproducesTheMatchBodiesAndContacts) {
+  // Long enough for the robots to reach the ball and each other.
+  const MatchConfig config = short_config("cmpack_legged.play", "clockwork_orange_2001.play", 10);
+  physics::PhysicsRecording recording;
+  StringLogSink sink;
+  Match match(config, &sink, &recording);
+  match.run();
+  EXPECT_TRUE(sink.text() == play_to_log(config)) << "recording changed the match";
+  EXPECT_EQ(recording.steps, match.physics_steps());
+
+  const physics::ReplayComparison c = physics::compare_replay(recording);
+  EXPECT_EQ(c.steps, match.physics_steps());
+  EXPECT_EQ(c.mismatched_steps, 0) << "first mismatch at step " << c.first_mismatch;
+  EXPECT_EQ(c.replayed_contacts, c.recorded_contacts);
+  EXPECT_GT(c.recorded_contacts, 0U) << "no robot touched anything: nothing was tested";
 }
 
 TEST(MatchLogShapeTest, HeaderNamesAndHashesThePlaybooks) {
