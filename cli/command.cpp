@@ -60,8 +60,8 @@ std::span<const Command> commands() {
       {"serve", "serve a live match to browsers, with coach controls",
        "usage: huddle serve [--home FILE] [--away FILE] [--port N] [--bind ADDR] [--speed X]\n"
        "                    [--seed N] [--profile legged|midsize] [--latency S] [--jitter S]\n"
-       "                    [--loss F] [--rate HZ] [--half-seconds S] [--log-dir DIR]\n"
-       "                    [--web-root DIR] [--home-token T] [--away-token T]\n"
+       "                    [--loss F] [--rate HZ] [--half-seconds S] [--halftime-seconds S]\n"
+       "                    [--log-dir DIR] [--web-root DIR] [--home-token T] [--away-token T]\n"
        "\n"
        "Compiles both playbooks, plays one match between them in real time and serves it: the\n"
        "viewer's files, a JSON API and a WebSocket that streams state and events\n"
@@ -81,6 +81,7 @@ std::span<const Command> commands() {
        "  --loss F                  fraction of radio messages lost, 0 to 1\n"
        "  --rate HZ                 state frames per second to viewers, 1 to 60 (default 20)\n"
        "  --half-seconds S          seconds of play per half (default: the profile's 600)\n"
+       "  --halftime-seconds S      length of the halftime break (default 60)\n"
        "  --log-dir DIR             where match logs go (default ./logs)\n"
        "  --web-root DIR            the viewer's files (default: $HUDDLE_WEB_ROOT, else the\n"
        "                            source tree's web/)\n"

@@ -1,7 +1,7 @@
 // huddle serve [--home FILE] [--away FILE] [--port N] [--bind ADDR] [--speed X] [--seed N]
 //              [--profile legged|midsize] [--latency S] [--jitter S] [--loss F] [--rate HZ]
-//              [--half-seconds S] [--log-dir DIR] [--web-root DIR] [--home-token T]
-//              [--away-token T]
+//              [--half-seconds S] [--halftime-seconds S] [--log-dir DIR] [--web-root DIR]
+//              [--home-token T] [--away-token T]
 // Parses the flags and runs the server library (server/serve.h), which owns everything else:
 // this file never sees Beast.
 #include <charconv>
@@ -31,8 +31,8 @@ std::optional<server::ServeOptions> parse(std::span<const std::string_view> args
                        flag == "--bind" || flag == "--speed" || flag == "--seed" ||
                        flag == "--profile" || flag == "--latency" || flag == "--jitter" ||
                        flag == "--loss" || flag == "--rate" || flag == "--half-seconds" ||
-                       flag == "--log-dir" || flag == "--web-root" || flag == "--home-token" ||
-                       flag == "--away-token";
+                       flag == "--halftime-seconds" || flag == "--log-dir" ||
+                       flag == "--web-root" || flag == "--home-token" || flag == "--away-token";
     if (!known) {
       unknown_argument(kName, flag);
       return std::nullopt;
@@ -82,6 +82,10 @@ std::optional<server::ServeOptions> parse(std::span<const std::string_view> args
       const auto s = parse_number(text);
       if (!s || *s <= 0) return bad("a number of seconds > 0");
       o.half_seconds = *s;
+    } else if (flag == "--halftime-seconds") {
+      const auto s = parse_number(text);
+      if (!s || *s < 0) return bad("a number of seconds >= 0");
+      o.halftime_seconds = *s;
     } else if (flag == "--log-dir") {
       if (text.empty()) return bad("a folder");
       o.log_dir = text;

@@ -114,6 +114,7 @@ struct Server::Impl {
     config.teams[1].playbook = away.ir;
     config.seed = options.seed;
     config.half_seconds = options.half_seconds;
+    if (options.halftime_seconds) config.referee.halftime_seconds = *options.halftime_seconds;
     for (auto& network : config.network) {
       if (options.latency) network.latency = *options.latency;
       if (options.jitter) network.jitter = *options.jitter;

@@ -32,6 +32,7 @@ struct ServeOptions {
   std::optional<double> jitter;
   std::optional<double> loss;
   std::optional<double> half_seconds;  // unset: the profile's
+  std::optional<double> halftime_seconds;  // the break between the halves; unset: the referee's
   double rate = 20;                // state frames per second, 1..60
   std::string log_dir = "logs";    // created when missing
   std::string web_root;            // empty: $HUDDLE_WEB_ROOT, else the source tree's web/
