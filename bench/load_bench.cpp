@@ -1,34 +1,45 @@
 // How many viewers one `huddle serve` holds: N WebSocket viewers on loopback against a server
-// started in-process, at 30 state frames per second, N = 50, 200, 1000 (or the counts given as
-// arguments). Per run it prints the frames per second each viewer received, the delay of a
+// started in this process, at 30 state frames per second, N = 50, 200, 1000 (or the counts given
+// as arguments). Per run it prints the frames per second each viewer received, the delay of a
 // state frame from its serialisation (the frame's `sent_at`, the server's wall clock) to its
-// arrival at a viewer (p50, p99, max), the process's resident memory (server and clients: an
-// upper bound on the server's), and the match's tick rate while loaded (100 ticks/s undisturbed).
+// arrival at the viewer (p50, p99, max), the server's resident memory, and the match's tick rate
+// while loaded (100 ticks/s undisturbed).
 // Target: 1000 viewers at 30 Hz with p99 under 10 ms, under 256 MB, the tick rate undisturbed.
 //
 //   cmake --preset release && cmake --build --preset release --target load_bench
 //   build/release/bench/load_bench [N…]          (from the repository root)
 //
+// The viewers run in a child process (forked before the server starts any thread), one thread
+// with epoll and a minimal WebSocket client, so that the process's memory is the server's alone
+// and the viewers cost the shared cores as little as they can. Two delays are reported:
+//   arrival: sent_at to the kernel's receive timestamp of the frame's last segment on the
+//            viewer's socket (SO_TIMESTAMPNS): what the server and the network add, the target;
+//   read:    sent_at to the moment the viewer process read it: arrival plus the wait for this one
+//            client thread to get round to that socket among N, which N browsers would not have.
+// Both clocks are CLOCK_REALTIME on the same machine.
+//
 // The file-descriptor limit is raised to its hard maximum (setrlimit): each viewer costs two
-// descriptors here, its client socket and the server's.
+// descriptors, its client socket and the server's.
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <netinet/tcp.h>
+#include <sys/epoll.h>
 #include <sys/resource.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
-#include <boost/asio/connect.hpp>
-#include <boost/asio/executor_work_guard.hpp>
-#include <boost/asio/post.hpp>
-#include <boost/asio/strand.hpp>
-#include <boost/asio/ip/tcp.hpp>
-#include <boost/beast/core.hpp>
-#include <boost/beast/websocket.hpp>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
-#include <memory>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -36,14 +47,26 @@
 
 namespace {
 
-namespace beast = boost::beast;
-namespace net = boost::asio;
-namespace websocket = beast::websocket;
 using Clock = std::chrono::steady_clock;
 
-double unix_seconds() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
-      .count();
+double realtime_seconds(const timespec& ts) {
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+double realtime_now() {
+  timespec ts{};
+  clock_gettime(CLOCK_REALTIME, &ts);
+  return realtime_seconds(ts);
+}
+
+// CPU time this process has used, user and system, in seconds.
+double cpu_seconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const auto seconds = [](const timeval& t) {
+    return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
+  };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
 }
 
 long resident_kib() {
@@ -55,76 +78,360 @@ long resident_kib() {
   return 0;
 }
 
-// Whether the viewers are inside the measured window.
-struct Measure {
-  std::atomic<bool> recording{false};
-};
-
-class Viewer : public std::enable_shared_from_this<Viewer> {
- public:
-  Viewer(net::io_context& io, Measure& measure) : ws_(net::make_strand(io)), measure_(measure) {}
-
-  void start(const net::ip::tcp::endpoint& endpoint) {
-    beast::get_lowest_layer(ws_).async_connect(
-        endpoint, [self = shared_from_this()](beast::error_code ec) {
-          if (ec) return self->failed("connect", ec);
-          self->ws_.async_handshake("127.0.0.1", "/ws", [self](beast::error_code hec) {
-            if (hec) return self->failed("handshake", hec);
-            self->connected = true;
-            self->read();
-          });
-        });
-  }
-  void close() {
-    net::post(ws_.get_executor(), [self = shared_from_this()] {
-      beast::error_code ignored;
-      beast::get_lowest_layer(self->ws_).socket().close(ignored);
-    });
-  }
-
-  std::atomic<bool> connected{false};
-  std::atomic<long> frames{0};
-  std::vector<double> delays;  // this viewer's, merged at the end (its strand only)
-
- private:
-  void failed(const char* what, beast::error_code ec) {
-    if (ec != net::error::operation_aborted) {
-      std::fprintf(stderr, "viewer %s: %s\n", what, ec.message().c_str());
-    }
-  }
-  void read() {
-    ws_.async_read(buffer_, [self = shared_from_this()](beast::error_code ec, std::size_t) {
-      if (ec) return;
-      self->on_message();
-      self->read();
-    });
-  }
-  void on_message() {
-    const double now = unix_seconds();
-    const auto data = buffer_.cdata();
-    const std::string_view text(static_cast<const char*>(data.data()), data.size());
-    if (measure_.recording.load(std::memory_order_relaxed)) {
-      const auto at = text.find(R"("sent_at":)");
-      if (at != std::string_view::npos && text.find(R"("type":"state")") != std::string_view::npos) {
-        const double sent = std::strtod(text.data() + at + 10, nullptr);
-        delays.push_back((now - sent) * 1000.0);
-        frames.fetch_add(1, std::memory_order_relaxed);
-      }
-    }
-    buffer_.consume(buffer_.size());
-  }
-
-  websocket::stream<beast::tcp_stream> ws_;
-  beast::flat_buffer buffer_;
-  Measure& measure_;
-};
-
 double percentile(std::vector<double>& values, double p) {
   if (values.empty()) return 0;
   const auto k = static_cast<std::size_t>(p * static_cast<double>(values.size() - 1));
   std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
   return values[k];
 }
+
+[[noreturn]] void die(const char* what) {
+  std::fprintf(stderr, "load_bench: %s: %s\n", what, std::strerror(errno));
+  std::_Exit(2);
+}
+
+// --- the viewers (child process) ---------------------------------------------------------------
+
+// One viewer: a non-blocking socket through connect, the upgrade, and then server frames (never
+// masked, never fragmented by huddle serve: see websocket_session.cpp).
+struct Viewer {
+  enum class Stage { Connecting, Upgrading, Open, Closed };
+  int fd = -1;
+  Stage stage = Stage::Connecting;
+  std::string in;  // received bytes not yet consumed, from `consumed` on
+  std::size_t consumed = 0;
+  long frames = 0;  // state frames inside the window
+};
+
+// What the viewers measured inside the window.
+struct Tally {
+  bool recording = false;
+  std::vector<double> arrival_ms;
+  std::vector<double> read_ms;
+};
+
+constexpr char kUpgrade[] =
+    "GET /ws HTTP/1.1\r\nHost: 127.0.0.1\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
+    "Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n\r\n";
+
+void send_all(int fd, const char* data, std::size_t size) {
+  while (size > 0) {
+    const ssize_t n = ::send(fd, data, size, MSG_NOSIGNAL);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return;  // the viewer's problem, seen as a close on the next read
+    data += n;
+    size -= static_cast<std::size_t>(n);
+  }
+}
+
+// memmem, not string_view::find: the latter runs memchr for the first character, a quote,
+// which JSON has every few bytes.
+const char* find(std::string_view text, std::string_view what) {
+  return static_cast<const char*>(memmem(text.data(), text.size(), what.data(), what.size()));
+}
+bool contains(std::string_view text, std::string_view what) { return find(text, what) != nullptr; }
+
+// Handles the complete frames in `v.in`; `arrived` is the receive timestamp of the newest bytes.
+void consume_frames(Viewer& v, Tally& tally, double arrived, double read_at) {
+  for (;;) {
+    const std::size_t avail = v.in.size() - v.consumed;
+    const auto* p = reinterpret_cast<const unsigned char*>(v.in.data() + v.consumed);
+    if (avail < 2) break;
+    const int opcode = p[0] & 0x0f;
+    std::size_t header = 2;
+    std::uint64_t length = p[1] & 0x7f;
+    if (length == 126) {
+      if (avail < 4) break;
+      length = (std::uint64_t{p[2]} << 8) | p[3];
+      header = 4;
+    } else if (length == 127) {
+      if (avail < 10) break;
+      length = 0;
+      for (int i = 0; i < 8; ++i) length = (length << 8) | p[2 + i];
+      header = 10;
+    }
+    if (avail < header + length) break;
+    const std::string_view payload(v.in.data() + v.consumed + header, length);
+    if (opcode == 0x1 && tally.recording && contains(payload, R"("type":"state")")) {
+      if (const char* at = find(payload, R"("sent_at":)")) {
+        const double sent = std::strtod(at + 10, nullptr);
+        tally.arrival_ms.push_back((arrived - sent) * 1000.0);
+        tally.read_ms.push_back((read_at - sent) * 1000.0);
+        ++v.frames;
+      }
+    } else if (opcode == 0x9) {
+      // Ping: a pong with the same payload, masked (client to server) with a zero key.
+      std::string pong = {static_cast<char>(0x8a), static_cast<char>(0x80 | length), 0, 0, 0, 0};
+      pong.append(payload);
+      send_all(v.fd, pong.data(), pong.size());
+    } else if (opcode == 0x8) {
+      v.stage = Viewer::Stage::Closed;
+    }
+    v.consumed += header + length;
+  }
+  if (v.consumed > 0 && v.consumed == v.in.size()) {
+    v.in.clear();
+    v.consumed = 0;
+  } else if (v.consumed > 64 * 1024) {
+    v.in.erase(0, v.consumed);
+    v.consumed = 0;
+  }
+}
+
+// Reads what the socket has; returns false when the viewer is gone.
+bool read_viewer(Viewer& v, Tally& tally) {
+  char data[64 * 1024];
+  alignas(cmsghdr) char control[CMSG_SPACE(sizeof(timespec))];
+  for (;;) {
+    iovec iov{data, sizeof data};
+    msghdr msg{};
+    msg.msg_iov = &iov;
+    msg.msg_iovlen = 1;
+    msg.msg_control = control;
+    msg.msg_controllen = sizeof control;
+    const ssize_t n = ::recvmsg(v.fd, &msg, 0);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) return true;
+    if (n <= 0) return false;
+    const double read_at = realtime_now();
+    double arrived = read_at;
+    for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c != nullptr; c = CMSG_NXTHDR(&msg, c)) {
+      if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SCM_TIMESTAMPNS) {
+        timespec ts{};
+        std::memcpy(&ts, CMSG_DATA(c), sizeof ts);
+        arrived = realtime_seconds(ts);
+      }
+    }
+    v.in.append(data, static_cast<std::size_t>(n));
+    if (v.stage == Viewer::Stage::Upgrading) {
+      const auto end = v.in.find("\r\n\r\n");
+      if (end == std::string::npos) continue;
+      if (v.in.compare(0, 12, "HTTP/1.1 101") != 0) return false;
+      v.consumed = end + 4;
+      v.stage = Viewer::Stage::Open;
+    }
+    consume_frames(v, tally, arrived, read_at);
+    if (v.stage == Viewer::Stage::Closed) return false;
+  }
+}
+
+// Some of the viewers, on one thread of the child with its own epoll set.
+class ViewerGroup {
+ public:
+  ViewerGroup(int port, int count, const std::atomic<bool>& recording)
+      : viewers_(static_cast<std::size_t>(count)), recording_(recording) {
+    epoll_ = epoll_create1(0);
+    if (epoll_ < 0) die("epoll_create1");
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_port = htons(static_cast<std::uint16_t>(port));
+    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    for (std::size_t i = 0; i < viewers_.size(); ++i) {
+      Viewer& v = viewers_[i];
+      v.fd = ::socket(AF_INET, SOCK_STREAM | SOCK_NONBLOCK, 0);
+      if (v.fd < 0) die("socket");
+      const int one = 1;
+      setsockopt(v.fd, SOL_SOCKET, SO_TIMESTAMPNS, &one, sizeof one);
+      setsockopt(v.fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
+      if (::connect(v.fd, reinterpret_cast<const sockaddr*>(&address), sizeof address) != 0 &&
+          errno != EINPROGRESS) {
+        die("connect");
+      }
+      epoll_event out{EPOLLOUT, {.u64 = i}};
+      epoll_ctl(epoll_, EPOLL_CTL_ADD, v.fd, &out);
+    }
+    thread_ = std::thread([this] { loop(); });
+  }
+  ~ViewerGroup() {
+    stop();
+    for (Viewer& v : viewers_) {
+      if (v.stage != Viewer::Stage::Closed) ::close(v.fd);
+    }
+    ::close(epoll_);
+  }
+  ViewerGroup(const ViewerGroup&) = delete;
+  ViewerGroup& operator=(const ViewerGroup&) = delete;
+
+  // How many are open once none is still connecting or upgrading, else -1.
+  long settled_open() const {
+    const int open = open_.load();
+    return open + failed_.load() == static_cast<int>(viewers_.size()) ? open : -1;
+  }
+  // Ends the thread; the figures below may be read from then on.
+  void stop() {
+    done_ = true;
+    if (thread_.joinable()) thread_.join();
+  }
+  const Tally& tally() const { return tally_; }
+  const std::vector<Viewer>& viewers() const { return viewers_; }
+
+ private:
+  void loop() {
+    std::vector<epoll_event> events(1024);
+    while (!done_) {
+      const int n = epoll_wait(epoll_, events.data(), static_cast<int>(events.size()), 50);
+      if (n < 0 && errno != EINTR) die("epoll_wait");
+      tally_.recording = recording_.load(std::memory_order_relaxed);
+      for (int e = 0; e < n; ++e) handle(events[e].data.u64);
+    }
+  }
+  void handle(std::uint64_t index) {
+    Viewer& v = viewers_[index];
+    if (v.stage == Viewer::Stage::Connecting) {
+      int error = 0;
+      socklen_t len = sizeof error;
+      getsockopt(v.fd, SOL_SOCKET, SO_ERROR, &error, &len);
+      if (error != 0) {
+        std::fprintf(stderr, "viewer connect: %s\n", std::strerror(error));
+        close(v);
+        return;
+      }
+      send_all(v.fd, kUpgrade, sizeof kUpgrade - 1);
+      v.stage = Viewer::Stage::Upgrading;
+      epoll_event in{EPOLLIN, {.u64 = index}};
+      epoll_ctl(epoll_, EPOLL_CTL_MOD, v.fd, &in);
+      return;
+    }
+    if (v.stage == Viewer::Stage::Closed) return;
+    const bool upgrading = v.stage == Viewer::Stage::Upgrading;
+    const bool alive = read_viewer(v, tally_);
+    if (upgrading && v.stage == Viewer::Stage::Open) ++open_;
+    if (!alive) close(v);
+  }
+  void close(Viewer& v) {
+    if (v.stage == Viewer::Stage::Open) --open_;
+    if (v.stage != Viewer::Stage::Open) ++failed_;
+    v.stage = Viewer::Stage::Closed;
+    ::close(v.fd);
+  }
+
+  std::vector<Viewer> viewers_;
+  const std::atomic<bool>& recording_;
+  Tally tally_;
+  int epoll_ = -1;
+  std::atomic<int> open_{0};
+  std::atomic<int> failed_{0};
+  std::atomic<bool> done_{false};
+  std::thread thread_;
+};
+
+// The child: reads commands from `control` ("connect PORT N THREADS", "record", "stop"), answers
+// on `answer` ("connected K", then the figures). Never returns.
+[[noreturn]] void viewers_main(int control, int answer) {
+  FILE* commands = fdopen(control, "r");
+  std::atomic<bool> recording{false};
+  std::vector<std::unique_ptr<ViewerGroup>> groups;
+  double window_start = 0;
+  double cpu_start = 0;
+  char line[256];
+  const auto say = [answer](const std::string& text) {
+    if (::write(answer, text.data(), text.size()) < 0) die("write");
+  };
+  while (std::fgets(line, sizeof line, commands) != nullptr) {
+    const std::string command(line, std::strcspn(line, "\n"));
+    if (command.rfind("connect ", 0) == 0) {
+      int port = 0;
+      int count = 0;
+      int threads = 1;
+      std::sscanf(command.c_str(), "connect %d %d %d", &port, &count, &threads);
+      for (int t = 0; t < threads; ++t) {
+        const int share = count / threads + (t < count % threads ? 1 : 0);
+        groups.push_back(std::make_unique<ViewerGroup>(port, share, recording));
+      }
+      long open = 0;
+      for (const auto& group : groups) {
+        long k;
+        while ((k = group->settled_open()) < 0) {
+          std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        }
+        open += k;
+      }
+      say("connected " + std::to_string(open) + "\n");
+    } else if (command == "record") {
+      window_start = realtime_now();
+      cpu_start = cpu_seconds();
+      recording = true;
+    } else if (command == "stop") {
+      recording = false;
+      const double window = realtime_now() - window_start;
+      const double cpu = (cpu_seconds() - cpu_start) / window;
+      std::vector<double> fps;
+      std::vector<double> arrival;
+      std::vector<double> read;
+      for (auto& group : groups) {
+        group->stop();
+        for (const Viewer& v : group->viewers()) {
+          fps.push_back(static_cast<double>(v.frames) / window);
+        }
+        const Tally& t = group->tally();
+        arrival.insert(arrival.end(), t.arrival_ms.begin(), t.arrival_ms.end());
+        read.insert(read.end(), t.read_ms.begin(), t.read_ms.end());
+      }
+      std::sort(fps.begin(), fps.end());
+      const auto max_of = [](const std::vector<double>& xs) {
+        return xs.empty() ? 0.0 : *std::max_element(xs.begin(), xs.end());
+      };
+      char figures[512];
+      std::snprintf(figures, sizeof figures,
+                    "frames/s per viewer min %.1f median %.1f | arrival delay ms p50 %.2f p99 "
+                    "%.2f max %.2f | read delay ms p50 %.2f p99 %.2f max %.2f | viewers' CPU "
+                    "%.0f%%\n",
+                    fps.empty() ? 0 : fps.front(), fps.empty() ? 0 : fps[fps.size() / 2],
+                    percentile(arrival, 0.50), percentile(arrival, 0.99), max_of(arrival),
+                    percentile(read, 0.50), percentile(read, 0.99), max_of(read), 100 * cpu);
+      say(figures);
+      break;
+    }
+  }
+  std::_Exit(0);
+}
+
+// --- the bench (parent process: the server) ----------------------------------------------------
+
+// The parent's end of the viewers' process.
+class ViewerProcess {
+ public:
+  ViewerProcess() {
+    int to_child[2];
+    int from_child[2];
+    if (pipe(to_child) != 0 || pipe(from_child) != 0) die("pipe");
+    std::fflush(nullptr);
+    pid_ = fork();
+    if (pid_ < 0) die("fork");
+    if (pid_ == 0) {
+      ::close(to_child[1]);
+      ::close(from_child[0]);
+      viewers_main(to_child[0], from_child[1]);
+    }
+    ::close(to_child[0]);
+    ::close(from_child[1]);
+    control_ = to_child[1];
+    answer_ = from_child[0];
+  }
+  ~ViewerProcess() {
+    ::close(control_);
+    ::close(answer_);
+    waitpid(pid_, nullptr, 0);
+  }
+  ViewerProcess(const ViewerProcess&) = delete;
+  ViewerProcess& operator=(const ViewerProcess&) = delete;
+
+  void tell(const std::string& command) {
+    const std::string line = command + "\n";
+    if (::write(control_, line.data(), line.size()) < 0) die("write");
+  }
+  std::string answer() {
+    std::string line;
+    char c = 0;
+    while (::read(answer_, &c, 1) == 1 && c != '\n') line.push_back(c);
+    return line;
+  }
+
+ private:
+  pid_t pid_ = -1;
+  int control_ = -1;
+  int answer_ = -1;
+};
 
 void raise_fd_limit() {
   rlimit limit{};
@@ -136,7 +443,16 @@ void raise_fd_limit() {
   std::printf("file descriptors: limit %llu\n", static_cast<unsigned long long>(limit.rlim_cur));
 }
 
-void run(int viewers, double window_seconds) {
+struct Setup {
+  int io_threads = 0;      // the server's: 0 for its default (one per core)
+  int viewer_threads = 2;  // the viewers' process's
+  double window_seconds = 5;
+};
+
+void run(int viewers, const Setup& setup) {
+  // Forked first, while this process has no other thread.
+  ViewerProcess clients;
+
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / "huddle-load-bench";
   fs::create_directories(dir / "web");
@@ -145,9 +461,10 @@ void run(int viewers, double window_seconds) {
   options.away = std::string(HUDDLE_SOURCE_DIR) + "/plays/clockwork_orange_2001.play";
   options.port = 0;
   options.rate = 30;
+  options.io_threads = setup.io_threads;
   options.log_dir = (dir / "logs").string();
   options.web_root = (dir / "web").string();
-  const long rss_idle_before = resident_kib();
+  const long rss_before = resident_kib();
   huddle::server::Server server(options);
   server.start();
 
@@ -158,61 +475,29 @@ void run(int viewers, double window_seconds) {
   const double idle_tick_rate = static_cast<double>(server.ticks() - k0) /
                                 std::chrono::duration<double>(Clock::now() - t0).count();
 
-  Measure measure;
-  net::io_context io;
-  auto guard = net::make_work_guard(io);
-  std::thread client_thread([&] { io.run(); });
-  const net::ip::tcp::endpoint endpoint(net::ip::make_address("127.0.0.1"), server.port());
-  std::vector<std::shared_ptr<Viewer>> list;
-  for (int i = 0; i < viewers; ++i) {
-    list.push_back(std::make_shared<Viewer>(io, measure));
-    list.back()->start(endpoint);
-    if (i % 50 == 49) std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  const auto deadline = Clock::now() + std::chrono::seconds(30);
-  while (Clock::now() < deadline &&
-         std::count_if(list.begin(), list.end(), [](const auto& v) { return v->connected.load(); }) <
-             viewers) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  const long connected =
-      std::count_if(list.begin(), list.end(), [](const auto& v) { return v->connected.load(); });
+  clients.tell("connect " + std::to_string(server.port()) + " " + std::to_string(viewers) + " " +
+               std::to_string(setup.viewer_threads));
+  const std::string connected = clients.answer();        // "connected K"
   std::this_thread::sleep_for(std::chrono::seconds(1));  // warm up
 
-  measure.recording = true;
+  clients.tell("record");
+  const double cpu0 = cpu_seconds();
   t0 = Clock::now();
   k0 = server.ticks();
-  std::this_thread::sleep_for(std::chrono::duration<double>(window_seconds));
-  measure.recording = false;
+  std::this_thread::sleep_for(std::chrono::duration<double>(setup.window_seconds));
+  clients.tell("stop");
   const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
   const double tick_rate = static_cast<double>(server.ticks() - k0) / elapsed;
+  const double server_cpu = (cpu_seconds() - cpu0) / elapsed;
   const long rss = resident_kib();
-  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  const std::string figures = clients.answer();
 
-  for (auto& v : list) v->close();
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  guard.reset();
-  io.stop();
-  client_thread.join();
-
-  std::vector<double> fps;
-  std::vector<double> delays;
-  for (auto& v : list) {
-    fps.push_back(static_cast<double>(v->frames.load()) / elapsed);
-    delays.insert(delays.end(), v->delays.begin(), v->delays.end());
-  }
-  std::sort(fps.begin(), fps.end());
-  const double p50 = percentile(delays, 0.50);
-  const double p99 = percentile(delays, 0.99);
-  const double max = delays.empty() ? 0 : *std::max_element(delays.begin(), delays.end());
   std::printf(
-      "viewers %5d (connected %ld): frames/s per viewer min %.1f median %.1f | delay ms p50 %.2f "
-      "p99 %.2f max %.2f | RSS %.1f MB (%.1f MB before) | ticks/s %.1f loaded, %.1f alone | "
-      "stale states dropped %llu\n",
-      viewers, connected, fps.empty() ? 0 : fps.front(), fps.empty() ? 0 : fps[fps.size() / 2],
-      p50, p99, max, static_cast<double>(rss) / 1024.0,
-      static_cast<double>(rss_idle_before) / 1024.0, tick_rate, idle_tick_rate,
-      static_cast<unsigned long long>(server.replaced_states()));
+      "viewers %5d (%s): %s | server CPU %.0f%% | server RSS %.1f MB (%.1f MB before) | ticks/s "
+      "%.1f loaded, %.1f alone | stale states dropped %llu\n",
+      viewers, connected.c_str(), figures.c_str(), 100 * server_cpu,
+      static_cast<double>(rss) / 1024.0, static_cast<double>(rss_before) / 1024.0, tick_rate,
+      idle_tick_rate, static_cast<unsigned long long>(server.replaced_states()));
   std::fflush(stdout);
   server.stop();
 }
@@ -220,12 +505,23 @@ void run(int viewers, double window_seconds) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  raise_fd_limit();
+  Setup setup;
   std::vector<int> counts;
-  for (int i = 1; i < argc; ++i) counts.push_back(std::atoi(argv[i]));
-  if (counts.empty()) counts = {50, 200, 1000};
-  for (int n : counts) {
-    if (n > 0) run(n, 5.0);
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg = argv[i];
+    if (arg.starts_with("--io-threads=")) {
+      setup.io_threads = std::atoi(argv[i] + 13);
+    } else if (arg.starts_with("--viewer-threads=")) {
+      setup.viewer_threads = std::max(1, std::atoi(argv[i] + 17));
+    } else if (const int n = std::atoi(argv[i]); n > 0) {
+      counts.push_back(n);
+    } else {
+      std::fprintf(stderr, "usage: load_bench [--io-threads=K] [--viewer-threads=T] [N...]\n");
+      return 2;
+    }
   }
+  if (counts.empty()) counts = {50, 200, 1000};
+  raise_fd_limit();
+  for (int n : counts) run(n, setup);
   return 0;
 }

@@ -90,8 +90,7 @@ std::optional<fs::path> static_file(const fs::path& root, const std::string& pat
   const fs::path canonical = fs::weakly_canonical(file, ec);
   if (ec) return std::nullopt;
   // A symbolic link out of the root is refused too.
-  const auto mismatch = std::mismatch(root.begin(), root.end(), canonical.begin(),
-                                      canonical.end());
+  const auto mismatch = std::mismatch(root.begin(), root.end(), canonical.begin(), canonical.end());
   if (mismatch.first != root.end()) return std::nullopt;
   if (!fs::is_regular_file(canonical, ec)) return std::nullopt;
   return canonical;
@@ -102,15 +101,15 @@ beast::string_view view(std::string_view text) { return {text.data(), text.size(
 bool valid_log_name(std::string_view name) {
   if (name.empty() || name.front() == '.' || !name.ends_with(".jsonl")) return false;
   return std::all_of(name.begin(), name.end(), [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-           c == '-' || c == '_' || c == '.';
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' ||
+           c == '_' || c == '.';
   });
 }
 
 }  // namespace
 
-HttpSession::HttpSession(net::ip::tcp::socket&& socket, Context& context)
-    : stream_(std::move(socket)), context_(context) {}
+HttpSession::HttpSession(net::ip::tcp::socket&& socket, Context& context, std::size_t lane)
+    : stream_(std::move(socket)), context_(context), lane_(lane) {}
 
 void HttpSession::run() {
   net::dispatch(stream_.get_executor(),
@@ -119,8 +118,8 @@ void HttpSession::run() {
 
 void HttpSession::fail(beast::error_code ec, const char* what) {
   if (ec == net::error::operation_aborted || ec == http::error::end_of_stream ||
-      ec == beast::error::timeout || ec == net::error::connection_reset ||
-      ec == net::error::eof || ec == net::error::broken_pipe) {
+      ec == beast::error::timeout || ec == net::error::connection_reset || ec == net::error::eof ||
+      ec == net::error::broken_pipe) {
     return;
   }
   std::fprintf(stderr, "huddle serve: http %s: %s\n", what, ec.message().c_str());
@@ -144,9 +143,9 @@ template <class Body>
 void HttpSession::send(http::response<Body>&& response) {
   auto message = std::make_shared<http::response<Body>>(std::move(response));
   response_ = message;
-  http::async_write(stream_, *message,
-                    beast::bind_front_handler(&HttpSession::on_write, shared_from_this(),
-                                              message->need_eof()));
+  http::async_write(
+      stream_, *message,
+      beast::bind_front_handler(&HttpSession::on_write, shared_from_this(), message->need_eof()));
 }
 
 void HttpSession::on_write(bool close, beast::error_code ec, std::size_t) {
@@ -203,8 +202,8 @@ void HttpSession::handle(Request&& request) {
     send(std::move(response));
   };
 
-  const std::optional<std::string> decoded = decode_path(
-      std::string_view(request.target().data(), request.target().size()));
+  const std::optional<std::string> decoded =
+      decode_path(std::string_view(request.target().data(), request.target().size()));
   if (!decoded) return error(http::status::bad_request, "malformed request target");
   const std::string& path = *decoded;
   const bool get = request.method() == http::verb::get || request.method() == http::verb::head;
@@ -214,7 +213,8 @@ void HttpSession::handle(Request&& request) {
     if (!beast::websocket::is_upgrade(request)) {
       return error(http::status::not_found, "/ws is the WebSocket: GET it with Upgrade: websocket");
     }
-    std::make_shared<WebSocketSession>(stream_.release_socket(), context_)->run(std::move(request));
+    std::make_shared<WebSocketSession>(stream_.release_socket(), context_, lane_)
+        ->run(std::move(request));
     return;
   }
   if (path.starts_with("/api/")) {

@@ -14,7 +14,8 @@ namespace huddle::server {
 
 class HttpSession : public std::enable_shared_from_this<HttpSession> {
  public:
-  HttpSession(boost::asio::ip::tcp::socket&& socket, Context& context);
+  // `socket`'s executor is the lane `lane` (hub.h), which an upgraded session stays on.
+  HttpSession(boost::asio::ip::tcp::socket&& socket, Context& context, std::size_t lane);
   void run();
 
  private:
@@ -32,6 +33,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   boost::beast::tcp_stream stream_;
   boost::beast::flat_buffer buffer_;
   Context& context_;
+  std::size_t lane_;
   std::optional<boost::beast::http::request_parser<boost::beast::http::string_body>> parser_;
   std::shared_ptr<void> response_;  // the response being written
 };

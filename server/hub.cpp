@@ -6,9 +6,14 @@ namespace {
 std::size_t role_index(int team) { return team == 0 ? 1 : team == 1 ? 2 : 0; }
 }  // namespace
 
-void Hub::join(const std::shared_ptr<Subscriber>& session) {
+void Hub::set_lanes(std::vector<LanePost> lanes) {
   std::lock_guard lock(mutex_);
-  sessions_[session.get()] = session;
+  lanes_ = std::move(lanes);
+}
+
+void Hub::join(const std::shared_ptr<Subscriber>& session, std::size_t lane) {
+  std::lock_guard lock(mutex_);
+  sessions_[session.get()] = Member{session, lane};
 }
 
 void Hub::leave(const Subscriber* session) {
@@ -26,7 +31,7 @@ std::vector<std::shared_ptr<Subscriber>> Hub::live() const {
   {
     std::lock_guard lock(mutex_);
     weak.reserve(sessions_.size());
-    for (const auto& [raw, session] : sessions_) weak.push_back(session);
+    for (const auto& [raw, member] : sessions_) weak.push_back(member.session);
   }
   std::vector<std::shared_ptr<Subscriber>> strong;
   strong.reserve(weak.size());
@@ -36,8 +41,30 @@ std::vector<std::shared_ptr<Subscriber>> Hub::live() const {
   return strong;
 }
 
+std::vector<Hub::Batch> Hub::live_by_lane() const {
+  std::vector<std::pair<std::weak_ptr<Subscriber>, std::size_t>> weak;
+  std::size_t lanes = 0;
+  {
+    std::lock_guard lock(mutex_);
+    lanes = lanes_.size();
+    weak.reserve(sessions_.size());
+    for (const auto& [raw, member] : sessions_) weak.emplace_back(member.session, member.lane);
+  }
+  std::vector<Batch> batches(lanes);
+  for (const auto& [w, lane] : weak) {
+    if (auto s = w.lock(); s && lane < lanes) batches[lane].push_back(std::move(s));
+  }
+  return batches;
+}
+
 void Hub::broadcast(const Frame& frame, FrameKind kind) {
-  for (const auto& session : live()) session->send(frame, kind);
+  std::vector<Batch> batches = live_by_lane();
+  for (std::size_t lane = 0; lane < batches.size(); ++lane) {
+    if (batches[lane].empty()) continue;
+    lanes_[lane]([batch = std::move(batches[lane]), frame, kind] {
+      for (const auto& session : batch) session->deliver(frame, kind);
+    });
+  }
 }
 
 void Hub::broadcast_by_role(const std::array<Frame, 3>& frames) {

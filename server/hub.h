@@ -3,15 +3,22 @@
 // them, and the match's published facts (its description, each team's playbook text, what each
 // role may do now, the newest state frame) that the match runner writes and sessions read.
 //
+// Sessions live on lanes: one I/O thread each (serve.cpp), whose handlers never run
+// concurrently. A broadcast hands each lane one task that gives the frame to every session of
+// that lane in turn, rather than one task per session: with a thousand viewers the fan-out is
+// then a loop of writes on each I/O thread instead of a thousand cross-thread wake-ups.
+//
 // Thread-safe. A broadcast copies the sessions' weak pointers under the lock and sends outside
 // it, so a session that sends or leaves while a broadcast runs never deadlocks. Beast-free:
-// sessions are seen through the Subscriber interface.
+// sessions are seen through the Subscriber interface, lanes through the function that runs a
+// task on them.
 #pragma once
 
 #include <array>
 #include <atomic>
-#include <cstdint>
 #include <cstddef>
+#include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -32,6 +39,8 @@ class Subscriber {
   virtual ~Subscriber() = default;
   // Queues a frame; callable from any thread, returns at once.
   virtual void send(Frame frame, FrameKind kind) = 0;
+  // The same, called on the session's own lane.
+  virtual void deliver(Frame frame, FrameKind kind) = 0;
   // The team this session coaches, -1 for a spectator; callable from any thread.
   virtual int team() const = 0;
   // Closes the connection with 1001 (going away); callable from any thread.
@@ -40,9 +49,15 @@ class Subscriber {
   virtual void drop() = 0;
 };
 
+// Runs a task on one lane's thread, later; callable from any thread.
+using LanePost = std::function<void(std::function<void()>)>;
+
 class Hub {
  public:
-  void join(const std::shared_ptr<Subscriber>& session);
+  // One poster per lane, set once before the I/O threads start.
+  void set_lanes(std::vector<LanePost> lanes);
+  // `lane` is the index of the session's lane in set_lanes' vector.
+  void join(const std::shared_ptr<Subscriber>& session, std::size_t lane);
   void leave(const Subscriber* session);
   std::size_t size() const;
 
@@ -69,10 +84,17 @@ class Hub {
   Frame latest_state() const;
 
  private:
+  struct Member {
+    std::weak_ptr<Subscriber> session;
+    std::size_t lane = 0;
+  };
+  using Batch = std::vector<std::shared_ptr<Subscriber>>;
   std::vector<std::shared_ptr<Subscriber>> live() const;
+  std::vector<Batch> live_by_lane() const;
 
   mutable std::mutex mutex_;
-  std::unordered_map<const Subscriber*, std::weak_ptr<Subscriber>> sessions_;
+  std::vector<LanePost> lanes_;
+  std::unordered_map<const Subscriber*, Member> sessions_;
   std::string match_info_ = "{}";
   std::array<std::pair<std::string, std::string>, 2> playbooks_;
   std::array<std::vector<std::string>, 3> allowed_;

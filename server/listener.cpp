@@ -1,7 +1,6 @@
 #include "server/listener.h"
 
 #include <boost/asio/post.hpp>
-#include <boost/asio/strand.hpp>
 #include <cstdio>
 
 #include "server/http_session.h"
@@ -10,8 +9,9 @@ namespace huddle::server {
 
 namespace net = boost::asio;
 
-Listener::Listener(net::io_context& io, const net::ip::tcp::endpoint& endpoint, Context& context)
-    : io_(io), acceptor_(net::make_strand(io)), context_(context) {
+Listener::Listener(std::vector<net::io_context*> lanes, const net::ip::tcp::endpoint& endpoint,
+                   Context& context)
+    : lanes_(std::move(lanes)), acceptor_(*lanes_.front()), context_(context) {
   acceptor_.open(endpoint.protocol());
   acceptor_.set_option(net::socket_base::reuse_address(true));
   acceptor_.bind(endpoint);
@@ -29,11 +29,11 @@ void Listener::close() {
 }
 
 void Listener::do_accept() {
-  acceptor_.async_accept(net::make_strand(io_),
-                         [self = shared_from_this()](boost::system::error_code ec,
-                                                     net::ip::tcp::socket socket) {
-                           self->on_accept(ec, std::move(socket));
-                         });
+  acceptor_.async_accept(
+      *lanes_[next_lane_],
+      [self = shared_from_this()](boost::system::error_code ec, net::ip::tcp::socket socket) {
+        self->on_accept(ec, std::move(socket));
+      });
 }
 
 void Listener::on_accept(boost::system::error_code ec, net::ip::tcp::socket socket) {
@@ -42,7 +42,8 @@ void Listener::on_accept(boost::system::error_code ec, net::ip::tcp::socket sock
     // Out of descriptors and the like: say so and keep accepting.
     std::fprintf(stderr, "huddle serve: accept: %s\n", ec.message().c_str());
   } else {
-    std::make_shared<HttpSession>(std::move(socket), context_)->run();
+    std::make_shared<HttpSession>(std::move(socket), context_, next_lane_)->run();
+    next_lane_ = (next_lane_ + 1) % lanes_.size();
   }
   do_accept();
 }

@@ -1,10 +1,11 @@
-// Accepts TCP connections and hands each to a new HttpSession on its own strand.
+// Accepts TCP connections and hands each to a new HttpSession, on the lanes (hub.h) in turn.
 #pragma once
 
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/system/error_code.hpp>
 #include <memory>
+#include <vector>
 
 #include "server/context.h"
 
@@ -12,9 +13,10 @@ namespace huddle::server {
 
 class Listener : public std::enable_shared_from_this<Listener> {
  public:
-  // Binds and listens; throws boost::system::system_error when it cannot.
-  Listener(boost::asio::io_context& io, const boost::asio::ip::tcp::endpoint& endpoint,
-           Context& context);
+  // Binds and listens; throws boost::system::system_error when it cannot. `lanes` are the I/O
+  // threads' contexts, one thread each; the first also runs the acceptor.
+  Listener(std::vector<boost::asio::io_context*> lanes,
+           const boost::asio::ip::tcp::endpoint& endpoint, Context& context);
   void run();
   // Stops accepting (from any thread).
   void close();
@@ -24,7 +26,8 @@ class Listener : public std::enable_shared_from_this<Listener> {
   void do_accept();
   void on_accept(boost::system::error_code ec, boost::asio::ip::tcp::socket socket);
 
-  boost::asio::io_context& io_;
+  std::vector<boost::asio::io_context*> lanes_;
+  std::size_t next_lane_ = 0;  // the acceptor's thread only
   boost::asio::ip::tcp::acceptor acceptor_;
   Context& context_;
   unsigned short port_ = 0;

@@ -30,7 +30,7 @@ MatchRunner::MatchRunner(std::unique_ptr<sim::match::Match> match, Hub& hub,
   }
   // Published before the first client can connect: the description, what each role may do, a
   // first state frame.
-  publish_info();
+  publish_info(false);
   publish_allowed(true);
   publish_state();
 }
@@ -63,8 +63,13 @@ void MatchRunner::submit(int team, protocol::Command command, std::weak_ptr<Subs
   wake_.notify_all();
 }
 
-void MatchRunner::publish_info() {
-  hub_.set_match_info(protocol::match_info_json(*match_, options_.rate));
+void MatchRunner::publish_info(bool announce) {
+  const std::string info = protocol::match_info_json(*match_, options_.rate);
+  // Set before the broadcast: a session joins the hub before it reads the info for its hello,
+  // so every client gets the new description one way or the other. Announced before the
+  // coach's answer goes out, so a viewer has the new plays and regions when it reads the answer.
+  hub_.set_match_info(info);
+  if (announce) hub_.broadcast(share(protocol::match_update(info)), FrameKind::Message);
 }
 
 void MatchRunner::publish_allowed(bool force) {
@@ -127,7 +132,7 @@ void MatchRunner::run() {
     }
     for (Job& job : jobs) {
       CoachAnswer answer = execute_coach_command(*match_, job.team, job.command);
-      if (answer.strategy_changed) publish_info();
+      if (answer.strategy_changed) publish_info(true);
       if (answer.source) {
         hub_.set_playbook(job.team, std::move(*answer.source), match_->playbook(job.team).source);
       }

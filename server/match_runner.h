@@ -60,7 +60,9 @@ class MatchRunner {
   };
 
   void run();
-  void publish_info();
+  // The match description for hello and /api/match; `announce`: also a `match` message to
+  // every client (a coach changed it).
+  void publish_info(bool announce);
   void publish_allowed(bool force);
   void publish_events();
   void publish_state();

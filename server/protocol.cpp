@@ -207,9 +207,19 @@ std::string match_info_json(const sim::match::Match& match, double state_rate) {
       weights.push_back(play.weight);
     }
     json roles = json::array();
-    for (const ir::Role& role : playbook.roles) roles.push_back(role.name);
+    json regions = json::array();
+    for (const ir::Role& role : playbook.roles) {
+      roles.push_back(role.name);
+      // As the playbook wrote it: field-relative, in the team's own frame (docs/protocol.md
+      // says how a viewer places it on the field).
+      regions.push_back({{"x0", role.region.x0},
+                         {"y0", role.region.y0},
+                         {"x1", role.region.x1},
+                         {"y1", role.region.y1}});
+    }
     t["plays"] = std::move(plays);
     t["roles"] = std::move(roles);
+    t["regions"] = std::move(regions);
     t["weights"] = std::move(weights);
     t["default_play"] = playbook.plays.empty()
                             ? json(nullptr)
@@ -245,6 +255,13 @@ std::string hello(const Role& role, double state_rate, std::string_view match_in
   message["state_rate"] = number_json(state_rate);
   message["match"] = json::parse(match_info);
   message["allowed"] = json(std::vector<std::string>(allowed.begin(), allowed.end()));
+  return message.dump();
+}
+
+std::string match_update(std::string_view match_info) {
+  json message;
+  message["type"] = "match";
+  message["match"] = json::parse(match_info);
   return message.dump();
 }
 

@@ -81,6 +81,9 @@ std::vector<std::string> allowed_commands(const Role& role,
 
 std::string hello(const Role& role, double state_rate, std::string_view match_info,
                   std::span<const std::string> allowed);
+// The match object again, after a coach changed it (weights, a new playbook): its plays,
+// roles and regions as hello's.
+std::string match_update(std::string_view match_info);
 std::string allowed(std::span<const std::string> allowed, std::string_view phase);
 
 // Per team, what the state frame says beyond the snapshot.

@@ -1,8 +1,10 @@
 #include "server/serve.h"
 
 #include <algorithm>
+#include <boost/asio/executor_work_guard.hpp>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/address.hpp>
+#include <boost/asio/post.hpp>
 #include <boost/asio/signal_set.hpp>
 #include <chrono>
 #include <cmath>
@@ -83,8 +85,7 @@ std::string resolve_web_root(const ServeOptions& options) {
 }
 
 struct Server::Impl {
-  explicit Impl(const ServeOptions& options)
-      : tokens(options.home_token, options.away_token) {
+  explicit Impl(const ServeOptions& options) : tokens(options.home_token, options.away_token) {
     if (!(options.speed > 0) || !std::isfinite(options.speed)) {
       throw ServeError(2, "the speed must be a number > 0");
     }
@@ -104,8 +105,8 @@ struct Server::Impl {
     }
     log_dir = options.log_dir;
     fs::create_directories(log_dir, ec);
-    if (ec) throw ServeError(2, "cannot create the log folder " + options.log_dir + ": " +
-                                ec.message());
+    if (ec)
+      throw ServeError(2, "cannot create the log folder " + options.log_dir + ": " + ec.message());
     log = std::make_unique<LogFile>(new_log_path(log_dir, options.seed).string());
     if (!log->ok()) throw ServeError(2, "cannot write the log " + log->path());
 
@@ -143,17 +144,34 @@ struct Server::Impl {
     boost::system::error_code address_ec;
     const auto address = net::ip::make_address(options.bind, address_ec);
     if (address_ec) throw ServeError(2, "`" + options.bind + "` is not an IP address");
-    try {
-      listener = std::make_shared<Listener>(io, net::ip::tcp::endpoint(address, options.port),
-                                            *context);
-    } catch (const boost::system::system_error& e) {
-      throw ServeError(2, "cannot listen on " + options.bind + ":" +
-                              std::to_string(options.port) + ": " + e.code().message());
+    const int threads =
+        options.io_threads > 0
+            ? options.io_threads
+            : std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 4);
+    std::vector<LanePost> posts;
+    std::vector<net::io_context*> contexts;
+    for (int i = 0; i < threads; ++i) {
+      auto& lane = lanes.emplace_back(std::make_unique<Lane>());
+      contexts.push_back(&lane->io);
+      posts.emplace_back(
+          [io = &lane->io](std::function<void()> task) { net::post(*io, std::move(task)); });
     }
-    threads = options.io_threads > 0
-                  ? options.io_threads
-                  : std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 4);
+    hub.set_lanes(std::move(posts));
+    try {
+      listener = std::make_shared<Listener>(
+          std::move(contexts), net::ip::tcp::endpoint(address, options.port), *context);
+    } catch (const boost::system::system_error& e) {
+      throw ServeError(2, "cannot listen on " + options.bind + ":" + std::to_string(options.port) +
+                              ": " + e.code().message());
+    }
   }
+
+  // One I/O thread and its context (hub.h): a concurrency hint of 1, as only that thread runs
+  // it; the guard keeps it running while it has no socket yet.
+  struct Lane {
+    net::io_context io{1};
+    net::executor_work_guard<net::io_context::executor_type> guard = net::make_work_guard(io);
+  };
 
   Hub hub;
   CoachTokens tokens;
@@ -162,9 +180,8 @@ struct Server::Impl {
   std::unique_ptr<LogFile> log;
   std::unique_ptr<MatchRunner> runner;
   std::unique_ptr<Context> context;
-  net::io_context io;
+  std::vector<std::unique_ptr<Lane>> lanes;
   std::shared_ptr<Listener> listener;
-  int threads = 1;
   std::vector<std::thread> pool;
   bool started = false;
   bool stopped = false;
@@ -180,7 +197,7 @@ void Server::start() {
   s.started = true;
   s.runner->start();
   s.listener->run();
-  for (int i = 0; i < s.threads; ++i) s.pool.emplace_back([&s] { s.io.run(); });
+  for (auto& lane : s.lanes) s.pool.emplace_back([&io = lane->io] { io.run(); });
 }
 
 void Server::stop() {
@@ -206,7 +223,7 @@ void Server::stop() {
     wait_for_sessions(std::chrono::milliseconds(1000));
     s.hub.drop_all();
     wait_for_sessions(std::chrono::milliseconds(500));
-    s.io.stop();
+    for (auto& lane : s.lanes) lane->io.stop();
     for (std::thread& t : s.pool) t.join();
     s.pool.clear();
   }
@@ -228,8 +245,7 @@ int serve(const ServeOptions& options) {
   try {
     server = std::make_unique<Server>(options);
   } catch (const ServeError& e) {
-    std::fprintf(stderr, "%s%s", e.what(),
-                 std::string_view(e.what()).ends_with('\n') ? "" : "\n");
+    std::fprintf(stderr, "%s%s", e.what(), std::string_view(e.what()).ends_with('\n') ? "" : "\n");
     return e.exit_code();
   }
   std::printf("coach token home: %s\ncoach token away: %s\n", server->token(0).c_str(),

@@ -2,9 +2,10 @@
 // Beast-free, so that the cli can call it without compiling Beast.
 //
 // Threads: the match runner's thread (the Match, paced; coach commands run there), and
-// `io_threads` threads running the sockets (every session on its own strand). SIGINT/SIGTERM
-// (serve) or Server::stop() stop cleanly: the runner writes the match log's end record, the log
-// is flushed and closed, every WebSocket is closed with 1001 (going away).
+// `io_threads` threads running the sockets, each with its own io_context: a lane of hub.h, the
+// only thread its sessions run on. SIGINT/SIGTERM (serve) or Server::stop() stop cleanly: the
+// runner writes the match log's end record, the log is flushed and closed, every WebSocket is
+// closed with 1001 (going away).
 //
 // After full time the server keeps serving: the final state keeps streaming so that viewers
 // show the result, and the logs stay available; a new match needs a new `huddle serve`.
@@ -31,12 +32,12 @@ struct ServeOptions {
   std::optional<double> latency;  // both radios; unset: the defaults of sim/net
   std::optional<double> jitter;
   std::optional<double> loss;
-  std::optional<double> half_seconds;  // unset: the profile's
+  std::optional<double> half_seconds;      // unset: the profile's
   std::optional<double> halftime_seconds;  // the break between the halves; unset: the referee's
-  double rate = 20;                // state frames per second, 1..60
-  std::string log_dir = "logs";    // created when missing
-  std::string web_root;            // empty: $HUDDLE_WEB_ROOT, else the source tree's web/
-  std::string home_token;          // empty: random
+  double rate = 20;                        // state frames per second, 1..60
+  std::string log_dir = "logs";            // created when missing
+  std::string web_root;                    // empty: $HUDDLE_WEB_ROOT, else the source tree's web/
+  std::string home_token;                  // empty: random
   std::string away_token;
   int io_threads = 0;  // 0: one per core, at most 4
 };
@@ -76,9 +77,9 @@ class Server {
   std::uint16_t port() const;
   const std::string& token(int team) const;
   const std::string& log_path() const;
-  std::int64_t ticks() const;   // match ticks so far
-  std::int64_t frames() const;  // state frames published so far
-  std::size_t sessions() const;  // WebSocket sessions connected
+  std::int64_t ticks() const;             // match ticks so far
+  std::int64_t frames() const;            // state frames published so far
+  std::size_t sessions() const;           // WebSocket sessions connected
   std::uint64_t replaced_states() const;  // state frames dropped for slow viewers
 
  private:

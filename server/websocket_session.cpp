@@ -11,13 +11,17 @@ namespace http = beast::http;
 namespace net = boost::asio;
 namespace websocket = beast::websocket;
 
-WebSocketSession::WebSocketSession(net::ip::tcp::socket&& socket, Context& context)
-    : ws_(std::move(socket)), context_(context) {
+WebSocketSession::WebSocketSession(net::ip::tcp::socket&& socket, Context& context,
+                                   std::size_t lane)
+    : ws_(std::move(socket)), context_(context), lane_(lane) {
   // A modest kernel buffer: a viewer that stops reading fills it within a second or two, and
   // from then on it gets only the newest state instead of seconds of stale frames.
   beast::error_code ignored;
   beast::get_lowest_layer(ws_).socket().set_option(
       net::socket_base::send_buffer_size(kSendBufferBytes), ignored);
+  // Frames go out as they are written. With Nagle's algorithm a frame written while the previous
+  // one is still unacknowledged waits for the viewer's delayed ACK (up to 40 ms on Linux).
+  beast::get_lowest_layer(ws_).socket().set_option(net::ip::tcp::no_delay(true), ignored);
 }
 
 WebSocketSession::~WebSocketSession() {
@@ -26,21 +30,20 @@ WebSocketSession::~WebSocketSession() {
 
 void WebSocketSession::run(http::request<http::string_body> request) {
   ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
-  ws_.set_option(websocket::stream_base::decorator([](websocket::response_type& response) {
-    response.set(http::field::server, "huddle");
-  }));
+  ws_.set_option(websocket::stream_base::decorator(
+      [](websocket::response_type& response) { response.set(http::field::server, "huddle"); }));
   ws_.auto_fragment(false);
   // Messages are read in chunks and limited by this session (with the protocol's close reason);
   // Beast's own limit only stops a frame far past ours.
   ws_.read_message_max(protocol::kMaxMessageBytes * 16);
-  ws_.async_accept(request, beast::bind_front_handler(&WebSocketSession::on_accept,
-                                                      shared_from_this()));
+  ws_.async_accept(request,
+                   beast::bind_front_handler(&WebSocketSession::on_accept, shared_from_this()));
 }
 
 void WebSocketSession::fail(beast::error_code ec, const char* what) {
   if (ec == net::error::operation_aborted || ec == websocket::error::closed ||
-      ec == net::error::eof || ec == beast::error::timeout ||
-      ec == net::error::connection_reset || ec == net::error::broken_pipe) {
+      ec == net::error::eof || ec == beast::error::timeout || ec == net::error::connection_reset ||
+      ec == net::error::broken_pipe) {
     return;
   }
   std::fprintf(stderr, "huddle serve: websocket %s: %s\n", what, ec.message().c_str());
@@ -48,7 +51,7 @@ void WebSocketSession::fail(beast::error_code ec, const char* what) {
 
 void WebSocketSession::on_accept(beast::error_code ec) {
   if (ec) return fail(ec, "accept");
-  context_.hub.join(shared_from_this());
+  context_.hub.join(shared_from_this(), lane_);
   joined_ = true;
   const std::vector<std::string> allowed = context_.hub.allowed(-1);
   reply(protocol::hello({-1}, context_.runner.state_rate(), context_.hub.match_info(), allowed));
@@ -57,8 +60,8 @@ void WebSocketSession::on_accept(beast::error_code ec) {
 }
 
 void WebSocketSession::do_read() {
-  ws_.async_read_some(net::buffer(chunk_), beast::bind_front_handler(&WebSocketSession::on_read,
-                                                                     shared_from_this()));
+  ws_.async_read_some(net::buffer(chunk_),
+                      beast::bind_front_handler(&WebSocketSession::on_read, shared_from_this()));
 }
 
 void WebSocketSession::on_read(beast::error_code ec, std::size_t bytes) {
@@ -93,8 +96,8 @@ void WebSocketSession::handle(const std::string& text) {
     }
     team_.store(*team, std::memory_order_relaxed);
     const std::vector<std::string> allowed = context_.hub.allowed(*team);
-    return reply(protocol::hello({*team}, context_.runner.state_rate(),
-                                 context_.hub.match_info(), allowed));
+    return reply(
+        protocol::hello({*team}, context_.runner.state_rate(), context_.hub.match_info(), allowed));
   }
   const int team = team_.load(std::memory_order_relaxed);
   if (team < 0) {
@@ -129,8 +132,8 @@ void WebSocketSession::on_send(Frame frame, FrameKind kind) {
     }
   } else {
     if (queued_messages_ >= kMaxQueuedMessages) {
-      return do_close({websocket::close_code::policy_error,
-                       "too slow: more than 256 messages waiting"});
+      return do_close(
+          {websocket::close_code::policy_error, "too slow: more than 256 messages waiting"});
     }
     ++queued_messages_;
   }
@@ -171,15 +174,14 @@ void WebSocketSession::do_close(websocket::close_reason reason) {
     // for ever: when already closing, or too slow, drop the connection instead.
     if (was_closing || reason.code == websocket::close_code::policy_error) {
       beast::error_code ignored;
-      beast::get_lowest_layer(ws_).socket().shutdown(net::ip::tcp::socket::shutdown_both,
-                                                     ignored);
+      beast::get_lowest_layer(ws_).socket().shutdown(net::ip::tcp::socket::shutdown_both, ignored);
       beast::get_lowest_layer(ws_).socket().close(ignored);
     }
     return;  // on_write closes
   }
   close_sent_ = true;
-  ws_.async_close(reason, beast::bind_front_handler(&WebSocketSession::on_close,
-                                                    shared_from_this()));
+  ws_.async_close(reason,
+                  beast::bind_front_handler(&WebSocketSession::on_close, shared_from_this()));
 }
 
 void WebSocketSession::on_close(beast::error_code ec) {

@@ -6,8 +6,8 @@
 // (events, replies). A viewer that lets that many pile up is too slow to follow the match: the
 // connection is closed (1008, "too slow: …"; if its socket does not even take the frame being
 // written, it is dropped). The socket's kernel send buffer is set to 64 KiB, so a stalled
-// viewer reaches the newest-state-only regime within a second or two. Frames are shared, never copied, so a queue costs pointers, and the
-// kernel's socket buffer bounds the rest.
+// viewer reaches the newest-state-only regime within a second or two. Frames are shared, never
+// copied, so a queue costs pointers, and the kernel's socket buffer bounds the rest.
 //
 // Incoming: text frames up to protocol::kMaxMessageBytes; a larger message closes the connection
 // with 1009 and the reason (read in chunks, so a huge frame never sits in memory), a binary
@@ -29,19 +29,20 @@
 
 namespace huddle::server {
 
-class WebSocketSession : public Subscriber,
-                         public std::enable_shared_from_this<WebSocketSession> {
+class WebSocketSession : public Subscriber, public std::enable_shared_from_this<WebSocketSession> {
  public:
   static constexpr std::size_t kMaxQueuedMessages = 256;
   static constexpr int kSendBufferBytes = 64 * 1024;
 
-  WebSocketSession(boost::asio::ip::tcp::socket&& socket, Context& context);
+  // `socket`'s executor is the lane `lane` (hub.h): one thread, so no strand is needed.
+  WebSocketSession(boost::asio::ip::tcp::socket&& socket, Context& context, std::size_t lane);
   ~WebSocketSession() override;
 
   // Accepts the upgrade request `request` (read by the HTTP session) and starts.
   void run(boost::beast::http::request<boost::beast::http::string_body> request);
 
   void send(Frame frame, FrameKind kind) override;
+  void deliver(Frame frame, FrameKind kind) override { on_send(std::move(frame), kind); }
   int team() const override { return team_.load(std::memory_order_relaxed); }
   void shut_down() override;
   void drop() override;
@@ -66,10 +67,11 @@ class WebSocketSession : public Subscriber,
 
   boost::beast::websocket::stream<boost::beast::tcp_stream> ws_;
   Context& context_;
+  std::size_t lane_;
   std::atomic<int> team_{-1};
   bool joined_ = false;
   std::array<char, 8192> chunk_{};
-  std::string message_;  // the text message being read
+  std::string message_;       // the text message being read
   std::deque<Queued> queue_;  // front: being written while writing_
   std::size_t queued_messages_ = 0;
   bool writing_ = false;

@@ -24,6 +24,7 @@ export class CoachPanel extends EventTarget {
     this.role = 'spectator';
     this.team = null;
     this.match = null;
+    this.filledKey = null; // controlsKey() of what the controls show
     this.token = null; // the last token the server accepted
     this.authId = null;
     this.reauthed = false;
@@ -54,10 +55,18 @@ export class CoachPanel extends EventTarget {
     this.setAllowed([]);
   }
 
-  /** The match from `hello` or /api/match: fills the play choice and the weights. */
+  /**
+   * The match from `hello` or a `match` message: fills the play choice and the weights. A
+   * `match` message about the other team leaves the controls (and weights being typed) alone.
+   */
   setMatch(match) {
     this.match = match;
-    this.fillTeamControls();
+    if (this.controlsKey() !== this.filledKey) this.fillTeamControls();
+  }
+
+  controlsKey() {
+    const t = this.controlTeam();
+    return t ? JSON.stringify([t.team, t.plays, t.weights]) : '';
   }
 
   onMessage(msg) {
@@ -122,6 +131,7 @@ export class CoachPanel extends EventTarget {
   }
 
   fillTeamControls() {
+    this.filledKey = this.controlsKey();
     const t = this.controlTeam();
     const plays = t ? t.plays || [] : [];
     const select = this.$('force-play-select');

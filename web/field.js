@@ -1,13 +1,15 @@
 // The field: a canvas drawn to scale from the match's field size, with goals, the robots (team
-// colour, number, role label), the ball and, for the selected robot, its camera's view cone and
-// what it believes (its own position and the ball's) against the truth.
+// colour, number, role label), the ball and, for the selected robot, its role's region, its
+// camera's view cone and what it believes (its own position and the ball's) against the truth.
 //
 // World coordinates are metres with the origin at the centre spot and home defending negative x
 // (docs/protocol.md); the canvas shows x to the right and y up, as a plan of the field.
 // Every frame also fills the accessible robots table and the canvas's data-robots-drawn
-// attribute, so what the picture shows can be read without looking at pixels.
+// attribute, and for the selected robot's region data-region-role and data-region (the world
+// rectangle drawn, "x0 y0 x1 y1" in metres), so what the picture shows can be read without
+// looking at pixels.
 
-import { colourFor, el, teamColour } from './model.js';
+import { colourFor, el, regionOf, teamColour } from './model.js';
 
 export class FieldView extends EventTarget {
   constructor(canvas, table) {
@@ -15,6 +17,7 @@ export class FieldView extends EventTarget {
     this.canvas = canvas;
     this.table = table;
     this.look = null;
+    this.match = null; // hello's match: the teams' roles and regions
     this.frame = null;
     this.selected = null; // {team, number}
     canvas.addEventListener('click', (e) => this.onClick(e));
@@ -26,6 +29,19 @@ export class FieldView extends EventTarget {
   setLook(look) {
     this.look = look;
     this.resize();
+  }
+
+  /** The match whose roles' regions are drawn (null: none, as in a replay). */
+  setMatch(match) {
+    this.match = match;
+    this.draw();
+  }
+
+  /** The selected robot's region as drawn: model.js regionOf, or null. */
+  selectedRegion() {
+    const r = this.selectedRobot();
+    if (!r || !r.active || !this.look) return null;
+    return regionOf(this.match, r.team, r.role, this.look.field);
   }
 
   resize() {
@@ -85,8 +101,10 @@ export class FieldView extends EventTarget {
     this.drawPitch(ctx);
     const f = this.frame;
     let drawn = 0;
+    const sel = this.selectedRobot();
+    const region = this.selectedRegion();
     if (f) {
-      const sel = this.selectedRobot();
+      if (region) this.drawRegion(ctx, sel, region);
       if (sel) this.drawSelection(ctx, sel, f);
       for (const r of f.robots || []) {
         this.drawRobot(ctx, r, sel === r);
@@ -95,6 +113,10 @@ export class FieldView extends EventTarget {
       if (f.ball) this.drawBall(ctx, f.ball);
     }
     this.canvas.dataset.robotsDrawn = String(drawn);
+    this.canvas.dataset.regionRole = region ? sel.role : '';
+    this.canvas.dataset.regionTeam = region ? String(sel.team) : '';
+    this.canvas.dataset.region = region
+      ? [region.x0, region.y0, region.x1, region.y1].map((v) => v.toFixed(3)).join(' ') : '';
     this.fillTable(f);
   }
 
@@ -195,6 +217,31 @@ export class FieldView extends EventTarget {
     ctx.arc(this.px(ball.x), this.py(ball.y), radius, 0, 2 * Math.PI);
     ctx.fill();
     ctx.stroke();
+  }
+
+  /** The selected robot's role's region: a tinted rectangle in its team's colour, named. */
+  drawRegion(ctx, r, region) {
+    const x = this.px(region.x0);
+    const y = this.py(region.y1);
+    const w = (region.x1 - region.x0) * this.scale;
+    const h = (region.y1 - region.y0) * this.scale;
+    ctx.save();
+    ctx.globalAlpha = 0.18;
+    ctx.fillStyle = teamColour(r.team);
+    ctx.fillRect(x, y, w, h);
+    ctx.globalAlpha = 1;
+    ctx.setLineDash([8 * this.dpr, 5 * this.dpr]);
+    ctx.lineWidth = 2 * this.dpr;
+    ctx.strokeStyle = teamColour(r.team);
+    ctx.strokeRect(x, y, w, h);
+    ctx.setLineDash([]);
+    // Named in its bottom corner: the top corners share the touchline with the goal labels.
+    ctx.fillStyle = 'rgba(255,255,255,0.9)';
+    ctx.font = `${Math.round(11 * this.dpr)}px system-ui, sans-serif`;
+    ctx.textBaseline = 'bottom';
+    ctx.textAlign = 'left';
+    ctx.fillText(`${r.role} region`, x + 4 * this.dpr, y + h - 4 * this.dpr);
+    ctx.restore();
   }
 
   /** The selected robot's camera cone, and its beliefs joined to the truth by thin lines. */

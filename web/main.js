@@ -47,6 +47,7 @@ function setLiveMatch(match) {
 
 function showLiveMatch() {
   field.setLook(live.look);
+  field.setMatch(live.match);
   scoreboard.setTeams(live.match ? live.match.teams : []);
   teams.setMatch(live.match);
 }
@@ -83,6 +84,7 @@ conn.addEventListener('message', (e) => {
   const msg = e.detail;
   switch (msg.type) {
     case 'hello':
+    case 'match': // a coach changed weights or the playbook: new plays, roles and regions
       if (msg.match) setLiveMatch(msg.match);
       break;
     case 'state':
@@ -99,17 +101,6 @@ conn.addEventListener('message', (e) => {
   }
 });
 conn.start();
-
-// A resume or an accepted upload may change the plays and weights: ask the server again.
-coach.addEventListener('done', async (e) => {
-  if (e.detail.type !== 'resume' && e.detail.type !== 'upload_playbook' && e.detail.type !== 'set_weights') return;
-  try {
-    const res = await fetch('/api/match');
-    if (res.ok) setLiveMatch(await res.json());
-  } catch {
-    // The next hello brings the match anyway.
-  }
-});
 
 // ---- replay --------------------------------------------------------------------------------
 
@@ -131,6 +122,7 @@ replay.addEventListener('loaded', (e) => {
   $('mode-banner').hidden = false;
   $('mode-banner-name').textContent = name;
   field.setLook(rep.look);
+  field.setMatch(rep.match); // the log has no regions: none is drawn in a replay
   scoreboard.setTeams(rep.match.teams);
   teams.setMatch(rep.match);
   tablesDrawnAt = 0;
@@ -174,10 +166,16 @@ function showSelected(r, frame) {
   const p = (v) => (v ? `(${v.x.toFixed(2)}, ${v.y.toFixed(2)})` : 'unknown');
   const err = (a, b) => (a && b ? `${Math.hypot(a.x - b.x, a.y - b.y).toFixed(2)} m off` : '');
   const look = mode === 'live' ? live.look : rep.look;
+  const region = field.selectedRegion();
+  const rel = region && region.relative;
   box.replaceChildren(el('dl', {},
     el('dt', { text: 'robot' }),
     el('dd', { style: `color:${teamColour(r.team)};font-weight:600`, text: `${r.team === 0 ? 'home' : 'away'} #${r.number}${r.leader ? ' (leader)' : ''}` }),
     el('dt', { text: 'role / play' }), el('dd', { text: `${r.role || 'none'} / ${r.play || 'none'}` }),
+    el('dt', { text: 'region' }), el('dd', { class: 'mono', id: 'selected-region',
+      text: region
+        ? `REGION ${rel.x0} ${rel.y0} ${rel.x1} ${rel.y1}: x ${region.x0.toFixed(2)}..${region.x1.toFixed(2)} m, y ${region.y0.toFixed(2)}..${region.y1.toFixed(2)} m`
+        : (mode === 'live' ? 'none' : 'not in the log') }),
     el('dt', { text: 'action' }), el('dd', { text: r.active ? r.action || '–' : 'off the field' }),
     el('dt', { text: 'fallback' }), el('dd', { text: r.fallback ? 'yes: default play, no broadcast heard' : 'no' }),
     el('dt', { text: 'true position' }), el('dd', { class: 'mono', text: p(r) }),

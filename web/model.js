@@ -32,6 +32,32 @@ export function profileLook(profile, field) {
 
 export const TEAM_NAMES = ['home', 'away'];
 
+/**
+ * Where a robot of `team` in role `role` plays: its role's REGION (the match's
+ * `teams[].regions`, field-relative in the team's own frame, docs/protocol.md) as a world
+ * rectangle in metres, {x0, y0, x1, y1} with x0 < x1 and y0 < y1. The simulator's robots think in
+ * their team frame, which for the away team is the world turned half a circle (sim/agent/agent.h):
+ * both x and y change sign, so an away robot's REGION -1 -0.5 -0.7 0.5 lies at positive x. Null
+ * when the match names no such role or gives no regions (a replayed log).
+ */
+export function regionOf(match, team, role, field) {
+  if (!match || !role || !field) return null;
+  const t = (match.teams || []).find((x) => x.team === team);
+  if (!t || !Array.isArray(t.roles) || !Array.isArray(t.regions)) return null;
+  const i = t.roles.indexOf(role);
+  const r = i >= 0 ? t.regions[i] : null;
+  if (!r) return null;
+  const hx = field.length / 2;
+  const hy = field.width / 2;
+  const s = team === 1 ? -1 : 1;
+  const xs = [s * r.x0 * hx, s * r.x1 * hx];
+  const ys = [s * r.y0 * hy, s * r.y1 * hy];
+  return {
+    x0: Math.min(...xs), x1: Math.max(...xs), y0: Math.min(...ys), y1: Math.max(...ys),
+    relative: { x0: r.x0, y0: r.y0, x1: r.x1, y1: r.y1 },
+  };
+}
+
 /** The CSS team colours (style.css is the one place they are defined). */
 export function teamColour(team) {
   const css = getComputedStyle(document.documentElement);

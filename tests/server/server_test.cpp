@@ -237,6 +237,55 @@ std::string playbook_text(const char* name) {
   return read_text(fs::path(HUDDLE_SOURCE_DIR) / "plays" / name);
 }
 
+// The home playbook with every play renamed (Balanced -> BalancedTwo, …): any play the home team
+// runs after it is installed must come from it.
+std::string home_playbook_with_plays_renamed() {
+  std::string source = playbook_text("cmpack_legged.play");
+  for (const char* play :
+       {"Balanced", "Pressure", "StrongDefense", "ShortHanded", "AllOutAttack"}) {
+    source = std::regex_replace(source, std::regex(std::string("\\b") + play + "\\b"),
+                                std::string(play) + "Two");
+  }
+  return source;
+}
+
+// The home playbook with one error, `Goalie` for `Goalkeeper` on its four-robot ROLES line, and
+// the number of that line.
+std::pair<std::string, int> home_playbook_with_an_error() {
+  std::string source = playbook_text("cmpack_legged.play");
+  const std::string line = "ROLES 4 Goalkeeper Defender Midfielder Striker";
+  const std::size_t at = source.find(line);
+  EXPECT_NE(at, std::string::npos);
+  if (at == std::string::npos) return {source, 0};
+  const int line_number = 1 + static_cast<int>(std::count(source.begin(), source.begin() +
+                                                          static_cast<std::ptrdiff_t>(at), '\n'));
+  source.replace(at, line.size(), "ROLES 4 Goalie Defender Midfielder Striker");
+  return {source, line_number};
+}
+
+// Whether `diagnostics` (the document of `huddle check --format=json`) has an error at `line`.
+bool has_error_at_line(const json& diagnostics, int line) {
+  for (const json& d : diagnostics["diagnostics"]) {
+    if (d["level"] == "error" && !d["spans"].empty() && d["spans"][0]["line_start"] == line) {
+      return true;
+    }
+  }
+  return false;
+}
+
+// The region the match object gives `role` of `team`: {x0, y0, x1, y1}, or null.
+json region_of(const json& match, int team, const std::string& role) {
+  const json& t = match["teams"][static_cast<std::size_t>(team)];
+  for (std::size_t i = 0; i < t["roles"].size(); ++i) {
+    if (t["roles"][i] == role) return t["regions"][i];
+  }
+  return nullptr;
+}
+
+json region(double x0, double y0, double x1, double y1) {
+  return {{"x0", x0}, {"y0", y0}, {"x1", x1}, {"y1", y1}};
+}
+
 TEST_F(ServerTest, HelloNamesTheRoleTheMatchAndWhatASpectatorMayDo) {
   start();
   Client viewer(port());
@@ -376,27 +425,15 @@ TEST_F(ServerTest, StrategyCommandsAreRefusedDuringPlayAndAcceptedInATimeout) {
 TEST_F(ServerTest, ABadUploadReturnsDiagnosticsAtTheLineAndTheRunningPlaybookStays) {
   start();
   auto home = coach_in_timeout(0);
-  std::string source = playbook_text("cmpack_legged.play");
-  const std::string line = "ROLES 4 Goalkeeper Defender Midfielder Striker";
-  const std::size_t at = source.find(line);
-  ASSERT_NE(at, std::string::npos);
-  const int line_number = 1 + static_cast<int>(std::count(source.begin(), source.begin() +
-                                                          static_cast<std::ptrdiff_t>(at), '\n'));
-  source.replace(at, line.size(), "ROLES 4 Goalie Defender Midfielder Striker");
+  const auto [source, line_number] = home_playbook_with_an_error();
   const json result = home->command({{"type", "upload_playbook"}, {"source", source}, {"id", 8}});
   ASSERT_EQ(result["type"], "upload_result") << result.dump();
   EXPECT_EQ(result["id"], 8);
   EXPECT_EQ(result["ok"], false);
   const json& diagnostics = result["diagnostics"];
   EXPECT_GE(diagnostics["errors"].get<int>(), 1);
-  bool at_line = false;
-  for (const json& d : diagnostics["diagnostics"]) {
-    if (d["level"] == "error" && !d["spans"].empty() &&
-        d["spans"][0]["line_start"] == line_number) {
-      at_line = true;
-    }
-  }
-  EXPECT_TRUE(at_line) << "no error at line " << line_number << ": " << diagnostics.dump();
+  EXPECT_TRUE(has_error_at_line(diagnostics, line_number))
+      << "no error at line " << line_number << ": " << diagnostics.dump();
   const json running = json::parse(http_get(port(), "/api/playbooks/home").body);
   EXPECT_EQ(running["source"], playbook_text("cmpack_legged.play"));
   EXPECT_EQ(home->command({{"type", "resume"}})["type"], "ack");
@@ -407,13 +444,7 @@ TEST_F(ServerTest, ABadUploadReturnsDiagnosticsAtTheLineAndTheRunningPlaybookSta
 TEST_F(ServerTest, AValidUploadTakesEffectOnResume) {
   start();
   auto home = coach_in_timeout(0);
-  // The same playbook with every play renamed: any play the home team runs later must come from
-  // the upload.
-  std::string source = playbook_text("cmpack_legged.play");
-  for (const char* play : {"Balanced", "Pressure", "StrongDefense", "ShortHanded", "AllOutAttack"}) {
-    source = std::regex_replace(source, std::regex(std::string("\\b") + play + "\\b"),
-                                std::string(play) + "Two");
-  }
+  const std::string source = home_playbook_with_plays_renamed();
   const json result = home->command({{"type", "upload_playbook"}, {"source", source}});
   ASSERT_EQ(result["type"], "upload_result") << result.dump();
   EXPECT_EQ(result["ok"], true) << result.dump();
@@ -433,6 +464,24 @@ TEST_F(ServerTest, AValidUploadTakesEffectOnResume) {
     const std::string play = robot["play"];
     EXPECT_TRUE(play.ends_with("Two")) << play;
   }
+}
+
+TEST_F(ServerTest, HelloGivesEveryRoleItsRegionAsThePlaybookWroteIt) {
+  start();
+  Client viewer(port());
+  const json match = viewer.next_of("hello")["match"];
+  for (const json& team : match["teams"]) {
+    ASSERT_TRUE(team["regions"].is_array()) << team.dump();
+    EXPECT_EQ(team["regions"].size(), team["roles"].size());
+  }
+  // The prelude's goalkeeper and the home playbook's own wingers, field-relative and in the
+  // team's own frame, as written: the away team's are not turned (docs/protocol.md).
+  EXPECT_EQ(region_of(match, 0, "Goalkeeper"), region(-1, -0.5, -0.7, 0.5));
+  EXPECT_EQ(region_of(match, 0, "LeftWing"), region(-0.1, -0.2, 1, 1));
+  EXPECT_EQ(region_of(match, 0, "RightWing"), region(-0.1, -1, 1, 0.2));
+  EXPECT_EQ(region_of(match, 1, "Goalkeeper"), region(-1, -0.5, -0.7, 0.5));
+  EXPECT_EQ(region_of(match, 1, "PassiveDefend"), region(-1, -0.7, -0.45, 0.7));
+  EXPECT_EQ(json::parse(http_get(port(), "/api/match").body)["teams"], match["teams"]);
 }
 
 TEST_F(ServerTest, BadInputGetsAnErrorWhileTheMatchAndOtherClientsCarryOn) {

@@ -37,6 +37,45 @@ after(async () => {
 /** The text of the home team's "play" in the teams panel. */
 const homePlay = () => page.getAttribute('.team-card[data-team="0"] .team-play', 'data-play');
 
+/**
+ * Clicks robot `number` of `team` where the field shows it (its row in the robots table gives
+ * its position) until the selected-robot panel names it: a robot may move between the reading
+ * and the click.
+ */
+async function selectRobot(team, number) {
+  const name = `${team === 0 ? 'home' : 'away'} #${number}`;
+  const field = await page.evaluate(async () => (await (await fetch('/api/match')).json()).field);
+  const margin = 0.3; // the legged profile's margin around the lines (model.js)
+  for (let attempt = 0; attempt < 5; attempt++) {
+    const box = await page.locator('#field').boundingBox();
+    const [x, y] = await page.evaluate(([t, n]) => {
+      const row = document.querySelector(`#robots-table tbody tr[data-team="${t}"][data-number="${n}"]`);
+      return [Number(row.children[5].textContent), Number(row.children[6].textContent)];
+    }, [team, number]);
+    await page.mouse.click(box.x + ((x + field.length / 2 + margin) / (field.length + 2 * margin)) * box.width,
+      box.y + ((field.width / 2 + margin - y) / (field.width + 2 * margin)) * box.height);
+    try {
+      await page.waitForFunction((n) => document.getElementById('selected').textContent.includes(n), name, { timeout: 2000 });
+      return;
+    } catch {
+      // moved away from the click: read its position again
+    }
+  }
+  throw new Error(`could not select ${name} by clicking it`);
+}
+
+/** The selected robot as the table shows it, and the region the field drew for it, read at once. */
+const selectedAndRegion = (team, number) => page.evaluate(([t, n]) => {
+  const canvas = document.getElementById('field');
+  const row = document.querySelector(`#robots-table tbody tr[data-team="${t}"][data-number="${n}"]`);
+  const [x0, y0, x1, y1] = (canvas.dataset.region || '').split(' ').map(Number);
+  return {
+    role: row.children[2].textContent, x: Number(row.children[5].textContent), y: Number(row.children[6].textContent),
+    regionRole: canvas.dataset.regionRole, regionTeam: canvas.dataset.regionTeam,
+    region: canvas.dataset.region ? { x0, y0, x1, y1 } : null,
+  };
+}, [team, number]);
+
 test('the field renders every robot and the ball', { timeout: STEP_TIMEOUT }, async () => {
   await page.waitForSelector('#connection[data-state="connected"]');
   const teamSize = await page.evaluate(async () => (await (await fetch('/api/match')).json()).team_size);
@@ -49,17 +88,40 @@ test('the field renders every robot and the ball', { timeout: STEP_TIMEOUT }, as
   // The field keeps the field's proportions (6 m x 4 m plus margins on the legged profile).
   const box = await page.locator('#field').boundingBox();
   assert.ok(box.width > 400 && box.height > 250, `the field is drawn at ${box.width}x${box.height}`);
-  // Select a robot: its details appear (the view cone is drawn with them).
-  const [x, y] = await page.evaluate(() => {
-    const row = document.querySelector('#robots-table tbody tr[data-team="0"][data-number="2"]');
-    return [Number(row.children[5].textContent), Number(row.children[6].textContent)];
-  });
+  // Select a robot: its details appear, and its role's region and view cone are drawn.
+  await selectRobot(0, 2);
+  await page.waitForFunction(() => document.getElementById('field').dataset.regionRole);
+  const home2 = await selectedAndRegion(0, 2);
+  assert.equal(home2.regionTeam, '0');
+  assert.equal(home2.regionRole, home2.role, 'the region drawn is the role the robot holds now');
   const field = await page.evaluate(async () => (await (await fetch('/api/match')).json()).field);
-  const margin = 0.3;
-  await page.mouse.click(box.x + ((x + field.length / 2 + margin) / (field.length + 2 * margin)) * box.width,
-    box.y + ((field.width / 2 + margin - y) / (field.width + 2 * margin)) * box.height);
-  await page.waitForFunction(() => document.getElementById('selected').textContent.includes('home #2'));
+  const r = home2.region;
+  assert.ok(r.x0 < r.x1 && r.y0 < r.y1 && r.x0 >= -field.length / 2 && r.x1 <= field.length / 2 &&
+    r.y0 >= -field.width / 2 && r.y1 <= field.width / 2, `a region on the field: ${JSON.stringify(r)}`);
+  assert.match(await page.textContent('#selected-region'), /^REGION /);
   await page.screenshot({ path: screenshotPath('01-live'), fullPage: true });
+});
+
+test("the selected robot's region is drawn where it plays, turned for the away team", { timeout: STEP_TIMEOUT }, async () => {
+  // Away's robot 1 always keeps goal (FIXED 1 Goalkeeper). Its REGION -1 -0.5 -0.7 0.5 means its
+  // own goal's end; the away team defends positive x, so that is the right-hand end of the field,
+  // and the keeper stands in it.
+  await selectRobot(1, 1);
+  await page.waitForFunction(() => document.getElementById('field').dataset.regionTeam === '1');
+  const keeper = await selectedAndRegion(1, 1);
+  assert.equal(keeper.role, 'Goalkeeper');
+  assert.equal(keeper.regionRole, 'Goalkeeper');
+  const field = await page.evaluate(async () => (await (await fetch('/api/match')).json()).field);
+  const hx = field.length / 2;
+  const hy = field.width / 2;
+  const r = keeper.region;
+  const near = (a, b) => Math.abs(a - b) < 1e-3;
+  assert.ok(near(r.x0, 0.7 * hx) && near(r.x1, hx) && near(r.y0, -0.5 * hy) && near(r.y1, 0.5 * hy),
+    `the away goalkeeper's region at the away goal: ${JSON.stringify(r)}`);
+  const slack = 0.2; // m: a keeper steps a little off its line
+  assert.ok(keeper.x >= r.x0 - slack && keeper.x <= r.x1 + slack && keeper.y >= r.y0 - slack && keeper.y <= r.y1 + slack,
+    `the keeper at (${keeper.x}, ${keeper.y}) plays in its drawn region ${JSON.stringify(r)}`);
+  await page.locator('#field').screenshot({ path: screenshotPath('01b-away-keeper-region') });
 });
 
 test('the clock advances', { timeout: STEP_TIMEOUT }, async () => {
@@ -134,6 +196,22 @@ test('a bad playbook upload shows its error at the right line of the editor', { 
   assert.equal(at.selected, 'Golie');
   assert.equal(at.gutter, at.scroll);
   await page.locator('.coach').screenshot({ path: screenshotPath('02-editor-diagnostics') });
+});
+
+test("a valid upload reaches the page: the coach is offered the new playbook's plays", { timeout: STEP_TIMEOUT }, async () => {
+  await page.click('#editor-load');
+  await page.waitForFunction(() => !document.getElementById('editor-text').value.includes('Golie'));
+  const plays = await page.evaluate(async () => (await (await fetch('/api/match')).json()).teams[0].plays);
+  let source = await page.inputValue('#editor-text');
+  for (const p of plays) source = source.replace(new RegExp(`\\b${p}\\b`, 'g'), `${p}Two`);
+  await page.fill('#editor-text', source);
+  await page.click('#upload-button');
+  await page.waitForSelector('#editor-status[data-ok="true"]');
+  // The server announces the new playbook (a `match` message); the page asks for nothing.
+  await page.waitForFunction((n) => {
+    const options = [...document.querySelectorAll('#force-play-select option')].map((o) => o.value);
+    return options.length === n && options.every((o) => o.endsWith('Two'));
+  }, plays.length);
 });
 
 test('forcing a play during the timeout and resuming changes the play shown', { timeout: STEP_TIMEOUT }, async () => {
