@@ -484,6 +484,169 @@ TEST_F(ServerTest, HelloGivesEveryRoleItsRegionAsThePlaybookWroteIt) {
   EXPECT_EQ(json::parse(http_get(port(), "/api/match").body)["teams"], match["teams"]);
 }
 
+// A match that reaches halftime within a second or two of wall time and stays there for five
+// (20 s of match time at 4x): time for a coach's commands, then the second half by itself.
+void reach_halftime_quickly(ServeOptions& o) {
+  o.speed = 4;
+  o.half_seconds = 2;
+  o.halftime_seconds = 20;
+}
+
+bool in_halftime(const json& m) { return m["type"] == "allowed" && m["phase"] == "half_time"; }
+
+bool second_half_playing(const json& s) { return s["phase"] == "playing" && s["half"] == 2; }
+
+std::size_t play_index(const json& team, const std::string& play) {
+  const json& plays = team["plays"];
+  const auto it = std::find(plays.begin(), plays.end(), play);
+  EXPECT_NE(it, plays.end()) << play;
+  return static_cast<std::size_t>(it - plays.begin());
+}
+
+TEST_F(ServerTest, AtHalftimeACoachForcesAPlayAndSetsWeightsForTheSecondHalfOnly) {
+  start(reach_halftime_quickly);
+  Client viewer(port());
+  const json before = viewer.next_of("hello")["match"];
+  Client home(port());
+  home.auth(kHomeToken);
+  const json halftime = home.next_where(in_halftime, std::chrono::seconds(30));
+  // Strategy changes, but no timeout and no resume: halftime ends by itself.
+  EXPECT_EQ(halftime["allowed"], json::array({"auth", "force_play", "set_weights",
+                                              "upload_playbook"}));
+  const json resume = home.command({{"type", "resume"}, {"id", 1}});
+  EXPECT_EQ(resume["code"], "not_allowed") << resume.dump();
+  EXPECT_NE(resume["message"].get<std::string>().find("no timeout is running"), std::string::npos)
+      << resume.dump();
+  EXPECT_EQ(home.command({{"type", "timeout"}})["code"], "not_allowed");
+
+  EXPECT_EQ(home.command({{"type", "set_weights"}, {"weights", {{"Pressure", 7}}}})["type"], "ack");
+  // Every viewer is told the new weights.
+  const json weighted = viewer.next_of("match")["match"];
+  EXPECT_EQ(weighted["teams"][0]["weights"][play_index(weighted["teams"][0], "Pressure")], 7.0);
+  EXPECT_EQ(weighted["teams"][1]["weights"], before["teams"][1]["weights"]);
+  // Forced last: a later strategy change of the team would end the forced play's hold.
+  EXPECT_EQ(home.command({{"type", "force_play"}, {"play", "Pressure"}, {"id", 2}})["type"],
+            "ack");
+
+  // The other coach commands its own team only: home's plays are not its to force or weigh, and
+  // its own change leaves home's as they are.
+  Client away(port());
+  away.auth(kAwayToken);
+  EXPECT_EQ(away.command({{"type", "force_play"}, {"play", "Pressure"}})["code"], "unknown_play");
+  EXPECT_EQ(away.command({{"type", "set_weights"}, {"weights", {{"Pressure", 1}}}})["code"],
+            "unknown_play");
+  EXPECT_EQ(away.command({{"type", "set_weights"}, {"weights", {{"Intercept", 5}}}})["type"],
+            "ack");
+  const json info = json::parse(http_get(port(), "/api/match").body);
+  EXPECT_EQ(info["teams"][0]["weights"], weighted["teams"][0]["weights"]);
+  EXPECT_EQ(info["teams"][1]["weights"][play_index(info["teams"][1], "Intercept")], 5.0);
+
+  // The second half starts by itself, with home's forced play.
+  const json state = home.state_where(second_half_playing);
+  int playing = 0;
+  for (const json& robot : state["robots"]) {
+    if (robot["team"] != 0 || robot["active"] != true) continue;
+    EXPECT_EQ(robot["play"], "Pressure") << robot.dump();
+    ++playing;
+  }
+  EXPECT_GT(playing, 0);
+
+  // Play is on again: the same commands are refused, with the reason.
+  const std::string kWhy = "only at halftime or during a timeout";
+  for (const json& command :
+       {json{{"type", "force_play"}, {"play", "Balanced"}},
+        json{{"type", "set_weights"}, {"weights", {{"Balanced", 2}}}},
+        json{{"type", "upload_playbook"}, {"source", playbook_text("cmpack_legged.play")}}}) {
+    const json refused = home.command(command);
+    EXPECT_EQ(refused["code"], "not_allowed") << command["type"];
+    EXPECT_NE(refused["message"].get<std::string>().find(kWhy), std::string::npos)
+        << refused.dump();
+  }
+  EXPECT_EQ(home.command({{"type", "resume"}})["code"], "not_allowed");
+  EXPECT_EQ(json::parse(http_get(port(), "/api/match").body)["teams"][0]["weights"],
+            weighted["teams"][0]["weights"]);
+}
+
+TEST_F(ServerTest, AtHalftimeABadUploadKeepsThePlaybookAndAValidOnePlaysTheSecondHalf) {
+  start(reach_halftime_quickly);
+  Client viewer(port());
+  Client home(port());
+  home.auth(kHomeToken);
+  home.next_where(in_halftime, std::chrono::seconds(30));
+
+  const auto [bad, line] = home_playbook_with_an_error();
+  const json refused = home.command({{"type", "upload_playbook"}, {"source", bad}, {"id", 3}});
+  ASSERT_EQ(refused["type"], "upload_result") << refused.dump();
+  EXPECT_EQ(refused["ok"], false);
+  EXPECT_TRUE(has_error_at_line(refused["diagnostics"], line)) << refused.dump();
+  EXPECT_EQ(json::parse(http_get(port(), "/api/playbooks/home").body)["source"],
+            playbook_text("cmpack_legged.play"));
+
+  // Renamed plays, and the left wing's region moved back and wider.
+  std::string source = home_playbook_with_plays_renamed();
+  const std::string wing = "ROLE LeftWing\n  BEHAVIOR attack\n  REGION -0.1 -0.2 1 1";
+  const std::size_t at = source.find(wing);
+  ASSERT_NE(at, std::string::npos);
+  source.replace(at, wing.size(), "ROLE LeftWing\n  BEHAVIOR attack\n  REGION -0.3 -0.4 1 1");
+  const json accepted = home.command({{"type", "upload_playbook"}, {"source", source}, {"id", 4}});
+  ASSERT_EQ(accepted["type"], "upload_result") << accepted.dump();
+  EXPECT_EQ(accepted["ok"], true) << accepted.dump();
+
+  // A spectator is told of the new playbook, regions included, and of nothing before it: the
+  // refused upload changed nothing.
+  const json match = viewer.next_of("match")["match"];
+  EXPECT_EQ(match["teams"][0]["plays"][0], "BalancedTwo");
+  EXPECT_EQ(region_of(match, 0, "LeftWing"), region(-0.3, -0.4, 1, 1));
+  EXPECT_EQ(region_of(match, 0, "RightWing"), region(-0.1, -1, 1, 0.2));
+  EXPECT_EQ(match["teams"][1]["playbook"], "clockwork_orange_2001.play");
+  EXPECT_EQ(json::parse(http_get(port(), "/api/playbooks/home").body)["source"], source);
+
+  const json state = home.state_where([](const json& s) {
+    if (!second_half_playing(s)) return false;
+    for (const json& r : s["robots"]) {
+      if (r["team"] == 0 && r["active"] == true && r["play"].is_string()) return true;
+    }
+    return false;
+  });
+  for (const json& robot : state["robots"]) {
+    if (robot["team"] != 0 || !robot["play"].is_string()) continue;
+    EXPECT_TRUE(robot["play"].get<std::string>().ends_with("Two")) << robot.dump();
+  }
+}
+
+// Match seconds per second of wall time over about `window`, from the state frames' `time` and
+// the moments they arrived.
+double match_clock_rate(Client& viewer, std::chrono::milliseconds window) {
+  viewer.next_of("state");  // the newest frame at connection may be older than the next ones
+  const double t0 = viewer.next_of("state")["time"];
+  const auto w0 = Clock::now();
+  double t1 = t0;
+  auto w1 = w0;
+  while (Clock::now() - w0 < window) {
+    const json message = viewer.next();
+    if (message["type"] != "state") continue;
+    t1 = message["time"];
+    w1 = Clock::now();
+  }
+  return (t1 - t0) / std::chrono::duration<double>(w1 - w0).count();
+}
+
+TEST_F(ServerTest, AtSpeedFourTheMatchClockRunsAboutFourTimesRealTime) {
+  start([](ServeOptions& o) { o.speed = 4; });
+  Client viewer(port());
+  const double rate = match_clock_rate(viewer, std::chrono::milliseconds(2000));
+  EXPECT_GE(rate, 2.0);
+  EXPECT_LE(rate, 8.0);
+}
+
+TEST_F(ServerTest, AtSpeedOneTheMatchClockKeepsToRealTime) {
+  start();
+  Client viewer(port());
+  const double rate = match_clock_rate(viewer, std::chrono::milliseconds(2000));
+  EXPECT_GE(rate, 0.7);
+  EXPECT_LE(rate, 1.3);
+}
+
 TEST_F(ServerTest, BadInputGetsAnErrorWhileTheMatchAndOtherClientsCarryOn) {
   start();
   Client other(port());
