@@ -59,6 +59,25 @@ std::shared_ptr<const ir::Playbook> compile_play(const std::string& name) {
   return std::make_shared<const ir::Playbook>(std::move(*output.playbook));
 }
 
+// The recorded run's sink: counts like CountingLogSink and hashes the log (FNV-1a 64, as the
+// golden tests do), so that a change meant to leave the simulation alone can be checked to have:
+// the hash must not move. Only the untimed run pays for hashing.
+class HashingLogSink final : public sim::match::LogSink {
+ public:
+  void write_line(std::string_view line) override {
+    for (const char c : line) add(static_cast<unsigned char>(c));
+    add('\n');
+  }
+  std::uint64_t hash() const { return hash_; }
+
+ private:
+  void add(unsigned char c) {
+    hash_ ^= c;
+    hash_ *= 1099511628211ULL;
+  }
+  std::uint64_t hash_ = 14695981039346656037ULL;
+};
+
 struct MatchRun {
   double seconds = 0;  // wall clock
   std::int64_t ticks = 0;
@@ -69,8 +88,11 @@ struct MatchRun {
 };
 
 MatchRun play(const sim::match::MatchConfig& config,
-             sim::physics::PhysicsRecording* recording = nullptr) {
-  sim::match::CountingLogSink sink;
+             sim::physics::PhysicsRecording* recording = nullptr,
+             HashingLogSink* hashing = nullptr) {
+  sim::match::CountingLogSink counting;
+  sim::match::LogSink& sink = hashing != nullptr ? static_cast<sim::match::LogSink&>(*hashing)
+                                                 : counting;
   const auto start = Clock::now();
   sim::match::Match match(config, &sink, recording);
   match.run();
@@ -79,8 +101,8 @@ MatchRun play(const sim::match::MatchConfig& config,
   run.seconds = std::chrono::duration<double>(stop - start).count();
   run.ticks = match.ticks();
   run.physics_steps = match.physics_steps();
-  run.log_bytes = sink.bytes();
-  run.log_lines = sink.lines();
+  run.log_bytes = counting.bytes();
+  run.log_lines = counting.lines();
   run.score = match.game_state().score;
   return run;
 }
@@ -105,7 +127,7 @@ int main(int argc, char** argv) {
   using namespace huddle;
   double repeat = 3;
   double seed = 1;
-  double half_seconds = 600;
+  double half_seconds = 0;  // 0: the profile's (legged: 600 s), as `huddle run` plays it
   for (int i = 1; i < argc; ++i) {
     const std::string_view arg = argv[i];
     if (!parse_flag(arg, "--repeat", repeat) && !parse_flag(arg, "--seed", seed) &&
@@ -120,13 +142,15 @@ int main(int argc, char** argv) {
   config.teams[0].playbook = compile_play("cmpack_legged.play");
   config.teams[1].playbook = compile_play("clockwork_orange_2001.play");
   config.seed = static_cast<std::uint64_t>(seed);
-  config.half_seconds = half_seconds;
+  // Left unset by default, so that the log (and its hash) is byte for byte that of
+  // `huddle run --seed N --log FILE`.
+  if (half_seconds > 0) config.half_seconds = half_seconds;
   const sim::physics::Profile profile = *sim::match::match_profile(config);
 
   // The recorded match, untimed: recording costs a little, and the timed runs record nothing.
   sim::physics::PhysicsRecording recording;
-  const MatchRun recorded = play(config, &recording);
-  const sim::physics::ReplayComparison replay_check = sim::physics::compare_replay(recording);
+  HashingLogSink hashing;
+  const MatchRun recorded = play(config, &recording, &hashing);
 
   MatchRun best;
   for (int r = 0; r < static_cast<int>(repeat); ++r) {
@@ -139,6 +163,8 @@ int main(int argc, char** argv) {
                  static_cast<long long>(best.physics_steps));
     return 1;
   }
+  // After the timed runs, so that a callgrind dump after each Match::run holds one match alone.
+  const sim::physics::ReplayComparison replay_check = sim::physics::compare_replay(recording);
   // The same bodies for the same number of steps; best of the same number of runs.
   const auto steps = static_cast<int>(best.physics_steps);
   double raw = 0;
@@ -159,12 +185,15 @@ int main(int argc, char** argv) {
 
   std::printf("match: %s vs %s, legged, %d a side, 2 x %g s, seed %llu; best of %d\n",
               config.teams[0].playbook->source.c_str(), config.teams[1].playbook->source.c_str(),
-              profile.team_size, half_seconds, static_cast<unsigned long long>(config.seed),
+              profile.team_size, profile.half_seconds,
+              static_cast<unsigned long long>(config.seed),
               static_cast<int>(repeat));
   std::printf("  %lld ticks (%lld with physics), score %d-%d, log %.1f MB in %llu lines\n",
               static_cast<long long>(best.ticks), static_cast<long long>(best.physics_steps),
               best.score[0], best.score[1], static_cast<double>(best.log_bytes) / 1e6,
               static_cast<unsigned long long>(best.log_lines));
+  std::printf("  log hash %016llx (the same simulation gives the same hash)\n",
+              static_cast<unsigned long long>(hashing.hash()));
   std::printf("  recording %.1f MB; replay reproduces %lld of %lld steps (first mismatch %lld); "
               "touching contacts a step: match %.2f, replay %.2f, scripted %.2f\n",
               static_cast<double>(recording.bytes()) / 1e6,

@@ -1,6 +1,7 @@
 // The evaluator the simulator runs every tick for every agent: predicates with their hysteresis
 // and HOLD state, applicability of plays, and role utilities. Cheap by construction: one forward
-// loop over a tape, no recursion, no strings, and no allocation once constructed.
+// loop over a tape, no recursion, no strings, no allocation once constructed, and a predicate
+// whose inputs did not change since the last update is not evaluated again.
 //
 // Everything here trusts its playbook to be valid (load_ir, or validate() with no errors): that
 // is what lets it run without bounds checks. docs/ir.md gives the exact semantics.
@@ -116,6 +117,12 @@ class PredicateEvaluator {
   std::vector<std::uint8_t> raw_;          // before HOLD
   std::vector<std::uint8_t> pending_;      // raw has differed from value since pending_since_
   std::vector<double> pending_since_;      // s
+  // What lets update() skip a predicate whose inputs did not change (see update()):
+  std::vector<std::uint32_t> fields_read_;  // per predicate: the team fields its tape reads
+  std::vector<std::uint32_t> reads_;        // the predicates each one reads, one after the other
+  std::vector<std::uint32_t> read_begin_;   // predicate i's: reads_[read_begin_[i] .. [i+1])
+  std::vector<std::uint8_t> changed_;       // values_[i] changed in the last update
+  TeamFeatures last_team_;                  // the last update's features
   bool started_ = false;
   EvalScratch scratch_;
 

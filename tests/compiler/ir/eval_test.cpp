@@ -363,6 +363,25 @@ TEST(PredicateEvaluatorTest, ReferencesSeeTheHeldValue) {
   EXPECT_TRUE(predicates.value(1));  // in the same update
 }
 
+// update() does not re-run a predicate whose inputs are those of the last update: the values
+// must be those of running it, a banded comparison's memory and the references included.
+TEST(PredicateEvaluatorTest, RepeatedFeaturesGiveTheSameValues) {
+  const Playbook playbook =
+      playbook_with({ball_x(Op::Gt, 0, /*band=*/0.2), reference("behind", 0, true)});
+  PredicateEvaluator predicates(playbook);
+  double now = 0;
+  const std::pair<double, bool> steps[] = {{0.05, true},   // first: the plain comparison
+                                           {-0.05, true},  // inside the band: stays
+                                           {-0.15, false}, {0.05, false}, {0.15, true}};
+  for (const auto& [x, expected] : steps) {
+    for (int repeat = 0; repeat < 3; ++repeat) {
+      predicates.update(ball_at(x), now += 0.01);
+      EXPECT_EQ(predicates.value(0), expected) << "x " << x << ", repeat " << repeat;
+      EXPECT_EQ(predicates.value(1), !expected) << "x " << x << ", repeat " << repeat;
+    }
+  }
+}
+
 TEST(PredicateEvaluatorTest, ValuesAreFalseBeforeTheFirstUpdate) {
   const Playbook playbook = playbook_with({ball_x(Op::Lt, 10)});
   const PredicateEvaluator predicates(playbook);
