@@ -2,12 +2,15 @@
 // started in this process, at 30 state frames per second, N = 50, 200, 1000 (or the counts given
 // as arguments). Per run it prints the frames per second each viewer received, the delay of a
 // state frame from its serialisation (the frame's `sent_at`, the server's wall clock) to its
-// arrival at the viewer (p50, p99, max), the server's resident memory, and the match's tick rate
-// while loaded (100 ticks/s undisturbed).
+// arrival at the viewer (p50, p99, max), the server's CPU and resident memory, and the match's
+// tick rate while loaded (100 ticks/s undisturbed).
 // Target: 1000 viewers at 30 Hz with p99 under 10 ms, under 256 MB, the tick rate undisturbed.
 //
 //   cmake --preset release && cmake --build --preset release --target load_bench
-//   build/release/bench/load_bench [N…]          (from the repository root)
+//   build/release/bench/load_bench [--reference] [--io-threads=K] [--viewer-threads=T] [N…]
+//
+// --reference: after each count, the same viewers against bench/reference/ws_fanout.mjs, a Node
+// `ws` server broadcasting frames of the size huddle's were (`npm ci` in bench/reference first).
 //
 // The viewers run in a child process (forked before the server starts any thread), one thread
 // with epoll and a minimal WebSocket client, so that the process's memory is the server's alone
@@ -32,12 +35,15 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <sstream>
 #include <string>
 #include <string_view>
 #include <thread>
@@ -59,18 +65,22 @@ double realtime_now() {
   return realtime_seconds(ts);
 }
 
-// CPU time this process has used, user and system, in seconds.
-double cpu_seconds() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  const auto seconds = [](const timeval& t) {
-    return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
-  };
-  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+// Another process's CPU time (user and system, s) and resident memory (KiB), from /proc.
+double cpu_seconds(pid_t pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+  // Fields after the command name, which is in parentheses and may hold spaces.
+  std::istringstream fields(text.substr(text.rfind(')') + 2));
+  std::string field;
+  double ticks = 0;
+  for (int i = 3; i <= 15 && fields >> field; ++i) {
+    if (i == 14 || i == 15) ticks += std::stod(field);  // utime, stime
+  }
+  return ticks / static_cast<double>(sysconf(_SC_CLK_TCK));
 }
 
-long resident_kib() {
-  std::ifstream status("/proc/self/status");
+long resident_kib(pid_t pid) {
+  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
   std::string line;
   while (std::getline(status, line)) {
     if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
@@ -106,6 +116,7 @@ struct Viewer {
 // What the viewers measured inside the window.
 struct Tally {
   bool recording = false;
+  double frame_bytes = 0;  // summed over the frames below
   std::vector<double> arrival_ms;
   std::vector<double> read_ms;
 };
@@ -157,6 +168,7 @@ void consume_frames(Viewer& v, Tally& tally, double arrived, double read_at) {
         const double sent = std::strtod(at + 10, nullptr);
         tally.arrival_ms.push_back((arrived - sent) * 1000.0);
         tally.read_ms.push_back((read_at - sent) * 1000.0);
+        tally.frame_bytes += static_cast<double>(length);
         ++v.frames;
       }
     } else if (opcode == 0x9) {
@@ -349,15 +361,16 @@ class ViewerGroup {
       say("connected " + std::to_string(open) + "\n");
     } else if (command == "record") {
       window_start = realtime_now();
-      cpu_start = cpu_seconds();
+      cpu_start = cpu_seconds(getpid());
       recording = true;
     } else if (command == "stop") {
       recording = false;
       const double window = realtime_now() - window_start;
-      const double cpu = (cpu_seconds() - cpu_start) / window;
+      const double cpu = (cpu_seconds(getpid()) - cpu_start) / window;
       std::vector<double> fps;
       std::vector<double> arrival;
       std::vector<double> read;
+      double bytes = 0;
       for (auto& group : groups) {
         group->stop();
         for (const Viewer& v : group->viewers()) {
@@ -366,6 +379,7 @@ class ViewerGroup {
         const Tally& t = group->tally();
         arrival.insert(arrival.end(), t.arrival_ms.begin(), t.arrival_ms.end());
         read.insert(read.end(), t.read_ms.begin(), t.read_ms.end());
+        bytes += t.frame_bytes;
       }
       std::sort(fps.begin(), fps.end());
       const auto max_of = [](const std::vector<double>& xs) {
@@ -373,10 +387,10 @@ class ViewerGroup {
       };
       char figures[512];
       std::snprintf(figures, sizeof figures,
-                    "frames/s per viewer min %.1f median %.1f | arrival delay ms p50 %.2f p99 "
-                    "%.2f max %.2f | read delay ms p50 %.2f p99 %.2f max %.2f | viewers' CPU "
-                    "%.0f%%\n",
-                    fps.empty() ? 0 : fps.front(), fps.empty() ? 0 : fps[fps.size() / 2],
+                    "%.0f B frames, per viewer %.1f/s (min %.1f) | arrival ms p50 %.2f p99 "
+                    "%.2f max %.2f | read ms p50 %.2f p99 %.2f max %.2f | viewers' CPU %.0f%%\n",
+                    arrival.empty() ? 0 : bytes / static_cast<double>(arrival.size()),
+                    fps.empty() ? 0 : fps[fps.size() / 2], fps.empty() ? 0 : fps.front(),
                     percentile(arrival, 0.50), percentile(arrival, 0.99), max_of(arrival),
                     percentile(read, 0.50), percentile(read, 0.99), max_of(read), 100 * cpu);
       say(figures);
@@ -447,9 +461,40 @@ struct Setup {
   int io_threads = 0;      // the server's: 0 for its default (one per core)
   int viewer_threads = 2;  // the viewers' process's
   double window_seconds = 5;
+  bool reference = false;  // also measure bench/reference/ws_fanout.mjs
 };
 
-void run(int viewers, const Setup& setup) {
+// What the viewers saw of one server, and what that server cost.
+struct Figures {
+  std::string connected;  // "connected K"
+  std::string viewers;    // the viewers' line
+  double cpu = 0;         // the server's, in cores
+  long rss_kib = 0;
+  double frame_bytes = 0;
+};
+
+// Connects `viewers` viewers to `port`, warms up, and measures a window.
+Figures measure(ViewerProcess& clients, int port, int viewers, pid_t server, const Setup& setup) {
+  Figures figures;
+  clients.tell("connect " + std::to_string(port) + " " + std::to_string(viewers) + " " +
+               std::to_string(setup.viewer_threads));
+  figures.connected = clients.answer();
+  std::this_thread::sleep_for(std::chrono::seconds(1));  // warm up
+  clients.tell("record");
+  const double cpu0 = cpu_seconds(server);
+  const auto t0 = Clock::now();
+  std::this_thread::sleep_for(std::chrono::duration<double>(setup.window_seconds));
+  clients.tell("stop");
+  const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
+  figures.cpu = (cpu_seconds(server) - cpu0) / elapsed;
+  figures.rss_kib = resident_kib(server);
+  figures.viewers = clients.answer();
+  figures.frame_bytes = std::atof(figures.viewers.c_str());
+  return figures;
+}
+
+// Returns the mean state frame size the viewers saw.
+double run_huddle(int viewers, const Setup& setup) {
   // Forked first, while this process has no other thread.
   ViewerProcess clients;
 
@@ -464,7 +509,7 @@ void run(int viewers, const Setup& setup) {
   options.io_threads = setup.io_threads;
   options.log_dir = (dir / "logs").string();
   options.web_root = (dir / "web").string();
-  const long rss_before = resident_kib();
+  const long rss_before = resident_kib(getpid());
   huddle::server::Server server(options);
   server.start();
 
@@ -474,32 +519,56 @@ void run(int viewers, const Setup& setup) {
   std::this_thread::sleep_for(std::chrono::seconds(1));
   const double idle_tick_rate = static_cast<double>(server.ticks() - k0) /
                                 std::chrono::duration<double>(Clock::now() - t0).count();
-
-  clients.tell("connect " + std::to_string(server.port()) + " " + std::to_string(viewers) + " " +
-               std::to_string(setup.viewer_threads));
-  const std::string connected = clients.answer();        // "connected K"
-  std::this_thread::sleep_for(std::chrono::seconds(1));  // warm up
-
-  clients.tell("record");
-  const double cpu0 = cpu_seconds();
   t0 = Clock::now();
   k0 = server.ticks();
-  std::this_thread::sleep_for(std::chrono::duration<double>(setup.window_seconds));
-  clients.tell("stop");
-  const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
-  const double tick_rate = static_cast<double>(server.ticks() - k0) / elapsed;
-  const double server_cpu = (cpu_seconds() - cpu0) / elapsed;
-  const long rss = resident_kib();
-  const std::string figures = clients.answer();
-
+  const Figures f = measure(clients, server.port(), viewers, getpid(), setup);
+  const double tick_rate = static_cast<double>(server.ticks() - k0) /
+                           std::chrono::duration<double>(Clock::now() - t0).count();
   std::printf(
-      "viewers %5d (%s): %s | server CPU %.0f%% | server RSS %.1f MB (%.1f MB before) | ticks/s "
-      "%.1f loaded, %.1f alone | stale states dropped %llu\n",
-      viewers, connected.c_str(), figures.c_str(), 100 * server_cpu,
-      static_cast<double>(rss) / 1024.0, static_cast<double>(rss_before) / 1024.0, tick_rate,
+      "%5d viewers, huddle serve: %s (%s) | server CPU %.0f%%, RSS %.1f MB (%.1f MB before) | "
+      "ticks/s %.1f loaded, %.1f alone | stale states dropped %llu\n",
+      viewers, f.viewers.c_str(), f.connected.c_str(), 100 * f.cpu,
+      static_cast<double>(f.rss_kib) / 1024.0, static_cast<double>(rss_before) / 1024.0, tick_rate,
       idle_tick_rate, static_cast<unsigned long long>(server.replaced_states()));
   std::fflush(stdout);
   server.stop();
+  return f.frame_bytes;
+}
+
+// The same viewers against the Node reference, sending frames of `frame_bytes`.
+void run_reference(int viewers, double frame_bytes, const Setup& setup) {
+  ViewerProcess clients;
+  const std::string script = std::string(HUDDLE_SOURCE_DIR) + "/bench/reference/ws_fanout.mjs";
+  int out[2];
+  if (pipe(out) != 0) die("pipe");
+  const pid_t node = fork();
+  if (node < 0) die("fork");
+  if (node == 0) {
+    dup2(out[1], STDOUT_FILENO);
+    ::close(out[0]);
+    const std::string bytes = std::to_string(static_cast<long>(frame_bytes));
+    execlp("node", "node", script.c_str(), "30", bytes.c_str(), static_cast<char*>(nullptr));
+    std::_Exit(127);
+  }
+  ::close(out[1]);
+  FILE* said = fdopen(out[0], "r");
+  int port = 0;
+  if (std::fscanf(said, "port %d", &port) != 1) {
+    std::fprintf(stderr,
+                 "load_bench: the reference did not start (run `npm ci` in "
+                 "bench/reference)\n");
+    waitpid(node, nullptr, 0);
+    std::fclose(said);
+    return;
+  }
+  const Figures f = measure(clients, port, viewers, node, setup);
+  std::printf("%5d viewers, Node ws:      %s (%s) | server CPU %.0f%%, RSS %.1f MB\n", viewers,
+              f.viewers.c_str(), f.connected.c_str(), 100 * f.cpu,
+              static_cast<double>(f.rss_kib) / 1024.0);
+  std::fflush(stdout);
+  kill(node, SIGTERM);
+  waitpid(node, nullptr, 0);
+  std::fclose(said);
 }
 
 }  // namespace
@@ -511,17 +580,23 @@ int main(int argc, char** argv) {
     const std::string_view arg = argv[i];
     if (arg.starts_with("--io-threads=")) {
       setup.io_threads = std::atoi(argv[i] + 13);
+    } else if (arg == "--reference") {
+      setup.reference = true;
     } else if (arg.starts_with("--viewer-threads=")) {
       setup.viewer_threads = std::max(1, std::atoi(argv[i] + 17));
     } else if (const int n = std::atoi(argv[i]); n > 0) {
       counts.push_back(n);
     } else {
-      std::fprintf(stderr, "usage: load_bench [--io-threads=K] [--viewer-threads=T] [N...]\n");
+      std::fprintf(
+          stderr, "usage: load_bench [--reference] [--io-threads=K] [--viewer-threads=T] [N...]\n");
       return 2;
     }
   }
   if (counts.empty()) counts = {50, 200, 1000};
   raise_fd_limit();
-  for (int n : counts) run(n, setup);
+  for (int n : counts) {
+    const double frame_bytes = run_huddle(n, setup);
+    if (setup.reference) run_reference(n, frame_bytes, setup);
+  }
   return 0;
 }
