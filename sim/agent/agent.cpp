@@ -313,7 +313,7 @@ std::optional<TeamMessage> Agent::Impl::message(double now, const coord::Coordin
     sent_epoch = own_broadcast->epoch;
     sent_any_broadcast = true;
   }
-  m.utilities.assign(out.utilities.begin(), out.utilities.end());
+  m.utilities.assign(out.utilities);
   return m;
 }
 

@@ -19,6 +19,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -41,6 +43,40 @@ namespace huddle::sim::agent {
 using behavior::ActionType;
 using behavior::MotionCommand;
 
+// A robot's utility for every role of its playbook (index = role index), as a TeamMessage
+// carries it: inline for up to kInline roles, so that making, sending (one copy per teammate)
+// and delivering a message allocates nothing; a larger playbook's utilities go to the heap.
+// kInline: the prelude has 12 roles and the playbooks in plays/ at most 14.
+class RoleUtilities {
+ public:
+  static constexpr std::size_t kInline = 24;
+
+  void assign(std::span<const double> values) {
+    size_ = values.size();
+    if (size_ <= kInline) {
+      spill_.clear();
+      std::copy(values.begin(), values.end(), inline_.begin());
+    } else {
+      spill_.assign(values.begin(), values.end());
+    }
+  }
+  void clear() {
+    size_ = 0;
+    spill_.clear();
+  }
+  std::size_t size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+  const double* data() const { return size_ <= kInline ? inline_.data() : spill_.data(); }
+  const double* begin() const { return data(); }
+  const double* end() const { return data() + size_; }
+  double operator[](std::size_t i) const { return data()[i]; }
+
+ private:
+  std::size_t size_ = 0;
+  std::array<double, kInline> inline_{};
+  std::vector<double> spill_;  // only beyond kInline roles
+};
+
 // The radio payload: what one robot tells its teammates. Team frame.
 struct TeamMessage {
   world::TeammateReport report;           // own pose, own-camera ball estimate, ball control
@@ -58,7 +94,7 @@ struct TeamMessage {
   std::optional<coord::PlayBroadcast> play;
   // Utility-based scheme: its utility for every role of the playbook (index = role index);
   // empty under the other schemes.
-  std::vector<double> utilities;
+  RoleUtilities utilities;
 };
 
 using Envelope = net::Envelope<TeamMessage>;

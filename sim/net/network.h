@@ -163,6 +163,7 @@ class Network {
   Network(NetworkConfig config, std::array<int, kTeams> team_sizes)
       : core_(std::move(config), team_sizes) {
     queue_.reserve(core_.config().max_in_flight);
+    free_slots_.reserve(core_.config().max_in_flight);
     for (std::size_t t = 0; t < kTeams; ++t) {
       inboxes_[t].resize(static_cast<std::size_t>(team_sizes[t]));
     }
@@ -170,7 +171,8 @@ class Network {
 
   // Broadcasts `payload` from `sender` to each of its teammates (never to itself, never to the
   // other team). Returns false when the rate cap refused it: then no teammate gets it. The
-  // payload is copied once per receiver, so it should be small plain data.
+  // payload is copied once per receiver, so it should be small plain data; copies wait in slots
+  // that are reused, so steady-state sending allocates nothing.
   bool send(RobotId sender, const Payload& payload, double now) {
     check(sender);
     if (!core_.admit(sender, now)) return false;
@@ -179,8 +181,21 @@ class Network {
       if (number == sender.number) continue;
       const RobotId receiver{sender.team, number};
       if (const auto arrives_at = core_.route(sender, receiver, now)) {
-        queue_.push_back(
-            InFlight{receiver, Envelope<Payload>{sender, sequence, now, *arrives_at, payload}});
+        std::uint32_t slot = 0;
+        if (free_slots_.empty()) {
+          slot = static_cast<std::uint32_t>(slots_.size());
+          slots_.push_back(Envelope<Payload>{sender, sequence, now, *arrives_at, payload});
+        } else {
+          slot = free_slots_.back();
+          free_slots_.pop_back();
+          Envelope<Payload>& e = slots_[slot];
+          e.sender = sender;
+          e.sequence = sequence;
+          e.sent_at = now;
+          e.arrives_at = *arrives_at;
+          e.payload = payload;
+        }
+        queue_.push_back(InFlight{*arrives_at, sender, sequence, receiver, slot});
         std::push_heap(queue_.begin(), queue_.end(), later);
       }
     }
@@ -196,13 +211,14 @@ class Network {
       for (auto& inbox : team) inbox.clear();
     }
     std::size_t count = 0;
-    while (!queue_.empty() && queue_.front().envelope.arrives_at <= now + kDueTolerance) {
+    while (!queue_.empty() && queue_.front().arrives_at <= now + kDueTolerance) {
       std::pop_heap(queue_.begin(), queue_.end(), later);
-      InFlight& copy = queue_.back();
-      core_.on_delivered(copy.envelope.sender, copy.receiver, copy.envelope.sent_at,
-                         copy.envelope.arrives_at);
-      inbox_of(copy.receiver).push_back(std::move(copy.envelope));
+      const InFlight copy = queue_.back();
       queue_.pop_back();
+      Envelope<Payload>& envelope = slots_[copy.slot];
+      core_.on_delivered(envelope.sender, copy.receiver, envelope.sent_at, envelope.arrives_at);
+      inbox_of(copy.receiver).push_back(std::move(envelope));
+      free_slots_.push_back(copy.slot);
       ++count;
     }
     return count;
@@ -238,21 +254,22 @@ class Network {
  private:
   static constexpr double kDueTolerance = 1e-9;  // s
 
+  // A copy in flight: its heap key, and the slot holding its envelope (the heap moves only
+  // these few bytes, never a payload).
   struct InFlight {
+    double arrives_at = 0;
+    RobotId sender;
+    std::uint64_t sequence = 0;
     RobotId receiver;
-    Envelope<Payload> envelope;
+    std::uint32_t slot = 0;  // index into slots_
   };
 
   // Heap order: the root is the copy to deliver first. Ties are broken down to the receiver so
   // that the order is total and no detail of the heap algorithm can show through.
   static bool later(const InFlight& a, const InFlight& b) {
-    if (a.envelope.arrives_at != b.envelope.arrives_at) {
-      return a.envelope.arrives_at > b.envelope.arrives_at;
-    }
-    if (a.envelope.sender != b.envelope.sender) return a.envelope.sender > b.envelope.sender;
-    if (a.envelope.sequence != b.envelope.sequence) {
-      return a.envelope.sequence > b.envelope.sequence;
-    }
+    if (a.arrives_at != b.arrives_at) return a.arrives_at > b.arrives_at;
+    if (a.sender != b.sender) return a.sender > b.sender;
+    if (a.sequence != b.sequence) return a.sequence > b.sequence;
     return a.receiver > b.receiver;
   }
 
@@ -266,6 +283,10 @@ class Network {
 
   detail::NetworkCore core_;
   std::vector<InFlight> queue_;  // a binary heap, capacity max_in_flight from the start
+  // The envelopes in flight, by slot; a delivered copy's slot is reused by a later one (with the
+  // storage its moved-from payload kept).
+  std::vector<Envelope<Payload>> slots_;
+  std::vector<std::uint32_t> free_slots_;
   std::array<std::vector<std::vector<Envelope<Payload>>>, kTeams> inboxes_;
 };
 
