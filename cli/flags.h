@@ -1,8 +1,10 @@
 // Reading the flags of the subcommands that take many (`run`, `serve`): `--flag value` or
 // `--flag=value`, numbers checked whole and finite, and the same words for every usage error.
+// The flags that shape a match, which both take, are read and checked here once (MatchFlags).
 #pragma once
 
 #include <charconv>
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <string>
@@ -40,5 +42,34 @@ void unknown_argument(std::string_view command, std::string_view flag);
 // Prints "`--flag` needs WHAT, not `TEXT`" as a usage error.
 void bad_value(std::string_view command, std::string_view flag, std::string_view what,
                std::string_view text);
+
+// The flags that shape a match, taken alike by `run` and `serve`, with the defaults of both.
+struct MatchFlags {
+  // --home, --away: the legged league's CMPack-style playbook against Clockwork Orange's 2001
+  // plays (both TEAM 4), relative to the working directory (the repository root).
+  std::string home = "plays/cmpack_legged.play";
+  std::string away = "plays/clockwork_orange_2001.play";
+  std::string profile = "legged";          // --profile: a name find_profile knows
+  std::uint64_t seed = 1;                  // --seed
+  std::optional<double> half_seconds;      // --half-seconds: s of play per half, > 0
+  std::optional<double> halftime_seconds;  // --halftime-seconds: s of the break, >= 0
+  std::optional<double> latency;           // --latency: s, both radios' one-way delay, >= 0
+  std::optional<double> jitter;            // --jitter: s, >= 0
+  std::optional<double> loss;              // --loss: fraction of messages lost, 0..1
+  // Unset optionals leave the profile's, the referee's and sim/net's defaults.
+};
+
+// What read_match_flag made of one argument.
+enum class MatchFlagResult {
+  NotMatchFlag,  // not one of MatchFlags' flags: nothing printed, i unchanged
+  Read,          // read into MatchFlags (i past its value)
+  Bad,           // its value is missing or bad: the usage error is printed
+};
+
+// Reads the argument at args[i] into `match` when it is one of MatchFlags' flags, its value
+// taken as flag_value takes it.
+MatchFlagResult read_match_flag(std::string_view command, const FlagArgument& argument,
+                                std::span<const std::string_view> args, std::size_t& i,
+                                MatchFlags& match);
 
 }  // namespace huddle::cli

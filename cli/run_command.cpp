@@ -3,8 +3,6 @@
 // Compiles both playbooks, plays one headless match as fast as the machine allows (sim/match),
 // and prints the metrics computed from the match's log.
 #include <algorithm>
-#include <charconv>
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -25,21 +23,9 @@ namespace huddle::cli {
 namespace {
 
 constexpr std::string_view kName = "run";
-// The default match: the legged-league playbook against Clockwork Orange 2001 (both TEAM 4),
-// paths relative to the repository root, where `huddle run` is usually started.
-constexpr std::string_view kDefaultHome = "plays/cmpack_legged.play";
-constexpr std::string_view kDefaultAway = "plays/clockwork_orange_2001.play";
 
 struct Options {
-  std::string home{kDefaultHome};
-  std::string away{kDefaultAway};
-  std::string profile = "legged";
-  std::uint64_t seed = 1;
-  std::optional<double> half_seconds;
-  std::optional<double> halftime_seconds;
-  std::optional<double> latency;
-  std::optional<double> jitter;
-  std::optional<double> loss;
+  MatchFlags match;  // the default match: see MatchFlags
   std::string log_path;
   bool json = false;
 };
@@ -58,56 +44,22 @@ std::optional<Options> parse(std::span<const std::string_view> args) {
       o.json = true;
       continue;
     }
-    const bool known = flag == "--home" || flag == "--away" || flag == "--profile" ||
-                       flag == "--seed" || flag == "--half-seconds" ||
-                       flag == "--halftime-seconds" || flag == "--latency" ||
-                       flag == "--jitter" || flag == "--loss" || flag == "--log";
-    if (!known) {
+    if (const MatchFlagResult read = read_match_flag(kName, argument, args, i, o.match);
+        read != MatchFlagResult::NotMatchFlag) {
+      if (read == MatchFlagResult::Bad) return std::nullopt;
+      continue;
+    }
+    if (flag != "--log") {
       unknown_argument(kName, flag);
       return std::nullopt;
     }
     const std::optional<std::string_view> value = flag_value(kName, argument, args, i);
     if (!value) return std::nullopt;
-    const std::string text(*value);
-    const auto bad = [&](const char* what) {
-      bad_value(kName, flag, what, text);
+    if (value->empty()) {
+      bad_value(kName, flag, "a file name", *value);
       return std::nullopt;
-    };
-    if (flag == "--home") {
-      o.home = text;
-    } else if (flag == "--away") {
-      o.away = text;
-    } else if (flag == "--profile") {
-      if (sim::physics::find_profile(text) == nullptr) return bad("legged or midsize");
-      o.profile = text;
-    } else if (flag == "--seed") {
-      const auto seed = parse_whole<std::uint64_t>(text);
-      if (!seed) return bad("a whole number >= 0");
-      o.seed = *seed;
-    } else if (flag == "--half-seconds") {
-      const auto s = parse_number(text);
-      if (!s || *s <= 0) return bad("a number of seconds > 0");
-      o.half_seconds = *s;
-    } else if (flag == "--halftime-seconds") {
-      const auto s = parse_number(text);
-      if (!s || *s < 0) return bad("a number of seconds >= 0");
-      o.halftime_seconds = *s;
-    } else if (flag == "--latency") {
-      const auto s = parse_number(text);
-      if (!s || *s < 0) return bad("a number of seconds >= 0");
-      o.latency = *s;
-    } else if (flag == "--jitter") {
-      const auto s = parse_number(text);
-      if (!s || *s < 0) return bad("a number of seconds >= 0");
-      o.jitter = *s;
-    } else if (flag == "--loss") {
-      const auto f = parse_number(text);
-      if (!f || *f < 0 || *f > 1) return bad("a fraction from 0 to 1");
-      o.loss = *f;
-    } else if (flag == "--log") {
-      if (text.empty()) return bad("a file name");
-      o.log_path = text;
     }
+    o.log_path = std::string(*value);
   }
   return o;
 }
@@ -208,20 +160,21 @@ int run_run(std::span<const std::string_view> args) {
   if (!options) return kExitUsage;
 
   int exit = kExitOk;
-  auto home = compile_playbook(options->home, exit);
-  auto away = compile_playbook(options->away, exit);
+  const MatchFlags& flags = options->match;
+  auto home = compile_playbook(flags.home, exit);
+  auto away = compile_playbook(flags.away, exit);
   if (!home || !away) return exit;
 
-  sim::match::MatchConfig config = sim::match::default_match_config(options->profile);
+  sim::match::MatchConfig config = sim::match::default_match_config(flags.profile);
   config.teams[0].playbook = std::move(home);
   config.teams[1].playbook = std::move(away);
-  config.seed = options->seed;
-  config.half_seconds = options->half_seconds;
-  if (options->halftime_seconds) config.referee.halftime_seconds = *options->halftime_seconds;
+  config.seed = flags.seed;
+  config.half_seconds = flags.half_seconds;
+  if (flags.halftime_seconds) config.referee.halftime_seconds = *flags.halftime_seconds;
   for (auto& network : config.network) {
-    if (options->latency) network.latency = *options->latency;
-    if (options->jitter) network.jitter = *options->jitter;
-    if (options->loss) network.loss = *options->loss;
+    if (flags.latency) network.latency = *flags.latency;
+    if (flags.jitter) network.jitter = *flags.jitter;
+    if (flags.loss) network.loss = *flags.loss;
   }
   if (const auto problems = sim::match::match_config_problems(config); !problems.empty()) {
     std::string message = "the match cannot be played:";

@@ -43,11 +43,12 @@ class CliTest : public testing::Test {
     return path;
   }
 
-  CommandResult huddle(const std::string& args) {
+  // `wrapper` goes before the executable (e.g. "timeout 60 ").
+  CommandResult huddle(const std::string& args, const std::string& wrapper = "") {
     const fs::path out = dir_ / "stdout";
     const fs::path err = dir_ / "stderr";
     const std::string command =
-        kHuddle + " " + args + " >" + out.string() + " 2>" + err.string();
+        wrapper + kHuddle + " " + args + " >" + out.string() + " 2>" + err.string();
     const int status = std::system(command.c_str());
     CommandResult run;
     EXPECT_TRUE(WIFEXITED(status)) << "huddle died: " << command;
@@ -160,6 +161,40 @@ TEST_F(CliTest, CompileWithAnErrorLeavesTheOutputAsItWas) {
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_EQ(read_text(out), "the good one\n");
   EXPECT_NE(run.err.find("error[PB202]"), std::string::npos);
+}
+
+// `run` and `serve` share the flags that shape a match (cli/flags.h): each bad value is the
+// same usage error, word for word, from both. serve would start a server if a case slipped
+// through, so each call is bounded by `timeout`.
+TEST_F(CliTest, RunAndServeRejectBadMatchFlagsAlike) {
+  const struct {
+    const char* args;
+    const char* message;
+  } cases[] = {
+      {"--profile underwater", "`--profile` needs legged or midsize, not `underwater`"},
+      {"--seed -3", "`--seed` needs a whole number >= 0, not `-3`"},
+      {"--seed=1.5", "`--seed` needs a whole number >= 0, not `1.5`"},
+      {"--half-seconds 0", "`--half-seconds` needs a number of seconds > 0, not `0`"},
+      {"--halftime-seconds -1", "`--halftime-seconds` needs a number of seconds >= 0, not `-1`"},
+      {"--latency -0.1", "`--latency` needs a number of seconds >= 0, not `-0.1`"},
+      {"--jitter=nan", "`--jitter` needs a number of seconds >= 0, not `nan`"},
+      {"--loss 1.5", "`--loss` needs a fraction from 0 to 1, not `1.5`"},
+      {"--loss=fifty", "`--loss` needs a fraction from 0 to 1, not `fifty`"},
+      {"--home", "`--home` needs a value"},
+      {"--seed 2 --away", "`--away` needs a value"},
+      {"--halftime-seconds", "`--halftime-seconds` needs a value"},
+  };
+  for (const char* command : {"run", "serve"}) {
+    for (const auto& c : cases) {
+      const std::string args = std::string(command) + " " + c.args;
+      const CommandResult run = huddle(args, "timeout 60 ");
+      EXPECT_EQ(run.exit_code, 2) << args;
+      EXPECT_EQ(run.err, "huddle " + std::string(command) + ": " + c.message + "\n(see `huddle " +
+                             command + " --help`)\n")
+          << args;
+      EXPECT_EQ(run.out, "") << args;
+    }
+  }
 }
 
 TEST_F(CliTest, EverySubcommandHasHelp) {
