@@ -15,9 +15,8 @@ import { PlaybookEditor } from './editor.js';
 // that would make one is refused here, with a message, instead.
 const FRAME_LIMIT = 65536;
 
-export class CoachPanel extends EventTarget {
+export class CoachPanel {
   constructor(conn, doc = document) {
-    super();
     this.conn = conn;
     this.$ = (id) => doc.getElementById(id);
     this.allowed = [];
@@ -151,7 +150,6 @@ export class CoachPanel extends EventTarget {
     try {
       await this.conn.send(cmd);
       this.log(success, true);
-      this.dispatchEvent(new CustomEvent('done', { detail: cmd }));
     } catch (err) {
       this.log(`${cmd.type} refused: ${err.message}`, false);
     }
@@ -203,7 +201,6 @@ export class CoachPanel extends EventTarget {
       if (result.ok) {
         status.textContent = `accepted (${counts}): installed; the robots play it when play resumes`;
         status.dataset.ok = 'true';
-        this.dispatchEvent(new CustomEvent('done', { detail: cmd }));
       } else {
         // A playbook without errors can still be refused (another TEAM than the match's): the
         // server says why in `message`.
