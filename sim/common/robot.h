@@ -28,7 +28,11 @@ struct Pose {
 // `angle` in [-pi, pi).
 inline double wrap_angle(double angle) {
   const double two_pi = 2 * std::numbers::pi;
-  double wrapped = std::fmod(angle + std::numbers::pi, two_pi);
+  const double shifted = angle + std::numbers::pi;
+  // Most angles are already in range: there fmod is the identity, so skip the call (a few
+  // percent of a match); the result is bit for bit the same.
+  if (shifted >= 0 && shifted < two_pi) return shifted - std::numbers::pi;
+  double wrapped = std::fmod(shifted, two_pi);
   if (wrapped < 0) wrapped += two_pi;
   return wrapped - std::numbers::pi;
 }

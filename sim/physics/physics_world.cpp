@@ -28,6 +28,8 @@ constexpr double kHoldGain = 0.5;
 constexpr double kAngleFoldLimit = 64.0;
 
 double wrap_angle(double a) {
+  // remainder is exact, and the identity for |a| < pi: skip the call there (bit for bit the same).
+  if (std::abs(a) < std::numbers::pi) return a;
   a = std::remainder(a, 2.0 * std::numbers::pi);
   return a <= -std::numbers::pi ? a + 2.0 * std::numbers::pi : a;
 }
@@ -182,11 +184,13 @@ struct PhysicsWorld::Impl final : b2ContactListener {
   BallAction ball_action(const Robot& r, const Eigen::Vector2d& ball_pos, double& gap) const {
     const RobotSpec& spec = *r.spec;
     const Eigen::Vector2d pos = from_b2(r.body->GetPosition());
-    const double heading = r.body->GetAngle();
-    const Eigen::Vector2d facing(std::cos(heading), std::sin(heading));
     const Eigen::Vector2d to_ball = ball_pos - pos;
     const double distance = to_ball.norm();
     gap = distance - spec.radius - profile.ball.radius;
+    // Out of reach for either action: most robots, most steps; spares the trigonometry.
+    if (gap > spec.kick_reach && gap > spec.dribble_distance) return kNoAction;
+    const double heading = r.body->GetAngle();
+    const Eigen::Vector2d facing(std::cos(heading), std::sin(heading));
     const bool in_front =
         distance > 0 && to_ball.dot(facing) >= distance * std::cos(spec.kick_half_angle);
     if (!in_front) return kNoAction;
