@@ -3,9 +3,11 @@
 // the rest of the log machinery together; keys come out in a fixed order and numbers through
 // std::to_chars, so the bytes depend on nothing but the values. Reading uses nlohmann-json
 // (ordered, so an event's fields keep the order they were written in).
+#include <algorithm>
 #include <charconv>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
@@ -24,10 +26,26 @@ constexpr int kAngleDecimals = 4;
 constexpr int kTimeDecimals = 6;
 
 // Appends JSON to a string. Commas are placed by the nesting level's `first` flag; a key
-// suppresses the comma of the value that follows it.
+// suppresses the comma of the value that follows it. It writes through a cursor into the
+// string, grown ahead (a state record is some 1.4 kB of small pieces, and push_back/append's
+// bookkeeping per piece cost as much as the formatting); finish() trims the string to what was
+// written and must be called before the string is read.
 class JsonOut {
  public:
-  explicit JsonOut(std::string& out) : out_(out) {}
+  explicit JsonOut(std::string& out) : out_(out) {
+    const std::size_t used = out_.size();
+    out_.resize(std::max(out_.capacity(), used + kInitialRoom));
+    p_ = out_.data() + used;
+    end_ = out_.data() + out_.size();
+  }
+  JsonOut(const JsonOut&) = delete;
+  JsonOut& operator=(const JsonOut&) = delete;
+
+  std::string& finish() {
+    out_.resize(static_cast<std::size_t>(p_ - out_.data()));
+    p_ = end_ = nullptr;
+    return out_;
+  }
 
   JsonOut& begin_object() { return open('{'); }
   JsonOut& end_object() { return close('}'); }
@@ -37,45 +55,59 @@ class JsonOut {
   JsonOut& key(std::string_view name) {
     comma();
     quoted(name);
-    out_.push_back(':');
+    put(':');
+    after_key_ = true;
+    return *this;
+  }
+  // A key written in this file: an identifier, nothing to escape, its length known here.
+  template <std::size_t N>
+  JsonOut& key(const char (&name)[N]) {
+    comma();
+    constexpr std::size_t n = N - 1;
+    if (static_cast<std::size_t>(end_ - p_) < n + 3) grow(n + 3);
+    *p_++ = '"';
+    std::memcpy(p_, name, n);
+    p_ += n;
+    *p_++ = '"';
+    *p_++ = ':';
     after_key_ = true;
     return *this;
   }
 
   JsonOut& null() {
     comma();
-    out_.append("null");
+    put("null");
     return *this;
   }
   JsonOut& boolean(bool value) {
     comma();
-    out_.append(value ? "true" : "false");
+    put(value ? "true" : "false");
     return *this;
   }
   JsonOut& integer(std::int64_t value) {
     comma();
     char buffer[24];
     const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-    out_.append(buffer, result.ptr);
+    put(buffer, result.ptr);
     return *this;
   }
   JsonOut& unsigned_integer(std::uint64_t value) {
     comma();
     char buffer[24];
     const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-    out_.append(buffer, result.ptr);
+    put(buffer, result.ptr);
     return *this;
   }
   // The shortest text that reads back as the same double; null for a non-finite value.
   JsonOut& number(double value) {
     comma();
     if (!std::isfinite(value)) {
-      out_.append("null");
+      put("null");
       return *this;
     }
     char buffer[32];
     const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-    out_.append(buffer, result.ptr);
+    put(buffer, result.ptr);
     return *this;
   }
   // Rounded to `decimals` places (0..6; halves away from zero), trailing zeros dropped, never
@@ -84,7 +116,7 @@ class JsonOut {
   JsonOut& fixed(double value, int decimals) {
     comma();
     if (!std::isfinite(value)) {
-      out_.append("null");
+      put("null");
       return *this;
     }
     static constexpr std::int64_t kPowers[] = {1, 10, 100, 1000, 10000, 100000, 1000000};
@@ -93,15 +125,15 @@ class JsonOut {
     if (!(std::abs(scaled) < 9.0e15)) return number_unchecked(value);  // beyond exact integers
     std::int64_t n = std::llround(scaled);
     if (n < 0) {
-      out_.push_back('-');
+      put('-');
       n = -n;
     } else if (n == 0) {
-      out_.push_back('0');
+      put('0');
       return *this;
     }
     char buffer[24];
     auto result = std::to_chars(buffer, buffer + sizeof buffer, n / unit);
-    out_.append(buffer, result.ptr);
+    put(buffer, result.ptr);
     std::int64_t fraction = n % unit;
     if (fraction != 0) {
       int digits = decimals;
@@ -114,8 +146,8 @@ class JsonOut {
         text[i] = static_cast<char>('0' + fraction % 10);
         fraction /= 10;
       }
-      out_.push_back('.');
-      out_.append(text, static_cast<std::size_t>(digits));
+      put('.');
+      put(text, static_cast<std::size_t>(digits));
     }
     return *this;
   }
@@ -127,7 +159,7 @@ class JsonOut {
   // A value already formatted as JSON (the header's configuration object).
   JsonOut& raw(std::string_view json) {
     comma();
-    out_.append(json);
+    put(json);
     return *this;
   }
 
@@ -150,19 +182,19 @@ class JsonOut {
  private:
   JsonOut& open(char bracket) {
     comma();
-    out_.push_back(bracket);
+    put(bracket);
     first_[++depth_] = true;
     return *this;
   }
   JsonOut& close(char bracket) {
-    out_.push_back(bracket);
+    put(bracket);
     --depth_;
     return *this;
   }
   JsonOut& number_unchecked(double value) {
     char buffer[32];
     const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-    out_.append(buffer, result.ptr);
+    put(buffer, result.ptr);
     return *this;
   }
 
@@ -172,7 +204,7 @@ class JsonOut {
       return;
     }
     if (depth_ > 0) {
-      if (!first_[depth_]) out_.push_back(',');
+      if (!first_[depth_]) put(',');
       first_[depth_] = false;
     }
   }
@@ -185,34 +217,57 @@ class JsonOut {
   }
 
   void quoted(std::string_view text) {
-    out_.push_back('"');
+    put('"');
     if (plain(text)) {  // names and keys: nothing to escape
-      out_.append(text);
-      out_.push_back('"');
+      put(text);
+      put('"');
       return;
     }
     for (char c : text) {
       const auto u = static_cast<unsigned char>(c);
       switch (c) {
-        case '"': out_.append("\\\""); break;
-        case '\\': out_.append("\\\\"); break;
-        case '\n': out_.append("\\n"); break;
-        case '\r': out_.append("\\r"); break;
-        case '\t': out_.append("\\t"); break;
+        case '"': put("\\\""); break;
+        case '\\': put("\\\\"); break;
+        case '\n': put("\\n"); break;
+        case '\r': put("\\r"); break;
+        case '\t': put("\\t"); break;
         default:
           if (u < 0x20) {
             char escaped[8];
             std::snprintf(escaped, sizeof escaped, "\\u%04x", u);
-            out_.append(escaped);
+            put(escaped);
           } else {
-            out_.push_back(c);  // UTF-8 passes through as it is
+            put(c);  // UTF-8 passes through as it is
           }
       }
     }
-    out_.push_back('"');
+    put('"');
   }
 
+  [[gnu::always_inline]] void put(char c) {
+    if (p_ == end_) grow(1);
+    *p_++ = c;
+  }
+  [[gnu::always_inline]] void put(const char* text, std::size_t n) {
+    if (static_cast<std::size_t>(end_ - p_) < n) grow(n);
+    std::memcpy(p_, text, n);
+    p_ += n;
+  }
+  void put(const char* first, const char* last) {
+    put(first, static_cast<std::size_t>(last - first));
+  }
+  void put(std::string_view text) { put(text.data(), text.size()); }
+  [[gnu::noinline]] void grow(std::size_t n) {
+    const auto used = static_cast<std::size_t>(p_ - out_.data());
+    out_.resize(std::max(2 * out_.size(), used + n));
+    p_ = out_.data() + used;
+    end_ = out_.data() + out_.size();
+  }
+
+  static constexpr std::size_t kInitialRoom = 4096;  // a state record and then some
   std::string& out_;
+  char* p_ = nullptr;  // the next byte to write
+  char* end_ = nullptr;
   static constexpr int kMaxDepth = 16;  // our records nest four deep at most
   bool first_[kMaxDepth + 1] = {};
   int depth_ = 0;
@@ -479,7 +534,7 @@ void LogWriter::write_header(const LogHeader& h) {
   out.end_array();
   out.key("configuration").raw(h.configuration_json.empty() ? "{}" : h.configuration_json);
   out.end_object();
-  sink_->write_line(buffer_);
+  sink_->write_line(out.finish());
 }
 
 void LogWriter::write_state(const LogState& s) {
@@ -517,7 +572,7 @@ void LogWriter::write_state(const LogState& s) {
   }
   out.end_array();
   out.end_object();
-  sink_->write_line(buffer_);
+  sink_->write_line(out.finish());
 }
 
 void LogWriter::write_event(const LogEvent& e) {
@@ -532,7 +587,7 @@ void LogWriter::write_event(const LogEvent& e) {
     write_value(out, field.value);
   }
   out.end_object();
-  sink_->write_line(buffer_);
+  sink_->write_line(out.finish());
 }
 
 void LogWriter::write_end(const LogEnd& e) {
@@ -561,7 +616,7 @@ void LogWriter::write_end(const LogEnd& e) {
   }
   out.end_array();
   out.end_object();
-  sink_->write_line(buffer_);
+  sink_->write_line(out.finish());
 }
 
 std::string match_config_json(const MatchConfig& c) {
@@ -650,6 +705,7 @@ std::string match_config_json(const MatchConfig& c) {
   out.end_array();
   out.end_object();
   out.end_object();
+  out.finish();
   return text;
 }
 
