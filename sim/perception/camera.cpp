@@ -70,15 +70,17 @@ CameraModel midsize_camera() {
   return model;
 }
 
-std::vector<std::string> camera_model_problems(const CameraModel& model) {
-  std::vector<std::string> problems;
+namespace {
+
+// Every check of a model, reporting each problem as its quantity and what is wrong with it
+// (`what` empty: the problem is all in `wrong`). observe() runs it without building strings.
+template <typename Report>
+void check_model(const CameraModel& model, Report&& report) {
   auto non_negative = [&](double value, const char* what) {
-    if (!(std::isfinite(value) && value >= 0)) {
-      problems.push_back(std::string(what) + " must be a finite number >= 0");
-    }
+    if (!(std::isfinite(value) && value >= 0)) report(what, " must be a finite number >= 0");
   };
   if (!(model.field_of_view > 0 && model.field_of_view <= 2 * std::numbers::pi)) {
-    problems.push_back("field of view must be in (0, 2 pi] rad");
+    report("", "field of view must be in (0, 2 pi] rad");
   }
   non_negative(model.range, "range");
   non_negative(model.range_noise, "range noise");
@@ -86,15 +88,26 @@ std::vector<std::string> camera_model_problems(const CameraModel& model) {
   non_negative(model.self_position_noise, "self position noise");
   non_negative(model.self_heading_noise, "self heading noise");
   if (!(model.miss_probability >= 0 && model.miss_probability <= 1)) {
-    problems.push_back("miss probability must be in [0, 1]");
+    report("", "miss probability must be in [0, 1]");
   }
+}
+
+}  // namespace
+
+std::vector<std::string> camera_model_problems(const CameraModel& model) {
+  std::vector<std::string> problems;
+  check_model(model, [&](const char* what, const char* wrong) {
+    problems.push_back(std::string(what) + wrong);
+  });
   return problems;
 }
 
 void observe(const TrueWorldView& view, RobotId self, const CameraModel& model, Random& random,
              Observation& out) {
-  if (const auto problems = camera_model_problems(model); !problems.empty()) {
-    throw std::invalid_argument("invalid camera model: " + problems.front());
+  bool usable = true;
+  check_model(model, [&](const char*, const char*) { usable = false; });
+  if (!usable) {
+    throw std::invalid_argument("invalid camera model: " + camera_model_problems(model).front());
   }
   const auto me = std::find_if(view.robots.begin(), view.robots.end(),
                                [&](const TrueRobot& robot) { return robot.id == self; });

@@ -67,10 +67,11 @@ void WorldModel::advance(double now) {
     std::erase_if(*tracks, [&](const RobotTrack& track) {
       return now - track.last_seen > config_.robot_forget_after;
     });
-    for (RobotTrack& track : *tracks) {
-      track.confidence = std::exp(-(now - track.last_seen) / config_.robot_decay);
-    }
   }
+}
+
+double WorldModel::confidence(const RobotTrack& track) const {
+  return std::exp(-(time_ - track.last_seen) / config_.robot_decay);
 }
 
 void WorldModel::integrate(const perception::Observation& observation) {
@@ -131,20 +132,19 @@ void WorldModel::integrate_robots(const perception::Observation& observation) {
     }
     if (best == tracks.size()) {
       if (tracks.size() < kMaxTracks) {
-        tracks.push_back(RobotTrack{seen.team, 0, at, time_, 0, 1, false});
+        tracks.push_back(RobotTrack{seen.team, 0, at, time_, 0, false});
       } else {
         const auto stalest = std::min_element(
             tracks.begin(), tracks.end(),
             [](const RobotTrack& a, const RobotTrack& b) { return a.last_seen < b.last_seen; });
         best = static_cast<std::size_t>(stalest - tracks.begin());
-        *stalest = RobotTrack{seen.team, 0, at, time_, 0, 1, false};
+        *stalest = RobotTrack{seen.team, 0, at, time_, 0, false};
       }
     }
     RobotTrack& track = tracks[best];
     matched[best] = true;
     track.position = at;
     track.last_seen = time_;
-    track.confidence = 1;
     ++track.sightings;
     if (seen.number != 0) track.number = seen.number;
   }

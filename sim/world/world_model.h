@@ -112,7 +112,6 @@ struct RobotTrack {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  // m, at the last sighting
   double last_seen = 0;                                // s
   int sightings = 0;
-  double confidence = 0;  // exp(-age / robot_decay), 1 just after a sighting
   // Opponents: the track held the ball at its last update (gained within control_distance, kept
   // within release_distance; WorldModelConfig).
   bool controls_ball = false;
@@ -152,6 +151,9 @@ class WorldModel {
   double staleness(int number) const;
 
   std::span<const RobotTrack> opponents() const { return opponents_; }
+  // How much a track is still to be believed: exp(-age / robot_decay), 1 just after a
+  // sighting. Computed when asked (nothing in the agent reads it every tick).
+  double confidence(const RobotTrack& track) const;
   std::span<const RobotTrack> seen_teammates() const { return seen_teammates_; }
 
   // The ball is known and this robot controls it: it came within control_distance of this

@@ -356,7 +356,7 @@ TEST(WorldModelTest, SeenRobotsAreTrackedDecayAndAreForgotten) {
 
   model.advance(1.0 + 1.0);  // one decay time after the last sighting
   ASSERT_EQ(model.opponents().size(), 1u);
-  EXPECT_NEAR(model.opponents()[0].confidence, std::exp(-1.0), 1e-9);
+  EXPECT_NEAR(model.confidence(model.opponents()[0]), std::exp(-1.0), 1e-9);
   model.advance(1.0 + 3.1);  // past robot_forget_after
   EXPECT_TRUE(model.opponents().empty());
   EXPECT_TRUE(model.seen_teammates().empty());
