@@ -492,6 +492,10 @@ void PhysicsWorld::step() { impl_->step(); }
 
 RobotState PhysicsWorld::robot_state(RobotId id) const { return impl_->state_of(impl_->robot(id)); }
 
+Eigen::Vector2d PhysicsWorld::robot_position(RobotId id) const {
+  return from_b2(impl_->robot(id).body->GetPosition());
+}
+
 BallState PhysicsWorld::ball_state() const {
   return BallState{from_b2(impl_->ball->GetPosition()), from_b2(impl_->ball->GetLinearVelocity())};
 }

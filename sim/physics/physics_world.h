@@ -110,6 +110,9 @@ class PhysicsWorld {
   void step();
 
   RobotState robot_state(RobotId id) const;
+  // Where the robot is (robot_state(id).pose.position, without the rest): the referee's rules
+  // read it for every robot at every step.
+  Eigen::Vector2d robot_position(RobotId id) const;
   BallState ball_state() const;
   // The true state of everything, into `out` (its storage is reused: no allocation once sized).
   void snapshot(WorldSnapshot& out) const;

@@ -43,6 +43,19 @@ Vector2d ball_in_front(const Profile& p, const Pose& robot, double gap) {
   return robot.position + d * Vector2d(std::cos(robot.heading), std::sin(robot.heading));
 }
 
+TEST(PhysicsWorldTest, RobotPositionIsTheStatesPosition) {
+  const Profile p = legged_profile();
+  PhysicsWorld world(p);
+  world.add_robot({kAway, 2}, Pose{Vector2d(0.7, -0.3), 1.0});
+  MotionCommand c;
+  c.velocity = Vector2d(-0.2, 0.1);
+  world.set_command({kAway, 2}, c);
+  for (int i = 0; i < 30; ++i) world.step();
+  EXPECT_EQ(world.robot_position({kAway, 2}), world.robot_state({kAway, 2}).pose.position);
+  EXPECT_NE(world.robot_position({kAway, 2}), Vector2d(0.7, -0.3));
+  EXPECT_THROW(world.robot_position({kHome, 1}), std::out_of_range);
+}
+
 TEST(PhysicsWorldTest, KickedBallTravelsSlowsAndStops) {
   const Profile p = legged_profile();
   PhysicsWorld world(p);
