@@ -19,9 +19,13 @@
 // Target: the match within 1.5x of the replayed raw physics. The replay is the honest floor:
 // in a match the robots cluster at the ball and push each other, and Box2D pays for every
 // contact; the scripted drive has few, so its ratio also charges the match for physics that any
-// simulation of that play must do. Both ratios are printed. For figures that a loaded machine
-// does not blur, count instructions on a shorter match instead:
-//   valgrind --tool=callgrind match_bench --repeat=1 --half-seconds=60
+// simulation of that play must do. Both ratios are printed. The recorded run also prints the
+// FNV-1a 64 of its log (byte for byte `huddle run --seed N --log FILE`'s when --half-seconds is
+// not given): a speed-up meant to leave the simulation alone must leave it unchanged. For
+// figures that a loaded machine does not blur, count instructions on a shorter match instead;
+// with a dump after each match, the second file holds the timed match alone:
+//   valgrind --tool=callgrind --dump-after='huddle::sim::match::Match::run()' \
+//       match_bench --repeat=1 --half-seconds=60
 #include <algorithm>
 #include <charconv>
 #include <chrono>
