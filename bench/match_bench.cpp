@@ -24,8 +24,8 @@
 // not given): a speed-up meant to leave the simulation alone must leave it unchanged. For
 // figures that a loaded machine does not blur, count instructions on a shorter match instead;
 // with a dump after each match, the second file holds the timed match alone:
-//   valgrind --tool=callgrind --dump-after='huddle::sim::match::Match::run()' \
-//       match_bench --repeat=1 --half-seconds=60
+//   valgrind --tool=callgrind --dump-after='huddle::sim::match::Match::run()'
+//       match_bench --repeat=1 --half-seconds=60   (one command line)
 #include <algorithm>
 #include <charconv>
 #include <chrono>
