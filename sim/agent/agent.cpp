@@ -364,6 +364,9 @@ AgentOutput Agent::tick(double now, const perception::Observation& observation,
   input.self.time_to_ball = time_to_ball;
   input.teammates = a.views;
   input.broadcasts = a.broadcasts;
+  // Utilities go out only in a message, and a utility-based robot sends one exactly when one is
+  // due (it has no play broadcast to rush out): the rule message() applies.
+  input.report_utilities = now >= a.next_send - kTimeSlack;
   const coord::CoordinationOutput out = a.coordinator->step(input, a.evaluator);
 
   // Behaviour, in the team frame.

@@ -84,6 +84,11 @@ struct CoordinationInput {
   // out-of-order ones are sorted out by the coordinator. Ignored by the utility and greedy
   // schemes.
   std::span<const PlayBroadcast> broadcasts;
+  // Utility scheme: whether the output's `utilities` must hold every role's utility (the robot
+  // reports them to its teammates after this step). When false, only the utilities this step's
+  // own assignment reads are computed, the others read NaN: the assignment is the same, and a
+  // robot that reports at 10 Hz but decides at 30 Hz evaluates a third of the utilities.
+  bool report_utilities = true;
 };
 
 struct CoordinationOutput {
@@ -99,7 +104,8 @@ struct CoordinationOutput {
   // play or roles, and every CoordinatorOptions::broadcast_period in between. Send it now.
   std::optional<PlayBroadcast> broadcast;
   // Utility scheme: this robot's utility for every role of the playbook (index = role index), to
-  // report to its teammates; empty under the other schemes. Valid until the next step().
+  // report to its teammates (NaN for the roles left out when the input did not ask to report
+  // them); empty under the other schemes. Valid until the next step().
   std::span<const double> utilities;
   // What changed in this step, in the order it happened. Valid until the next step().
   std::span<const CoordinationEvent> events;

@@ -1,5 +1,6 @@
 #include "sim/coord/utility_based.h"
 
+#include <algorithm>
 #include <cstddef>
 #include <limits>
 
@@ -16,6 +17,7 @@ UtilityBasedCoordinator::UtilityBasedCoordinator(const ir::Playbook& playbook, i
                                                  const CoordinatorOptions& options)
     : Coordinator(playbook, self, ir::Scheme::UtilityBased, options) {
   utilities_.assign(playbook_.roles.size(), 0.0);
+  computed_.assign(playbook_.roles.size(), 0);
   previous_.fill(-1);
 }
 
@@ -31,11 +33,23 @@ void UtilityBasedCoordinator::run(const CoordinationInput& input,
   }
   note_forbid(selection, current);
 
-  // F_m for every role, with "continuing in the same role" (holds_role) for the role held now.
-  for (std::size_t m = 0; m < utilities_.size(); ++m) {
+  // F_m, with "continuing in the same role" (holds_role) for the role held now: for every role
+  // when they are to be reported, else for the roles the assignment below reads, when it does.
+  // A utility is a pure function of this step's features and predicate values (the evaluator
+  // does not change during the step), so which are computed, and in what order, changes none.
+  auto utility_of = [&](std::size_t m) {
+    if (computed_[m] != 0) return utilities_[m];
     ir::RobotFeatures robot = self_features_;
     robot.holds_role = role_ == static_cast<std::int32_t>(m);
     utilities_[m] = evaluator.utility(playbook_.roles[m], input.team, robot);
+    computed_[m] = 1;
+    return utilities_[m];
+  };
+  std::fill(computed_.begin(), computed_.end(), std::uint8_t{0});
+  if (input.report_utilities) {
+    for (std::size_t m = 0; m < utilities_.size(); ++m) utility_of(m);
+  } else {
+    std::fill(utilities_.begin(), utilities_.end(), std::numeric_limits<double>::quiet_NaN());
   }
 
   RobotSet agents = heard_;
@@ -60,7 +74,7 @@ void UtilityBasedCoordinator::run(const CoordinationInput& input,
       for (std::size_t r = 0; r < n; ++r) {
         double utility = kUnknownUtility;
         if (robots_[r] == self_) {
-          utility = utilities_[m];
+          utility = utility_of(m);
         } else {
           const TeammateView* view = views_[static_cast<std::size_t>(robots_[r])];
           if (view != nullptr && m < view->utilities.size()) utility = view->utilities[m];

@@ -29,6 +29,7 @@ class UtilityBasedCoordinator final : public Coordinator {
   void run(const CoordinationInput& input, ir::PredicateEvaluator& evaluator) override;
 
   RobotSet last_agents_;  // the agents of the previous step, to tell a team change apart
+  std::vector<std::uint8_t> computed_;  // this step: utilities_[m] is computed
 
   // Allocation scratch, sized for the largest team.
   std::array<std::int32_t, kMaxRobots> robots_{};

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 #include "tests/sim/coord/coord_test_support.h"
@@ -83,6 +84,38 @@ TEST(UtilityBasedTest, ReportsItsUtilityForEveryRoleOfThePlaybook) {
   team.tick();
   const std::vector<double> expected{-1.0, -0.2, 2.0, -2.0};  // robot 2: m1, m2, m3, m4
   EXPECT_EQ(team.out(2).utilities, expected);
+}
+
+// A robot that will not report this step computes only the utilities its own assignment reads:
+// the same assignment, the rest NaN.
+TEST(UtilityBasedTest, WithoutAReportOnlyTheUtilitiesTheAssignmentReadsAreComputed) {
+  const ir::Playbook playbook = spaan_example();
+  std::vector<double> reported;
+  for (const bool report : {true, false}) {
+    SCOPED_TRACE(report);
+    const auto coordinator = Coordinator::make(playbook, 2, CoordinatorOptions{});
+    ir::PredicateEvaluator evaluator(playbook);
+    ir::TeamFeatures team;
+    evaluator.update(team, 0);
+    const std::vector<int> active{1, 2, 3, 4};
+    CoordinationInput input;
+    input.now = 0;
+    input.active = active;
+    input.team = team;
+    input.self.time_to_ball = 1.0;
+    input.self.position = {-2.0, -0.2};
+    input.report_utilities = report;
+    const CoordinationOutput out = coordinator->step(input, evaluator);
+    EXPECT_EQ(out.role, kM1);  // it hears nobody: the most important role
+    ASSERT_EQ(out.utilities.size(), 4u);
+    EXPECT_EQ(out.utilities[kM1], -1.0);
+    if (report) {
+      reported.assign(out.utilities.begin(), out.utilities.end());
+    } else {
+      for (std::int32_t m : {kM2, 2, kM4}) EXPECT_TRUE(std::isnan(out.utilities[m])) << m;
+    }
+  }
+  EXPECT_EQ(reported, (std::vector<double>{-1.0, -0.2, 2.0, -2.0}));
 }
 
 // Clockwork Orange: roles by index, plays by index.
