@@ -199,8 +199,9 @@ class Agent {
   void release_play();
 
   // The coach's new play weights, one per play in playbook order: the same as replace_playbook
-  // with a copy of the playbook carrying them. Throws std::invalid_argument for a count other
-  // than the number of plays or a weight that is not finite.
+  // with a copy of the playbook carrying them, except that a coach override (force_play),
+  // waiting or running, carries over. Throws std::invalid_argument for a count other than the
+  // number of plays or a weight that is not finite.
   void set_weights(std::span<const double> weights);
 
   // The coach's new playbook (compiled and validated by the server; give it to every robot of

@@ -27,6 +27,7 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "compiler/ir/eval.h"
@@ -155,6 +156,10 @@ class Coordinator {
   void force_play(std::int32_t play, double until);
   // Ends an override now: the next step selects as usual.
   void release_play();
+  // The override running, if any: its play (-1 for none) and `until`.
+  std::pair<std::int32_t, double> override_in_force() const {
+    return {forced_play_, forced_until_};
+  }
 
   ir::Scheme scheme() const { return scheme_; }
   int self() const { return self_; }

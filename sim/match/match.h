@@ -138,7 +138,8 @@ class Match {
   CoachResult resume(int team);
   // At halftime or during a timeout: the team runs `play` (a play of its current playbook)
   // through the stoppage and `hold_seconds` of match time after play resumes (default: until
-  // another strategy change), then selects as usual, starting from it (agent::Agent::force_play).
+  // another forced play or a new playbook; new weights keep it), then selects as usual,
+  // starting from it (agent::Agent::force_play).
   CoachResult force_play(int team, std::string_view play,
                          double hold_seconds = std::numeric_limits<double>::infinity());
   // At halftime or during a timeout: new play weights, one per play in playbook order.

@@ -524,7 +524,6 @@ TEST_F(ServerTest, AtHalftimeACoachForcesAPlayAndSetsWeightsForTheSecondHalfOnly
   const json weighted = viewer.next_of("match")["match"];
   EXPECT_EQ(weighted["teams"][0]["weights"][play_index(weighted["teams"][0], "Pressure")], 7.0);
   EXPECT_EQ(weighted["teams"][1]["weights"], before["teams"][1]["weights"]);
-  // Forced last: a later strategy change of the team would end the forced play's hold.
   EXPECT_EQ(home.command({{"type", "force_play"}, {"play", "Pressure"}, {"id", 2}})["type"],
             "ack");
 

@@ -306,6 +306,45 @@ TEST(AgentTest, ForcedPlayHoldsThroughTheTimeoutAndForItsHoldAfterwards) {
   EXPECT_EQ(testing::play_name(agent), "Calm");
 }
 
+TEST(AgentTest, NewWeightsKeepACoachsForcedPlayWaitingOrRunning) {
+  auto playbook = compile(kCalmOrBold);
+  Agent agent(config(0, 1), playbook);
+  Game playing({1});
+  Game timeout({1}, GamePhase::Timeout);
+  double now = 0;
+  auto run = [&](const Game& game, int ticks) {
+    for (int i = 0; i < ticks; ++i, now += kTick) {
+      agent.tick(now, observation(now, 0, 1, {-1, 0}, 0, Vector2d(0.5, 0.3)), {}, game.info);
+    }
+  };
+  run(playing, 50);
+  ASSERT_EQ(testing::play_name(agent), "Calm");
+  const std::vector<double> weights = {3, 4};  // Calm, Bold: not what decides here
+
+  // Forced, then weighted, at one timeout: both hold once play resumes.
+  run(timeout, 10);
+  agent.force_play(testing::play_index(*playbook, "Bold"));  // held until told otherwise
+  agent.set_weights(weights);
+  run(timeout, 100);
+  run(playing, 300);
+  EXPECT_EQ(testing::play_name(agent), "Bold");
+  EXPECT_EQ(agent.playbook().plays[0].weight, 3);
+
+  // Weighted again at a later timeout: the running override carries over too.
+  run(timeout, 100);
+  agent.set_weights(weights);
+  run(timeout, 100);
+  run(playing, 300);
+  EXPECT_EQ(testing::play_name(agent), "Bold");
+
+  // A new playbook ends it: Bold is not applicable, so the team goes back to Calm.
+  run(timeout, 10);
+  agent.replace_playbook(compile(kCalmOrBold));
+  run(timeout, 100);
+  run(playing, 300);
+  EXPECT_EQ(testing::play_name(agent), "Calm");
+}
+
 const char* const kTwoPlays = R"(
 TEAM 1
 DEFAULT Steady
