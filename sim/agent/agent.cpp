@@ -100,7 +100,6 @@ struct Agent::Impl {
         coordinator(coord::Coordinator::make(*playbook, config.number, config.coordination)),
         evaluator(*playbook),
         world(world_config(config, *playbook)),
-        field(behavior::field_geometry(config.field, config.ball)),
         frame{config.team == 1} {
     const auto mates = static_cast<std::size_t>(playbook->team_size);
     heard.resize(mates);
@@ -132,7 +131,6 @@ struct Agent::Impl {
   std::unique_ptr<coord::Coordinator> coordinator;
   ir::PredicateEvaluator evaluator;
   world::WorldModel world;
-  behavior::FieldGeometry field;
   Frame frame;
   std::uint32_t epoch = 0;  // playbook replacements so far
 
@@ -214,8 +212,8 @@ ir::TeamFeatures Agent::Impl::team_features(const GameControllerInfo& game) cons
   team.possession = static_cast<ir::PossessionValue>(world.possession());
   const Vector2d ball = world.ball().position;
   team.ball = {ball.x(), ball.y()};
-  team.field_length = field.length;
-  team.field_width = field.width;
+  team.field_length = config.field.length;
+  team.field_width = config.field.width;
   return team;
 }
 
@@ -380,7 +378,8 @@ AgentOutput Agent::tick(double now, const perception::Observation& observation,
     in.number = a.config.number;
     in.behavior = role.behavior;
     in.region = role.region;
-    in.field = a.field;
+    in.field = a.config.field;
+    in.ball_spec = a.config.ball;
     in.robot = spec;
     in.self = self;
     in.ball.known = ball.known;

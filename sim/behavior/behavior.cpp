@@ -24,8 +24,8 @@ constexpr double kSpacing = 0.1;
 // m, a robot stands this far in front of a line it guards, so that it is wholly inside the field.
 constexpr double kLineGap = 0.05;
 
-Vector2d our_goal(const FieldGeometry& field) { return {-field.length / 2, 0}; }
-Vector2d their_goal(const FieldGeometry& field) { return {field.length / 2, 0}; }
+Vector2d our_goal(const physics::FieldSpec& field) { return {-field.length / 2, 0}; }
+Vector2d their_goal(const physics::FieldSpec& field) { return {field.length / 2, 0}; }
 
 double bearing(const Vector2d& from, const Vector2d& to) {
   const Vector2d d = to - from;
@@ -48,27 +48,27 @@ double time_to_reach(const Pose& pose, const Vector2d& target, const physics::Ro
   return distance / robot.max_speed + turn / robot.max_turn_rate;
 }
 
-Vector2d inside_field(const Vector2d& p, const FieldGeometry& field, double radius) {
+Vector2d inside_field(const Vector2d& p, const physics::FieldSpec& field, double radius) {
   const Vector2d half(std::max(0.0, field.length / 2 - radius),
                       std::max(0.0, field.width / 2 - radius));
   return p.cwiseMax(-half).cwiseMin(half);
 }
 
 // Where a robot of `radius` can stand at all: inside the outer walls, `margin` beyond the lines.
-Vector2d inside_walls(const Vector2d& p, const FieldGeometry& field, double radius) {
+Vector2d inside_walls(const Vector2d& p, const physics::FieldSpec& field, double radius) {
   const Vector2d half(std::max(0.0, field.length / 2 + field.margin - radius),
                       std::max(0.0, field.width / 2 + field.margin - radius));
   return p.cwiseMax(-half).cwiseMin(half);
 }
 
-bool in_our_goal_area(const Vector2d& p, const FieldGeometry& field) {
+bool in_our_goal_area(const Vector2d& p, const physics::FieldSpec& field) {
   return p.x() < -field.length / 2 + field.goal_area_depth &&
          std::abs(p.y()) < field.goal_area_width / 2;
 }
 
 // A field player's position moved out of our goal area, where only the goalkeeper may stand (the
 // illegal-defender rule), to the nearer of its front and side edges.
-Vector2d outside_goal_area(Vector2d p, const FieldGeometry& field, double radius) {
+Vector2d outside_goal_area(Vector2d p, const physics::FieldSpec& field, double radius) {
   const double front = -field.length / 2 + field.goal_area_depth + radius;
   const double side = field.goal_area_width / 2 + radius;
   if (p.x() < front && std::abs(p.y()) < side) {
@@ -84,7 +84,7 @@ Vector2d outside_goal_area(Vector2d p, const FieldGeometry& field, double radius
 // `p` moved to at least `clearance` from the ball, along the line from the ball (towards our goal
 // when `p` is on the ball).
 Vector2d keep_clear(const Vector2d& p, const Vector2d& ball, double clearance,
-                    const FieldGeometry& field) {
+                    const physics::FieldSpec& field) {
   const Vector2d offset = p - ball;
   if (offset.norm() >= clearance) return p;
   return ball + unit_or(offset, unit_or(our_goal(field) - ball, -Vector2d::UnitX())) * clearance;
@@ -113,10 +113,10 @@ Vector2d drive_to(const Vector2d& from, const Vector2d& target, double max_speed
   return offset / distance * speed;
 }
 
-double scale(const FieldGeometry& field) { return field.length / kReferenceLength; }
+double scale(const physics::FieldSpec& field) { return field.length / kReferenceLength; }
 
 // The ball's distance from the robot's centre at which the two touch.
-double contact(const BehaviorInput& in) { return in.robot.radius + in.field.ball_radius; }
+double contact(const BehaviorInput& in) { return in.robot.radius + in.ball_spec.radius; }
 
 // Whether the ball is under the robot's control: it has it, and the ball is in the cone in front
 // of it where a kick or dribble reaches it.
@@ -148,7 +148,7 @@ BehaviorDecision hold_or_move(const BehaviorInput& in, const BehaviorParams& par
 
 // keep_goal's place: on our goal line (just in front of it), at the ball's y within the mouth.
 Vector2d goal_line_position(const BehaviorInput& in, const Box& region) {
-  const FieldGeometry& f = in.field;
+  const physics::FieldSpec& f = in.field;
   const double half_mouth = std::max(0.0, f.goal_width / 2 - in.robot.radius / 2);
   const Vector2d p(-f.length / 2 + in.robot.radius + kLineGap,
                    std::clamp(in.ball.position.y(), -half_mouth, half_mouth));
@@ -157,7 +157,7 @@ Vector2d goal_line_position(const BehaviorInput& in, const Box& region) {
 
 // guard's place: just outside our goal area on the line from the goal to the ball.
 Vector2d guard_position(const BehaviorInput& in) {
-  const FieldGeometry& f = in.field;
+  const physics::FieldSpec& f = in.field;
   const Vector2d goal = our_goal(f);
   const Vector2d towards = unit_or(in.ball.position - goal, Vector2d::UnitX());
   // A robot's radius further out than the area's edge: pushed about by attackers, it must not
@@ -169,7 +169,7 @@ Vector2d guard_position(const BehaviorInput& in) {
 // stands, before it is fitted into its region and kept off the ball, our goal area and its
 // teammates.
 Vector2d objective(const BehaviorInput& in, const BehaviorParams& params, const Box& region) {
-  const FieldGeometry& f = in.field;
+  const physics::FieldSpec& f = in.field;
   const Vector2d ball = in.ball.position;
   const double s = scale(f);
   switch (in.behavior) {
@@ -188,7 +188,7 @@ Vector2d objective(const BehaviorInput& in, const BehaviorParams& params, const 
     }
     case ir::Behavior::Roam: {
       const Vector2d ahead =
-          inside_field(ball + in.ball.velocity * params.roam_horizon, f, f.ball_radius);
+          inside_field(ball + in.ball.velocity * params.roam_horizon, f, in.ball_spec.radius);
       const Vector2d centre = (region.min + region.max) / 2;
       return ahead + (centre - ahead) / 3;
     }
@@ -286,7 +286,7 @@ Vector2d dribble_aim(const BehaviorInput& in, const Vector2d& goal) {
 // The goalkeeper as a robot with the ball sees it: the opponent nearest their goal inside their
 // goal area, if it has seen one there.
 std::optional<Vector2d> their_keeper(const BehaviorInput& in) {
-  const FieldGeometry& f = in.field;
+  const physics::FieldSpec& f = in.field;
   std::optional<Vector2d> keeper;
   for (const Vector2d& opponent : in.opponents) {
     const bool in_area = opponent.x() > f.length / 2 - f.goal_area_depth &&
@@ -298,7 +298,7 @@ std::optional<Vector2d> their_keeper(const BehaviorInput& in) {
 
 BehaviorDecision with_ball(const BehaviorInput& in, const BehaviorParams& params) {
   BehaviorDecision out;
-  const FieldGeometry& f = in.field;
+  const physics::FieldSpec& f = in.field;
   const Vector2d self = in.self.position;
   const Vector2d goal = their_goal(f);
   out.command.dribble = true;
@@ -309,10 +309,10 @@ BehaviorDecision with_ball(const BehaviorInput& in, const BehaviorParams& params
   // shooting while the shot stays on target by the looser measure of the whole mouth (its pose
   // estimate wobbles by more than the window is wide).
   const bool shooting = in.previous_action == ActionType::Shoot;
-  const double mouth = f.goal_width / 2 - f.ball_radius;
+  const double mouth = f.goal_width / 2 - in.ball_spec.radius;
   const double half_mouth = shooting ? mouth : params.shoot_aim * mouth;
   const std::optional<Vector2d> keeper = their_keeper(in);
-  const double keeper_gap = in.robot.radius + f.ball_radius;
+  const double keeper_gap = in.robot.radius + in.ball_spec.radius;
   double aim_y = 0;
   if (keeper) {
     const double side = keeper->y() > 0 || (keeper->y() == 0 && self.y() < 0) ? -1.0 : 1.0;
@@ -428,26 +428,14 @@ std::string_view name(ActionType action) {
   return "?";
 }
 
-FieldGeometry field_geometry(const physics::FieldSpec& field, const physics::BallSpec& ball) {
-  FieldGeometry g;
-  g.length = field.length;
-  g.width = field.width;
-  g.goal_width = field.goal_width;
-  g.goal_area_depth = field.goal_area_depth;
-  g.goal_area_width = field.goal_area_width;
-  g.margin = field.margin;
-  g.ball_radius = ball.radius;
-  return g;
-}
-
-Box region_box(const ir::Region& region, const FieldGeometry& field) {
+Box region_box(const ir::Region& region, const physics::FieldSpec& field) {
   const double hx = field.length / 2;
   const double hy = field.width / 2;
   return Box{Vector2d(region.x0 * hx, region.y0 * hy), Vector2d(region.x1 * hx, region.y1 * hy)};
 }
 
 bool wants_ball(ir::Behavior behavior, const ir::Region& region, const Vector2d& ball,
-                const FieldGeometry& field, bool chasing, const BehaviorParams& params) {
+                const physics::FieldSpec& field, bool chasing, const BehaviorParams& params) {
   if (behavior == ir::Behavior::Advance) return false;
   const Box box = region_box(region, field);
   const double margin = chasing ? params.region_hysteresis : 0.0;

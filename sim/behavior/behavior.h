@@ -9,8 +9,9 @@
 //
 // Belief only: every input is what the robot itself estimated or was told, in its team frame
 // (metres, origin at the centre spot, our goal at negative x, headings counter-clockwise from
-// +x). Nothing here knows physics, the referee, the network or another robot's memory, and a
-// test checks the includes of this folder.
+// +x), and the rules' plain figures (sim/physics/profile.h: the field, the ball, the robot).
+// Nothing here knows the physics world, the referee, the network or another robot's memory, and
+// a test checks the includes of this folder.
 //
 // Deterministic and allocation-free: the same input gives the same decision bit for bit.
 #pragma once
@@ -53,18 +54,6 @@ constexpr bool goes_for_ball(ActionType action) {
 // Frames: decide() gives it in the team frame; the agent turns it into field coordinates.
 using sim::MotionCommand;
 
-// The field as the rules give it (physics::FieldSpec), the part behaviours use. Metres.
-struct FieldGeometry {
-  double length = 6.0;            // goal line to goal line
-  double width = 4.0;             // touchline to touchline
-  double goal_width = 0.8;        // the goal mouth
-  double goal_area_depth = 0.65;  // from the goal line into the field
-  double goal_area_width = 1.3;   // across the field
-  double margin = 0.3;            // from each line to the outer wall: robots may stand there
-  double ball_radius = 0.0425;    // physics::BallSpec::radius
-};
-FieldGeometry field_geometry(const physics::FieldSpec& field, const physics::BallSpec& ball);
-
 // An axis-aligned rectangle of the field, metres, team frame.
 struct Box {
   Eigen::Vector2d min = Eigen::Vector2d::Zero();
@@ -78,7 +67,7 @@ struct Box {
 
 // A role's field-relative region (x and y from -1 to 1, ir.h) scaled to the field: x from
 // -length/2 (our goal line) to +length/2, y from -width/2 to +width/2.
-Box region_box(const ir::Region& region, const FieldGeometry& field);
+Box region_box(const ir::Region& region, const physics::FieldSpec& field);
 
 // Tunables, with the reason for each default. Times in s. Distances in m as on the 6 m legged
 // field; the positioning offsets (support_*, attack_ahead) scale with the field's length.
@@ -143,10 +132,12 @@ struct BehaviorInput {
   int number = 1;  // this robot's number (the tie-break of yields_to_teammate)
   ir::Behavior behavior = ir::Behavior::Roam;
   ir::Region region;  // field-relative (ir.h)
-  FieldGeometry field;
-  physics::RobotSpec robot;  // this robot's limits
-  perception::Pose self;     // own pose estimate, team frame
-  bool has_ball = false;     // the ball is within control distance of this robot
+  // The field and the ball as the rules give them (profile.h: plain data, no simulation).
+  physics::FieldSpec field;
+  physics::BallSpec ball_spec;  // its radius; what the robot believes of the ball is `ball`
+  physics::RobotSpec robot;     // this robot's limits
+  perception::Pose self;        // own pose estimate, team frame
+  bool has_ball = false;        // the ball is within control distance of this robot
   BallInfo ball;
   std::span<const TeammateInfo> teammates;
   std::span<const Eigen::Vector2d> opponents;      // seen opponents, m, team frame
@@ -166,7 +157,7 @@ struct BehaviorDecision {
 // half of the region nearer our goal; advance and keep_goal's positioning never chase, except
 // that keep_goal clears a ball in its region. Everyone a robot knows runs this same rule.
 bool wants_ball(ir::Behavior behavior, const ir::Region& region, const Eigen::Vector2d& ball,
-                const FieldGeometry& field, bool chasing, const BehaviorParams& params);
+                const physics::FieldSpec& field, bool chasing, const BehaviorParams& params);
 
 // The non-interference rule (McMillen & Veloso §3.3: robots in overlapping regions keep out of
 // each other's way "using local information", without negotiating). A teammate contends for the

@@ -34,7 +34,7 @@ BehaviorInput input(ir::Behavior behavior, const ir::Region& r, const Vector2d& 
   return in;
 }
 
-bool in_goal_area(const Vector2d& p, const FieldGeometry& f) {
+bool in_goal_area(const Vector2d& p, const physics::FieldSpec& f) {
   return p.x() < -f.length / 2 + f.goal_area_depth && std::abs(p.y()) < f.goal_area_width / 2;
 }
 
@@ -166,7 +166,7 @@ TEST(BehaviorTest, RegionsScaleWithTheField) {
 
 TEST(BehaviorTest, GoalkeeperStaysOnTheGoalLineTrackingTheBallsY) {
   const ir::Region r = region(-1, -0.5, -0.7, 0.5);
-  const FieldGeometry f;
+  const physics::FieldSpec f;
   const BehaviorDecision level = decide(input(ir::Behavior::KeepGoal, r, {-2.8, 0}, {0, 0.3}));
   EXPECT_LT(level.target.x(), -f.length / 2 + 0.25);
   EXPECT_NEAR(level.target.y(), 0.3, 1e-9);
@@ -188,7 +188,7 @@ TEST(BehaviorTest, DefenderStandsBetweenTheBallAndOurGoal) {
 }
 
 TEST(BehaviorTest, GuardWaitsJustInFrontOfOurGoal) {
-  const FieldGeometry f;
+  const physics::FieldSpec f;
   const BehaviorDecision d =
       decide(input(ir::Behavior::Guard, region(-1, -0.7, -0.45, 0.7), {-1.5, 0}, {1.0, 0.5}));
   EXPECT_FALSE(in_goal_area(d.target, f));
@@ -232,7 +232,7 @@ TEST(BehaviorTest, RoamerGoesWhereTheBallIsGoing) {
 }
 
 TEST(BehaviorTest, FieldPlayersKeepOutOfOurGoalAreaWhenThereIsAGoalkeeper) {
-  const FieldGeometry f;
+  const physics::FieldSpec f;
   BehaviorInput in = input(ir::Behavior::Defend, region(-1, -1, 0.1, 1), {-1.5, 0.2}, {-2.7, 0.1});
   TeammateInfo keeper;
   keeper.number = 1;
@@ -429,7 +429,7 @@ BehaviorInput holding(const Vector2d& self, double heading) {
   in.has_ball = true;
   in.ball.known = true;
   in.ball.ever_known = true;
-  const double reach = in.robot.radius + in.field.ball_radius + 0.01;
+  const double reach = in.robot.radius + in.ball_spec.radius + 0.01;
   in.ball.position = self + perception::direction(heading) * reach;
   return in;
 }
@@ -487,7 +487,7 @@ TEST(WithBallTest, DribblesUpTheFieldThenShoots) {
         -in.robot.max_turn_rate * dt, in.robot.max_turn_rate * dt);
     in.self.heading = perception::wrap_angle(in.self.heading + turn);
     in.ball.position = in.self.position + perception::direction(in.self.heading) *
-                                              (in.robot.radius + in.field.ball_radius + 0.01);
+                                              (in.robot.radius + in.ball_spec.radius + 0.01);
     in.previous_action = d.action;
   }
   ASSERT_TRUE(shot);
@@ -547,7 +547,7 @@ TEST(BehaviorTest, ChasesABallOnTheTouchlineFromBeyondIt) {
 }
 
 TEST(BehaviorTest, AFieldPlayerInOurGoalAreaLeavesItFirst) {
-  const FieldGeometry f;
+  const physics::FieldSpec f;
   // Pushed into the area; its position is on the other side of it.
   BehaviorInput in = input(ir::Behavior::Defend, region(-1, -1, 0.1, 1), {-2.6, -0.45}, {-1.5, 0});
   const BehaviorDecision d = decide(in);
