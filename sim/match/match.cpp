@@ -106,7 +106,10 @@ LogHeader match_log_header(const MatchConfig& config, const physics::Profile& pr
     out.team_size = playbook.team_size;
     out.default_play = std::string(name_at(playbook.plays, playbook.default_play));
     for (const ir::Play& play : playbook.plays) out.plays.push_back(play.name);
-    for (const ir::Role& role : playbook.roles) out.roles.push_back(role.name);
+    for (const ir::Role& role : playbook.roles) {
+      out.roles.push_back(role.name);
+      out.regions.push_back({role.region.x0, role.region.y0, role.region.x1, role.region.y1});
+    }
   }
   header.configuration_json = match_config_json(config);
   return header;

@@ -23,7 +23,9 @@
 
 namespace huddle::sim::match {
 
-// Bump on any change of a record's meaning or shape, and say what changed in docs/log.md.
+// Bump on any change of a record's meaning or shape, and say what changed in docs/log.md. A key
+// added to a record stays within the version (readers skip keys they do not know), and the
+// reader accepts the record without it: docs/log.md lists those.
 inline constexpr int kLogVersion = 1;
 
 // A position with a heading, as the log writes it: [x, y, heading].
@@ -92,6 +94,12 @@ struct LogEvent {
   bool flag(std::string_view key) const;               // false when missing
 };
 
+// A role's REGION as the IR has it: field-relative, in the team's own frame (-1..1 each way,
+// x towards the opponents' goal; docs/log.md).
+struct LogRegion {
+  double x0 = -1, y0 = -1, x1 = 1, y1 = 1;
+};
+
 // One team as the header describes it.
 struct LogTeam {
   int team = 0;
@@ -102,6 +110,9 @@ struct LogTeam {
   std::string default_play;
   std::vector<std::string> plays;  // the playbook's plays, in its order
   std::vector<std::string> roles;  // every role, in the IR's order
+  // regions[i] is the REGION of roles[i]. Written by every match; empty when read from a log
+  // written before the header carried them (the reader accepts both), and not written when empty.
+  std::vector<LogRegion> regions;
 };
 
 // What metrics need of the header; the configuration object is kept as its JSON text.

@@ -379,6 +379,21 @@ std::vector<std::string> as_names(const Json& value, const char* what) {
   return names;
 }
 
+// The header's `regions` of a team: one {x0, y0, x1, y1} per role.
+std::vector<LogRegion> as_regions(const Json& value, std::size_t roles) {
+  if (!value.is_array() || value.size() != roles) {
+    throw ShapeError("`regions` must list one region per role");
+  }
+  std::vector<LogRegion> regions;
+  regions.reserve(value.size());
+  for (const Json& r : value) {
+    if (!r.is_object()) throw ShapeError("a region must be {x0, y0, x1, y1}");
+    regions.push_back({as_number(member(r, "x0"), "x0"), as_number(member(r, "y0"), "y0"),
+                       as_number(member(r, "x1"), "x1"), as_number(member(r, "y1"), "y1")});
+  }
+  return regions;
+}
+
 LogValue as_value(const Json& value, const std::string& key) {
   if (value.is_null()) return std::monostate{};
   if (value.is_boolean()) return value.get<bool>();
@@ -423,6 +438,10 @@ LogHeader read_header(const Json& j) {
     out.default_play = as_string(member(team, "default_play"), "default_play");
     out.plays = as_names(member(team, "plays"), "plays");
     out.roles = as_names(member(team, "roles"), "roles");
+    // Optional: logs written before the header carried the regions have none.
+    if (const auto regions = team.find("regions"); regions != team.end()) {
+      out.regions = as_regions(*regions, out.roles.size());
+    }
   }
   const Json& configuration = member(j, "configuration");
   if (!configuration.is_object()) throw ShapeError("`configuration` must be an object");
@@ -529,6 +548,20 @@ void LogWriter::write_header(const LogHeader& h) {
     out.key("roles").begin_array();
     for (const std::string& role : t.roles) out.string(role);
     out.end_array();
+    // Added within version 1 (docs/log.md): a header without it still reads, and a team given
+    // none (a header built by hand) is written without it, as it reads back.
+    if (!t.regions.empty()) {
+      out.key("regions").begin_array();
+      for (const LogRegion& r : t.regions) {
+        out.begin_object();
+        out.key("x0").number(r.x0);
+        out.key("y0").number(r.y0);
+        out.key("x1").number(r.x1);
+        out.key("y1").number(r.y1);
+        out.end_object();
+      }
+      out.end_array();
+    }
     out.end_object();
   }
   out.end_array();

@@ -26,6 +26,7 @@ LogHeader sample_header() {
     h.teams[static_cast<std::size_t>(t)].default_play = "P";
     h.teams[static_cast<std::size_t>(t)].plays = {"P", "Q"};
     h.teams[static_cast<std::size_t>(t)].roles = {"R"};
+    h.teams[static_cast<std::size_t>(t)].regions = {{-1, -0.5, -0.7, 0.5}};
   }
   h.configuration_json = R"({"profile":"legged","seed":1})";
   return h;
@@ -94,6 +95,11 @@ TEST(MatchLogTest, EveryRecordReadsBackAsWritten) {
   EXPECT_EQ(log->header.teams[0].name, "a \"quoted\" name.play");
   EXPECT_EQ(log->header.teams[1].plays, (std::vector<std::string>{"P", "Q"}));
   EXPECT_EQ(log->header.configuration_json, R"({"profile":"legged","seed":1})");
+  ASSERT_EQ(log->header.teams[1].regions.size(), 1u);
+  EXPECT_DOUBLE_EQ(log->header.teams[1].regions[0].x0, -1);
+  EXPECT_DOUBLE_EQ(log->header.teams[1].regions[0].y0, -0.5);
+  EXPECT_DOUBLE_EQ(log->header.teams[1].regions[0].x1, -0.7);
+  EXPECT_DOUBLE_EQ(log->header.teams[1].regions[0].y1, 0.5);
   ASSERT_EQ(log->states.size(), 1u);
   const LogState& s = log->states[0];
   EXPECT_EQ(s.phase, "playing");
@@ -122,6 +128,37 @@ TEST(MatchLogTest, EveryRecordReadsBackAsWritten) {
   EXPECT_EQ(log->end->physics_steps, 119000);
   EXPECT_TRUE(log->end->finished);
   EXPECT_EQ(log->end->network[1].sent, 5);
+}
+
+TEST(MatchLogTest, HeaderTeamsCarryTheirRolesRegions) {
+  StringLogSink sink;
+  LogWriter(sink).write_header(sample_header());
+  const std::string header = sink.text();
+  const std::string region = R"({"x0":-1,"y0":-0.5,"x1":-0.7,"y1":0.5})";
+  const std::string regions = R"(,"regions":[)" + region + "]";
+  EXPECT_NE(header.find(R"("roles":["R"])" + regions + "}"), std::string::npos) << header;
+
+  // A header written before it carried the regions still reads, with none.
+  std::string old = header;
+  for (std::size_t at; (at = old.find(regions)) != std::string::npos;) {
+    old.erase(at, regions.size());
+  }
+  ASSERT_EQ(old.find("regions"), std::string::npos);
+  std::string error;
+  const auto log = read_match_log(old, error);
+  ASSERT_TRUE(log) << error;
+  EXPECT_EQ(log->header.teams[0].roles, (std::vector<std::string>{"R"}));
+  EXPECT_TRUE(log->header.teams[0].regions.empty());
+
+  // One region per role, each with its four numbers.
+  std::string short_list = header;
+  short_list.erase(short_list.find(region), region.size());
+  EXPECT_FALSE(read_match_log(short_list, error));
+  EXPECT_EQ(error, "line 1: `regions` must list one region per role");
+  std::string no_y1 = header;
+  no_y1.replace(no_y1.find(R"(,"y1":0.5})"), std::string_view(R"(,"y1":0.5})").size(), "}");
+  EXPECT_FALSE(read_match_log(no_y1, error));
+  EXPECT_EQ(error, "line 1: missing `y1`");
 }
 
 TEST(MatchLogTest, StateRecordsHaveTheDocumentedShape) {

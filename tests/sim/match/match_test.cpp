@@ -101,6 +101,20 @@ TEST(MatchLogShapeTest, HeaderNamesAndHashesThePlaybooks) {
   EXPECT_EQ(log.header.teams[0].name, "cmpack_legged.play");
   EXPECT_EQ(log.header.teams[0].ir_hash, fnv1a64_hex(ir::to_json_text(*config.teams[0].playbook)));
   EXPECT_EQ(log.header.teams[1].scheme, "utility");
+  // Every role's REGION as the IR has it, in the roles' order.
+  for (std::size_t t = 0; t < 2; ++t) {
+    const ir::Playbook& playbook = *config.teams[t].playbook;
+    const LogTeam& team = log.header.teams[t];
+    ASSERT_EQ(team.regions.size(), playbook.roles.size());
+    ASSERT_EQ(team.roles.size(), playbook.roles.size());
+    for (std::size_t i = 0; i < playbook.roles.size(); ++i) {
+      EXPECT_EQ(team.roles[i], playbook.roles[i].name);
+      EXPECT_DOUBLE_EQ(team.regions[i].x0, playbook.roles[i].region.x0) << team.roles[i];
+      EXPECT_DOUBLE_EQ(team.regions[i].y0, playbook.roles[i].region.y0) << team.roles[i];
+      EXPECT_DOUBLE_EQ(team.regions[i].x1, playbook.roles[i].region.x1) << team.roles[i];
+      EXPECT_DOUBLE_EQ(team.regions[i].y1, playbook.roles[i].region.y1) << team.roles[i];
+    }
+  }
   EXPECT_NE(log.header.configuration_json.find("\"seed\":2005"), std::string::npos);
   ASSERT_TRUE(log.end);
   EXPECT_TRUE(log.end->finished);
