@@ -105,15 +105,12 @@ conn.start();
 // ---- replay --------------------------------------------------------------------------------
 
 replay.addEventListener('loaded', (e) => {
-  const { header, name } = e.detail;
+  const { header, name, match } = e.detail;
   // The log header has no field size; the profile's own figures give it (model.js PROFILES),
   // or the live match's when it is the same profile.
   const sameProfile = live.match && live.match.profile === header.profile;
   rep.look = profileLook(header.profile, sameProfile ? live.match.field : null);
-  rep.match = {
-    profile: header.profile,
-    teams: (header.teams || []).map((t) => ({ team: t.team, playbook: t.name, scheme: t.scheme, plays: t.plays, roles: t.roles })),
-  };
+  rep.match = match; // replay.js matchFromHeader: the header's teams, their regions included
   registerNames(rep.match);
   rep.samples = replay.frames.map((f) => sample(f, rep.look));
   rep.stats.reset();
@@ -122,7 +119,8 @@ replay.addEventListener('loaded', (e) => {
   $('mode-banner').hidden = false;
   $('mode-banner-name').textContent = name;
   field.setLook(rep.look);
-  field.setMatch(rep.match); // the log has no regions: none is drawn in a replay
+  // As live: the roles' regions, from the header (none from an older log; replay.js matchAt).
+  field.setMatch(replay.matchAt(replay.frames[0].time));
   scoreboard.setTeams(rep.match.teams);
   teams.setMatch(rep.match);
   tablesDrawnAt = 0;
@@ -131,6 +129,9 @@ replay.addEventListener('loaded', (e) => {
 replay.addEventListener('frame', (e) => {
   const { frame, index } = e.detail;
   rep.frame = frame;
+  // After a coach's upload the header's regions are no longer the team's (replay.js matchAt).
+  const match = replay.matchAt(frame.time);
+  if (mode === 'replay' && field.match !== match) field.setMatch(match);
   // The statistics up to the slider: added forwards; a seek backwards starts them again.
   if (index < rep.statsIndex) {
     rep.stats.reset();

@@ -6,11 +6,30 @@
 
 import { el, fromLogState } from './model.js';
 
+/**
+ * The match object of a log's header, shaped as the protocol's (hello's `match`) so the views
+ * take it as they take the live one: per team its playbook, scheme, plays, roles and, when the
+ * header carries them (docs/log.md; older logs do not), the roles' regions. Those are the
+ * regions of the playbooks the match started with: see Replay.matchAt.
+ */
+export function matchFromHeader(header) {
+  return {
+    profile: header.profile,
+    teams: (header.teams || []).map((t) => ({
+      team: t.team, playbook: t.name, scheme: t.scheme, plays: t.plays, roles: t.roles,
+      ...(Array.isArray(t.regions) ? { regions: t.regions } : {}),
+    })),
+  };
+}
+
 export class Replay extends EventTarget {
   constructor(doc = document) {
     super();
     this.$ = (id) => doc.getElementById(id);
     this.header = null;
+    this.match = null; // matchFromHeader(header)
+    this.replaced = []; // {team, t} of each accepted playbook upload, in time order
+    this.matches = []; // matchAt's objects, one per number of uploads before the time
     this.frames = [];
     this.events = [];
     this.name = null;
@@ -101,6 +120,11 @@ export class Replay extends EventTarget {
       return;
     }
     this.header = header;
+    this.match = matchFromHeader(header);
+    this.replaced = events
+      .filter((e) => e.event === 'coach' && e.action === 'replace_playbook' && e.accepted)
+      .map((e) => ({ team: e.team, t: e.t }));
+    this.matches = [this.match];
     this.frames = frames;
     this.events = events;
     this.name = name;
@@ -113,8 +137,32 @@ export class Replay extends EventTarget {
     this.$('replay-play').disabled = false;
     this.status(`${name}: ${frames.length} states, ${events.length} events, ` +
       `${last.toFixed(1)} s${end ? `, final score ${end.score.join(':')}` : ' (no end record: cut off)'}`, true);
-    this.dispatchEvent(new CustomEvent('loaded', { detail: { header, name } }));
+    this.dispatchEvent(new CustomEvent('loaded', { detail: { header, name, match: this.match } }));
     this.seek(frames[0].time);
+  }
+
+  /**
+   * The match as the field should take it at match time `t`: the header's, but without the
+   * regions of a team whose coach uploaded a playbook at or before `t`. The log names and hashes
+   * the new playbook (a `coach` event) but does not carry its roles' regions, and the header's
+   * would be the old playbook's. The same object for the same uploads, so a caller can compare.
+   */
+  matchAt(t) {
+    let k = 0;
+    while (k < this.replaced.length && this.replaced[k].t <= t) k++;
+    if (!this.matches[k]) {
+      const gone = new Set(this.replaced.slice(0, k).map((r) => r.team));
+      this.matches[k] = {
+        ...this.match,
+        teams: this.match.teams.map((team) => {
+          if (!gone.has(team.team)) return team;
+          const without = { ...team };
+          delete without.regions;
+          return without;
+        }),
+      };
+    }
+    return this.matches[k];
   }
 
   /** The index of the last frame at or before `t` (binary search; frames are time ordered). */

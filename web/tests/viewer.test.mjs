@@ -47,6 +47,7 @@ async function selectRobot(team, number) {
   const field = await page.evaluate(async () => (await (await fetch('/api/match')).json()).field);
   const margin = 0.3; // the legged profile's margin around the lines (model.js)
   for (let attempt = 0; attempt < 5; attempt++) {
+    await page.locator('#field').scrollIntoViewIfNeeded(); // a slider below may have scrolled it away
     const box = await page.locator('#field').boundingBox();
     const [x, y] = await page.evaluate(([t, n]) => {
       const row = document.querySelector(`#robots-table tbody tr[data-team="${t}"][data-number="${n}"]`);
@@ -275,7 +276,35 @@ test('replaying a recorded log moves the ball when the slider moves', { timeout:
     `the ball moved between ${early.time} and ${late.time}: ${JSON.stringify(early)} ${JSON.stringify(late)}`);
   assert.equal(await page.getAttribute('#field', 'data-robots-drawn'), String(
     await page.locator('#robots-table tbody tr').count()));
+
+  // The log's header carries the roles' regions: a robot selected in the replay shows its
+  // role's region as it does live. Away's keeper (FIXED 1 Goalkeeper, REGION -1 -0.5 -0.7 0.5)
+  // has it at the positive-x end.
+  await selectRobot(1, 1);
+  await page.waitForFunction(() => document.getElementById('field').dataset.regionRole === 'Goalkeeper');
+  const keeper = await selectedAndRegion(1, 1);
+  assert.equal(keeper.role, 'Goalkeeper');
+  assert.equal(keeper.regionTeam, '1');
+  const field = await page.evaluate(async () => (await (await fetch('/api/match')).json()).field);
+  const near = (a, b) => Math.abs(a - b) < 1e-3;
+  const r = keeper.region;
+  assert.ok(r && near(r.x0, 0.7 * field.length / 2) && near(r.x1, field.length / 2) &&
+    near(r.y0, -0.25 * field.width) && near(r.y1, 0.25 * field.width),
+  `the replayed away goalkeeper's region at the away goal: ${JSON.stringify(r)}`);
+  assert.match(await page.textContent('#selected-region'), /^REGION -1 -0.5 -0.7 0.5/);
   await page.screenshot({ path: screenshotPath('05-replay'), fullPage: true });
+
+  // The home coach uploaded a playbook before that match ended; the log does not carry the new
+  // playbook's regions, so after the upload the header's (the old playbook's) are not drawn.
+  await ballAt(0.999);
+  const home = await page.evaluate(() => [...document.querySelectorAll('#robots-table tbody tr[data-team="0"]')]
+    .filter((row) => row.hasAttribute('data-active') && row.children[2].textContent)
+    .sort((a, b) => Math.abs(Number(a.children[5].textContent)) - Math.abs(Number(b.children[5].textContent)))
+    .map((row) => Number(row.dataset.number))); // the nearest the centre line first: easy to click
+  assert.ok(home.length > 0, 'a home robot on the field with a role at the end of the log');
+  await selectRobot(0, home[0]);
+  assert.equal(await page.getAttribute('#field', 'data-region-role'), '');
+  assert.equal(await page.textContent('#selected-region'), 'not in the log');
 
   // Play runs the slider forwards; back to live leaves the replay.
   await page.click('#replay-play');
