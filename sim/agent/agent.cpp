@@ -460,17 +460,10 @@ void Agent::set_weights(std::span<const double> weights) {
   }
   auto changed = std::make_shared<ir::Playbook>(current);
   for (std::size_t i = 0; i < weights.size(); ++i) changed->plays[i].weight = weights[i];
-  // The plays stay what they were, so a coach's override does too, whether it waits for play
-  // to resume or already runs: forcing a play and then weighting the plays at one stoppage
-  // means both. (A new playbook ends an override: its plays may be others.)
-  Impl& a = *impl_;
-  const std::int32_t pending = a.forced_play;
-  const double pending_hold = a.forced_hold;
-  const auto [running, until] = a.coordinator->override_in_force();
-  replace_playbook(std::move(changed));
-  if (running >= 0) a.coordinator->force_play(running, until);
-  a.forced_play = pending;
-  a.forced_hold = pending_hold;
+  // Only the weights change, so the coordinator keeps its state (the leader, the assignment, a
+  // coach override waiting or running) and messages in the air stay readable: no new epoch.
+  impl_->coordinator->set_weights(weights);
+  impl_->playbook = std::move(changed);
 }
 
 void Agent::replace_playbook(std::shared_ptr<const ir::Playbook> playbook) {

@@ -85,9 +85,10 @@ struct TeamMessage {
   // s, its own estimate of its time to reach the ball (ir::RobotFeatures::time_to_ball), to
   // where it believes the ball is (or was last believed to be, when it has lost it).
   double time_to_ball = 0;
-  // How many times the sender's playbook has been replaced (replace_playbook, set_weights). Every
-  // robot of a team gets the same replacements, so a receiver whose count differs takes only the
-  // report from the message: role, play and utilities index another playbook.
+  // How many times the sender's playbook has been replaced (replace_playbook; new weights keep
+  // the plays and roles, so they do not count). Every robot of a team gets the same
+  // replacements, so a receiver whose count differs takes only the report from the message:
+  // role, play and utilities index another playbook.
   std::uint32_t playbook_epoch = 0;
   // Play-based scheme, from the leader: its newest play broadcast, carried in every message it
   // sends while it leads (sim/coord/play_based.h asks for this).
@@ -198,10 +199,11 @@ class Agent {
   void force_play(std::int32_t play, double hold_seconds = std::numeric_limits<double>::infinity());
   void release_play();
 
-  // The coach's new play weights, one per play in playbook order: the same as replace_playbook
-  // with a copy of the playbook carrying them, except that a coach override (force_play),
-  // waiting or running, carries over. Throws std::invalid_argument for a count other than the
-  // number of plays or a weight that is not finite.
+  // The coach's new play weights, one per play in playbook order, used from the next tick.
+  // Unlike replace_playbook, everything else carries on: the coordinator's state (leader,
+  // assignment, a coach override waiting or running) and the predicates. Throws
+  // std::invalid_argument for a count other than the number of plays or a weight that is not
+  // finite.
   void set_weights(std::span<const double> weights);
 
   // The coach's new playbook (compiled and validated by the server; give it to every robot of

@@ -116,6 +116,12 @@ void Coordinator::force_play(std::int32_t play, double until) {
 
 void Coordinator::release_play() { forced_play_ = -1; }
 
+void Coordinator::set_weights(std::span<const double> weights) {
+  for (std::size_t p = 0; p < playbook_.plays.size() && p < weights.size(); ++p) {
+    playbook_.plays[p].weight = weights[p];
+  }
+}
+
 const ir::RobotFeatures* Coordinator::features_of(int number) const {
   if (number == self_) return &self_features_;
   if (number < 1 || number > kMaxRobots) return nullptr;

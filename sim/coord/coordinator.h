@@ -27,7 +27,6 @@
 #include <memory>
 #include <optional>
 #include <span>
-#include <utility>
 #include <vector>
 
 #include "compiler/ir/eval.h"
@@ -156,10 +155,10 @@ class Coordinator {
   void force_play(std::int32_t play, double until);
   // Ends an override now: the next step selects as usual.
   void release_play();
-  // The override running, if any: its play (-1 for none) and `until`.
-  std::pair<std::int32_t, double> override_in_force() const {
-    return {forced_play_, forced_until_};
-  }
+  // The coach's new play weights, one per play in playbook order (the caller checks them):
+  // selection uses them from the next step, and everything else carries on as it was, the
+  // leader, the assignment and a coach override included.
+  void set_weights(std::span<const double> weights);
 
   ir::Scheme scheme() const { return scheme_; }
   int self() const { return self_; }
@@ -208,7 +207,7 @@ class Coordinator {
     return number >= 1 && number <= kMaxRobots ? fixed_role_[static_cast<std::size_t>(number)] : -1;
   }
 
-  const ir::Playbook playbook_;
+  ir::Playbook playbook_;  // changed only by set_weights
   const int self_;
   const ir::Scheme scheme_;
   const CoordinatorOptions options_;

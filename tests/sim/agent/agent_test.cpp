@@ -372,7 +372,8 @@ TEST(AgentTest, NewWeightsChangeWhichPlayIsSelected) {
   agent.set_weights(weights);
   run(20);
   EXPECT_EQ(testing::play_name(agent), "Steady");
-  EXPECT_EQ(agent.status().playbook_epoch, 1u);
+  EXPECT_EQ(agent.status().playbook_epoch, 0u) << "the same plays and roles: messages still read";
+  EXPECT_EQ(agent.playbook().plays[0].weight, 3);
   // The shared playbook it was built from is untouched.
   EXPECT_EQ(playbook->plays[0].weight, 1);
   const double wrong[] = {1};

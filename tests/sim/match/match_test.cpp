@@ -486,6 +486,32 @@ TEST(MatchCoachTest, TimeoutForcedPlayAndResumeAreObeyedAndLogged) {
   EXPECT_FALSE(log.end->finished) << "stopped before full time";
 }
 
+TEST(MatchCoachTest, NewWeightsAtATimeoutKeepTheLeaderAndTheRoles) {
+  StringLogSink sink;
+  Match match(short_config("cmpack_legged.play", "cmpack_legged.play", 20), &sink);
+  tick_until(match, 4.0);
+  ASSERT_TRUE(match.request_timeout(0).accepted);
+  match.tick();
+  ASSERT_EQ(match.game_state().phase, referee::GamePhase::Timeout);
+  const double changed_at = match.time();
+  std::vector<double> weights;
+  for (const ir::Play& play : match.playbook(0).plays) weights.push_back(play.weight + 1);
+  ASSERT_TRUE(match.set_weights(0, weights).accepted);
+  EXPECT_EQ(match.playbook(0).plays.front().weight, weights.front());
+  tick_until(match, changed_at + 2.0);
+  match.finish();
+
+  // A new coordinator would know no leader and no assignment: every robot but the leader would
+  // fall back to the default play until the leader's next broadcast.
+  const MatchLog log = read_log(sink.text());
+  for (const char* kind : {"fallback_entered", "leader_change"}) {
+    for (const LogEvent& e : events_of(log, kind)) {
+      EXPECT_FALSE(e.integer("team") == 0 && e.time >= changed_at)
+          << kind << " at " << e.time << ", robot " << e.integer("number");
+    }
+  }
+}
+
 TEST(MatchCoachTest, APlaybookReplacedAtHalftimeRunsInTheSecondHalf) {
   StringLogSink sink;
   MatchConfig config = short_config("cmpack_legged.play", "cmpack_legged.play", 3);
