@@ -306,7 +306,9 @@ test('replaying a recorded log moves the ball when the slider moves', { timeout:
   assert.equal(await page.getAttribute('#field', 'data-region-role'), '');
   assert.equal(await page.textContent('#selected-region'), 'not in the log');
 
-  // Play runs the slider forwards; back to live leaves the replay.
+  // Play runs the slider forwards (from the middle: at the end there is nothing left to play);
+  // back to live leaves the replay.
+  await ballAt(0.5);
   await page.click('#replay-play');
   const t0 = Number((await page.textContent('#replay-time')).split(' ')[0]);
   await page.waitForFunction((t) => Number(document.getElementById('replay-time').textContent.split(' ')[0]) > t, t0);
