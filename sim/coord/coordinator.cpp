@@ -159,11 +159,20 @@ void Coordinator::set_fallback(bool fallback, Reason reason, std::int32_t play) 
   fallback_ = fallback;
 }
 
-void Coordinator::note_forbid(const Selection& selection, std::int32_t current) {
+Selection Coordinator::select_play(const ir::PredicateEvaluator& evaluator,
+                                   std::int32_t current) {
+  Selection selection;
+  if (forced_play_ >= 0) {
+    selection.play = forced_play_;
+    selection.reason = Reason::Forced;
+  } else {
+    selection = selector_.select(playbook_, evaluator, current);
+  }
   if (selection.blocked >= 0 && selection.blocked != forbid_blocked_) {
     add_event(EventKind::ForbidHeld, Reason::Forbidden, current, selection.blocked);
   }
   forbid_blocked_ = selection.blocked;
+  return selection;
 }
 
 }  // namespace huddle::sim::coord

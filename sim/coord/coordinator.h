@@ -191,8 +191,9 @@ class Coordinator {
   // Call before set_play: the event names the play left and `play`, the one run from now on.
   void set_fallback(bool fallback, Reason reason, std::int32_t play);
   void add_event(EventKind kind, Reason reason, std::int32_t from, std::int32_t to);
-  // Reports a FORBID block once when it starts (selection.blocked >= 0), not every tick.
-  void note_forbid(const Selection& selection, std::int32_t current);
+  // This step's play, from `current`: the coach's override while one is in force, else the
+  // selection of Fig. 3. Reports a FORBID block once when it starts, not every tick.
+  Selection select_play(const ir::PredicateEvaluator& evaluator, std::int32_t current);
   std::int32_t play_ = -1;
   std::int32_t role_ = -1;
   int leader_ = -1;
@@ -200,8 +201,6 @@ class Coordinator {
   std::optional<PlayBroadcast> broadcast_;
   std::vector<double> utilities_;  // the utility scheme sizes it to the roles once
 
-  // The coach's override in force for this step (-1: none).
-  std::int32_t forced_play() const { return forced_play_; }
   // The FIXED role of robot `number`, -1 when it is not FIXED.
   std::int32_t fixed_role(int number) const {
     return number >= 1 && number <= kMaxRobots ? fixed_role_[static_cast<std::size_t>(number)] : -1;

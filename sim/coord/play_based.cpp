@@ -65,14 +65,7 @@ void PlayBasedCoordinator::lead(const CoordinationInput& input, ir::PredicateEva
   }
 
   const std::int32_t current = own_.play;
-  Selection selection;
-  if (forced_play() >= 0) {
-    selection.play = forced_play();
-    selection.reason = Reason::Forced;
-  } else {
-    selection = selector_.select(playbook_, evaluator, current);
-  }
-  note_forbid(selection, current);
+  const Selection selection = select_play(evaluator, current);
 
   // Why the assignment changes this step; Takeover when only the leader does.
   Reason reason = Reason::Takeover;

@@ -24,14 +24,7 @@ UtilityBasedCoordinator::UtilityBasedCoordinator(const ir::Playbook& playbook, i
 void UtilityBasedCoordinator::run(const CoordinationInput& input,
                                   ir::PredicateEvaluator& evaluator) {
   const std::int32_t current = play_;
-  Selection selection;
-  if (forced_play() >= 0) {
-    selection.play = forced_play();
-    selection.reason = Reason::Forced;
-  } else {
-    selection = selector_.select(playbook_, evaluator, current);
-  }
-  note_forbid(selection, current);
+  const Selection selection = select_play(evaluator, current);
 
   // F_m, with "continuing in the same role" (holds_role) for the role held now: for every role
   // when they are to be reported, else for the roles the assignment below reads, when it does.
