@@ -159,8 +159,7 @@ void Coordinator::set_fallback(bool fallback, Reason reason, std::int32_t play) 
   fallback_ = fallback;
 }
 
-Selection Coordinator::select_play(const ir::PredicateEvaluator& evaluator,
-                                   std::int32_t current) {
+Selection Coordinator::select_play(const ir::PredicateEvaluator& evaluator, std::int32_t current) {
   Selection selection;
   if (forced_play_ >= 0) {
     selection.play = forced_play_;
