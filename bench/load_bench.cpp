@@ -7,14 +7,18 @@
 // Target: 1000 viewers at 30 Hz with p99 under 10 ms, under 256 MB, the tick rate undisturbed.
 //
 //   cmake --preset release && cmake --build --preset release --target load_bench
-//   build/release/bench/load_bench [--reference] [--io-threads=K] [--viewer-threads=T] [N…]
+//   build/release/bench/load_bench [--reference] [--io-threads=K] [--viewer-threads=T]
+//                                  [--viewers-compete] [N…]
 //
 // --reference: after each count, the same viewers against bench/reference/ws_fanout.mjs, a Node
 // `ws` server broadcasting frames of the size huddle's were (`npm ci` in bench/reference first).
 //
-// The viewers run in a child process (forked before the server starts any thread), one thread
-// with epoll and a minimal WebSocket client, so that the process's memory is the server's alone
-// and the viewers cost the shared cores as little as they can. Two delays are reported:
+// The viewers run in a child process (forked before the server starts any thread), T threads
+// (default 2) each with epoll and a minimal WebSocket client, so that the process's memory is the
+// server's alone. They stand for N browsers on other machines, so by default they run under
+// SCHED_IDLE: they get only the CPU the server leaves and never preempt it mid-broadcast, as a
+// remote viewer cannot. --viewers-compete runs them as ordinary threads instead, for the figure
+// of a server sharing its two cores with 1000 busy clients. Two delays are reported:
 //   arrival: sent_at to the kernel's receive timestamp of the frame's last segment on the
 //            viewer's socket (SO_TIMESTAMPNS): what the server and the network add, the target;
 //   read:    sent_at to the moment the viewer process read it: arrival plus the wait for this one
@@ -26,6 +30,7 @@
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <netinet/tcp.h>
+#include <sched.h>
 #include <sys/epoll.h>
 #include <sys/resource.h>
 #include <sys/socket.h>
@@ -230,7 +235,7 @@ bool read_viewer(Viewer& v, Tally& tally) {
 // Some of the viewers, on one thread of the child with its own epoll set.
 class ViewerGroup {
  public:
-  ViewerGroup(int port, int count, const std::atomic<bool>& recording)
+  ViewerGroup(int port, int count, bool compete, const std::atomic<bool>& recording)
       : viewers_(static_cast<std::size_t>(count)), recording_(recording) {
     epoll_ = epoll_create1(0);
     if (epoll_ < 0) die("epoll_create1");
@@ -252,7 +257,13 @@ class ViewerGroup {
       epoll_event out{EPOLLOUT, {.u64 = i}};
       epoll_ctl(epoll_, EPOLL_CTL_ADD, v.fd, &out);
     }
-    thread_ = std::thread([this] { loop(); });
+    thread_ = std::thread([this, compete] {
+      if (!compete) {
+        const sched_param none{};
+        if (sched_setscheduler(0, SCHED_IDLE, &none) != 0) die("sched_setscheduler");
+      }
+      loop();
+    });
   }
   ~ViewerGroup() {
     stop();
@@ -327,8 +338,8 @@ class ViewerGroup {
   std::thread thread_;
 };
 
-// The child: reads commands from `control` ("connect PORT N THREADS", "record", "stop"), answers
-// on `answer` ("connected K", then the figures). Never returns.
+// The child: reads commands from `control` ("connect PORT N THREADS COMPETE", "record", "stop"),
+// answers on `answer` ("connected K", then the figures). Never returns.
 [[noreturn]] void viewers_main(int control, int answer) {
   FILE* commands = fdopen(control, "r");
   std::atomic<bool> recording{false};
@@ -345,10 +356,11 @@ class ViewerGroup {
       int port = 0;
       int count = 0;
       int threads = 1;
-      std::sscanf(command.c_str(), "connect %d %d %d", &port, &count, &threads);
+      int compete = 0;
+      std::sscanf(command.c_str(), "connect %d %d %d %d", &port, &count, &threads, &compete);
       for (int t = 0; t < threads; ++t) {
         const int share = count / threads + (t < count % threads ? 1 : 0);
-        groups.push_back(std::make_unique<ViewerGroup>(port, share, recording));
+        groups.push_back(std::make_unique<ViewerGroup>(port, share, compete != 0, recording));
       }
       long open = 0;
       for (const auto& group : groups) {
@@ -461,7 +473,8 @@ struct Setup {
   int io_threads = 0;      // the server's: 0 for its default (one per core)
   int viewer_threads = 2;  // the viewers' process's
   double window_seconds = 5;
-  bool reference = false;  // also measure bench/reference/ws_fanout.mjs
+  bool reference = false;        // also measure bench/reference/ws_fanout.mjs
+  bool viewers_compete = false;  // the viewers as ordinary threads, not SCHED_IDLE
 };
 
 // What the viewers saw of one server, and what that server cost.
@@ -477,7 +490,7 @@ struct Figures {
 Figures measure(ViewerProcess& clients, int port, int viewers, pid_t server, const Setup& setup) {
   Figures figures;
   clients.tell("connect " + std::to_string(port) + " " + std::to_string(viewers) + " " +
-               std::to_string(setup.viewer_threads));
+               std::to_string(setup.viewer_threads) + " " + (setup.viewers_compete ? "1" : "0"));
   figures.connected = clients.answer();
   std::this_thread::sleep_for(std::chrono::seconds(1));  // warm up
   clients.tell("record");
@@ -584,19 +597,29 @@ int main(int argc, char** argv) {
       setup.reference = true;
     } else if (arg.starts_with("--viewer-threads=")) {
       setup.viewer_threads = std::max(1, std::atoi(argv[i] + 17));
+    } else if (arg == "--viewers-compete") {
+      setup.viewers_compete = true;
     } else if (const int n = std::atoi(argv[i]); n > 0) {
       counts.push_back(n);
     } else {
-      std::fprintf(
-          stderr, "usage: load_bench [--reference] [--io-threads=K] [--viewer-threads=T] [N...]\n");
+      std::fprintf(stderr,
+                   "usage: load_bench [--reference] [--io-threads=K] [--viewer-threads=T]\n"
+                   "                  [--viewers-compete] [N...]\n");
       return 2;
     }
   }
   if (counts.empty()) counts = {50, 200, 1000};
   raise_fd_limit();
-  for (int n : counts) {
-    const double frame_bytes = run_huddle(n, setup);
-    if (setup.reference) run_reference(n, frame_bytes, setup);
+  std::printf("viewers: %s\n", setup.viewers_compete ? "ordinary threads, competing with the server"
+                                                     : "SCHED_IDLE, yielding to the server");
+  try {
+    for (int n : counts) {
+      const double frame_bytes = run_huddle(n, setup);
+      if (setup.reference) run_reference(n, frame_bytes, setup);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "load_bench: %s\n", e.what());
+    return 2;
   }
   return 0;
 }

@@ -17,11 +17,10 @@ WebSocketSession::WebSocketSession(net::ip::tcp::socket&& socket, Context& conte
   // A modest kernel buffer: a viewer that stops reading fills it within a second or two, and
   // from then on it gets only the newest state instead of seconds of stale frames.
   beast::error_code ignored;
-  beast::get_lowest_layer(ws_).socket().set_option(
-      net::socket_base::send_buffer_size(kSendBufferBytes), ignored);
+  ws_.next_layer().set_option(net::socket_base::send_buffer_size(kSendBufferBytes), ignored);
   // Frames go out as they are written. With Nagle's algorithm a frame written while the previous
   // one is still unacknowledged waits for the viewer's delayed ACK (up to 40 ms on Linux).
-  beast::get_lowest_layer(ws_).socket().set_option(net::ip::tcp::no_delay(true), ignored);
+  ws_.next_layer().set_option(net::ip::tcp::no_delay(true), ignored);
 }
 
 WebSocketSession::~WebSocketSession() {
@@ -174,8 +173,8 @@ void WebSocketSession::do_close(websocket::close_reason reason) {
     // for ever: when already closing, or too slow, drop the connection instead.
     if (was_closing || reason.code == websocket::close_code::policy_error) {
       beast::error_code ignored;
-      beast::get_lowest_layer(ws_).socket().shutdown(net::ip::tcp::socket::shutdown_both, ignored);
-      beast::get_lowest_layer(ws_).socket().close(ignored);
+      ws_.next_layer().shutdown(net::ip::tcp::socket::shutdown_both, ignored);
+      ws_.next_layer().close(ignored);
     }
     return;  // on_write closes
   }
@@ -192,9 +191,8 @@ void WebSocketSession::drop() {
   net::post(ws_.get_executor(), [self = shared_from_this()] {
     self->closing_ = true;
     beast::error_code ignored;
-    beast::get_lowest_layer(self->ws_).socket().shutdown(net::ip::tcp::socket::shutdown_both,
-                                                         ignored);
-    beast::get_lowest_layer(self->ws_).socket().close(ignored);
+    self->ws_.next_layer().shutdown(net::ip::tcp::socket::shutdown_both, ignored);
+    self->ws_.next_layer().close(ignored);
   });
 }
 

@@ -12,7 +12,9 @@
 // Incoming: text frames up to protocol::kMaxMessageBytes; a larger message closes the connection
 // with 1009 and the reason (read in chunks, so a huge frame never sits in memory), a binary
 // message gets a `binary_frame` error. Dead peers time out through Beast's suggested server
-// timeouts (keep-alive pings, idle timeout).
+// timeouts (keep-alive pings, idle timeout). So the stream sits on the bare TCP socket, not on
+// beast::tcp_stream: its per-operation timer and rate policy would only add work to each of the
+// thousand writes of a broadcast.
 #pragma once
 
 #include <array>
@@ -65,7 +67,7 @@ class WebSocketSession : public Subscriber, public std::enable_shared_from_this<
   void on_close(boost::beast::error_code ec);
   void fail(boost::beast::error_code ec, const char* what);
 
-  boost::beast::websocket::stream<boost::beast::tcp_stream> ws_;
+  boost::beast::websocket::stream<boost::asio::ip::tcp::socket> ws_;
   Context& context_;
   std::size_t lane_;
   std::atomic<int> team_{-1};
