@@ -14,8 +14,11 @@
 //     world is put through exactly that, and the bench checks step by step that it reproduces
 //     the match (body states and contacts);
 //   - scripted: the robots under a fixed drive that keeps them roaming apart (bench_drive).
-// and PhysicsWorld under the scripted drive. Each figure is the best of --repeat runs
-// (default 3): the floor of what the machine does, not its noise.
+// and PhysicsWorld under the scripted drive. The match is timed twice: as `huddle run` plays it
+// on two cores, the agents deciding on their own thread while physics steps (the target's
+// figure, wall time; its CPU time too), and on one thread. Both must write the same log, and the
+// bench checks they do. Each figure is the best of --repeat runs (default 3): the floor of what
+// the machine does, not its noise.
 // Target: the match within 1.5x of the replayed raw physics. The replay is the honest floor:
 // in a match the robots cluster at the ball and push each other, and Box2D pays for every
 // contact; the scripted drive has few, so its ratio also charges the match for physics that any
@@ -31,6 +34,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -83,7 +87,8 @@ class HashingLogSink final : public sim::match::LogSink {
 };
 
 struct MatchRun {
-  double seconds = 0;  // wall clock
+  double seconds = 0;      // wall clock
+  double cpu_seconds = 0;  // the process's CPU time, every thread's
   std::int64_t ticks = 0;
   std::int64_t physics_steps = 0;
   std::uint64_t log_bytes = 0;
@@ -91,18 +96,26 @@ struct MatchRun {
   std::array<int, 2> score = {0, 0};
 };
 
+double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 MatchRun play(const sim::match::MatchConfig& config,
-             sim::physics::PhysicsRecording* recording = nullptr,
-             HashingLogSink* hashing = nullptr) {
+              sim::physics::PhysicsRecording* recording = nullptr,
+              HashingLogSink* hashing = nullptr) {
   sim::match::CountingLogSink counting;
-  sim::match::LogSink& sink = hashing != nullptr ? static_cast<sim::match::LogSink&>(*hashing)
-                                                 : counting;
+  sim::match::LogSink& sink =
+      hashing != nullptr ? static_cast<sim::match::LogSink&>(*hashing) : counting;
+  const double cpu_start = process_cpu_seconds();
   const auto start = Clock::now();
   sim::match::Match match(config, &sink, recording);
   match.run();
   const auto stop = Clock::now();
   MatchRun run;
   run.seconds = std::chrono::duration<double>(stop - start).count();
+  run.cpu_seconds = process_cpu_seconds() - cpu_start;
   run.ticks = match.ticks();
   run.physics_steps = match.physics_steps();
   run.log_bytes = counting.bytes();
@@ -136,8 +149,7 @@ int main(int argc, char** argv) {
     const std::string_view arg = argv[i];
     if (!parse_flag(arg, "--repeat", repeat) && !parse_flag(arg, "--seed", seed) &&
         !parse_flag(arg, "--half-seconds", half_seconds)) {
-      std::fprintf(stderr,
-                   "usage: match_bench [--repeat=N] [--seed=N] [--half-seconds=S]\n");
+      std::fprintf(stderr, "usage: match_bench [--repeat=N] [--seed=N] [--half-seconds=S]\n");
       return 2;
     }
   }
@@ -152,14 +164,24 @@ int main(int argc, char** argv) {
   const sim::physics::Profile profile = *sim::match::match_profile(config);
 
   // The recorded match, untimed: recording costs a little, and the timed runs record nothing.
+  // On one thread; then once more with the agents' thread, to check it plays the same match.
   sim::physics::PhysicsRecording recording;
   HashingLogSink hashing;
   const MatchRun recorded = play(config, &recording, &hashing);
+  sim::match::MatchConfig threaded = config;
+  threaded.agents_thread = true;
+  HashingLogSink threaded_hashing;
+  play(threaded, nullptr, &threaded_hashing);
+  const bool same_match = threaded_hashing.hash() == hashing.hash();
 
+  // Timed: the match as `huddle run` plays it on two cores (the agents' thread), and on one.
   MatchRun best;
+  MatchRun best_single;
   for (int r = 0; r < static_cast<int>(repeat); ++r) {
-    const MatchRun run = play(config);
+    const MatchRun run = play(threaded);
     if (r == 0 || run.seconds < best.seconds) best = run;
+    const MatchRun single = play(config);
+    if (r == 0 || single.seconds < best_single.seconds) best_single = single;
   }
   if (recorded.physics_steps != best.physics_steps || recording.steps != best.physics_steps) {
     std::fprintf(stderr, "match_bench: the recorded match took %lld steps, the timed one %lld\n",
@@ -176,40 +198,49 @@ int main(int argc, char** argv) {
   double replayed = 0;
   for (int r = 0; r < static_cast<int>(repeat); ++r) {
     replayed = std::max(replayed, sim::physics::replayed_box2d_steps_per_second(recording));
-    raw = std::max(raw, sim::physics::raw_box2d_steps_per_second(profile, profile.team_size, steps));
-    layered = std::max(layered, sim::physics::physics_world_steps_per_second(
-                                    profile, profile.team_size, steps));
+    raw =
+        std::max(raw, sim::physics::raw_box2d_steps_per_second(profile, profile.team_size, steps));
+    layered = std::max(
+        layered, sim::physics::physics_world_steps_per_second(profile, profile.team_size, steps));
   }
   const double replayed_seconds = steps / replayed;
   const double raw_seconds = steps / raw;
   const double layered_seconds = steps / layered;
-  const double scripted_contacts =
-      static_cast<double>(sim::physics::raw_box2d_touching_contacts(profile, profile.team_size,
-                                                                    steps)) / steps;
+  const double scripted_contacts = static_cast<double>(sim::physics::raw_box2d_touching_contacts(
+                                       profile, profile.team_size, steps)) /
+                                   steps;
 
   std::printf("match: %s vs %s, legged, %d a side, 2 x %g s, seed %llu; best of %d\n",
               config.teams[0].playbook->source.c_str(), config.teams[1].playbook->source.c_str(),
-              profile.team_size, profile.half_seconds,
-              static_cast<unsigned long long>(config.seed),
+              profile.team_size, profile.half_seconds, static_cast<unsigned long long>(config.seed),
               static_cast<int>(repeat));
   std::printf("  %lld ticks (%lld with physics), score %d-%d, log %.1f MB in %llu lines\n",
               static_cast<long long>(best.ticks), static_cast<long long>(best.physics_steps),
               best.score[0], best.score[1], static_cast<double>(best.log_bytes) / 1e6,
               static_cast<unsigned long long>(best.log_lines));
-  std::printf("  log hash %016llx (the same simulation gives the same hash)\n",
-              static_cast<unsigned long long>(hashing.hash()));
-  std::printf("  recording %.1f MB; replay reproduces %lld of %lld steps (first mismatch %lld); "
-              "touching contacts a step: match %.2f, replay %.2f, scripted %.2f\n",
-              static_cast<double>(recording.bytes()) / 1e6,
-              static_cast<long long>(replay_check.steps - replay_check.mismatched_steps),
-              static_cast<long long>(replay_check.steps),
-              static_cast<long long>(replay_check.first_mismatch),
-              static_cast<double>(replay_check.recorded_contacts) / steps,
-              static_cast<double>(replay_check.replayed_contacts) / steps, scripted_contacts);
-  std::printf("match (agents, radios, referee, log)  %8.3f s  %7.2f us/tick\n", best.seconds,
-              1e6 * best.seconds / static_cast<double>(best.ticks));
-  std::printf("raw Box2D replaying the match          %8.3f s  %7.2f us/step\n",
-              replayed_seconds, 1e6 / replayed);
+  std::printf(
+      "  log hash %016llx (the same simulation gives the same hash); with the agents' "
+      "thread: %016llx, %s\n",
+      static_cast<unsigned long long>(hashing.hash()),
+      static_cast<unsigned long long>(threaded_hashing.hash()),
+      same_match ? "the same match" : "A DIFFERENT MATCH");
+  std::printf(
+      "  recording %.1f MB; replay reproduces %lld of %lld steps (first mismatch %lld); "
+      "touching contacts a step: match %.2f, replay %.2f, scripted %.2f\n",
+      static_cast<double>(recording.bytes()) / 1e6,
+      static_cast<long long>(replay_check.steps - replay_check.mismatched_steps),
+      static_cast<long long>(replay_check.steps),
+      static_cast<long long>(replay_check.first_mismatch),
+      static_cast<double>(replay_check.recorded_contacts) / steps,
+      static_cast<double>(replay_check.replayed_contacts) / steps, scripted_contacts);
+  std::printf(
+      "match (agents, radios, referee, log)  %8.3f s  %7.2f us/tick  (agents' thread; "
+      "CPU %.3f s)\n",
+      best.seconds, 1e6 * best.seconds / static_cast<double>(best.ticks), best.cpu_seconds);
+  std::printf("the same match on one thread           %8.3f s  %7.2f us/tick\n",
+              best_single.seconds, 1e6 * best_single.seconds / static_cast<double>(best.ticks));
+  std::printf("raw Box2D replaying the match          %8.3f s  %7.2f us/step\n", replayed_seconds,
+              1e6 / replayed);
   std::printf("raw Box2D, scripted drive              %8.3f s  %7.2f us/step\n", raw_seconds,
               1e6 / raw);
   std::printf("PhysicsWorld, scripted drive           %8.3f s  %7.2f us/step\n", layered_seconds,
@@ -217,5 +248,7 @@ int main(int argc, char** argv) {
   std::printf("ratio match / replayed raw Box2D       %8.2f x  (target <= 1.5 x)\n",
               best.seconds / replayed_seconds);
   std::printf("ratio match / scripted raw Box2D       %8.2f x\n", best.seconds / raw_seconds);
-  return replay_check.mismatched_steps == 0 ? 0 : 1;
+  std::printf("ratio one thread / replayed raw Box2D  %8.2f x  (CPU: %.2f x)\n",
+              best_single.seconds / replayed_seconds, best.cpu_seconds / replayed_seconds);
+  return replay_check.mismatched_steps == 0 && same_match ? 0 : 1;
 }

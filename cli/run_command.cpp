@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "cli/command.h"
@@ -124,8 +125,8 @@ void print_summary(const sim::match::MatchMetrics& m) {
     std::printf("  role changes: %d (%.2f per minute)\n", t.role_changes,
                 t.role_switches_per_minute);
     if (b.count > 0) {
-      std::printf("  time between role changes: %.2f +- %.2f s (%d interval%s)\n", b.mean,
-                  b.stddev, b.count, b.count == 1 ? "" : "s");
+      std::printf("  time between role changes: %.2f +- %.2f s (%d interval%s)\n", b.mean, b.stddev,
+                  b.count, b.count == 1 ? "" : "s");
     } else {
       std::printf("  time between role changes: - (fewer than two changes per robot)\n");
     }
@@ -134,11 +135,12 @@ void print_summary(const sim::match::MatchMetrics& m) {
     std::printf("  fallback: %.1f robot-seconds of play, %d time%s entered\n", t.fallback_seconds,
                 t.fallback_entries, t.fallback_entries == 1 ? "" : "s");
     std::printf("  leader changes: %d\n", t.leader_changes);
-    std::printf("  radio: %lld sent, %lld delivered, %lld lost, %lld blacked out, "
-                "mean latency %.3f s\n",
-                static_cast<long long>(t.network.sent), static_cast<long long>(t.network.delivered),
-                static_cast<long long>(t.network.lost),
-                static_cast<long long>(t.network.blacked_out), t.network.mean_latency);
+    std::printf(
+        "  radio: %lld sent, %lld delivered, %lld lost, %lld blacked out, "
+        "mean latency %.3f s\n",
+        static_cast<long long>(t.network.sent), static_cast<long long>(t.network.delivered),
+        static_cast<long long>(t.network.lost), static_cast<long long>(t.network.blacked_out),
+        t.network.mean_latency);
   }
 }
 
@@ -170,6 +172,8 @@ int run_run(std::span<const std::string_view> args) {
   config.teams[1].playbook = std::move(away);
   config.seed = flags.seed;
   config.half_seconds = flags.half_seconds;
+  // As fast as the machine allows: with a second core the agents decide while physics steps.
+  config.agents_thread = std::thread::hardware_concurrency() > 1;
   if (flags.halftime_seconds) config.referee.halftime_seconds = *flags.halftime_seconds;
   for (auto& network : config.network) {
     if (flags.latency) network.latency = *flags.latency;
@@ -199,8 +203,7 @@ int run_run(std::span<const std::string_view> args) {
                  error.c_str());
     return kExitUsage;
   }
-  if (!options->log_path.empty() &&
-      !write_file_atomically(options->log_path, log.text(), error)) {
+  if (!options->log_path.empty() && !write_file_atomically(options->log_path, log.text(), error)) {
     std::fprintf(stderr, "huddle run: cannot write %s: %s\n", options->log_path.c_str(),
                  error.c_str());
     return kExitUsage;

@@ -1,8 +1,11 @@
 #include "sim/match/match.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
 #include <stdexcept>
+#include <thread>
 #include <utility>
 
 #include "compiler/ir/ir_json.h"
@@ -20,12 +23,18 @@ using physics::RobotId;
 
 agent::GamePhase agent_phase(referee::GamePhase phase) {
   switch (phase) {
-    case referee::GamePhase::Kickoff: return agent::GamePhase::Kickoff;
-    case referee::GamePhase::Playing: return agent::GamePhase::Playing;
-    case referee::GamePhase::GoalScored: return agent::GamePhase::GoalScored;
-    case referee::GamePhase::HalfTime: return agent::GamePhase::HalfTime;
-    case referee::GamePhase::Timeout: return agent::GamePhase::Timeout;
-    case referee::GamePhase::FullTime: return agent::GamePhase::FullTime;
+    case referee::GamePhase::Kickoff:
+      return agent::GamePhase::Kickoff;
+    case referee::GamePhase::Playing:
+      return agent::GamePhase::Playing;
+    case referee::GamePhase::GoalScored:
+      return agent::GamePhase::GoalScored;
+    case referee::GamePhase::HalfTime:
+      return agent::GamePhase::HalfTime;
+    case referee::GamePhase::Timeout:
+      return agent::GamePhase::Timeout;
+    case referee::GamePhase::FullTime:
+      return agent::GamePhase::FullTime;
   }
   return agent::GamePhase::FullTime;
 }
@@ -56,12 +65,18 @@ LogValue point(const Eigen::Vector2d& p) { return std::vector<double>{p.x(), p.y
 
 std::string event_kind(coord::EventKind kind) {
   switch (kind) {
-    case coord::EventKind::PlayChanged: return "play_change";
-    case coord::EventKind::RoleChanged: return "role_change";
-    case coord::EventKind::LeaderChanged: return "leader_change";
-    case coord::EventKind::FallbackEntered: return "fallback_entered";
-    case coord::EventKind::FallbackLeft: return "fallback_left";
-    case coord::EventKind::ForbidHeld: return "forbid_held";
+    case coord::EventKind::PlayChanged:
+      return "play_change";
+    case coord::EventKind::RoleChanged:
+      return "role_change";
+    case coord::EventKind::LeaderChanged:
+      return "leader_change";
+    case coord::EventKind::FallbackEntered:
+      return "fallback_entered";
+    case coord::EventKind::FallbackLeft:
+      return "fallback_left";
+    case coord::EventKind::ForbidHeld:
+      return "forbid_held";
   }
   return "?";
 }
@@ -160,19 +175,29 @@ struct Match::Impl {
         cameras.push_back(Random::stream(config.seed, "perception", cameras.size()));
       }
     }
-    state_interval = std::max<std::int64_t>(
-        1, std::llround(1.0 / (config.state_rate * profile.step_seconds)));
+    state_interval =
+        std::max<std::int64_t>(1, std::llround(1.0 / (config.state_rate * profile.step_seconds)));
     // A camera faster than the physics step (or a profile without a frame rate) sees every tick.
     const double frame_step = profile.camera.frame_rate * profile.step_seconds;
-    ticks_per_frame = std::isfinite(frame_step) && frame_step > 0 && frame_step < 1
-                          ? 1.0 / frame_step
-                          : 1.0;
+    ticks_per_frame =
+        std::isfinite(frame_step) && frame_step > 0 && frame_step < 1 ? 1.0 / frame_step : 1.0;
     state.robots.resize(robots);
+    reports.resize(robots);
+    refresh_reports();
     events.reserve(64);
     if (log) {
       log->write_header(match_log_header(config, profile));
       write_state();
     }
+    if (config.agents_thread) agents_thread = std::thread([this] { agents_loop(); });
+  }
+
+  ~Impl() {
+    if (!agents_thread.joinable()) return;
+    stopping.store(true, std::memory_order_relaxed);
+    frames_asked.fetch_add(1, std::memory_order_release);
+    frames_asked.notify_one();
+    agents_thread.join();
   }
 
   static physics::Profile checked_profile(const MatchConfig& config) {
@@ -250,8 +275,8 @@ struct Match::Impl {
         LogEvent& e = add_event(t, "goal");
         add(e, "team", static_cast<std::int64_t>(r.team));
         const auto& score = referee.state().score;
-        add(e, "score", std::vector<double>{static_cast<double>(score[0]),
-                                            static_cast<double>(score[1])});
+        add(e, "score",
+            std::vector<double>{static_cast<double>(score[0]), static_cast<double>(score[1])});
         add(e, "position", point(r.position));
         break;
       }
@@ -336,7 +361,7 @@ struct Match::Impl {
     const referee::GameState& game = referee.state();
     for (int number = 1; number <= profile.team_size; ++number) {
       const std::size_t i = index(RobotId{team, number});
-      if (active(game, i) && agents[i].status().leader == number) return number;
+      if (active(game, i) && reports[i].status.leader == number) return number;
     }
     return -1;
   }
@@ -380,23 +405,27 @@ struct Match::Impl {
 
     const double t = now();
     const bool frame = tick_count == next_frame_tick;
-    if (frame) {
-      decide(t);
-      ++frame_count;
-      next_frame_tick = std::max(tick_count + 1, frame_tick(frame_count));
-    }
+    // 1. At a frame, what the agents decided at the previous one takes effect.
+    if (frame) apply_decisions(t);
 
-    // 7. Leader crashes asked for by the fault script.
+    // 2. Leader crashes asked for by the fault script.
     resolve_leader_crashes(t);
 
-    // 8. At a frame, motion commands for the robots on the field; physics holds them until the
-    // next frame.
     if (frame) {
-      const referee::GameState& current = referee.state();
-      for (std::size_t i = 0; i < agents.size(); ++i) {
-        if (!active(current, i)) continue;
-        world.set_command(id_at(i), outputs[i].command);
+      // 3. Their motion commands go to physics for every robot on the field; physics holds
+      // them until the next frame.
+      if (decided) {
+        const referee::GameState& current = referee.state();
+        for (std::size_t i = 0; i < agents.size(); ++i) {
+          if (!active(current, i)) continue;
+          world.set_command(id_at(i), outputs[i].command);
+        }
+        decided = false;
       }
+      // 4. The agents see this frame and decide, on their own thread while physics goes on.
+      start_decisions(t);
+      ++frame_count;
+      next_frame_tick = std::max(tick_count + 1, frame_tick(frame_count));
     }
 
     // 9. The rules, and physics when the ball is in play.
@@ -411,11 +440,108 @@ struct Match::Impl {
     }
   }
 
-  // Steps 1-6 of a camera-frame tick: every robot sees, hears, decides and talks.
-  void decide(double t) {
-    // 1-2. The true state at `now`, as one view for every camera.
-    const referee::GameState& game = referee.state();
+  // --- the agents' decisions ------------------------------------------------------------------
+
+  // Step 4: the true state at `t` for the cameras, then decide() here or on the agents' thread.
+  void start_decisions(double t) {
     world.snapshot(truth);
+    decide_game = referee.state();
+    decide_time = t;
+    decided = true;
+    if (!agents_thread.joinable()) {
+      decide();
+      return;
+    }
+    in_flight = true;
+    frames_asked.fetch_add(1, std::memory_order_release);
+    frames_asked.notify_one();
+  }
+
+  // Waits until the agents' thread is idle (it has finished the frame it was given): from then
+  // on this thread may touch the agents and their radios. Rethrows what decide() threw there.
+  void await_decisions() const {
+    if (!in_flight) return;
+    await_change(frames_done, frames_done_seen);
+    frames_done_seen = frames_done.load(std::memory_order_acquire);
+    in_flight = false;
+    if (agents_error) std::rethrow_exception(std::exchange(agents_error, nullptr));
+  }
+
+  // Step 1: the decisions of the last frame take effect: their coordination events are logged,
+  // stamped now, and the viewers' and log's view of every agent (its report) is brought up to
+  // date, with the leaders' changes that follow. The motion commands go to physics in step 3.
+  void apply_decisions(double t) {
+    await_decisions();
+    if (!decided) return;
+    for (std::size_t i = 0; i < agents.size(); ++i) {
+      for (const coord::CoordinationEvent& c : outputs[i].events) {
+        coordination_event(id_at(i), c, t);
+      }
+    }
+    refresh_reports();
+    for (int team = 0; team < 2; ++team) {
+      const int leader = believed_leader(team);
+      int& last = leaders[static_cast<std::size_t>(team)];
+      if (leader != last) {
+        LogEvent& e = add_event(t, "team_leader_change");
+        add(e, "team", static_cast<std::int64_t>(team));
+        add(e, "from", robot_or_null(last));
+        add(e, "to", robot_or_null(leader));
+        last = leader;
+      }
+    }
+  }
+
+  // Copies what the log and the viewers read of each agent and radio, while the agents' thread
+  // is idle: between frames this thread reads the copies, never the agents.
+  void refresh_reports() {
+    for (std::size_t i = 0; i < agents.size(); ++i) {
+      reports[i].status = agents[i].status();
+      reports[i].playbook = &agents[i].playbook();
+    }
+    for (int team = 0; team < 2; ++team) {
+      const auto tt = static_cast<std::size_t>(team);
+      network_stats[tt] = networks[tt]->stats(team);
+    }
+  }
+
+  // The agents' thread: one decide() per frame asked for, until the match ends.
+  void agents_loop() {
+    std::uint32_t asked = 0;
+    for (;;) {
+      await_change(frames_asked, asked);
+      asked = frames_asked.load(std::memory_order_acquire);
+      if (stopping.load(std::memory_order_relaxed)) return;
+      try {
+        decide();
+      } catch (...) {
+        agents_error = std::current_exception();
+      }
+      frames_done.store(asked, std::memory_order_release);
+      frames_done.notify_one();
+    }
+  }
+
+  // Waits until `counter` is no longer `seen`: a short spin first, as the other thread's share
+  // of a frame takes microseconds and a futex wake-up costs as much, then a blocking wait.
+  static void await_change(const std::atomic<std::uint32_t>& counter, std::uint32_t seen) {
+    for (int spin = 0; spin < 4000; ++spin) {
+      if (counter.load(std::memory_order_acquire) != seen) return;
+#if defined(__x86_64__) || defined(__i386__)
+      __builtin_ia32_pause();
+#endif
+    }
+    while (counter.load(std::memory_order_acquire) == seen) {
+      counter.wait(seen, std::memory_order_acquire);
+    }
+  }
+
+  // Every robot sees the frame of decide_time, hears, decides and talks. Touches only the
+  // agents, their cameras, observations and outputs and the radios: the physics world, the
+  // referee and the log belong to the match's thread, which goes on stepping meanwhile.
+  void decide() {
+    const double t = decide_time;
+    const referee::GameState& game = decide_game;
     view.time = t;
     view.ball_position = truth.ball.position;
     view.ball_velocity = truth.ball.velocity;
@@ -466,7 +592,6 @@ struct Match::Impl {
           t, observations[i],
           networks[static_cast<std::size_t>(id.team)]->inbox(net::RobotId{id.team, id.number}),
           info[static_cast<std::size_t>(id.team)]);
-      for (const coord::CoordinationEvent& c : outputs[i].events) coordination_event(id, c, t);
     }
 
     // 6. Their messages go out.
@@ -476,36 +601,23 @@ struct Match::Impl {
       networks[static_cast<std::size_t>(id.team)]->send(net::RobotId{id.team, id.number},
                                                         *outputs[i].message, t);
     }
-
-    // Who leads each team now, as the agents believe.
-    for (int team = 0; team < 2; ++team) {
-      const int leader = believed_leader(team);
-      int& last = leaders[static_cast<std::size_t>(team)];
-      if (leader != last) {
-        LogEvent& e = add_event(t, "team_leader_change");
-        add(e, "team", static_cast<std::int64_t>(team));
-        add(e, "from", robot_or_null(last));
-        add(e, "to", robot_or_null(leader));
-        last = leader;
-      }
-    }
   }
 
   void write_state() {
     const double t = now();
     const referee::GameState& game = referee.state();
-    world.snapshot(truth);
+    world.snapshot(state_truth);
     state.time = t;
     state.phase.assign(referee::to_string(game.phase));
     state.half = game.half;
     state.half_time_left = game.half_time_left;
     state.game_time_left = game.game_time_left;
     state.score = game.score;
-    state.ball = LogPoint{truth.ball.position.x(), truth.ball.position.y()};
+    state.ball = LogPoint{state_truth.ball.position.x(), state_truth.ball.position.y()};
     for (std::size_t i = 0; i < agents.size(); ++i) {
-      const physics::RobotState& r = truth.robots[i];
-      const agent::AgentStatus& s = agents[i].status();
-      const ir::Playbook& playbook = agents[i].playbook();
+      const physics::RobotState& r = state_truth.robots[i];
+      const agent::AgentStatus& s = reports[i].status;
+      const ir::Playbook& playbook = *reports[i].playbook;
       LogRobot& out = state.robots[i];
       out.team = r.id.team;
       out.number = r.id.number;
@@ -528,6 +640,7 @@ struct Match::Impl {
   }
 
   void finish() {
+    await_decisions();  // the last frame's decisions never take effect
     if (finished_log) return;
     finished_log = true;
     if (!log) return;
@@ -540,7 +653,7 @@ struct Match::Impl {
     end.finished = referee.finished();
     for (int team = 0; team < 2; ++team) {
       const net::TeamNetworkStats& s = networks[static_cast<std::size_t>(team)]->stats(team);
-      LogNetwork& n = end.network[static_cast<std::size_t>(team)];
+      LogNetwork& n = end.network[static_cast<std::size_t>(team)];  // every message, to the end
       n.sent = static_cast<std::int64_t>(s.sent);
       n.rate_capped = static_cast<std::int64_t>(s.rate_capped);
       n.delivered = static_cast<std::int64_t>(s.delivered);
@@ -590,8 +703,10 @@ struct Match::Impl {
     if (!valid_team(team)) return "unknown team";
     if (permissions(team).change_strategy) return "";
     switch (referee.state().phase) {
-      case referee::GamePhase::FullTime: return "the game is over";
-      default: return "strategy changes are allowed only at halftime or during a timeout";
+      case referee::GamePhase::FullTime:
+        return "the game is over";
+      default:
+        return "strategy changes are allowed only at halftime or during a timeout";
     }
   }
 
@@ -608,8 +723,28 @@ struct Match::Impl {
   std::vector<perception::Observation> observations;
   std::vector<agent::AgentOutput> outputs;
   std::array<std::vector<int>, 2> active_numbers;
-  physics::WorldSnapshot truth;
+  physics::WorldSnapshot truth;    // the frame's, for the cameras (agents' thread)
+  referee::GameState decide_game;  // the frame's, for the game-controller information
+  double decide_time = 0;
   perception::TrueWorldView view;
+  // What the log and the viewers read of the agents and radios (refresh_reports()).
+  struct AgentReport {
+    agent::AgentStatus status;
+    const ir::Playbook* playbook = nullptr;  // the agent's; names status.play and status.role
+  };
+  std::vector<AgentReport> reports;
+  std::array<net::TeamNetworkStats, 2> network_stats;
+  physics::WorldSnapshot state_truth;  // write_state()'s
+  bool decided = false;                // a frame was decided and has not taken effect yet
+  // The agents' thread (MatchConfig::agents_thread): frames_asked counts the frames handed to
+  // it, frames_done those it finished. in_flight and frames_done_seen are the match thread's.
+  std::thread agents_thread;
+  std::atomic<std::uint32_t> frames_asked{0};
+  std::atomic<std::uint32_t> frames_done{0};
+  std::atomic<bool> stopping{false};
+  mutable std::exception_ptr agents_error;
+  mutable bool in_flight = false;
+  mutable std::uint32_t frames_done_seen = 0;
   std::array<int, 2> leaders = {-1, -1};
   std::vector<int> pending_leader_crashes;
   std::vector<LogEvent> events;  // this tick's, the first event_count of them
@@ -652,6 +787,7 @@ std::span<const LogEvent> Match::recent_events() const {
 
 MatchSnapshot Match::snapshot() const {
   const Impl& m = *impl_;
+  m.await_decisions();
   MatchSnapshot s;
   s.time = m.now();
   s.ticks = m.tick_count;
@@ -666,8 +802,8 @@ MatchSnapshot Match::snapshot() const {
     r.penalised = s.game.robots[i].penalised;
     r.crashed = s.game.robots[i].crashed;
     r.pose = truth.robots[i].pose;
-    r.status = m.agents[i].status();
-    const ir::Playbook& playbook = m.agents[i].playbook();
+    r.status = m.reports[i].status;
+    const ir::Playbook& playbook = *m.reports[i].playbook;
     r.play = std::string(name_at(playbook.plays, r.status.play));
     r.role = std::string(name_at(playbook.roles, r.status.role));
     s.robots.push_back(std::move(r));
@@ -675,7 +811,7 @@ MatchSnapshot Match::snapshot() const {
   for (int team = 0; team < 2; ++team) {
     const auto t = static_cast<std::size_t>(team);
     s.leader[t] = m.believed_leader(team);
-    s.network[t] = m.networks[t]->stats(team);
+    s.network[t] = m.network_stats[t];
     s.playbook[t] = m.playbooks[t]->source;
   }
   return s;
@@ -695,6 +831,7 @@ CoachResult Match::resume(int team) {
 
 CoachResult Match::force_play(int team, std::string_view play, double hold_seconds) {
   Impl& m = *impl_;
+  m.await_decisions();
   std::vector<LogField> details;
   details.push_back({"play", std::string(play)});
   details.push_back({"hold", std::isfinite(hold_seconds) ? LogValue{hold_seconds} : LogValue{}});
@@ -717,11 +854,13 @@ CoachResult Match::force_play(int team, std::string_view play, double hold_secon
   for (std::size_t i = 0; i < m.agents.size(); ++i) {
     if (m.id_at(i).team == team) m.agents[i].force_play(index, hold_seconds);
   }
+  m.refresh_reports();
   return m.coach(team, "force_play", {true, ""}, std::move(details));
 }
 
 CoachResult Match::set_weights(int team, std::span<const double> weights) {
   Impl& m = *impl_;
+  m.await_decisions();
   std::vector<LogField> details;
   details.push_back({"weights", std::vector<double>(weights.begin(), weights.end())});
   if (std::string refusal = m.strategy_refusal(team); !refusal.empty()) {
@@ -746,11 +885,13 @@ CoachResult Match::set_weights(int team, std::span<const double> weights) {
     if (m.id_at(i).team == team) m.agents[i].set_weights(weights);
   }
   m.playbooks[static_cast<std::size_t>(team)] = std::move(changed);
+  m.refresh_reports();  // the agents' playbooks changed: the reports must not name the old ones
   return m.coach(team, "set_weights", {true, ""}, std::move(details));
 }
 
 CoachResult Match::replace_playbook(int team, std::shared_ptr<const ir::Playbook> playbook) {
   Impl& m = *impl_;
+  m.await_decisions();
   std::vector<LogField> details;
   if (playbook) {
     details.push_back({"playbook", playbook->source});
@@ -766,11 +907,11 @@ CoachResult Match::replace_playbook(int team, std::shared_ptr<const ir::Playbook
                    std::move(details));
   }
   if (playbook->team_size != m.profile.team_size) {
-    return m.coach(team, "replace_playbook",
-                   {false, "the playbook fields TEAM " + std::to_string(playbook->team_size) +
-                               "; this match plays " + std::to_string(m.profile.team_size) +
-                               " a side"},
-                   std::move(details));
+    return m.coach(
+        team, "replace_playbook",
+        {false, "the playbook fields TEAM " + std::to_string(playbook->team_size) +
+                    "; this match plays " + std::to_string(m.profile.team_size) + " a side"},
+        std::move(details));
   }
   try {
     for (std::size_t i = 0; i < m.agents.size(); ++i) {
@@ -782,6 +923,7 @@ CoachResult Match::replace_playbook(int team, std::shared_ptr<const ir::Playbook
     return m.coach(team, "replace_playbook", {false, e.what()}, std::move(details));
   }
   m.playbooks[static_cast<std::size_t>(team)] = std::move(playbook);
+  m.refresh_reports();
   return m.coach(team, "replace_playbook", {true, ""}, std::move(details));
 }
 
@@ -797,6 +939,7 @@ const agent::Agent& Match::agent(physics::RobotId id) const {
     throw std::out_of_range("no robot " + std::to_string(id.number) + " in team " +
                             std::to_string(id.team));
   }
+  impl_->await_decisions();
   return impl_->agents[impl_->index(id)];
 }
 

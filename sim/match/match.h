@@ -6,31 +6,43 @@
 // middle-size 25 Hz), as a real robot does (an AIBO decides once per camera frame): frame k is
 // taken at tick floor(k x step_rate / frame_rate) (legged: ticks 0, 3, 6, 10, 13, 16, 20, ...,
 // exactly 30 frames a second with gaps of 3 or 4 ticks; middle-size: every 4th tick). A camera
-// at least as fast as the step sees every tick. Steps 1-6 and 8 run at frame ticks only; in
-// between, physics holds each robot's last motion command (an armed kick stays armed until it
-// fires, physics::MotionCommand), messages in the air wait for the next frame's delivery, and
-// the agents' 10 Hz message cap is kept by the agents themselves.
-//   1. the true state: the referee's GameState and the physics snapshot at `now`;
-//   2. one TrueWorldView of it, shared by the cameras;
-//   3. each robot's Observation: perception::observe on its own seeded stream;
-//   4. each team's network delivers what is due by `now` into the robots' inboxes;
-//   5. each agent ticks in (team, number) order on its Observation, its inbox and its team's
-//      game-controller information, and nothing else: no agent is handed the true state;
-//   6. the messages the agents emitted are sent on their team's network (scripted outages are
-//      part of each network's configuration), after every agent has ticked, so no agent hears a
-//      teammate's message of the same tick;
+// at least as fast as the step sees every tick. A robot thinks for one frame: what it decides on
+// the image of frame k (its motion, its role and play, what the log and the viewers see of it)
+// takes effect at frame k+1; its radio message leaves at once. In between, physics holds each
+// robot's last motion command (an armed kick stays armed until it fires,
+// physics::MotionCommand), messages in the air wait for the next frame's delivery, and the
+// agents' 10 Hz message cap is kept by the agents themselves.
+// At frame ticks:
+//   1. the decisions of the previous frame take effect: the agents' coordination events (in
+//      agent order) and the team leaders' changes are collected, stamped `now`, and the agents'
+//      reports (status, believed leader, radio figures) that the log and snapshot() read are
+//      brought up to date;
 // Every tick:
-//   7. leader-crash requests of the fault script (raised by the referee in the previous tick)
+//   2. leader-crash requests of the fault script (raised by the referee in the previous tick)
 //      are resolved: the lowest-numbered robot on the field whose agent believes it leads (its
-//      status names itself as leader), else the lowest-numbered robot on the field, is crashed
+//      report names itself as leader), else the lowest-numbered robot on the field, is crashed
 //      through referee.crash_robot;
 // At frame ticks:
-//   8. the agents' motion commands go to physics for every robot on the field;
+//   3. the previous frame's motion commands go to physics for every robot on the field;
+//   4. the robots decide on this frame:
+//      a. the true state: the referee's GameState and the physics snapshot at `now`, as one
+//         TrueWorldView shared by the cameras;
+//      b. each robot's Observation: perception::observe on its own seeded stream;
+//      c. each team's network delivers what is due by `now` into the robots' inboxes;
+//      d. each agent ticks in (team, number) order on its Observation, its inbox and its team's
+//         game-controller information, and nothing else: no agent is handed the true state;
+//      e. the messages the agents emitted are sent on their team's network (scripted outages
+//         are part of each network's configuration), after every agent has ticked, so no agent
+//         hears a teammate's message of the same frame;
+//      With MatchConfig::agents_thread, 4b-4e run on a second thread while this one goes on
+//      with the frame's physics, and step 1 of the next frame waits for them. They touch only
+//      the agents, their cameras and the radios, and nothing else reads those meanwhile (every
+//      call below that does waits first), so the match is the same bit for bit.
 // Every tick:
-//   9. referee.step(): the rules, and a physics step when the ball is in play;
-//  10. events are collected: the agents' coordination events (in agent order), the team
-//      leaders' changes, the referee's events, all stamped `now + step`; then a state record if
-//      one is due (every 1/state_rate seconds of match time, whatever the frame rate).
+//   5. referee.step(): the rules, and a physics step when the ball is in play;
+//   6. the referee's events are collected, stamped when they happened; the tick's events go to
+//      the log, then a state record if one is due (every 1/state_rate seconds of match time,
+//      whatever the frame rate).
 // The coach's calls between ticks (request_timeout, resume, force_play, set_weights,
 // replace_playbook) act at once and are logged as `coach` events at the current match time.
 //
@@ -38,7 +50,8 @@
 // same events and a byte-identical log. Nothing reads a clock; every container is iterated in a
 // fixed order.
 //
-// Not thread-safe: a server runs a match on one strand and calls everything from it.
+// Not thread-safe: a server runs a match on one strand and calls everything from it (the agents'
+// thread is the match's own business).
 #pragma once
 
 #include <array>
@@ -64,20 +77,20 @@ namespace huddle::sim::match {
 // One robot as a viewer sees it: the truth and what its agent believes.
 struct RobotSnapshot {
   physics::RobotId id;
-  bool active = true;       // on the field
+  bool active = true;  // on the field
   bool penalised = false;
   bool crashed = false;
-  physics::Pose pose;       // true
+  physics::Pose pose;         // true
   agent::AgentStatus status;  // believed pose and ball, play, role, action, fallback, leader
-  std::string play;         // names of status.play and status.role ("" for none)
+  std::string play;           // names of status.play and status.role ("" for none)
   std::string role;
 };
 
 struct MatchSnapshot {
   double time = 0;  // s, match time
   std::int64_t ticks = 0;
-  referee::GameState game;  // phase, half, clocks, score, timeouts, robots' statuses
-  physics::BallState ball;  // true
+  referee::GameState game;            // phase, half, clocks, score, timeouts, robots' statuses
+  physics::BallState ball;            // true
   std::vector<RobotSnapshot> robots;  // (team, number) order
   // Per team: the lowest-numbered robot on the field that believes it leads; -1: none.
   std::array<int, 2> leader = {-1, -1};
@@ -93,9 +106,9 @@ struct CoachResult {
 
 // What a team's coach may do now (the server greys out the rest).
 struct CoachPermissions {
-  bool timeout = false;           // request_timeout
-  bool resume = false;            // resume: the team's own timeout is running
-  bool change_strategy = false;   // force_play, set_weights, replace_playbook: halftime or a timeout
+  bool timeout = false;          // request_timeout
+  bool resume = false;           // resume: the team's own timeout is running
+  bool change_strategy = false;  // force_play, set_weights, replace_playbook: halftime or a timeout
 };
 
 class Match {

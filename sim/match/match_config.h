@@ -52,6 +52,12 @@ struct MatchConfig {
   // Hz of match time: how often the log records the full state (docs/log.md). At most one per
   // tick; 10 Hz resolves role changes to a tenth of a second, and events carry exact times.
   double state_rate = 10.0;
+  // Run the agents' decisions on a thread of their own, overlapping each frame's physics (the
+  // robots decide frame k while physics steps to frame k+1; their decisions take effect then
+  // either way, match.h). The match is the same bit for bit; only the wall time differs, and the
+  // thread spins briefly between frames. `huddle run` uses it on a machine with two cores; a
+  // server, pacing matches in real time, does not. Not part of the log's configuration.
+  bool agents_thread = false;
 };
 
 // Every field at its default for `profile` (the camera left to the profile).

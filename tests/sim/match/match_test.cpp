@@ -8,6 +8,8 @@
 // network, world model, coordination, behaviours, the log format): regenerate it then, and
 // commit the new file with the change:
 //   UPDATE_GOLDEN=1 <build>/tests/sim/match/sim_match_test --gtest_filter='MatchDeterminismTest.*'
+#include "sim/match/match.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -23,7 +25,6 @@
 
 #include "compiler/ir/ir_json.h"
 #include "match_test_support.h"
-#include "sim/match/match.h"
 #include "sim/match/metrics.h"
 #include "sim/physics/raw_box2d_bench.h"
 
@@ -55,6 +56,60 @@ TEST(MatchDeterminismTest, SameSeedSameLogByteForByte) {
   MatchConfig other = golden_config();
   other.seed = 2006;
   EXPECT_NE(play_to_log(std::move(other)), first) << "the seed changes nothing";
+}
+
+// MatchConfig::agents_thread changes where the agents decide, never what: a match with every kind
+// of fault, a coach's timeout with a forced play, new weights and a new playbook, and snapshots
+// read as a server reads them, writes the same log byte for byte and shows the same snapshots on
+// one thread and on two.
+TEST(MatchDeterminismTest, TheAgentsThreadPlaysTheSameMatch) {
+  const auto play = [](bool agents_thread, std::vector<std::string>& snapshots) {
+    MatchConfig config = short_config("cmpack_legged.play", "clockwork_orange_2002.play", 8);
+    config.agents_thread = agents_thread;
+    config.faults.network_outages.push_back({1, 2.0, 3.5});
+    config.faults.leader_crashes.push_back({0, 3.0});
+    config.faults.robot_faults.push_back({physics::RobotId{1, 3}, 1.5, 2.0, false});
+    StringLogSink sink;
+    Match match(std::move(config), &sink);
+    bool coached = false;
+    while (!match.finished()) {
+      match.tick();
+      if (match.ticks() % 37 == 0) {
+        const MatchSnapshot s = match.snapshot();
+        std::string line = std::to_string(s.time);
+        for (const RobotSnapshot& r : s.robots) {
+          line += " " + r.play + "/" + r.role + "/" + std::to_string(r.status.leader) + "/" +
+                  std::to_string(r.status.pose.position.x());
+        }
+        line += " " + std::to_string(s.leader[0]) + std::to_string(s.leader[1]) + " " +
+                std::to_string(s.network[0].delivered);
+        snapshots.push_back(line);
+      }
+      if (!coached && match.time() >= 5.0) {
+        coached = true;
+        EXPECT_TRUE(match.request_timeout(1).accepted);
+        match.tick();
+        EXPECT_TRUE(match.force_play(1, "Intercept").accepted);
+        match.tick();
+        EXPECT_TRUE(match.set_weights(0, std::vector<double>(match.playbook(0).plays.size(), 2.0))
+                        .accepted);
+        EXPECT_TRUE(match.replace_playbook(0, compile_play("cmpack_legged.play")).accepted);
+        for (int i = 0; i < 50; ++i) match.tick();
+        EXPECT_TRUE(match.resume(1).accepted);
+      }
+    }
+    match.finish();
+    return sink.take();
+  };
+  std::vector<std::string> one_thread;
+  std::vector<std::string> two_threads;
+  const std::string first = play(false, one_thread);
+  const std::string second = play(true, two_threads);
+  EXPECT_EQ(first.size(), second.size());
+  EXPECT_TRUE(first == second) << "the agents' thread changed the log";
+  EXPECT_EQ(one_thread, two_threads) << "the agents' thread changed what a viewer sees";
+  EXPECT_NE(first.find("\"action\":\"replace_playbook\""), std::string::npos);
+  EXPECT_NE(first.find("\"leader_crash\""), std::string::npos);
 }
 
 TEST(MatchDeterminismTest, LogMatchesTheGoldenHash) {
@@ -157,9 +212,8 @@ TEST(MatchDecisionRateTest, AgentsDecideOncePerCameraFrame) {
     ASSERT_EQ(static_cast<double>(decided_at.size()), 4.0 * frame_rate);
     EXPECT_EQ(match.decisions(), static_cast<std::int64_t>(decided_at.size()));
     for (std::size_t k = 0; k < decided_at.size(); ++k) {
-      ASSERT_EQ(decided_at[k],
-                static_cast<std::int64_t>(std::floor(static_cast<double>(k) * steps_per_frame +
-                                                     1e-9)))
+      ASSERT_EQ(decided_at[k], static_cast<std::int64_t>(
+                                   std::floor(static_cast<double>(k) * steps_per_frame + 1e-9)))
           << "frame " << k;
     }
   }
@@ -278,8 +332,7 @@ std::pair<std::string, std::vector<std::string>> team_roles(const LogState& stat
   return {agree ? play : "", roles};
 }
 
-std::vector<std::string> roles_for(const ir::Playbook& playbook, const std::string& play,
-                                   int k) {
+std::vector<std::string> roles_for(const ir::Playbook& playbook, const std::string& play, int k) {
   std::vector<std::string> roles;
   for (const ir::Play& p : playbook.plays) {
     if (p.name != play) continue;
@@ -340,8 +393,8 @@ TEST(MatchForbidTest, ClockworkOrange2002NeverGoesFromDefendToIntercept) {
   // Both Clockwork Orange teams in their own league. The 2001 team switches Defend -> Intercept
   // whenever the opponents lose the ball, so the same check on it shows that the situation
   // arises in this match.
-  MatchConfig config = short_config("clockwork_orange_2002.play", "clockwork_orange_2001.play", 10,
-                                    "midsize");
+  MatchConfig config =
+      short_config("clockwork_orange_2002.play", "clockwork_orange_2001.play", 10, "midsize");
   const MatchLog log = read_log(play_to_log(std::move(config), 12.0));
   std::array<int, 2> defend_to_intercept = {0, 0};
   std::array<int, 2> left_defend = {0, 0};
