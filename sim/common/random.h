@@ -50,6 +50,20 @@ class Random {
     const double radius = std::sqrt(-2.0 * std::log(u1));
     return mean + stddev * radius * std::cos(6.283185307179586 * u2);
   }
+  // Two independent standard normals from one Box–Muller draw (both of its values, for the
+  // price of one: the camera needs its noise in pairs). Same two uniforms as normal().
+  struct NormalPair {
+    double first;
+    double second;
+  };
+  NormalPair normal_pair() {
+    double u1 = uniform();
+    const double u2 = uniform();
+    if (u1 < 1e-300) u1 = 1e-300;
+    const double radius = std::sqrt(-2.0 * std::log(u1));
+    const double angle = 6.283185307179586 * u2;
+    return {radius * std::cos(angle), radius * std::sin(angle)};
+  }
 
  private:
   static std::uint64_t mix(std::uint64_t z) {

@@ -1,5 +1,7 @@
 #include "sim/match/match.h"
 
+#include <pthread.h>
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -189,7 +191,12 @@ struct Match::Impl {
       log->write_header(match_log_header(config, profile));
       write_state();
     }
-    if (config.agents_thread) agents_thread = std::thread([this] { agents_loop(); });
+    if (config.agents_thread) {
+      agents_thread = std::thread([this] {
+        pthread_setname_np(pthread_self(), "huddle-agents");  // for top and perf
+        agents_loop();
+      });
+    }
   }
 
   ~Impl() {

@@ -18,10 +18,9 @@ namespace {
 // of view, computed once per observation: most objects are outside the narrow cone, and a dot
 // product rejects them before any trigonometry. The margin leaves the objects on the cone's edge
 // to the exact bearing test, so rounding never decides differently from it.
-std::optional<Sighting> sight(const Pose& truth, const Eigen::Vector2d& facing,
-                              double cos_half_fov, const Observation& seer,
-                              const Eigen::Vector2d& target, const CameraModel& model,
-                              Random& random) {
+std::optional<Sighting> sight(const Pose& truth, const Eigen::Vector2d& facing, double cos_half_fov,
+                              const Observation& seer, const Eigen::Vector2d& target,
+                              const CameraModel& model, Random& random) {
   const Eigen::Vector2d offset = target - truth.position;
   const double range = offset.norm();
   if (range > model.range) return std::nullopt;
@@ -32,8 +31,9 @@ std::optional<Sighting> sight(const Pose& truth, const Eigen::Vector2d& facing,
 
   const double range_stddev = model.range_noise * range;
   Sighting s;
-  s.range = std::max(0.0, random.normal(range, range_stddev));
-  s.bearing = wrap_angle(random.normal(bearing, model.bearing_noise));
+  const Random::NormalPair noise = random.normal_pair();
+  s.range = std::max(0.0, range + range_stddev * noise.first);
+  s.bearing = wrap_angle(bearing + model.bearing_noise * noise.second);
   const double angle = seer.self.heading + s.bearing;
   const Eigen::Vector2d along = direction(angle);
   s.position = seer.self.position + s.range * along;
@@ -121,8 +121,9 @@ void observe(const TrueWorldView& view, RobotId self, const CameraModel& model, 
   out.team = self.team;
   out.number = self.number;
   out.field_size = view.field_size;
-  out.self.position = {random.normal(truth.position.x(), model.self_position_noise),
-                       random.normal(truth.position.y(), model.self_position_noise)};
+  const Random::NormalPair position_noise = random.normal_pair();
+  out.self.position = {truth.position.x() + model.self_position_noise * position_noise.first,
+                       truth.position.y() + model.self_position_noise * position_noise.second};
   out.self.heading = wrap_angle(random.normal(truth.heading, model.self_heading_noise));
   out.self_position_stddev = model.self_position_noise;
   out.self_heading_stddev = model.self_heading_noise;

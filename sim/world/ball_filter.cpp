@@ -55,14 +55,17 @@ double BallFilter::distance_squared(const Eigen::Vector2d& z, const Eigen::Matri
 void BallFilter::update(const Eigen::Vector2d& z, const Eigen::Matrix2d& r) {
   const Eigen::Matrix2d s_inverse = inverse_spd(position_covariance() + r);
   // K = P Hᵀ S⁻¹; with H picking the position, P Hᵀ is P's first two columns.
-  const Eigen::Matrix<double, 4, 2> gain = covariance_.leftCols<2>() * s_inverse;
+  const Eigen::Matrix<double, 4, 2> columns = covariance_.leftCols<2>();
+  const Eigen::Matrix<double, 4, 2> gain = columns * s_inverse;
   state_ += gain * (z - position());
-  // Joseph form: stays symmetric positive definite under rounding, unlike (I - KH) P.
-  // (I - KH) is the identity with -K in its first two columns.
-  Eigen::Matrix4d i_kh = Eigen::Matrix4d::Identity();
-  i_kh.leftCols<2>() -= gain;
-  covariance_ = i_kh * covariance_ * i_kh.transpose() + gain * r * gain.transpose();
-  covariance_ = (covariance_ + covariance_.transpose()) / 2;
+  // P' = (I - KH) P = P - K (P Hᵀ)ᵀ for the optimal gain: a 4 x 2 by 2 x 4 product where the
+  // Joseph form takes three 4 x 4 ones (every robot updates at every sighting and every
+  // teammate's report). Rounding cannot drive it indefinite here: every predict adds process
+  // noise and every measurement brings its own R, so P stays far from singular; the average
+  // with its transpose keeps it exactly symmetric.
+  covariance_.noalias() -= gain * columns.transpose();
+  // Evaluated first: written in place, the lower triangle would read the upper one's new values.
+  covariance_ = ((covariance_ + covariance_.transpose()) / 2).eval();
 }
 
 void BallFilter::reset(const Eigen::Vector2d& z, const Eigen::Matrix2d& r, double velocity_stddev) {

@@ -392,21 +392,23 @@ TEST(MatchFaultTest, APenaltyMakesTheTeamPlayRolesForOneRobotFewer) {
 TEST(MatchForbidTest, ClockworkOrange2002NeverGoesFromDefendToIntercept) {
   // Both Clockwork Orange teams in their own league. The 2001 team switches Defend -> Intercept
   // whenever the opponents lose the ball, so the same check on it shows that the situation
-  // arises in this match.
-  MatchConfig config =
-      short_config("clockwork_orange_2002.play", "clockwork_orange_2001.play", 10, "midsize");
-  const MatchLog log = read_log(play_to_log(std::move(config), 12.0));
+  // arises in these matches; a few seeds, so that it does whatever one match's noise.
   std::array<int, 2> defend_to_intercept = {0, 0};
-  std::array<int, 2> left_defend = {0, 0};
-  for (const LogEvent& e : events_of(log, "play_change")) {
-    const auto team = static_cast<std::size_t>(e.integer("team"));
-    if (e.text("from") != "Defend") continue;
-    ++left_defend[team];
-    if (e.text("to") == "Intercept") ++defend_to_intercept[team];
+  std::size_t forbid_held = 0;
+  for (std::uint64_t seed = 7; seed < 11; ++seed) {
+    MatchConfig config =
+        short_config("clockwork_orange_2002.play", "clockwork_orange_2001.play", 10, "midsize");
+    config.seed = seed;
+    const MatchLog log = read_log(play_to_log(std::move(config), 12.0));
+    for (const LogEvent& e : events_of(log, "play_change")) {
+      const auto team = static_cast<std::size_t>(e.integer("team"));
+      if (e.text("from") == "Defend" && e.text("to") == "Intercept") ++defend_to_intercept[team];
+    }
+    forbid_held += events_of(log, "forbid_held").size();
   }
   EXPECT_EQ(defend_to_intercept[0], 0) << "FORBID Defend -> Intercept was broken";
   EXPECT_GT(defend_to_intercept[1], 0) << "the 2001 team never left Defend for Intercept";
-  EXPECT_FALSE(events_of(log, "forbid_held").empty()) << "the FORBID never had to hold";
+  EXPECT_GT(forbid_held, 0u) << "the FORBID never had to hold";
 }
 
 // --- every playbook plays ----------------------------------------------------------------------

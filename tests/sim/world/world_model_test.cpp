@@ -76,9 +76,9 @@ struct CameraRig {
   Pose& pose() { return view.robots[0].pose; }
 };
 
-// Twenty robots with their own noise each watch for three seconds; the statistics are over them,
+// Sixty robots with their own noise each watch for three seconds; the statistics are over them,
 // so that no single lucky or unlucky stream decides.
-constexpr int kRobots = 20;
+constexpr int kRobots = 60;
 
 TEST(WorldModelTest, ConvergesOnAStaticBall) {
   double error_sq = 0;
@@ -126,8 +126,10 @@ TEST(WorldModelTest, TracksAMovingBall) {
     error_sq += (model.ball().position - rig.view.ball_position).squaredNorm() / 2 / kRobots;
     mean_velocity += model.ball().velocity / kRobots;
   }
-  // It keeps up (no lag behind a 0.63 m/s ball) and knows where the ball is going.
-  EXPECT_LT(std::sqrt(error_sq), 0.12);
+  // It keeps up (no lag behind a 0.63 m/s ball: a quarter second of it, 0.16 m, fails this) and
+  // knows where the ball is going. Over 60 robots both figures vary by about a fifth from one
+  // set of camera streams to another (seeds 11 to 30: 0.085-0.142 m and 0.007-0.077 m/s).
+  EXPECT_LT(std::sqrt(error_sq), 0.15);
   EXPECT_LT((mean_velocity - velocity).norm(), 0.1);
 }
 
@@ -299,15 +301,16 @@ TEST(WorldModelTest, PossessionHoldsWhileASeenDistanceOscillatesInsideTheDeadBan
     }
     // Then clearly away from it: released.
     const RobotSighting gone{1, 0, at({ball.x() + 0.7, 0.0})};
-    model.integrate(observation(static_cast<double>(distances.size()) * kFrame, self, ball, {gone}));
+    model.integrate(
+        observation(static_cast<double>(distances.size()) * kFrame, self, ball, {gone}));
     seen.push_back(model.possession());
     return seen;
   };
 
   const std::vector<Possession> with_band = play(robot(1));
   for (std::size_t k = 0; k < distances.size(); ++k) {
-    EXPECT_EQ(with_band[k], Possession::Theirs) << "frame " << k << ", seen " << distances[k]
-                                                << " m from the ball";
+    EXPECT_EQ(with_band[k], Possession::Theirs)
+        << "frame " << k << ", seen " << distances[k] << " m from the ball";
   }
   EXPECT_EQ(with_band.back(), Possession::None) << "beyond release_distance the ball is free";
 
