@@ -177,9 +177,13 @@ int main(int argc, char** argv) {
   // Timed: the match as `huddle run` plays it on two cores (the agents' thread), and on one.
   MatchRun best;
   MatchRun best_single;
+  // The replay between them: on a shared machine the speed drifts by tens of percent within a
+  // minute, and interleaving exposes the match and its baseline to the same drift.
+  double replayed = 0;
   for (int r = 0; r < static_cast<int>(repeat); ++r) {
     const MatchRun run = play(threaded);
     if (r == 0 || run.seconds < best.seconds) best = run;
+    replayed = std::max(replayed, sim::physics::replayed_box2d_steps_per_second(recording));
     const MatchRun single = play(config);
     if (r == 0 || single.seconds < best_single.seconds) best_single = single;
   }
@@ -195,9 +199,7 @@ int main(int argc, char** argv) {
   const auto steps = static_cast<int>(best.physics_steps);
   double raw = 0;
   double layered = 0;
-  double replayed = 0;
   for (int r = 0; r < static_cast<int>(repeat); ++r) {
-    replayed = std::max(replayed, sim::physics::replayed_box2d_steps_per_second(recording));
     raw =
         std::max(raw, sim::physics::raw_box2d_steps_per_second(profile, profile.team_size, steps));
     layered = std::max(

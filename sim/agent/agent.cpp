@@ -254,7 +254,8 @@ void Agent::Impl::build_behavior_view(double now) {
     mates_info.push_back(info);
   }
   const std::size_t reported = mates_info.size();
-  const double association = config.world.association_distance;
+  const double association_sq =
+      config.world.association_distance * config.world.association_distance;
   for (const world::RobotTrack& track : world.seen_teammates()) {
     if (now - track.last_seen > kSeenRecently) continue;
     if (track.number != 0 && (track.number == config.number || heard_recently(track.number, now))) {
@@ -263,7 +264,7 @@ void Agent::Impl::build_behavior_view(double now) {
     // A sighting of a teammate that reports is that teammate: its report says more.
     bool known = false;
     for (std::size_t i = 0; i < reported; ++i) {
-      if ((mates_info[i].position - track.position).norm() <= association) known = true;
+      if ((mates_info[i].position - track.position).squaredNorm() <= association_sq) known = true;
     }
     if (known) continue;
     behavior::TeammateInfo info;

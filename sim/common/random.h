@@ -50,19 +50,22 @@ class Random {
     const double radius = std::sqrt(-2.0 * std::log(u1));
     return mean + stddev * radius * std::cos(6.283185307179586 * u2);
   }
-  // Two independent standard normals from one Box–Muller draw (both of its values, for the
-  // price of one: the camera needs its noise in pairs). Same two uniforms as normal().
+  // Two independent standard normals by Marsaglia's polar method: both of a draw's values, and
+  // no trigonometry (the camera needs its noise in pairs, for every object it sees). A point
+  // uniform in the unit disc, with rejection: about 1.27 pairs of uniforms per call.
   struct NormalPair {
     double first;
     double second;
   };
   NormalPair normal_pair() {
-    double u1 = uniform();
-    const double u2 = uniform();
-    if (u1 < 1e-300) u1 = 1e-300;
-    const double radius = std::sqrt(-2.0 * std::log(u1));
-    const double angle = 6.283185307179586 * u2;
-    return {radius * std::cos(angle), radius * std::sin(angle)};
+    for (;;) {
+      const double u = 2.0 * uniform() - 1.0;
+      const double v = 2.0 * uniform() - 1.0;
+      const double s = u * u + v * v;
+      if (s >= 1.0 || s < 1e-300) continue;
+      const double factor = std::sqrt(-2.0 * std::log(s) / s);
+      return {u * factor, v * factor};
+    }
   }
 
  private:

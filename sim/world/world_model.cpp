@@ -86,10 +86,13 @@ void WorldModel::update_control() {
   // Only the positions move control: that the ball is unknown, or an opponent unseen for too
   // long, is checked when possession is read, because it changes with time alone.
   const Eigen::Vector2d ball = fused_.position();
+  // Squared distances: the same comparisons without a square root per robot and decision.
+  const double control_sq = config_.control_distance * config_.control_distance;
   const double release = std::max(config_.control_distance, config_.release_distance);
+  const double release_sq = release * release;
   auto holds = [&](bool held, const Eigen::Vector2d& at) {
-    const double distance = (at - ball).norm();
-    return distance <= config_.control_distance || (held && distance <= release);
+    const double distance_sq = (at - ball).squaredNorm();
+    return distance_sq <= control_sq || (held && distance_sq <= release_sq);
   };
   const bool known = ball_known();
   self_control_ = known && holds(self_control_, self_pose_.position);
@@ -120,14 +123,15 @@ void WorldModel::integrate_robots(const perception::Observation& observation) {
     std::array<bool, kMaxTracks>& matched = ours ? teammate_matched : opponent_matched;
     const Eigen::Vector2d& at = seen.sighting.position;
 
-    // The nearest track not yet claimed by this observation, within the association distance.
+    // The nearest track not yet claimed by this observation, within the association distance
+    // (compared squared: no square root per track and sighting).
     std::size_t best = tracks.size();
-    double best_distance = config_.association_distance;
+    double best_distance_sq = config_.association_distance * config_.association_distance;
     for (std::size_t i = 0; i < tracks.size(); ++i) {
-      const double distance = (tracks[i].position - at).norm();
-      if (!matched[i] && distance <= best_distance) {
+      const double distance_sq = (tracks[i].position - at).squaredNorm();
+      if (!matched[i] && distance_sq <= best_distance_sq) {
         best = i;
-        best_distance = distance;
+        best_distance_sq = distance_sq;
       }
     }
     if (best == tracks.size()) {

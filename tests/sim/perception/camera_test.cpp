@@ -98,6 +98,14 @@ TEST(CameraTest, NeverReportsARobotOutsideTheConeEvenWithNoise) {
   }
 }
 
+double correlation(const std::vector<double>& a, const std::vector<double>& b) {
+  const Spread sa = spread(a);
+  const Spread sb = spread(b);
+  double sum = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) sum += (a[i] - sa.mean) * (b[i] - sb.mean);
+  return sum / static_cast<double>(a.size()) / (sa.stddev * sb.stddev);
+}
+
 TEST(CameraTest, RangeAndBearingNoiseHaveTheConfiguredSpread) {
   CameraModel model = perfect_camera();
   model.range_noise = 0.05;  // at 2 m: 0.1 m
@@ -128,6 +136,11 @@ TEST(CameraTest, RangeAndBearingNoiseHaveTheConfiguredSpread) {
   EXPECT_NEAR(spread(self_y).stddev, 0.2, 0.2 * 0.03);
   EXPECT_NEAR(spread(headings).mean, 1.0, 0.002);
   EXPECT_NEAR(spread(headings).stddev, 0.07, 0.07 * 0.03);
+  // Range and bearing errors come from one draw, and so do x and y: they must still be
+  // independent (a correlation's sampling error over 20000 is about 0.007).
+  EXPECT_NEAR(correlation(ranges, bearings), 0.0, 0.03);
+  EXPECT_NEAR(correlation(self_x, self_y), 0.0, 0.03);
+  EXPECT_NEAR(correlation(self_x, headings), 0.0, 0.03);
 }
 
 TEST(CameraTest, ReportedCovarianceMatchesTheActualScatterOfSightings) {
