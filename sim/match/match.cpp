@@ -189,7 +189,8 @@ struct Match::Impl {
     events.reserve(64);
     if (log) {
       log->write_header(match_log_header(config, profile));
-      write_state();
+      capture_state();
+      flush_state();
     }
     if (config.agents_thread) {
       agents_thread = std::thread([this] {
@@ -442,8 +443,9 @@ struct Match::Impl {
     // 10. The referee's events; a state record when due.
     for (const referee::RefereeEvent& r : referee.poll_events()) referee_event(r);
     if (log) {
+      flush_state();
       for (std::size_t e = carried; e < event_count; ++e) log->write_event(events[e]);
-      if (tick_count % state_interval == 0) write_state();
+      if (tick_count % state_interval == 0) capture_state();
     }
   }
 
@@ -610,7 +612,17 @@ struct Match::Impl {
     }
   }
 
-  void write_state() {
+  // A state record is captured at its tick and formatted at the next log write (the next tick's,
+  // a coach's, the end's), so the log's order is unchanged. Legged state records fall on the
+  // last tick of a four-tick frame, the longest for this thread; formatted a tick later they
+  // land in a three-tick frame, while the agents' thread is still deciding.
+  void flush_state() {
+    if (!state_pending) return;
+    state_pending = false;
+    log->write_state(state);
+  }
+
+  void capture_state() {
     const double t = now();
     const referee::GameState& game = referee.state();
     world.snapshot(state_truth);
@@ -642,7 +654,7 @@ struct Match::Impl {
       out.fallback = s.fallback;
       out.leader = s.leader;
     }
-    log->write_state(state);
+    state_pending = true;
     last_state_time = t;
   }
 
@@ -651,7 +663,9 @@ struct Match::Impl {
     if (finished_log) return;
     finished_log = true;
     if (!log) return;
-    if (now() != last_state_time) write_state();
+    flush_state();
+    if (now() != last_state_time) capture_state();
+    flush_state();
     LogEnd end;
     end.time = now();
     end.score = referee.state().score;
@@ -684,7 +698,10 @@ struct Match::Impl {
     for (LogField& field : details) e.fields.push_back(std::move(field));
     add(e, "accepted", result.accepted);
     add(e, "reason", result.accepted ? LogValue{} : LogValue{result.reason});
-    if (log) log->write_event(e);
+    if (log) {
+      flush_state();
+      log->write_event(e);
+    }
     coach_events.push_back(std::move(e));
     return result;
   }
@@ -741,7 +758,8 @@ struct Match::Impl {
   };
   std::vector<AgentReport> reports;
   std::array<net::TeamNetworkStats, 2> network_stats;
-  physics::WorldSnapshot state_truth;  // write_state()'s
+  physics::WorldSnapshot state_truth;  // capture_state()'s
+  bool state_pending = false;          // `state` is captured and not yet written
   bool decided = false;                // a frame was decided and has not taken effect yet
   // The agents' thread (MatchConfig::agents_thread): frames_asked counts the frames handed to
   // it, frames_done those it finished. in_flight and frames_done_seen are the match thread's.
