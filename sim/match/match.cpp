@@ -436,11 +436,11 @@ struct Match::Impl {
       next_frame_tick = std::max(tick_count + 1, frame_tick(frame_count));
     }
 
-    // 9. The rules, and physics when the ball is in play.
+    // 5. The rules, and physics when the ball is in play.
     referee.step();
     ++tick_count;
 
-    // 10. The referee's events; a state record when due.
+    // 6. The referee's events; a state record when due.
     for (const referee::RefereeEvent& r : referee.poll_events()) referee_event(r);
     if (log) {
       flush_state();
@@ -584,17 +584,17 @@ struct Match::Impl {
       g.their_active = static_cast<int>(active_numbers[1 - tt].size());
     }
 
-    // 3. Every robot's own observation.
+    // 4b. Every robot's own observation.
     for (std::size_t i = 0; i < agents.size(); ++i) {
       const RobotId id = id_at(i);
       perception::observe(view, perception::RobotId{id.team, id.number}, camera, cameras[i],
                           observations[i]);
     }
 
-    // 4. The radios deliver what is due.
+    // 4c. The radios deliver what is due.
     for (auto& network : networks) network->deliver(t);
 
-    // 5. The agents, in (team, number) order.
+    // 4d. The agents, in (team, number) order.
     for (std::size_t i = 0; i < agents.size(); ++i) {
       const RobotId id = id_at(i);
       outputs[i] = agents[i].tick(
@@ -603,7 +603,7 @@ struct Match::Impl {
           info[static_cast<std::size_t>(id.team)]);
     }
 
-    // 6. Their messages go out.
+    // 4e. Their messages go out.
     for (std::size_t i = 0; i < agents.size(); ++i) {
       if (!outputs[i].message) continue;
       const RobotId id = id_at(i);
@@ -674,7 +674,7 @@ struct Match::Impl {
     end.finished = referee.finished();
     for (int team = 0; team < 2; ++team) {
       const net::TeamNetworkStats& s = networks[static_cast<std::size_t>(team)]->stats(team);
-      LogNetwork& n = end.network[static_cast<std::size_t>(team)];  // every message, to the end
+      LogNetwork& n = end.network[static_cast<std::size_t>(team)];
       n.sent = static_cast<std::int64_t>(s.sent);
       n.rate_capped = static_cast<std::int64_t>(s.rate_capped);
       n.delivered = static_cast<std::int64_t>(s.delivered);
