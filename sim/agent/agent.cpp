@@ -25,7 +25,7 @@ constexpr double kNearBall = 1.0;
 // (the world model keeps tracks for its robot_forget_after, for the possession rule).
 constexpr double kSeenRecently = 0.5;
 // Robots the camera tracks per colour (the world model's bound), for reserving storage.
-constexpr std::size_t kMaxTracks = 16;
+constexpr std::size_t kMaxTracks = 8;
 // Play broadcasts one tick's inbox may carry, for reserving storage: every teammate's messages
 // of a few ticks arriving together after a burst of latency. More only costs an allocation.
 constexpr std::size_t kBroadcastsPerTick = 64;
