@@ -21,8 +21,7 @@ double unix_seconds() {
 
 }  // namespace
 
-MatchRunner::MatchRunner(std::unique_ptr<sim::match::Match> match, Hub& hub,
-                         RunnerOptions options)
+MatchRunner::MatchRunner(std::unique_ptr<sim::match::Match> match, Hub& hub, RunnerOptions options)
     : match_(std::move(match)), hub_(hub), options_(std::move(options)) {
   if (!(options_.speed > 0)) throw std::invalid_argument("the speed must be > 0");
   if (!(options_.rate >= 1 && options_.rate <= 60)) {
@@ -90,9 +89,11 @@ void MatchRunner::publish_allowed(bool force) {
 }
 
 void MatchRunner::publish_events() {
-  for (const sim::match::LogEvent& e : match_->recent_events()) {
-    hub_.broadcast(share(protocol::event(e)), FrameKind::Message);
-  }
+  // One message for the tick, however many events it had: each broadcast is a write to every
+  // viewer, and a kickoff or a forced play changes every robot's role in the same tick.
+  const std::span<const sim::match::LogEvent> events = match_->recent_events();
+  if (events.empty()) return;
+  hub_.broadcast(share(protocol::events(events)), FrameKind::Message);
 }
 
 void MatchRunner::publish_state() {

@@ -48,13 +48,20 @@ json value_json(const sim::match::LogValue& value) {
 
 const char* json_type(const json& value) {
   switch (value.type()) {
-    case json::value_t::null: return "null";
-    case json::value_t::boolean: return "a boolean";
-    case json::value_t::string: return "a string";
-    case json::value_t::array: return "an array";
-    case json::value_t::object: return "an object";
-    case json::value_t::discarded: return "nothing";
-    default: return "a number";
+    case json::value_t::null:
+      return "null";
+    case json::value_t::boolean:
+      return "a boolean";
+    case json::value_t::string:
+      return "a string";
+    case json::value_t::array:
+      return "an array";
+    case json::value_t::object:
+      return "an object";
+    case json::value_t::discarded:
+      return "nothing";
+    default:
+      return "a number";
   }
 }
 
@@ -69,8 +76,8 @@ std::optional<std::string> string_field(const json& object, const char* key,
     return std::nullopt;
   }
   if (!it->is_string()) {
-    error = bad_field("the field `" + std::string(key) + "` must be a string, not " +
-                      json_type(*it));
+    error =
+        bad_field("the field `" + std::string(key) + "` must be a string, not " + json_type(*it));
     return std::nullopt;
   }
   return it->get<std::string>();
@@ -98,14 +105,14 @@ ParseResult parse_command(std::string_view text) {
     return result;
   }
   if (!message.is_object()) {
-    result.error = {"bad_json", std::string("the frame must be a JSON object, not ") +
-                                    json_type(message)};
+    result.error = {"bad_json",
+                    std::string("the frame must be a JSON object, not ") + json_type(message)};
     return result;
   }
   if (const auto id = message.find("id"); id != message.end()) {
     if (!id->is_number()) {
-      result.error = bad_field(std::string("the field `id` must be a number, not ") +
-                               json_type(*id));
+      result.error =
+          bad_field(std::string("the field `id` must be a number, not ") + json_type(*id));
       return result;
     }
     const double value = id->get<double>();
@@ -153,14 +160,15 @@ ParseResult parse_command(std::string_view text) {
     }
     if (!weights->is_object()) {
       error = bad_field(std::string("the field `weights` must be an object (play name -> "
-                                    "number), not ") + json_type(*weights));
+                                    "number), not ") +
+                        json_type(*weights));
       return result;
     }
     SetWeights body;
     for (const auto& [play, weight] : weights->items()) {
       if (!weight.is_number() || !std::isfinite(weight.get<double>())) {
-        error = bad_field("the weight of `" + play + "` in `weights` must be a finite number, not " +
-                          json_type(weight));
+        error = bad_field("the weight of `" + play +
+                          "` in `weights` must be a finite number, not " + json_type(weight));
         return result;
       }
       body.weights.emplace_back(play, weight.get<double>());
@@ -221,10 +229,10 @@ std::string match_info_json(const sim::match::Match& match, double state_rate) {
     t["roles"] = std::move(roles);
     t["regions"] = std::move(regions);
     t["weights"] = std::move(weights);
-    t["default_play"] = playbook.plays.empty()
-                            ? json(nullptr)
-                            : json(playbook.plays[static_cast<std::size_t>(
-                                  playbook.default_play)].name);
+    t["default_play"] =
+        playbook.plays.empty()
+            ? json(nullptr)
+            : json(playbook.plays[static_cast<std::size_t>(playbook.default_play)].name);
     teams.push_back(std::move(t));
   }
   info["teams"] = std::move(teams);
@@ -305,10 +313,9 @@ std::string state(std::int64_t seq, const sim::match::MatchSnapshot& s,
     robot["leader"] = r.status.leader == r.id.number;
     robot["believed"] = {{"x", metres(r.status.pose.position.x())},
                          {"y", metres(r.status.pose.position.y())}};
-    robot["believed_ball"] =
-        r.status.ball_known
-            ? json{{"x", metres(r.status.ball.x())}, {"y", metres(r.status.ball.y())}}
-            : json(nullptr);
+    robot["believed_ball"] = r.status.ball_known ? json{{"x", metres(r.status.ball.x())},
+                                                        {"y", metres(r.status.ball.y())}}
+                                                 : json(nullptr);
     robots.push_back(std::move(robot));
   }
   message["robots"] = std::move(robots);
@@ -349,15 +356,21 @@ std::string state(std::int64_t seq, const sim::match::MatchSnapshot& s,
   return message.dump();
 }
 
-std::string event(const sim::match::LogEvent& e) {
-  json message;
-  message["type"] = "event";
-  message["time"] = seconds(e.time);
-  message["kind"] = e.kind;
-  for (const sim::match::LogField& field : e.fields) {
-    if (field.key == "type" || field.key == "time" || field.key == "kind") continue;
-    message[field.key] = value_json(field.value);
+std::string events(std::span<const sim::match::LogEvent> events) {
+  json list = json::array();
+  for (const sim::match::LogEvent& e : events) {
+    json entry;
+    entry["time"] = seconds(e.time);
+    entry["kind"] = e.kind;
+    for (const sim::match::LogField& field : e.fields) {
+      if (field.key == "time" || field.key == "kind") continue;
+      entry[field.key] = value_json(field.value);
+    }
+    list.push_back(std::move(entry));
   }
+  json message;
+  message["type"] = "events";
+  message["events"] = std::move(list);
   return message.dump();
 }
 

@@ -1,4 +1,4 @@
-// The viewer protocol (docs/protocol.md, version 1): the only JSON of the server. Commands are
+// The viewer protocol (docs/protocol.md, version 2): the only JSON of the server. Commands are
 // parsed into typed structs with precise errors; every server message is serialised here, once,
 // and shared as an immutable string by every session that sends it.
 #pragma once
@@ -17,7 +17,9 @@
 
 namespace huddle::server::protocol {
 
-inline constexpr int kVersion = 1;
+// 2: a tick's events travel together in one `events` message (1 sent one `event` message
+// each, and a burst of them cost a thousand viewers a burst of writes: docs/protocol.md).
+inline constexpr int kVersion = 2;
 // The largest frame a client may send; larger ones close the connection with 1009.
 inline constexpr std::size_t kMaxMessageBytes = 65536;
 inline constexpr std::string_view kTooBigReason = "message too big (limit 65536 bytes)";
@@ -95,7 +97,8 @@ struct TeamExtra {
 // serialised: an added field, for measuring delivery delay.
 std::string state(std::int64_t seq, const sim::match::MatchSnapshot& snapshot,
                   const std::array<TeamExtra, 2>& extra, double sent_at);
-std::string event(const sim::match::LogEvent& event);
+// The events of one tick, in log order, as one message (never empty: the caller sends none).
+std::string events(std::span<const sim::match::LogEvent> events);
 std::string ack(std::optional<double> id, std::string_view command);
 std::string error(std::optional<double> id, const Error& error);
 // `diagnostics_json` is the document of `huddle check --format=json`; `message` (optional) says

@@ -93,8 +93,8 @@ conn.addEventListener('message', (e) => {
       live.stats.add(msg);
       if (mode === 'live') requestDraw();
       break;
-    case 'event':
-      addEvent(msg);
+    case 'events': // one tick's, in order
+      for (const e of msg.events) addEvent(e);
       break;
     default:
       break;

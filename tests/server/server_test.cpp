@@ -1,9 +1,9 @@
 // The server as a user meets it: a real server on an ephemeral loopback port, in-process, and
 // real WebSocket and HTTP clients (Beast). Each test checks behaviour a viewer or a coach would
 // notice; timing bounds are generous (a Debug build on a shared machine).
-#include "server/serve.h"
-
 #include <gtest/gtest.h>
+
+#include <algorithm>
 #include <boost/asio/connect.hpp>
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/beast/core.hpp>
@@ -21,6 +21,7 @@
 #include <string>
 #include <thread>
 
+#include "server/serve.h"
 #include "sim/match/match_log.h"
 
 namespace huddle::server {
@@ -201,8 +202,7 @@ HttpAnswer http_request(std::uint16_t port, http::verb method, const std::string
   http::read(stream, buffer, response);
   beast::error_code ignored;
   stream.socket().shutdown(net::ip::tcp::socket::shutdown_both, ignored);
-  return {response.result_int(), std::string(response[http::field::content_type]),
-          response.body()};
+  return {response.result_int(), std::string(response[http::field::content_type]), response.body()};
 }
 
 HttpAnswer http_get(std::uint16_t port, const std::string& target) {
@@ -257,8 +257,9 @@ std::pair<std::string, int> home_playbook_with_an_error() {
   const std::size_t at = source.find(line);
   EXPECT_NE(at, std::string::npos);
   if (at == std::string::npos) return {source, 0};
-  const int line_number = 1 + static_cast<int>(std::count(source.begin(), source.begin() +
-                                                          static_cast<std::ptrdiff_t>(at), '\n'));
+  const int line_number =
+      1 + static_cast<int>(
+              std::count(source.begin(), source.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
   source.replace(at, line.size(), "ROLES 4 Goalie Defender Midfielder Striker");
   return {source, line_number};
 }
@@ -291,7 +292,7 @@ TEST_F(ServerTest, HelloNamesTheRoleTheMatchAndWhatASpectatorMayDo) {
   Client viewer(port());
   const json hello = viewer.next();
   EXPECT_EQ(hello["type"], "hello");
-  EXPECT_EQ(hello["protocol"], 1);
+  EXPECT_EQ(hello["protocol"], 2);
   EXPECT_EQ(hello["role"], "spectator");
   EXPECT_TRUE(hello["team"].is_null());
   EXPECT_EQ(hello["allowed"], json::array({"auth"}));
@@ -400,8 +401,8 @@ TEST_F(ServerTest, StrategyCommandsAreRefusedDuringPlayAndAcceptedInATimeout) {
   }
   EXPECT_EQ(home.command({{"type", "timeout"}})["type"], "ack");
   const json allowed = home.next_of("allowed");
-  EXPECT_EQ(allowed["allowed"], json::array({"auth", "resume", "force_play", "set_weights",
-                                             "upload_playbook"}));
+  EXPECT_EQ(allowed["allowed"],
+            json::array({"auth", "resume", "force_play", "set_weights", "upload_playbook"}));
   const json weights = home.command({{"type", "set_weights"}, {"weights", {{"Pressure", 7}}}});
   EXPECT_EQ(weights["type"], "ack") << weights.dump();
   EXPECT_EQ(home.command({{"type", "set_weights"}, {"weights", {{"Nonsense", 1}}}})["code"],
@@ -420,6 +421,39 @@ TEST_F(ServerTest, StrategyCommandsAreRefusedDuringPlayAndAcceptedInATimeout) {
       EXPECT_EQ(robot["play"], "Pressure") << robot.dump();
     }
   }
+}
+
+// A tick's events come in one `events` message, not one message each (every message is a write
+// to every viewer): the first seconds, when every robot takes its first role and the team its
+// leader, have ticks with many.
+TEST_F(ServerTest, OneTicksEventsArriveInOneMessage) {
+  start([](ServeOptions& o) { o.speed = 4; });
+  Client viewer(port());
+  std::vector<json> messages;
+  viewer.next_where([&](const json& m) {
+    if (m["type"] == "events" || m["type"] == "event") messages.push_back(m);
+    return m["type"] == "state" && m["time"].get<double>() >= 3.0;
+  });
+  ASSERT_FALSE(messages.empty());
+  // Within a message, one tick: its agents' events at its start, the referee's at its end
+  // (docs/log.md), so no more than a step apart; in order, and after the previous message's.
+  double last_time = -1;
+  std::size_t largest = 0;
+  for (const json& m : messages) {
+    ASSERT_EQ(m["type"], "events") << m.dump();
+    ASSERT_FALSE(m["events"].empty()) << m.dump();
+    const double first = m["events"][0]["time"].get<double>();
+    EXPECT_GE(first, last_time) << m.dump();
+    for (const json& e : m["events"]) {
+      const double time = e["time"].get<double>();
+      EXPECT_GE(time, last_time) << m.dump();
+      EXPECT_LE(time, first + 0.01 + 1e-9) << "more than one tick's events: " << m.dump();
+      EXPECT_TRUE(e["kind"].is_string()) << e.dump();
+      last_time = time;
+    }
+    largest = std::max(largest, m["events"].size());
+  }
+  EXPECT_GE(largest, 4u) << "no tick had several events, so this proves nothing";
 }
 
 TEST_F(ServerTest, ABadUploadReturnsDiagnosticsAtTheLineAndTheRunningPlaybookStays) {
@@ -511,8 +545,8 @@ TEST_F(ServerTest, AtHalftimeACoachForcesAPlayAndSetsWeightsForTheSecondHalfOnly
   home.auth(kHomeToken);
   const json halftime = home.next_where(in_halftime, std::chrono::seconds(30));
   // Strategy changes, but no timeout and no resume: halftime ends by itself.
-  EXPECT_EQ(halftime["allowed"], json::array({"auth", "force_play", "set_weights",
-                                              "upload_playbook"}));
+  EXPECT_EQ(halftime["allowed"],
+            json::array({"auth", "force_play", "set_weights", "upload_playbook"}));
   const json resume = home.command({{"type", "resume"}, {"id", 1}});
   EXPECT_EQ(resume["code"], "not_allowed") << resume.dump();
   EXPECT_NE(resume["message"].get<std::string>().find("no timeout is running"), std::string::npos)
@@ -524,8 +558,7 @@ TEST_F(ServerTest, AtHalftimeACoachForcesAPlayAndSetsWeightsForTheSecondHalfOnly
   const json weighted = viewer.next_of("match")["match"];
   EXPECT_EQ(weighted["teams"][0]["weights"][play_index(weighted["teams"][0], "Pressure")], 7.0);
   EXPECT_EQ(weighted["teams"][1]["weights"], before["teams"][1]["weights"]);
-  EXPECT_EQ(home.command({{"type", "force_play"}, {"play", "Pressure"}, {"id", 2}})["type"],
-            "ack");
+  EXPECT_EQ(home.command({{"type", "force_play"}, {"play", "Pressure"}, {"id", 2}})["type"], "ack");
 
   // The other coach commands its own team only: home's plays are not its to force or weigh, and
   // its own change leaves home's as they are.
@@ -684,8 +717,7 @@ TEST_F(ServerTest, AnOversizedFrameClosesWith1009AndTheReason) {
   const beast::error_code ec = big.read_until_closed();
   EXPECT_EQ(ec, websocket::error::closed) << ec.message();
   EXPECT_EQ(big.reason().code, websocket::close_code::too_big);
-  EXPECT_EQ(std::string(big.reason().reason.c_str()),
-            "message too big (limit 65536 bytes)");
+  EXPECT_EQ(std::string(big.reason().reason.c_str()), "message too big (limit 65536 bytes)");
   const std::int64_t ticks = server_->ticks();
   EXPECT_GE(other.count_states(std::chrono::milliseconds(500)), 5);
   EXPECT_GT(server_->ticks(), ticks);
