@@ -24,8 +24,6 @@ constexpr double kNearBall = 1.0;
 // s: a teammate or opponent last seen longer ago than this is left out of the behaviour's view
 // (the world model keeps tracks for its robot_forget_after, for the possession rule).
 constexpr double kSeenRecently = 0.5;
-// Robots the camera tracks per colour (the world model's bound), for reserving storage.
-constexpr std::size_t kMaxTracks = 8;
 // Play broadcasts one tick's inbox may carry, for reserving storage: every teammate's messages
 // of a few ticks arriving together after a burst of latency. More only costs an allocation.
 constexpr std::size_t kBroadcastsPerTick = 64;
@@ -107,9 +105,9 @@ struct Agent::Impl {
     views.resize(mates);
     for (std::size_t i = 0; i < mates; ++i) views[i].number = static_cast<int>(i) + 1;
     broadcasts.reserve(kBroadcastsPerTick);
-    mates_info.reserve(mates + kMaxTracks);
-    opponents.reserve(kMaxTracks);
-    local.robots.reserve(2 * kMaxTracks);
+    mates_info.reserve(mates + world::kMaxTracks);
+    opponents.reserve(world::kMaxTracks);
+    local.robots.reserve(2 * world::kMaxTracks);
     status.playbook_epoch = epoch;
   }
 

@@ -468,7 +468,7 @@ struct Match::Impl {
 
   // Waits until the agents' thread is idle (it has finished the frame it was given): from then
   // on this thread may touch the agents and their radios. Rethrows what decide() threw there.
-  void await_decisions() const {
+  void await_decisions() {
     if (!in_flight) return;
     await_change(frames_done, frames_done_seen);
     frames_done_seen = frames_done.load(std::memory_order_acquire);
@@ -767,9 +767,9 @@ struct Match::Impl {
   std::atomic<std::uint32_t> frames_asked{0};
   std::atomic<std::uint32_t> frames_done{0};
   std::atomic<bool> stopping{false};
-  mutable std::exception_ptr agents_error;
-  mutable bool in_flight = false;
-  mutable std::uint32_t frames_done_seen = 0;
+  std::exception_ptr agents_error;
+  bool in_flight = false;
+  std::uint32_t frames_done_seen = 0;
   std::array<int, 2> leaders = {-1, -1};
   std::vector<int> pending_leader_crashes;
   std::vector<LogEvent> events;  // this tick's, the first event_count of them
@@ -811,8 +811,8 @@ std::span<const LogEvent> Match::recent_events() const {
 }
 
 MatchSnapshot Match::snapshot() const {
+  impl_->await_decisions();
   const Impl& m = *impl_;
-  m.await_decisions();
   MatchSnapshot s;
   s.time = m.now();
   s.ticks = m.tick_count;

@@ -11,10 +11,6 @@ namespace huddle::sim::world {
 namespace {
 
 constexpr double kNever = -std::numeric_limits<double>::infinity();
-// Robots tracked per colour: more than a team fields (a match plays at most six a side), so a
-// full list means stale duplicates, and the stalest one makes way. Each sighting is matched
-// against every track at every decision, so the bound is also what association costs.
-constexpr std::size_t kMaxTracks = 8;
 // m beyond the field lines an unseen ball may still be believed to be (it rolls a little past
 // a line before the referee calls it out).
 constexpr double kBallMargin = 0.3;

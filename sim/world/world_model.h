@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -22,6 +23,11 @@
 namespace huddle::sim::world {
 
 using perception::Pose;
+
+// Robots tracked per colour: more than a team fields (a match plays at most six a side), so a
+// full list means stale duplicates, and the stalest one makes way. Each sighting is matched
+// against every track at every decision, so the bound is also what association costs.
+inline constexpr std::size_t kMaxTracks = 8;
 
 // Who controls the ball, as one agent believes; the values match ir::PossessionValue.
 enum class Possession : std::uint8_t { None = 0, Ours = 1, Theirs = 2 };
