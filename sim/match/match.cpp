@@ -160,6 +160,7 @@ struct Match::Impl {
     const std::size_t robots = static_cast<std::size_t>(2 * n);
     agents.reserve(robots);
     observations.resize(robots);
+    observations_ahead.resize(robots);
     outputs.resize(robots);
     cameras.reserve(robots);
     view.field_size = Eigen::Vector2d(profile.field.length, profile.field.width);
@@ -185,6 +186,7 @@ struct Match::Impl {
         std::isfinite(frame_step) && frame_step > 0 && frame_step < 1 ? 1.0 / frame_step : 1.0;
     state.robots.resize(robots);
     reports.resize(robots);
+    decided_reports.resize(robots);
     refresh_reports();
     events.reserve(64);
     if (log) {
@@ -414,7 +416,10 @@ struct Match::Impl {
     const double t = now();
     const bool frame = tick_count == next_frame_tick;
     // 1. At a frame, what the agents decided at the previous one takes effect.
-    if (frame) apply_decisions(t);
+    if (frame) {
+      observe_ahead(t);
+      apply_decisions(t);
+    }
 
     // 2. Leader crashes asked for by the fault script.
     resolve_leader_crashes(t);
@@ -453,7 +458,13 @@ struct Match::Impl {
 
   // Step 4: the true state at `t` for the cameras, then decide() here or on the agents' thread.
   void start_decisions(double t) {
-    world.snapshot(truth);
+    if (observed_ahead_count > 0) {
+      std::swap(observations, observations_ahead);
+    } else {
+      world.snapshot(truth);
+      build_view(t, referee.state());
+    }
+    observed_ahead = std::exchange(observed_ahead_count, 0);
     decide_game = referee.state();
     decide_time = t;
     decided = true;
@@ -464,6 +475,46 @@ struct Match::Impl {
     in_flight = true;
     frames_asked.fetch_add(1, std::memory_order_release);
     frames_asked.notify_one();
+  }
+
+  // Step 4b ahead of time, while this thread would only wait: when the agents' thread is still
+  // on the last frame but past its cameras, the robots' observations of this frame are taken
+  // here, in robot order, until that thread is done; decide() takes the rest. Each robot's
+  // observation depends only on the true state and its own camera stream, so who takes it does
+  // not change it. Not with a leader crash pending: that changes the true state before step 4.
+  void observe_ahead(double t) {
+    if (!in_flight || !pending_leader_crashes.empty()) return;
+    if (frames_observed.load(std::memory_order_acquire) !=
+        frames_asked.load(std::memory_order_relaxed)) {
+      return;
+    }
+    if (frames_done.load(std::memory_order_acquire) != frames_done_seen) return;
+    world.snapshot(truth);
+    build_view(t, referee.state());
+    for (std::size_t i = 0; i < agents.size(); ++i) {
+      if (frames_done.load(std::memory_order_acquire) != frames_done_seen) break;
+      observe(i, observations_ahead[i]);
+      observed_ahead_count = i + 1;
+    }
+  }
+
+  // The cameras' view of the true state: the physics snapshot `truth` and who is on the field.
+  void build_view(double t, const referee::GameState& game) {
+    view.time = t;
+    view.ball_position = truth.ball.position;
+    view.ball_velocity = truth.ball.velocity;
+    for (std::size_t i = 0; i < truth.robots.size(); ++i) {
+      const physics::RobotState& r = truth.robots[i];
+      perception::TrueRobot& v = view.robots[i];
+      v.id = perception::RobotId{r.id.team, r.id.number};
+      v.active = game.robots[i].active;
+      v.pose = perception::Pose{r.pose.position, r.pose.heading};
+    }
+  }
+
+  void observe(std::size_t i, perception::Observation& out) {
+    const RobotId id = id_at(i);
+    perception::observe(view, perception::RobotId{id.team, id.number}, camera, cameras[i], out);
   }
 
   // Waits until the agents' thread is idle (it has finished the frame it was given): from then
@@ -487,7 +538,8 @@ struct Match::Impl {
         coordination_event(id_at(i), c, t);
       }
     }
-    refresh_reports();
+    std::swap(reports, decided_reports);
+    std::swap(network_stats, decided_network_stats);
     for (int team = 0; team < 2; ++team) {
       const int leader = believed_leader(team);
       int& last = leaders[static_cast<std::size_t>(team)];
@@ -501,17 +553,29 @@ struct Match::Impl {
     }
   }
 
-  // Copies what the log and the viewers read of each agent and radio, while the agents' thread
-  // is idle: between frames this thread reads the copies, never the agents.
-  void refresh_reports() {
+  // What the log and the viewers read of each agent and radio, copied by whoever just touched
+  // them (decide() at its end, a coach's call): between frames this thread reads the copies,
+  // never the agents, which the agents' thread is changing. The copies of a frame wait in
+  // decided_* until it takes effect. The agents' thread writes them, so that between frames no
+  // line of an agent or a radio is read from the other core: on a virtual machine a cache line
+  // crossing cores costs some 200 ns, and a frame's share of the agents is a few microseconds.
+  void report_decisions() {
     for (std::size_t i = 0; i < agents.size(); ++i) {
-      reports[i].status = agents[i].status();
-      reports[i].playbook = &agents[i].playbook();
+      decided_reports[i].status = agents[i].status();
+      decided_reports[i].playbook = &agents[i].playbook();
     }
     for (int team = 0; team < 2; ++team) {
       const auto tt = static_cast<std::size_t>(team);
-      network_stats[tt] = networks[tt]->stats(team);
+      decided_network_stats[tt] = networks[tt]->stats(team);
     }
+  }
+
+  // After a coach's change, while the agents' thread is idle: the reports show the agents as
+  // they are now, and so will the frame waiting to take effect.
+  void refresh_reports() {
+    report_decisions();
+    reports = decided_reports;
+    network_stats = decided_network_stats;
   }
 
   // The agents' thread: one decide() per frame asked for, until the match ends.
@@ -551,16 +615,6 @@ struct Match::Impl {
   void decide() {
     const double t = decide_time;
     const referee::GameState& game = decide_game;
-    view.time = t;
-    view.ball_position = truth.ball.position;
-    view.ball_velocity = truth.ball.velocity;
-    for (std::size_t i = 0; i < truth.robots.size(); ++i) {
-      const physics::RobotState& r = truth.robots[i];
-      perception::TrueRobot& v = view.robots[i];
-      v.id = perception::RobotId{r.id.team, r.id.number};
-      v.active = game.robots[i].active;
-      v.pose = perception::Pose{r.pose.position, r.pose.heading};
-    }
 
     // The game controller's information, per team.
     for (int team = 0; team < 2; ++team) {
@@ -584,11 +638,11 @@ struct Match::Impl {
       g.their_active = static_cast<int>(active_numbers[1 - tt].size());
     }
 
-    // 4b. Every robot's own observation.
-    for (std::size_t i = 0; i < agents.size(); ++i) {
-      const RobotId id = id_at(i);
-      perception::observe(view, perception::RobotId{id.team, id.number}, camera, cameras[i],
-                          observations[i]);
+    // 4b. Every robot's own observation (those not taken ahead, observe_ahead()).
+    for (std::size_t i = observed_ahead; i < agents.size(); ++i) observe(i, observations[i]);
+    if (agents_thread.joinable()) {
+      frames_observed.store(frames_asked.load(std::memory_order_relaxed),
+                            std::memory_order_release);
     }
 
     // 4c. The radios deliver what is due.
@@ -610,6 +664,7 @@ struct Match::Impl {
       networks[static_cast<std::size_t>(id.team)]->send(net::RobotId{id.team, id.number},
                                                         *outputs[i].message, t);
     }
+    report_decisions();
   }
 
   // A state record is captured at its tick and formatted at the next log write (the next tick's,
@@ -745,9 +800,15 @@ struct Match::Impl {
   std::vector<agent::Agent> agents;  // (team, number) order
   std::vector<Random> cameras;       // each robot's perception stream
   std::vector<perception::Observation> observations;
+  // This frame's first observations, taken by observe_ahead() while the agents' thread finished
+  // the last frame: observed_ahead_count of them, this thread's until start_decisions() makes
+  // them the frame's (observed_ahead, read by decide()).
+  std::vector<perception::Observation> observations_ahead;
+  std::size_t observed_ahead_count = 0;
+  std::size_t observed_ahead = 0;
   std::vector<agent::AgentOutput> outputs;
   std::array<std::vector<int>, 2> active_numbers;
-  physics::WorldSnapshot truth;    // the frame's, for the cameras (agents' thread)
+  physics::WorldSnapshot truth;    // the frame's, from which build_view() makes `view`
   referee::GameState decide_game;  // the frame's, for the game-controller information
   double decide_time = 0;
   perception::TrueWorldView view;
@@ -758,6 +819,8 @@ struct Match::Impl {
   };
   std::vector<AgentReport> reports;
   std::array<net::TeamNetworkStats, 2> network_stats;
+  std::vector<AgentReport> decided_reports;  // the last frame's, until it takes effect
+  std::array<net::TeamNetworkStats, 2> decided_network_stats;
   physics::WorldSnapshot state_truth;  // capture_state()'s
   bool state_pending = false;          // `state` is captured and not yet written
   bool decided = false;                // a frame was decided and has not taken effect yet
@@ -766,6 +829,7 @@ struct Match::Impl {
   std::thread agents_thread;
   std::atomic<std::uint32_t> frames_asked{0};
   std::atomic<std::uint32_t> frames_done{0};
+  std::atomic<std::uint32_t> frames_observed{0};  // the last frame whose 4b the agents' thread did
   std::atomic<bool> stopping{false};
   std::exception_ptr agents_error;
   bool in_flight = false;

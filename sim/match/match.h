@@ -15,8 +15,7 @@
 // At frame ticks:
 //   1. the decisions of the previous frame take effect: the agents' coordination events (in
 //      agent order) and the team leaders' changes are collected, stamped `now`, and the agents'
-//      reports (status, believed leader, radio figures) that the log and snapshot() read are
-//      brought up to date;
+//      reports of that frame (4f) become those that the log and snapshot() read;
 // Every tick:
 //   2. leader-crash requests of the fault script (raised by the referee in the previous tick)
 //      are resolved: the lowest-numbered robot on the field whose agent believes it leads (its
@@ -34,10 +33,14 @@
 //      e. the messages the agents emitted are sent on their team's network (scripted outages
 //         are part of each network's configuration), after every agent has ticked, so no agent
 //         hears a teammate's message of the same frame;
-//      With MatchConfig::agents_thread, 4b-4e run on a second thread while this one goes on
+//      f. the agents' reports (status, believed leader, radio figures) are copied;
+//      With MatchConfig::agents_thread, 4b-4f run on a second thread while this one goes on
 //      with the frame's physics, and step 1 of the next frame waits for them. They touch only
 //      the agents, their cameras and the radios, and nothing else reads those meanwhile (every
-//      call below that does waits first), so the match is the same bit for bit.
+//      call below that does waits first), so the match is the same bit for bit. When this
+//      thread reaches the next frame first, it takes the robots' observations of that frame
+//      (4b, in robot order) while it waits, and the other thread the rest: each depends only on
+//      the true state and the robot's own camera stream, so who takes it changes nothing.
 // Every tick:
 //   5. referee.step(): the rules, and a physics step when the ball is in play;
 //   6. the referee's events are collected, stamped when they happened; the tick's events go to
