@@ -7,11 +7,16 @@
 // Target: 1000 viewers at 30 Hz with p99 under 10 ms, under 256 MB, the tick rate undisturbed.
 //
 //   cmake --preset release && cmake --build --preset release --target load_bench
-//   build/release/bench/load_bench [--reference] [--io-threads=K] [--viewer-threads=T]
-//                                  [--viewers-compete] [N…]
+//   build/release/bench/load_bench [--reference] [--floor] [--io-threads=K]
+//                                  [--viewer-threads=T] [--viewers-compete] [N…]
 //
 // --reference: after each count, the same viewers against bench/reference/ws_fanout.mjs, a Node
 // `ws` server broadcasting frames of the size huddle's were (`npm ci` in bench/reference first).
+// --floor: after each count, the same viewers against a bare sender (floor_fanout below): no
+// server at all, one send() of one prebuilt frame per viewer from one thread per core. Every
+// WebSocket server on loopback pays at least that; on a two-core virtual machine a send costs
+// some 7 us whatever the frame's size, so 1000 viewers are a sweep of several milliseconds
+// before any server's own work.
 //
 // The viewers run in a child process (forked before the server starts any thread), T threads
 // (default 2) each with epoll and a minimal WebSocket client, so that the process's memory is the
@@ -48,6 +53,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <mutex>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -474,6 +480,7 @@ struct Setup {
   int viewer_threads = 2;  // the viewers' process's
   double window_seconds = 5;
   bool reference = false;        // also measure bench/reference/ws_fanout.mjs
+  bool floor = false;            // also measure the bare sender (floor_fanout)
   bool viewers_compete = false;  // the viewers as ordinary threads, not SCHED_IDLE
 };
 
@@ -584,6 +591,91 @@ void run_reference(int viewers, double frame_bytes, const Setup& setup) {
   std::fclose(said);
 }
 
+// The floor (--floor), in a child process: accepts the viewers on `listener`, answers each
+// upgrade with a fixed 101 (the viewers send one fixed key, RFC 6455's example, whose accept value
+// is the RFC's too), and every 1/30 s builds one text frame of about `frame_bytes`, shaped like
+// huddle's where the viewers look, and send()s it to every viewer, its sockets split over one
+// thread per core as huddle's lanes split its sessions. Nothing else: the kernel's share of any
+// fan-out.
+[[noreturn]] void floor_fanout(int listener, double frame_bytes) {
+  static constexpr char kAccepted[] =
+      "HTTP/1.1 101 Switching Protocols\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
+      "Sec-WebSocket-Accept: s3pPLMBiTxaQ9kYGzzhZRbK+xOo=\r\n\r\n";
+  std::vector<int> viewers;
+  std::mutex lock;
+  std::thread acceptor([&] {
+    for (;;) {
+      const int fd = ::accept(listener, nullptr, nullptr);
+      if (fd < 0) continue;
+      char request[2048];
+      std::string seen;
+      while (seen.find("\r\n\r\n") == std::string::npos) {
+        const ssize_t n = ::read(fd, request, sizeof request);
+        if (n <= 0) break;
+        seen.append(request, static_cast<std::size_t>(n));
+      }
+      send_all(fd, kAccepted, sizeof kAccepted - 1);
+      const int one = 1;
+      setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
+      const std::lock_guard<std::mutex> hold(lock);
+      viewers.push_back(fd);
+    }
+  });
+  acceptor.detach();
+  const std::string padding(static_cast<std::size_t>(std::max(0.0, frame_bytes - 60)), 'x');
+  const unsigned threads = std::max(1U, std::thread::hardware_concurrency());
+  for (auto due = Clock::now();; due += std::chrono::microseconds(33333)) {
+    std::this_thread::sleep_until(due);
+    char sent_at[32];
+    std::snprintf(sent_at, sizeof sent_at, "%.6f", realtime_now());
+    const std::string payload =
+        std::string(R"({"type":"state","sent_at":)") + sent_at + R"(,"padding":")" + padding + "\"}";
+    std::string frame = {static_cast<char>(0x81), 126, static_cast<char>(payload.size() >> 8),
+                         static_cast<char>(payload.size() & 0xff)};
+    frame += payload;
+    std::vector<int> to;
+    {
+      const std::lock_guard<std::mutex> hold(lock);
+      to = viewers;
+    }
+    std::vector<std::thread> lanes;
+    for (unsigned t = 0; t < threads; ++t) {
+      lanes.emplace_back([&, t] {
+        for (std::size_t i = t; i < to.size(); i += threads) {
+          ::send(to[i], frame.data(), frame.size(), MSG_DONTWAIT | MSG_NOSIGNAL);
+        }
+      });
+    }
+    for (std::thread& lane : lanes) lane.join();
+  }
+}
+
+// The same viewers against the floor.
+void run_floor(int viewers, double frame_bytes, const Setup& setup) {
+  ViewerProcess clients;
+  const int listener = ::socket(AF_INET, SOCK_STREAM, 0);
+  if (listener < 0) die("socket");
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t length = sizeof address;
+  if (::bind(listener, reinterpret_cast<const sockaddr*>(&address), sizeof address) != 0 ||
+      ::listen(listener, 4096) != 0 ||
+      ::getsockname(listener, reinterpret_cast<sockaddr*>(&address), &length) != 0) {
+    die("listen");
+  }
+  const pid_t sender = fork();
+  if (sender < 0) die("fork");
+  if (sender == 0) floor_fanout(listener, frame_bytes);
+  ::close(listener);
+  const Figures f = measure(clients, ntohs(address.sin_port), viewers, sender, setup);
+  std::printf("%5d viewers, bare send(): %s (%s) | sender CPU %.0f%%\n", viewers,
+              f.viewers.c_str(), f.connected.c_str(), 100 * f.cpu);
+  std::fflush(stdout);
+  kill(sender, SIGKILL);
+  waitpid(sender, nullptr, 0);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -595,6 +687,8 @@ int main(int argc, char** argv) {
       setup.io_threads = std::atoi(argv[i] + 13);
     } else if (arg == "--reference") {
       setup.reference = true;
+    } else if (arg == "--floor") {
+      setup.floor = true;
     } else if (arg.starts_with("--viewer-threads=")) {
       setup.viewer_threads = std::max(1, std::atoi(argv[i] + 17));
     } else if (arg == "--viewers-compete") {
@@ -603,8 +697,8 @@ int main(int argc, char** argv) {
       counts.push_back(n);
     } else {
       std::fprintf(stderr,
-                   "usage: load_bench [--reference] [--io-threads=K] [--viewer-threads=T]\n"
-                   "                  [--viewers-compete] [N...]\n");
+                   "usage: load_bench [--reference] [--floor] [--io-threads=K]\n"
+                   "                  [--viewer-threads=T] [--viewers-compete] [N...]\n");
       return 2;
     }
   }
@@ -616,6 +710,7 @@ int main(int argc, char** argv) {
     for (int n : counts) {
       const double frame_bytes = run_huddle(n, setup);
       if (setup.reference) run_reference(n, frame_bytes, setup);
+      if (setup.floor) run_floor(n, frame_bytes, setup);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "load_bench: %s\n", e.what());

@@ -1,5 +1,7 @@
 #include "server/hub.h"
 
+#include <algorithm>
+
 namespace huddle::server {
 
 namespace {
@@ -7,63 +9,75 @@ std::size_t role_index(int team) { return team == 0 ? 1 : team == 1 ? 2 : 0; }
 }  // namespace
 
 void Hub::set_lanes(std::vector<LanePost> lanes) {
-  std::lock_guard lock(mutex_);
-  lanes_ = std::move(lanes);
+  lanes_.clear();
+  for (LanePost& post : lanes) {
+    lanes_.push_back(std::make_unique<Lane>());
+    lanes_.back()->post = std::move(post);
+  }
 }
 
 void Hub::join(const std::shared_ptr<Subscriber>& session, std::size_t lane) {
-  std::lock_guard lock(mutex_);
-  sessions_[session.get()] = Member{session, lane};
+  Lane& l = *lanes_.at(lane);
+  std::lock_guard lock(l.mutex);
+  l.sessions.emplace_back(session.get(), session);
+  l.size.store(l.sessions.size(), std::memory_order_relaxed);
 }
 
 void Hub::leave(const Subscriber* session) {
-  std::lock_guard lock(mutex_);
-  sessions_.erase(session);
+  for (const auto& lane : lanes_) {
+    std::lock_guard lock(lane->mutex);
+    auto& sessions = lane->sessions;
+    const auto it = std::find_if(sessions.begin(), sessions.end(),
+                                 [&](const auto& member) { return member.first == session; });
+    if (it == sessions.end()) continue;
+    sessions.erase(it);
+    lane->size.store(sessions.size(), std::memory_order_relaxed);
+    return;
+  }
 }
 
 std::size_t Hub::size() const {
-  std::lock_guard lock(mutex_);
-  return sessions_.size();
+  std::size_t total = 0;
+  for (const auto& lane : lanes_) {
+    std::lock_guard lock(lane->mutex);
+    total += lane->sessions.size();
+  }
+  return total;
 }
 
-std::vector<std::shared_ptr<Subscriber>> Hub::live() const {
-  std::vector<std::weak_ptr<Subscriber>> weak;
-  {
-    std::lock_guard lock(mutex_);
-    weak.reserve(sessions_.size());
-    for (const auto& [raw, member] : sessions_) weak.push_back(member.session);
+void Hub::live(const Lane& lane, Batch& out) {
+  std::lock_guard lock(lane.mutex);
+  for (const auto& member : lane.sessions) {
+    if (auto s = member.second.lock()) out.push_back(std::move(s));
   }
-  std::vector<std::shared_ptr<Subscriber>> strong;
-  strong.reserve(weak.size());
-  for (const auto& w : weak) {
-    if (auto s = w.lock()) strong.push_back(std::move(s));
-  }
-  return strong;
 }
 
-std::vector<Hub::Batch> Hub::live_by_lane() const {
-  std::vector<std::pair<std::weak_ptr<Subscriber>, std::size_t>> weak;
-  std::size_t lanes = 0;
-  {
-    std::lock_guard lock(mutex_);
-    lanes = lanes_.size();
-    weak.reserve(sessions_.size());
-    for (const auto& [raw, member] : sessions_) weak.emplace_back(member.session, member.lane);
-  }
-  std::vector<Batch> batches(lanes);
-  for (const auto& [w, lane] : weak) {
-    if (auto s = w.lock(); s && lane < lanes) batches[lane].push_back(std::move(s));
-  }
-  return batches;
+Hub::Batch Hub::live() const {
+  Batch all;
+  for (const auto& lane : lanes_) live(*lane, all);
+  return all;
 }
 
+// On the lane's thread. The sessions are taken under the lock and given the frame outside it: a
+// session may leave (take the lock) when its last reference goes, at the end here included.
+void Hub::deliver_all(Lane& lane, const Frame& frame, FrameKind kind) {
+  Batch batch = std::move(lane.scratch);  // a session's deliver() never broadcasts, but moved
+  live(lane, batch);                      // out, the scratch would survive one that did
+  for (const auto& session : batch) session->deliver(frame, kind);
+  batch.clear();
+  lane.scratch = std::move(batch);
+}
+
+// Every lane but the first gets a copy of the frame: each session holds a reference to the frame
+// it sends, and a thousand of them counted up and down on one count shared by two cores would
+// move its cache line to and fro with every one.
 void Hub::broadcast(const Frame& frame, FrameKind kind) {
-  std::vector<Batch> batches = live_by_lane();
-  for (std::size_t lane = 0; lane < batches.size(); ++lane) {
-    if (batches[lane].empty()) continue;
-    lanes_[lane]([batch = std::move(batches[lane]), frame, kind] {
-      for (const auto& session : batch) session->deliver(frame, kind);
-    });
+  bool first = true;
+  for (const auto& lane : lanes_) {
+    if (lane->size.load(std::memory_order_relaxed) == 0) continue;
+    Frame own = first ? frame : std::make_shared<const std::string>(*frame);
+    first = false;
+    lane->post([&l = *lane, own = std::move(own), kind] { deliver_all(l, own, kind); });
   }
 }
 

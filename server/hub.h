@@ -6,10 +6,13 @@
 // Sessions live on lanes: one I/O thread each (serve.cpp), whose handlers never run
 // concurrently. A broadcast hands each lane one task that gives the frame to every session of
 // that lane in turn, rather than one task per session: with a thousand viewers the fan-out is
-// then a loop of writes on each I/O thread instead of a thousand cross-thread wake-ups.
+// then a loop of writes on each I/O thread instead of a thousand cross-thread wake-ups. Each lane
+// keeps its own sessions, and its task walks them there: the thread that broadcasts (the
+// match's) only posts the frame, and never touches a session, whose reference counts then stay
+// in the cache of the core that runs it.
 //
-// Thread-safe. A broadcast copies the sessions' weak pointers under the lock and sends outside
-// it, so a session that sends or leaves while a broadcast runs never deadlocks. Beast-free:
+// Thread-safe. A lane's task takes its sessions under that lane's lock and sends outside it, so a
+// session that sends or leaves while a broadcast runs never deadlocks. Beast-free:
 // sessions are seen through the Subscriber interface, lanes through the function that runs a
 // task on them.
 #pragma once
@@ -22,7 +25,6 @@
 #include <memory>
 #include <mutex>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 namespace huddle::server {
@@ -56,7 +58,8 @@ class Hub {
  public:
   // One poster per lane, set once before the I/O threads start.
   void set_lanes(std::vector<LanePost> lanes);
-  // `lane` is the index of the session's lane in set_lanes' vector.
+  // `lane` is the index of the session's lane in set_lanes' vector; throws std::out_of_range for
+  // another.
   void join(const std::shared_ptr<Subscriber>& session, std::size_t lane);
   void leave(const Subscriber* session);
   std::size_t size() const;
@@ -84,17 +87,23 @@ class Hub {
   Frame latest_state() const;
 
  private:
-  struct Member {
-    std::weak_ptr<Subscriber> session;
-    std::size_t lane = 0;
-  };
   using Batch = std::vector<std::shared_ptr<Subscriber>>;
-  std::vector<std::shared_ptr<Subscriber>> live() const;
-  std::vector<Batch> live_by_lane() const;
+  // One lane and its sessions, in the order they joined.
+  struct Lane {
+    LanePost post;
+    mutable std::mutex mutex;  // guards sessions
+    std::vector<std::pair<const Subscriber*, std::weak_ptr<Subscriber>>> sessions;
+    std::atomic<std::size_t> size{0};  // sessions.size(), for a broadcast to skip an empty lane
+    Batch scratch;  // the broadcast task's, on the lane's thread: its capacity is kept
+  };
+  // The sessions of `lane` still alive, appended to `out`.
+  static void live(const Lane& lane, Batch& out);
+  Batch live() const;
+  static void deliver_all(Lane& lane, const Frame& frame, FrameKind kind);
 
-  mutable std::mutex mutex_;
-  std::vector<LanePost> lanes_;
-  std::unordered_map<const Subscriber*, Member> sessions_;
+  std::vector<std::unique_ptr<Lane>> lanes_;  // set once, before any session joins
+
+  mutable std::mutex mutex_;  // guards what follows
   std::string match_info_ = "{}";
   std::array<std::pair<std::string, std::string>, 2> playbooks_;
   std::array<std::vector<std::string>, 3> allowed_;
