@@ -13,7 +13,8 @@
 // --reference: after each count, the same viewers against bench/reference/ws_fanout.mjs, a Node
 // `ws` server broadcasting frames of the size huddle's were (`npm ci` in bench/reference first).
 // --floor: after each count, the same viewers against a bare sender (floor_fanout below): no
-// server at all, one send() of one prebuilt frame per viewer from one thread per core. Every
+// server at all, one send() of one prebuilt frame per viewer from as many threads as huddle
+// serve has lanes by default (four per core; one per core does no better). Every
 // WebSocket server on loopback pays at least that; on a two-core virtual machine a send costs
 // some 7 us whatever the frame's size, so 1000 viewers are a sweep of several milliseconds
 // before any server's own work.
@@ -476,7 +477,7 @@ void raise_fd_limit() {
 }
 
 struct Setup {
-  int io_threads = 0;      // the server's: 0 for its default (one per core)
+  int io_threads = 0;      // the server's: 0 for its default (four per core)
   int viewer_threads = 2;  // the viewers' process's
   double window_seconds = 5;
   bool reference = false;        // also measure bench/reference/ws_fanout.mjs
@@ -594,9 +595,9 @@ void run_reference(int viewers, double frame_bytes, const Setup& setup) {
 // The floor (--floor), in a child process: accepts the viewers on `listener`, answers each
 // upgrade with a fixed 101 (the viewers send one fixed key, RFC 6455's example, whose accept value
 // is the RFC's too), and every 1/30 s builds one text frame of about `frame_bytes`, shaped like
-// huddle's where the viewers look, and send()s it to every viewer, its sockets split over one
-// thread per core as huddle's lanes split its sessions. Nothing else: the kernel's share of any
-// fan-out.
+// huddle's where the viewers look, and send()s it to every viewer, its sockets split over as
+// many threads as huddle's default lanes split its sessions. Nothing else: the kernel's share of
+// any fan-out.
 [[noreturn]] void floor_fanout(int listener, double frame_bytes) {
   static constexpr char kAccepted[] =
       "HTTP/1.1 101 Switching Protocols\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
@@ -623,13 +624,13 @@ void run_reference(int viewers, double frame_bytes, const Setup& setup) {
   });
   acceptor.detach();
   const std::string padding(static_cast<std::size_t>(std::max(0.0, frame_bytes - 60)), 'x');
-  const unsigned threads = std::max(1U, std::thread::hardware_concurrency());
+  const unsigned threads = 4 * std::max(1U, std::thread::hardware_concurrency());
   for (auto due = Clock::now();; due += std::chrono::microseconds(33333)) {
     std::this_thread::sleep_until(due);
     char sent_at[32];
     std::snprintf(sent_at, sizeof sent_at, "%.6f", realtime_now());
-    const std::string payload =
-        std::string(R"({"type":"state","sent_at":)") + sent_at + R"(,"padding":")" + padding + "\"}";
+    const std::string payload = std::string(R"({"type":"state","sent_at":)") + sent_at +
+                                R"(,"padding":")" + padding + "\"}";
     std::string frame = {static_cast<char>(0x81), 126, static_cast<char>(payload.size() >> 8),
                          static_cast<char>(payload.size() & 0xff)};
     frame += payload;
@@ -669,8 +670,8 @@ void run_floor(int viewers, double frame_bytes, const Setup& setup) {
   if (sender == 0) floor_fanout(listener, frame_bytes);
   ::close(listener);
   const Figures f = measure(clients, ntohs(address.sin_port), viewers, sender, setup);
-  std::printf("%5d viewers, bare send(): %s (%s) | sender CPU %.0f%%\n", viewers,
-              f.viewers.c_str(), f.connected.c_str(), 100 * f.cpu);
+  std::printf("%5d viewers, bare send(): %s (%s) | sender CPU %.0f%%\n", viewers, f.viewers.c_str(),
+              f.connected.c_str(), 100 * f.cpu);
   std::fflush(stdout);
   kill(sender, SIGKILL);
   waitpid(sender, nullptr, 0);

@@ -144,10 +144,14 @@ struct Server::Impl {
     boost::system::error_code address_ec;
     const auto address = net::ip::make_address(options.bind, address_ec);
     if (address_ec) throw ServeError(2, "`" + options.bind + "` is not an IP address");
+    // Four lanes a core. On loopback a send also runs the viewer's half of TCP, and a lane
+    // that the kernel holds up there, or that the match's tick preempts, holds back only its
+    // share of the sweep. Measured with bench/load_bench at 1000 viewers on two cores: p99
+    // 9-14 ms with one lane a core, 7.5-9 ms with four, against 7.2-7.5 ms for bare sends.
     const int threads =
         options.io_threads > 0
             ? options.io_threads
-            : std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 4);
+            : std::clamp(4 * static_cast<int>(std::thread::hardware_concurrency()), 1, 16);
     std::vector<LanePost> posts;
     std::vector<net::io_context*> contexts;
     for (int i = 0; i < threads; ++i) {

@@ -39,7 +39,7 @@ struct ServeOptions {
   std::string web_root;                    // empty: $HUDDLE_WEB_ROOT, else the source tree's web/
   std::string home_token;                  // empty: random
   std::string away_token;
-  int io_threads = 0;  // 0: one per core, at most 4
+  int io_threads = 0;  // 0: four per core, at most 16
 };
 
 // Why a server could not start: exit code 1 for a playbook with errors (the message is its

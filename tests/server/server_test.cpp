@@ -430,10 +430,21 @@ TEST_F(ServerTest, OneTicksEventsArriveInOneMessage) {
   start([](ServeOptions& o) { o.speed = 4; });
   Client viewer(port());
   std::vector<json> messages;
-  viewer.next_where([&](const json& m) {
-    if (m["type"] == "events" || m["type"] == "event") messages.push_back(m);
-    return m["type"] == "state" && m["time"].get<double>() >= 3.0;
-  });
+  // A few seconds of messages, and more until a tick with several events went by: the first
+  // such burst, at the kickoff, is over within a fifth of a second of match time, which a viewer
+  // connecting on a loaded machine may miss.
+  std::size_t burst = 0;
+  viewer.next_where(
+      [&](const json& m) {
+        if (m["type"] == "events" || m["type"] == "event") {
+          messages.push_back(m);
+          if (m["events"].is_array()) burst = std::max(burst, m["events"].size());
+        }
+        if (m["type"] != "state") return false;
+        const double time = m["time"].get<double>();
+        return (time >= 3.0 && burst >= 4) || time >= 30.0;
+      },
+      std::chrono::seconds(30));
   ASSERT_FALSE(messages.empty());
   // Within a message, one tick: its agents' events at its start, the referee's at its end
   // (docs/log.md), so no more than a step apart; in order, and after the previous message's.
