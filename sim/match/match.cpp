@@ -162,6 +162,7 @@ struct Match::Impl {
     observations.resize(robots);
     observations_ahead.resize(robots);
     outputs.resize(robots);
+    decided_commands.resize(robots);
     cameras.reserve(robots);
     view.field_size = Eigen::Vector2d(profile.field.length, profile.field.width);
     view.robots.resize(robots);
@@ -431,7 +432,7 @@ struct Match::Impl {
         const referee::GameState& current = referee.state();
         for (std::size_t i = 0; i < agents.size(); ++i) {
           if (!active(current, i)) continue;
-          world.set_command(id_at(i), outputs[i].command);
+          world.set_command(id_at(i), decided_commands[i]);
         }
         decided = false;
       }
@@ -533,7 +534,7 @@ struct Match::Impl {
   void apply_decisions(double t) {
     await_decisions();
     if (!decided) return;
-    for (std::size_t i = 0; i < agents.size(); ++i) {
+    for (std::size_t i = 0; decided_any_event && i < agents.size(); ++i) {
       for (const coord::CoordinationEvent& c : outputs[i].events) {
         coordination_event(id_at(i), c, t);
       }
@@ -663,6 +664,12 @@ struct Match::Impl {
       const RobotId id = id_at(i);
       networks[static_cast<std::size_t>(id.team)]->send(net::RobotId{id.team, id.number},
                                                         *outputs[i].message, t);
+    }
+    // 4f. What the match thread reads of them, packed, so that few cache lines cross cores.
+    decided_any_event = false;
+    for (std::size_t i = 0; i < agents.size(); ++i) {
+      decided_commands[i] = outputs[i].command;
+      decided_any_event = decided_any_event || !outputs[i].events.empty();
     }
     report_decisions();
   }
@@ -807,6 +814,8 @@ struct Match::Impl {
   std::size_t observed_ahead_count = 0;
   std::size_t observed_ahead = 0;
   std::vector<agent::AgentOutput> outputs;
+  std::vector<MotionCommand> decided_commands;  // outputs' commands, side by side (4f)
+  bool decided_any_event = false;               // has any of outputs a coordination event
   std::array<std::vector<int>, 2> active_numbers;
   physics::WorldSnapshot truth;    // the frame's, from which build_view() makes `view`
   referee::GameState decide_game;  // the frame's, for the game-controller information

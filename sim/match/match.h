@@ -33,7 +33,8 @@
 //      e. the messages the agents emitted are sent on their team's network (scripted outages
 //         are part of each network's configuration), after every agent has ticked, so no agent
 //         hears a teammate's message of the same frame;
-//      f. the agents' reports (status, believed leader, radio figures) are copied;
+//      f. the agents' motion commands, side by side, and their reports (status, believed leader,
+//         radio figures) are copied for step 1 and 3 of the next frame;
 //      With MatchConfig::agents_thread, 4b-4f run on a second thread while this one goes on
 //      with the frame's physics, and step 1 of the next frame waits for them. They touch only
 //      the agents, their cameras and the radios, and nothing else reads those meanwhile (every
