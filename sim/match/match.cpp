@@ -815,7 +815,6 @@ struct Match::Impl {
   std::size_t observed_ahead = 0;
   std::vector<agent::AgentOutput> outputs;
   std::vector<MotionCommand> decided_commands;  // outputs' commands, side by side (4f)
-  bool decided_any_event = false;               // has any of outputs a coordination event
   std::array<std::vector<int>, 2> active_numbers;
   physics::WorldSnapshot truth;    // the frame's, from which build_view() makes `view`
   referee::GameState decide_game;  // the frame's, for the game-controller information
@@ -835,13 +834,17 @@ struct Match::Impl {
   bool decided = false;                // a frame was decided and has not taken effect yet
   // The agents' thread (MatchConfig::agents_thread): frames_asked counts the frames handed to
   // it, frames_done those it finished. in_flight and frames_done_seen are the match thread's.
+  // What each thread writes for the other has a cache line of its own, apart from the fields
+  // that only this thread uses: a write to a line makes the other core fetch it again, and two
+  // threads writing one line would fetch it to and fro.
   std::thread agents_thread;
-  std::atomic<std::uint32_t> frames_asked{0};
-  std::atomic<std::uint32_t> frames_done{0};
-  std::atomic<std::uint32_t> frames_observed{0};  // the last frame whose 4b the agents' thread did
+  alignas(64) std::atomic<std::uint32_t> frames_asked{0};  // this thread's writes
   std::atomic<bool> stopping{false};
+  alignas(64) std::atomic<std::uint32_t> frames_done{0};  // the agents' thread's writes
+  std::atomic<std::uint32_t> frames_observed{0};  // the last frame whose 4b the agents' thread did
+  bool decided_any_event = false;                 // has any of outputs a coordination event (4f)
   std::exception_ptr agents_error;
-  bool in_flight = false;
+  alignas(64) bool in_flight = false;
   std::uint32_t frames_done_seen = 0;
   std::array<int, 2> leaders = {-1, -1};
   std::vector<int> pending_leader_crashes;
