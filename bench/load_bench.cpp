@@ -44,6 +44,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <barrier>
 #include <cerrno>
 #include <chrono>
 #include <csignal>
@@ -624,30 +625,39 @@ void run_reference(int viewers, double frame_bytes, const Setup& setup) {
   });
   acceptor.detach();
   const std::string padding(static_cast<std::size_t>(std::max(0.0, frame_bytes - 60)), 'x');
+  // The lanes live as long as the sender, as huddle's do, and each frame is a round of the
+  // barrier: the frame is ready when they pass it once, sent when they pass it again.
   const unsigned threads = 4 * std::max(1U, std::thread::hardware_concurrency());
+  std::barrier<> round(static_cast<std::ptrdiff_t>(threads) + 1);
+  std::string frame;
+  std::vector<int> to;
+  std::vector<std::thread> lanes;
+  for (unsigned t = 0; t < threads; ++t) {
+    lanes.emplace_back([&, t] {
+      for (;;) {
+        round.arrive_and_wait();
+        for (std::size_t i = t; i < to.size(); i += threads) {
+          ::send(to[i], frame.data(), frame.size(), MSG_DONTWAIT | MSG_NOSIGNAL);
+        }
+        round.arrive_and_wait();
+      }
+    });
+  }
   for (auto due = Clock::now();; due += std::chrono::microseconds(33333)) {
     std::this_thread::sleep_until(due);
     char sent_at[32];
     std::snprintf(sent_at, sizeof sent_at, "%.6f", realtime_now());
     const std::string payload = std::string(R"({"type":"state","sent_at":)") + sent_at +
                                 R"(,"padding":")" + padding + "\"}";
-    std::string frame = {static_cast<char>(0x81), 126, static_cast<char>(payload.size() >> 8),
-                         static_cast<char>(payload.size() & 0xff)};
+    frame = {static_cast<char>(0x81), 126, static_cast<char>(payload.size() >> 8),
+             static_cast<char>(payload.size() & 0xff)};
     frame += payload;
-    std::vector<int> to;
     {
       const std::lock_guard<std::mutex> hold(lock);
       to = viewers;
     }
-    std::vector<std::thread> lanes;
-    for (unsigned t = 0; t < threads; ++t) {
-      lanes.emplace_back([&, t] {
-        for (std::size_t i = t; i < to.size(); i += threads) {
-          ::send(to[i], frame.data(), frame.size(), MSG_DONTWAIT | MSG_NOSIGNAL);
-        }
-      });
-    }
-    for (std::thread& lane : lanes) lane.join();
+    round.arrive_and_wait();  // the lanes send
+    round.arrive_and_wait();  // and are done
   }
 }
 

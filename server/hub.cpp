@@ -38,10 +38,7 @@ void Hub::leave(const Subscriber* session) {
 
 std::size_t Hub::size() const {
   std::size_t total = 0;
-  for (const auto& lane : lanes_) {
-    std::lock_guard lock(lane->mutex);
-    total += lane->sessions.size();
-  }
+  for (const auto& lane : lanes_) total += lane->size.load(std::memory_order_relaxed);
   return total;
 }
 

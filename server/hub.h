@@ -93,7 +93,7 @@ class Hub {
     LanePost post;
     mutable std::mutex mutex;  // guards sessions
     std::vector<std::pair<const Subscriber*, std::weak_ptr<Subscriber>>> sessions;
-    std::atomic<std::size_t> size{0};  // sessions.size(), for a broadcast to skip an empty lane
+    std::atomic<std::size_t> size{0};  // sessions.size(), read without the lock
     Batch scratch;  // the broadcast task's, on the lane's thread: its capacity is kept
   };
   // The sessions of `lane` still alive, appended to `out`.

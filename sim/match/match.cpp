@@ -820,7 +820,7 @@ struct Match::Impl {
   referee::GameState decide_game;  // the frame's, for the game-controller information
   double decide_time = 0;
   perception::TrueWorldView view;
-  // What the log and the viewers read of the agents and radios (refresh_reports()).
+  // What the log and the viewers read of the agents and radios (report_decisions()).
   struct AgentReport {
     agent::AgentStatus status;
     const ir::Playbook* playbook = nullptr;  // the agent's; names status.play and status.role
