@@ -479,15 +479,21 @@ struct Match::Impl {
   }
 
   // Step 4b ahead of time, while this thread would only wait: when the agents' thread is still
-  // on the last frame but past its cameras, the robots' observations of this frame are taken
-  // here, in robot order, until that thread is done; decide() takes the rest. Each robot's
-  // observation depends only on the true state and its own camera stream, so who takes it does
-  // not change it. Not with a leader crash pending: that changes the true state before step 4.
+  // on the last frame, the robots' observations of this frame are taken here, in robot order,
+  // once that thread is past its cameras and until it is done; decide() takes the rest. Each
+  // robot's observation depends only on the true state and its own camera stream, so who takes
+  // it does not change it. Not with a leader crash pending: that changes the true state before
+  // step 4. In a stoppage, with no physics to step, this thread reaches the frame while the
+  // other is still at its cameras, and waits for them (a spin, kSpins at most) rather than give
+  // up: some 4500 frames of a match are such, and there the agents' thread is the slower.
   void observe_ahead(double t) {
     if (!in_flight || !pending_leader_crashes.empty()) return;
-    if (frames_observed.load(std::memory_order_acquire) !=
-        frames_asked.load(std::memory_order_relaxed)) {
-      return;
+    const std::uint32_t asked = frames_asked.load(std::memory_order_relaxed);
+    for (int spin = 0; frames_observed.load(std::memory_order_acquire) != asked; ++spin) {
+      if (spin == kSpins || frames_done.load(std::memory_order_acquire) != frames_done_seen) {
+        return;
+      }
+      spin_pause();
     }
     if (frames_done.load(std::memory_order_acquire) != frames_done_seen) return;
     world.snapshot(truth);
@@ -596,14 +602,21 @@ struct Match::Impl {
     }
   }
 
+  // How long a thread spins on the other's progress before it blocks or gives up: some 10 to
+  // 40 us of pause instructions, more than a frame's share of either thread.
+  static constexpr int kSpins = 4000;
+  static void spin_pause() {
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#endif
+  }
+
   // Waits until `counter` is no longer `seen`: a short spin first, as the other thread's share
   // of a frame takes microseconds and a futex wake-up costs as much, then a blocking wait.
   static void await_change(const std::atomic<std::uint32_t>& counter, std::uint32_t seen) {
-    for (int spin = 0; spin < 4000; ++spin) {
+    for (int spin = 0; spin < kSpins; ++spin) {
       if (counter.load(std::memory_order_acquire) != seen) return;
-#if defined(__x86_64__) || defined(__i386__)
-      __builtin_ia32_pause();
-#endif
+      spin_pause();
     }
     while (counter.load(std::memory_order_acquire) == seen) {
       counter.wait(seen, std::memory_order_acquire);

@@ -40,8 +40,9 @@
 //      the agents, their cameras and the radios, and nothing else reads those meanwhile (every
 //      call below that does waits first), so the match is the same bit for bit. When this
 //      thread reaches the next frame first, it takes the robots' observations of that frame
-//      (4b, in robot order) while it waits, and the other thread the rest: each depends only on
-//      the true state and the robot's own camera stream, so who takes it changes nothing.
+//      (4b, in robot order) while it waits, from when the other thread is past its cameras,
+//      and the other thread the rest: each depends only on the true state and the robot's own
+//      camera stream, so who takes it changes nothing.
 // Every tick:
 //   5. referee.step(): the rules, and a physics step when the ball is in play;
 //   6. the referee's events are collected, stamped when they happened; the tick's events go to

@@ -28,16 +28,14 @@ constexpr int kTimeDecimals = 6;
 // Appends JSON to a string. Commas are placed by the nesting level's `first` flag; a key
 // suppresses the comma of the value that follows it. It writes through a cursor into the
 // string, grown ahead (a state record is some 1.4 kB of small pieces, and push_back/append's
-// bookkeeping per piece cost as much as the formatting); finish() trims the string to what was
-// written and must be called before the string is read.
+// bookkeeping per piece cost as much as the formatting). The string's bytes past the cursor are
+// room, not text: finish() trims the string to what was written, and must be called before the
+// string is read; a line buffer that is overwritten line after line (overwrite()) is read
+// through written() instead and keeps its size, so that its room is not zeroed for every line.
 class JsonOut {
  public:
-  explicit JsonOut(std::string& out) : out_(out) {
-    const std::size_t used = out_.size();
-    out_.resize(std::max(out_.capacity(), used + kInitialRoom));
-    p_ = out_.data() + used;
-    end_ = out_.data() + out_.size();
-  }
+  explicit JsonOut(std::string& out) : JsonOut(out, out.size()) {}
+  static JsonOut overwrite(std::string& buffer) { return JsonOut(buffer, 0); }
   JsonOut(const JsonOut&) = delete;
   JsonOut& operator=(const JsonOut&) = delete;
 
@@ -45,6 +43,9 @@ class JsonOut {
     out_.resize(static_cast<std::size_t>(p_ - out_.data()));
     p_ = end_ = nullptr;
     return out_;
+  }
+  std::string_view written() const {
+    return std::string_view(out_.data(), static_cast<std::size_t>(p_ - out_.data()));
   }
 
   JsonOut& begin_object() { return open('{'); }
@@ -180,6 +181,13 @@ class JsonOut {
   }
 
  private:
+  // Writes from byte `from` of `out` on.
+  JsonOut(std::string& out, std::size_t from) : out_(out) {
+    if (out_.size() < from + kInitialRoom) out_.resize(from + kInitialRoom);
+    p_ = out_.data() + from;
+    end_ = out_.data() + out_.size();
+  }
+
   JsonOut& open(char bracket) {
     comma();
     put(bracket);
@@ -521,8 +529,7 @@ LogEnd read_end(const Json& j) {
 // --- writing ---------------------------------------------------------------------------------
 
 void LogWriter::write_header(const LogHeader& h) {
-  buffer_.clear();
-  JsonOut out(buffer_);
+  JsonOut out = JsonOut::overwrite(buffer_);
   out.begin_object();
   out.key("type").string("header");
   out.key("log_version").integer(h.log_version);
@@ -567,12 +574,11 @@ void LogWriter::write_header(const LogHeader& h) {
   out.end_array();
   out.key("configuration").raw(h.configuration_json.empty() ? "{}" : h.configuration_json);
   out.end_object();
-  sink_->write_line(out.finish());
+  sink_->write_line(out.written());
 }
 
 void LogWriter::write_state(const LogState& s) {
-  buffer_.clear();
-  JsonOut out(buffer_);
+  JsonOut out = JsonOut::overwrite(buffer_);
   out.begin_object();
   out.key("type").string("state");
   out.key("t").time(s.time);
@@ -605,12 +611,11 @@ void LogWriter::write_state(const LogState& s) {
   }
   out.end_array();
   out.end_object();
-  sink_->write_line(out.finish());
+  sink_->write_line(out.written());
 }
 
 void LogWriter::write_event(const LogEvent& e) {
-  buffer_.clear();
-  JsonOut out(buffer_);
+  JsonOut out = JsonOut::overwrite(buffer_);
   out.begin_object();
   out.key("type").string("event");
   out.key("t").time(e.time);
@@ -620,12 +625,11 @@ void LogWriter::write_event(const LogEvent& e) {
     write_value(out, field.value);
   }
   out.end_object();
-  sink_->write_line(out.finish());
+  sink_->write_line(out.written());
 }
 
 void LogWriter::write_end(const LogEnd& e) {
-  buffer_.clear();
-  JsonOut out(buffer_);
+  JsonOut out = JsonOut::overwrite(buffer_);
   out.begin_object();
   out.key("type").string("end");
   out.key("t").time(e.time);
@@ -649,7 +653,7 @@ void LogWriter::write_end(const LogEnd& e) {
   }
   out.end_array();
   out.end_object();
-  sink_->write_line(out.finish());
+  sink_->write_line(out.written());
 }
 
 std::string match_config_json(const MatchConfig& c) {
