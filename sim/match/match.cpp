@@ -602,8 +602,9 @@ struct Match::Impl {
     }
   }
 
-  // How long a thread spins on the other's progress before it blocks or gives up: some 10 to
-  // 40 us of pause instructions, more than a frame's share of either thread.
+  // How long a thread spins on the other's progress before it blocks or gives up: 4000 pause
+  // instructions, some 70 us on this project's machines (a pause's length differs between
+  // processors), several frames' share of either thread.
   static constexpr int kSpins = 4000;
   static void spin_pause() {
 #if defined(__x86_64__) || defined(__i386__)
