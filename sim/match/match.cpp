@@ -488,11 +488,10 @@ struct Match::Impl {
   // up: some 4500 frames of a match are such, and there the agents' thread is the slower.
   void observe_ahead(double t) {
     if (!in_flight || !pending_leader_crashes.empty()) return;
+    // A frame done is a frame past its cameras too (decide() marks 4b before it goes on).
     const std::uint32_t asked = frames_asked.load(std::memory_order_relaxed);
     for (int spin = 0; frames_observed.load(std::memory_order_acquire) != asked; ++spin) {
-      if (spin == kSpins || frames_done.load(std::memory_order_acquire) != frames_done_seen) {
-        return;
-      }
+      if (spin == kSpins) return;
       spin_pause();
     }
     if (frames_done.load(std::memory_order_acquire) != frames_done_seen) return;
