@@ -65,6 +65,13 @@ const char* json_type(const json& value) {
   }
 }
 
+// Every message leaves through here. Text from outside (a request path, a play name, a file
+// name) may hold bytes that are not UTF-8; nlohmann's dump() throws on those by default, so they
+// are replaced by U+FFFD instead: a message is always sent, never an exception.
+std::string serialise(const json& message) {
+  return message.dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
 Error bad_field(std::string message) { return {"bad_field", std::move(message)}; }
 
 // The string field `key` of `object`, or an error naming it.
@@ -236,7 +243,7 @@ std::string match_info_json(const sim::match::Match& match, double state_rate) {
     teams.push_back(std::move(t));
   }
   info["teams"] = std::move(teams);
-  return info.dump();
+  return serialise(info);
 }
 
 std::vector<std::string> allowed_commands(const Role& role,
@@ -263,14 +270,14 @@ std::string hello(const Role& role, double state_rate, std::string_view match_in
   message["state_rate"] = number_json(state_rate);
   message["match"] = json::parse(match_info);
   message["allowed"] = json(std::vector<std::string>(allowed.begin(), allowed.end()));
-  return message.dump();
+  return serialise(message);
 }
 
 std::string match_update(std::string_view match_info) {
   json message;
   message["type"] = "match";
   message["match"] = json::parse(match_info);
-  return message.dump();
+  return serialise(message);
 }
 
 std::string allowed(std::span<const std::string> allowed, std::string_view phase) {
@@ -278,7 +285,7 @@ std::string allowed(std::span<const std::string> allowed, std::string_view phase
   message["type"] = "allowed";
   message["allowed"] = json(std::vector<std::string>(allowed.begin(), allowed.end()));
   message["phase"] = phase;
-  return message.dump();
+  return serialise(message);
 }
 
 std::string state(std::int64_t seq, const sim::match::MatchSnapshot& s,
@@ -353,7 +360,7 @@ std::string state(std::int64_t seq, const sim::match::MatchSnapshot& s,
     teams.push_back(std::move(entry));
   }
   message["teams"] = std::move(teams);
-  return message.dump();
+  return serialise(message);
 }
 
 std::string events(std::span<const sim::match::LogEvent> events) {
@@ -371,7 +378,7 @@ std::string events(std::span<const sim::match::LogEvent> events) {
   json message;
   message["type"] = "events";
   message["events"] = std::move(list);
-  return message.dump();
+  return serialise(message);
 }
 
 std::string ack(std::optional<double> id, std::string_view command) {
@@ -379,7 +386,7 @@ std::string ack(std::optional<double> id, std::string_view command) {
   message["type"] = "ack";
   message["id"] = id ? number_json(*id) : json(nullptr);
   message["command"] = command;
-  return message.dump();
+  return serialise(message);
 }
 
 std::string error(std::optional<double> id, const Error& e) {
@@ -388,7 +395,7 @@ std::string error(std::optional<double> id, const Error& e) {
   message["id"] = id ? number_json(*id) : json(nullptr);
   message["code"] = e.code;
   message["message"] = e.message;
-  return message.dump();
+  return serialise(message);
 }
 
 std::string upload_result(std::optional<double> id, bool ok, std::string_view diagnostics_json,
@@ -399,13 +406,13 @@ std::string upload_result(std::optional<double> id, bool ok, std::string_view di
   message["ok"] = ok;
   message["diagnostics"] = json::parse(diagnostics_json, nullptr, false);
   if (!message_text.empty()) message["message"] = message_text;
-  return message.dump();
+  return serialise(message);
 }
 
 std::string http_error(std::string_view text) {
   json message;
   message["error"] = text;
-  return message.dump();
+  return serialise(message);
 }
 
 std::string playbook_json(int team, std::string_view source, std::string_view path) {
@@ -413,7 +420,7 @@ std::string playbook_json(int team, std::string_view source, std::string_view pa
   message["team"] = team;
   message["source"] = source;
   message["path"] = path;
-  return message.dump();
+  return serialise(message);
 }
 
 std::string logs_json(std::span<const LogFile> logs) {
@@ -421,7 +428,7 @@ std::string logs_json(std::span<const LogFile> logs) {
   for (const LogFile& log : logs) list.push_back({{"name", log.name}, {"bytes", log.bytes}});
   json message;
   message["logs"] = std::move(list);
-  return message.dump();
+  return serialise(message);
 }
 
 }  // namespace huddle::server::protocol
