@@ -1,9 +1,10 @@
 # huddle_server: `huddle serve`, the viewer's HTTP + WebSocket server around one match. The only
 # code that includes Boost.Beast, which is heavy to compile: it stays in listener.cpp,
-# http_session.cpp and websocket_session.cpp (serve.cpp uses plain Asio). The only JSON of the
-# server is protocol.cpp's.
-add_library(huddle_server STATIC coach.cpp http_session.cpp hub.cpp listener.cpp log_file.cpp
-                                 match_runner.cpp protocol.cpp serve.cpp websocket_session.cpp)
+# http_session.cpp, routes.cpp and websocket_session.cpp (serve.cpp uses plain Asio). The only
+# JSON of the server is protocol.cpp's.
+add_library(huddle_server STATIC coach.cpp connection_limits.cpp http_session.cpp hub.cpp
+                                 listener.cpp log_file.cpp match_runner.cpp protocol.cpp
+                                 routes.cpp serve.cpp websocket_session.cpp)
 target_link_libraries(huddle_server
   PUBLIC huddle_match huddle_compiler Boost::headers Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json huddle_warnings)

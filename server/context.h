@@ -3,8 +3,11 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "server/coach.h"
+#include "server/connection_limits.h"
 #include "server/hub.h"
 #include "server/match_runner.h"
 
@@ -14,8 +17,12 @@ struct Context {
   Hub& hub;
   MatchRunner& runner;
   const CoachTokens& tokens;
+  ConnectionLimits& limits;
   std::filesystem::path web_root;  // canonical
   std::filesystem::path log_dir;
+  // Origins (`scheme://host[:port]`, lower case) whose pages may open the WebSocket besides the
+  // server's own (--allow-origin).
+  std::vector<std::string> allowed_origins;
 };
 
 }  // namespace huddle::server

@@ -1,6 +1,11 @@
-// One HTTP connection: the viewer's static files from the web root, the JSON API of
-// docs/protocol.md, and the upgrade of `GET /ws` to a WebSocketSession. Requests are read one
-// at a time (keep-alive); bodies are refused beyond a few kilobytes, as every request is a GET.
+// One HTTP connection: reads requests one at a time (keep-alive), answers each through route()
+// (routes.h), and hands a WebSocket upgrade to a WebSocketSession on the same lane.
+//
+// Limits: headers up to 8 KiB (else 431), bodies up to 8 KiB (else 413; every request is a
+// GET), and 30 s of inactivity, read or write (a log download to a slow client goes on as long
+// as it moves). A request the parser refuses gets 400; an exception in a handler, 500; either
+// way the connection then closes and the server carries on. A connection over its address's
+// limit (ConnectionLimits) reads its first request only to answer 503 and close.
 #pragma once
 
 #include <boost/beast/core.hpp>
@@ -9,24 +14,28 @@
 #include <optional>
 
 #include "server/context.h"
+#include "server/routes.h"
 
 namespace huddle::server {
 
 class HttpSession : public std::enable_shared_from_this<HttpSession> {
  public:
-  // `socket`'s executor is the lane `lane` (hub.h), which an upgraded session stays on.
-  HttpSession(boost::asio::ip::tcp::socket&& socket, Context& context, std::size_t lane);
+  // `socket`'s executor is the lane `lane` (hub.h), which an upgraded session stays on. `slot`
+  // is the connection's place in ConnectionLimits; null: over the limit, refused with 503.
+  HttpSession(boost::asio::ip::tcp::socket&& socket, Context& context, std::size_t lane,
+              std::shared_ptr<void> slot);
   void run();
 
  private:
-  using Request = boost::beast::http::request<boost::beast::http::string_body>;
-
   void do_read();
   void on_read(boost::beast::error_code ec, std::size_t bytes);
-  void handle(Request&& request);
+  void answer(HttpRequest&& request);
   template <class Body>
   void send(boost::beast::http::response<Body>&& response);
-  void on_write(bool close, boost::beast::error_code ec, std::size_t bytes);
+  template <class Body>
+  void write_some(std::shared_ptr<boost::beast::http::serializer<false, Body>> serializer,
+                  bool close);
+  void on_write(bool close, boost::beast::error_code ec);
   void do_close();
   void fail(boost::beast::error_code ec, const char* what);
 
@@ -34,6 +43,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   boost::beast::flat_buffer buffer_;
   Context& context_;
   std::size_t lane_;
+  std::shared_ptr<void> slot_;
   std::optional<boost::beast::http::request_parser<boost::beast::http::string_body>> parser_;
   std::shared_ptr<void> response_;  // the response being written
 };

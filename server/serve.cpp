@@ -6,17 +6,21 @@
 #include <boost/asio/ip/address.hpp>
 #include <boost/asio/post.hpp>
 #include <boost/asio/signal_set.hpp>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <thread>
 #include <vector>
+
+#include <sys/resource.h>
 
 #include "compiler/compile.h"
 #include "server/coach.h"
@@ -74,7 +78,59 @@ fs::path new_log_path(const fs::path& dir, std::uint64_t seed) {
   return path;
 }
 
+// Lower case, without a trailing slash: the form routes.cpp compares an Origin header in.
+std::string normal_origin(std::string_view origin) {
+  std::string out(origin);
+  while (!out.empty() && out.back() == '/') out.pop_back();
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+// Runs one lane until it is stopped. An exception that escapes a handler is our bug: it is
+// logged, the objects of that handler (one connection's) are gone with it, and the lane goes on
+// serving every other connection.
+void run_lane(net::io_context& io) {
+  for (;;) {
+    try {
+      io.run();
+      return;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "huddle serve: internal error on an I/O thread: %s\n", e.what());
+    } catch (...) {
+      std::fprintf(stderr, "huddle serve: internal error on an I/O thread\n");
+    }
+  }
+}
+
+// The soft descriptor limit raised to the hard one: each viewer holds a socket, and the common
+// soft default of 1024 would stop the server short of a thousand viewers.
+void raise_descriptor_limit() {
+  rlimit limit{};
+  if (getrlimit(RLIMIT_NOFILE, &limit) != 0 || limit.rlim_cur >= limit.rlim_max) return;
+  limit.rlim_cur = limit.rlim_max;
+  if (setrlimit(RLIMIT_NOFILE, &limit) != 0) {
+    std::fprintf(stderr, "huddle serve: cannot raise the descriptor limit\n");
+  }
+}
+
 }  // namespace
+
+std::string token_problem(std::string_view token) {
+  if (token.empty()) return "a token cannot be empty";
+  bool hex = true;
+  for (const char c : token) {
+    if (c <= ' ' || c > '~') return "a token is printable ASCII without spaces";
+    hex = hex && std::isxdigit(static_cast<unsigned char>(c)) != 0;
+  }
+  // A hex digit carries 4 bits; any other printable character is counted as a base64url one, 6.
+  const std::size_t bits = token.size() * (hex ? 4 : 6);
+  if (bits < 128) {
+    return "a token must carry at least 128 bits: 32 hex digits or 22 letters and digits (this "
+           "one has " +
+           std::to_string(bits) + "; `openssl rand -hex 16` makes one)";
+  }
+  return "";
+}
 
 std::string resolve_web_root(const ServeOptions& options) {
   if (!options.web_root.empty()) return options.web_root;
@@ -85,12 +141,21 @@ std::string resolve_web_root(const ServeOptions& options) {
 }
 
 struct Server::Impl {
-  explicit Impl(const ServeOptions& options) : tokens(options.home_token, options.away_token) {
+  explicit Impl(const ServeOptions& options)
+      : tokens(options.home_token, options.away_token),
+        limits(options.max_per_address, options.max_viewers) {
     if (!(options.speed > 0) || !std::isfinite(options.speed)) {
       throw ServeError(2, "the speed must be a number > 0");
     }
     if (!(options.rate >= 1 && options.rate <= 60)) {
       throw ServeError(2, "the state rate must be 1..60 Hz");
+    }
+    for (const auto& [team, token] : {std::pair{"home", &options.home_token},
+                                       std::pair{"away", &options.away_token}}) {
+      if (token->empty()) continue;
+      if (std::string problem = token_problem(*token); !problem.empty()) {
+        throw ServeError(2, std::string("the ") + team + " coach token: " + problem);
+      }
     }
     if (options.home_token == options.away_token && !options.home_token.empty()) {
       throw ServeError(2, "the two teams' tokens must differ");
@@ -139,7 +204,10 @@ struct Server::Impl {
     runner_options.rate = options.rate;
     runner_options.flush = [this] { log->flush(); };
     runner = std::make_unique<MatchRunner>(std::move(match), hub, std::move(runner_options));
-    context = std::make_unique<Context>(Context{hub, *runner, tokens, web_root, log_dir});
+    std::vector<std::string> origins;
+    for (const std::string& origin : options.allowed_origins) origins.push_back(normal_origin(origin));
+    context = std::make_unique<Context>(
+        Context{hub, *runner, tokens, limits, web_root, log_dir, std::move(origins)});
 
     boost::system::error_code address_ec;
     const auto address = net::ip::make_address(options.bind, address_ec);
@@ -179,6 +247,7 @@ struct Server::Impl {
 
   Hub hub;
   CoachTokens tokens;
+  ConnectionLimits limits;
   fs::path web_root;
   fs::path log_dir;
   std::unique_ptr<LogFile> log;
@@ -201,7 +270,7 @@ void Server::start() {
   s.started = true;
   s.runner->start();
   s.listener->run();
-  for (auto& lane : s.lanes) s.pool.emplace_back([&io = lane->io] { io.run(); });
+  for (auto& lane : s.lanes) s.pool.emplace_back([&io = lane->io] { run_lane(io); });
 }
 
 void Server::stop() {
@@ -243,8 +312,9 @@ std::uint64_t Server::replaced_states() const { return impl_->hub.replaced_state
 
 int serve(const ServeOptions& options) {
   // Signals are caught before any thread starts, so every thread inherits the handling.
+  raise_descriptor_limit();
   net::io_context signals_io;
-  net::signal_set signals(signals_io, SIGINT, SIGTERM);
+  net::signal_set signals(signals_io, SIGINT, SIGTERM, SIGHUP);
   std::unique_ptr<Server> server;
   try {
     server = std::make_unique<Server>(options);

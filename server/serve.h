@@ -3,7 +3,7 @@
 //
 // Threads: the match runner's thread (the Match, paced; coach commands run there), and
 // `io_threads` threads running the sockets, each with its own io_context: a lane of hub.h, the
-// only thread its sessions run on. SIGINT/SIGTERM (serve) or Server::stop() stop cleanly: the
+// only thread its sessions run on. SIGINT/SIGTERM/SIGHUP (serve) or Server::stop() stop cleanly: the
 // runner writes the match log's end record, the log is flushed and closed, every WebSocket is
 // closed with 1001 (going away).
 //
@@ -16,6 +16,8 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace huddle::server {
 
@@ -37,10 +39,22 @@ struct ServeOptions {
   double rate = 20;                        // state frames per second, 1..60
   std::string log_dir = "logs";            // created when missing
   std::string web_root;                    // empty: $HUDDLE_WEB_ROOT, else the source tree's web/
-  std::string home_token;                  // empty: random
+  // Empty: random. A given token must carry at least 128 bits (token_problem()).
+  std::string home_token;
   std::string away_token;
   int io_threads = 0;  // 0: four per core, at most 16
+  // Connections at once from one IP address, HTTP and WebSocket (0: no limit), and WebSocket
+  // viewers in all (0: no limit); one more is answered 503.
+  std::size_t max_per_address = 64;
+  std::size_t max_viewers = 2000;
+  // Origins besides the server's own whose pages may open the WebSocket (`http://host:port`).
+  std::vector<std::string> allowed_origins;
 };
+
+// Why `token` is no good as a coach token, or "" when it is: it must be printable ASCII without
+// spaces and carry at least 128 bits, counted as 4 a character when all are hex digits, else 6
+// (a base64url character's).
+std::string token_problem(std::string_view token);
 
 // Why a server could not start: exit code 1 for a playbook with errors (the message is its
 // diagnostics, as `huddle check` prints them), 2 for anything else.
@@ -87,7 +101,8 @@ class Server {
   std::unique_ptr<Impl> impl_;
 };
 
-// Runs a server until SIGINT or SIGTERM; prints each team's coach token and
+// Runs a server until SIGINT, SIGTERM or SIGHUP; raises the soft descriptor limit to the hard one
+// first (a thousand viewers need more than the common default of 1024); prints each team's coach token and
 // `Huddle serving http://ADDR:PORT/` on stdout. Returns the exit code (0, or ServeError's).
 int serve(const ServeOptions& options);
 

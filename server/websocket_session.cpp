@@ -12,8 +12,8 @@ namespace net = boost::asio;
 namespace websocket = beast::websocket;
 
 WebSocketSession::WebSocketSession(net::ip::tcp::socket&& socket, Context& context,
-                                   std::size_t lane)
-    : ws_(std::move(socket)), context_(context), lane_(lane) {
+                                   std::size_t lane, std::shared_ptr<void> slot)
+    : ws_(std::move(socket)), context_(context), lane_(lane), slot_(std::move(slot)) {
   // A modest kernel buffer: a viewer that stops reading fills it within a second or two, and
   // from then on it gets only the newest state instead of seconds of stale frames.
   beast::error_code ignored;

@@ -36,8 +36,10 @@ class WebSocketSession : public Subscriber, public std::enable_shared_from_this<
   static constexpr std::size_t kMaxQueuedMessages = 256;
   static constexpr int kSendBufferBytes = 64 * 1024;
 
-  // `socket`'s executor is the lane `lane` (hub.h): one thread, so no strand is needed.
-  WebSocketSession(boost::asio::ip::tcp::socket&& socket, Context& context, std::size_t lane);
+  // `socket`'s executor is the lane `lane` (hub.h): one thread, so no strand is needed. `slot`:
+  // the connection's place in ConnectionLimits, held for the session's life.
+  WebSocketSession(boost::asio::ip::tcp::socket&& socket, Context& context, std::size_t lane,
+                   std::shared_ptr<void> slot);
   ~WebSocketSession() override;
 
   // Accepts the upgrade request `request` (read by the HTTP session) and starts.
@@ -70,6 +72,7 @@ class WebSocketSession : public Subscriber, public std::enable_shared_from_this<
   boost::beast::websocket::stream<boost::asio::ip::tcp::socket> ws_;
   Context& context_;
   std::size_t lane_;
+  std::shared_ptr<void> slot_;
   std::atomic<int> team_{-1};
   bool joined_ = false;
   std::array<char, 8192> chunk_{};
