@@ -1,8 +1,5 @@
-// huddle serve [--home FILE] [--away FILE] [--port N] [--bind ADDR] [--speed X] [--seed N]
-//              [--profile legged|midsize] [--latency S] [--jitter S] [--loss F] [--rate HZ]
-//              [--half-seconds S] [--halftime-seconds S] [--log-dir DIR] [--web-root DIR]
-//              [--home-token T] [--away-token T]
-// Parses the flags and runs the server library (server/serve.h), which owns everything else:
+// huddle serve: the usage is in command.cpp.
+// Parses the flags, reads the coach tokens (flag, file or environment), and runs the server library (server/serve.h), which owns everything else:
 // this file never sees Beast.
 #include <cstdio>
 #include <cstdlib>
@@ -19,9 +16,48 @@ namespace {
 
 constexpr std::string_view kName = "serve";
 
+// Where a team's token comes from: --X-token, else --X-token-file, else $HUDDLE_X_TOKEN, else
+// the server makes a random one.
+struct TokenSource {
+  std::optional<std::string> value;
+  std::optional<std::string> file;
+};
+
+// The token `source` gives, "" for a random one; nullopt after printing the usage error.
+std::optional<std::string> read_token(const char* team, const TokenSource& source) {
+  const std::string flag = std::string("--") + team + "-token";
+  if (source.value && source.file) {
+    usage_error(kName, "give `" + flag + "` or `" + flag + "-file`, not both");
+    return std::nullopt;
+  }
+  if (source.value) return source.value;
+  if (source.file) {
+    std::string error;
+    const std::optional<std::string> text = read_file(*source.file, error);
+    if (!text) {
+      usage_error(kName, "cannot read the " + std::string(team) + " token file " + *source.file +
+                             ": " + error);
+      return std::nullopt;
+    }
+    std::string token = text->substr(0, text->find('\n'));
+    while (!token.empty() && (token.back() == '\r' || token.back() == ' ')) token.pop_back();
+    if (token.empty()) {
+      usage_error(kName, "the " + std::string(team) + " token file " + *source.file +
+                             " has no token on its first line");
+      return std::nullopt;
+    }
+    return token;
+  }
+  const std::string variable = std::string("HUDDLE_") + (team[0] == 'h' ? "HOME" : "AWAY") + "_TOKEN";
+  if (const char* env = std::getenv(variable.c_str()); env != nullptr) return std::string(env);
+  return std::string();
+}
+
 std::optional<server::ServeOptions> parse(std::span<const std::string_view> args) {
   server::ServeOptions o;
   MatchFlags match;
+  TokenSource home_token;
+  TokenSource away_token;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const FlagArgument argument = split_flag(args[i]);
     const std::string_view flag = argument.flag;
@@ -32,7 +68,10 @@ std::optional<server::ServeOptions> parse(std::span<const std::string_view> args
     }
     const bool known = flag == "--port" || flag == "--bind" || flag == "--speed" ||
                        flag == "--rate" || flag == "--log-dir" || flag == "--web-root" ||
-                       flag == "--home-token" || flag == "--away-token";
+                       flag == "--home-token" || flag == "--away-token" ||
+                       flag == "--home-token-file" || flag == "--away-token-file" ||
+                       flag == "--max-viewers" || flag == "--max-per-address" ||
+                       flag == "--allow-origin" || flag == "--tls-cert" || flag == "--tls-key";
     if (!known) {
       unknown_argument(kName, flag);
       return std::nullopt;
@@ -66,8 +105,22 @@ std::optional<server::ServeOptions> parse(std::span<const std::string_view> args
       if (text.empty()) return bad("a folder");
       o.web_root = text;
     } else if (flag == "--home-token" || flag == "--away-token") {
-      if (text.size() < 8) return bad("a token of at least 8 characters");
-      (flag == "--home-token" ? o.home_token : o.away_token) = text;
+      if (text.empty()) return bad("a token");
+      (flag == "--home-token" ? home_token : away_token).value = text;
+    } else if (flag == "--home-token-file" || flag == "--away-token-file") {
+      if (text.empty()) return bad("a file");
+      (flag == "--home-token-file" ? home_token : away_token).file = text;
+    } else if (flag == "--max-viewers" || flag == "--max-per-address") {
+      const auto n = parse_whole<std::size_t>(text);
+      if (!n || *n > 1000000) return bad("a whole number 0..1000000");
+      (flag == "--max-viewers" ? o.max_viewers : o.max_per_address) = *n;
+    } else if (flag == "--allow-origin") {
+      const bool web = text.starts_with("http://") || text.starts_with("https://");
+      if (!web || text.size() <= 8) return bad("an origin such as https://lab.example:8443");
+      o.allowed_origins.push_back(text);
+    } else if (flag == "--tls-cert" || flag == "--tls-key") {
+      if (text.empty()) return bad("a file");
+      (flag == "--tls-cert" ? o.tls_cert : o.tls_key) = text;
     }
   }
   o.home = match.home;
@@ -79,6 +132,16 @@ std::optional<server::ServeOptions> parse(std::span<const std::string_view> args
   o.latency = match.latency;
   o.jitter = match.jitter;
   o.loss = match.loss;
+  const std::optional<std::string> home = read_token("home", home_token);
+  if (!home) return std::nullopt;
+  const std::optional<std::string> away = read_token("away", away_token);
+  if (!away) return std::nullopt;
+  o.home_token = *home;
+  o.away_token = *away;
+  if (o.tls_cert.empty() != o.tls_key.empty()) {
+    usage_error(kName, "`--tls-cert` and `--tls-key` go together");
+    return std::nullopt;
+  }
   if (!o.home_token.empty() && o.home_token == o.away_token) {
     usage_error(kName, "`--home-token` and `--away-token` must differ");
     return std::nullopt;

@@ -160,6 +160,9 @@ struct Server::Impl {
     if (options.home_token == options.away_token && !options.home_token.empty()) {
       throw ServeError(2, "the two teams' tokens must differ");
     }
+    if (!options.tls_cert.empty() || !options.tls_key.empty()) {
+      throw ServeError(2, "TLS is not built into this server yet");
+    }
     Playbook home = load_playbook(options.home);
     Playbook away = load_playbook(options.away);
 

@@ -49,6 +49,9 @@ struct ServeOptions {
   std::size_t max_viewers = 2000;
   // Origins besides the server's own whose pages may open the WebSocket (`http://host:port`).
   std::vector<std::string> allowed_origins;
+  // Both set: https:// and wss:// with this PEM certificate (chain) and private key.
+  std::string tls_cert;
+  std::string tls_key;
 };
 
 // Why `token` is no good as a coach token, or "" when it is: it must be printable ASCII without
