@@ -2,6 +2,7 @@
 // which outlives every session.
 #pragma once
 
+#include <chrono>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -23,6 +24,7 @@ struct Context {
   // Origins (`scheme://host[:port]`, lower case) whose pages may open the WebSocket besides the
   // server's own (--allow-origin).
   std::vector<std::string> allowed_origins;
+  std::chrono::milliseconds http_idle_timeout{30000};  // ServeOptions::idle_timeout_seconds
 };
 
 }  // namespace huddle::server

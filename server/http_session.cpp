@@ -1,5 +1,6 @@
 #include "server/http_session.h"
 
+#include <algorithm>
 #include <boost/asio/dispatch.hpp>
 #include <chrono>
 #include <cstdio>
@@ -18,8 +19,7 @@ namespace {
 
 constexpr std::size_t kHeaderLimit = 8 * 1024;
 constexpr std::size_t kBodyLimit = 8 * 1024;
-// Inactivity, not length: renewed before every read and every piece of a response written.
-constexpr auto kIdleTimeout = std::chrono::seconds(30);
+constexpr int kSendBufferBytes = 256 * 1024;
 // A connection over its address's limit gets this long to send the request it is refused.
 constexpr auto kRefusalTimeout = std::chrono::seconds(5);
 
@@ -45,7 +45,13 @@ std::optional<std::pair<http::status, std::string>> parse_refusal(beast::error_c
 
 HttpSession::HttpSession(net::ip::tcp::socket&& socket, Context& context, std::size_t lane,
                          std::shared_ptr<void> slot)
-    : stream_(std::move(socket)), context_(context), lane_(lane), slot_(std::move(slot)) {}
+    : stream_(std::move(socket)), context_(context), lane_(lane), slot_(std::move(slot)) {
+  // Linux wakes a writer only when half of what is queued has drained: with an autotuned 4 MB
+  // buffer a slow log reader would sit seconds between wake-ups, past the idle timeout. A fixed
+  // buffer keeps the wake-ups close together for every reader fast enough to be served.
+  beast::error_code ignored;
+  stream_.socket().set_option(net::socket_base::send_buffer_size(kSendBufferBytes), ignored);
+}
 
 void HttpSession::run() {
   net::dispatch(stream_.get_executor(),
@@ -65,7 +71,9 @@ void HttpSession::do_read() {
   parser_.emplace();
   parser_->header_limit(kHeaderLimit);
   parser_->body_limit(kBodyLimit);
-  stream_.expires_after(slot_ ? kIdleTimeout : kRefusalTimeout);
+  stream_.expires_after(slot_ ? context_.http_idle_timeout
+                              : std::min<std::chrono::milliseconds>(context_.http_idle_timeout,
+                                                                    kRefusalTimeout));
   http::async_read(stream_, buffer_, *parser_,
                    beast::bind_front_handler(&HttpSession::on_read, shared_from_this()));
 }
@@ -114,12 +122,12 @@ void HttpSession::send(http::response<Body>&& response) {
   write_some(std::move(serializer), close);
 }
 
-// A piece at a time, the timer renewed before each: a large log to a slow but steady reader is
-// never cut, a reader that stops is dropped after kIdleTimeout.
+// A piece at a time, the timer renewed before each (inactivity, not length): a large log to a
+// slow but steady reader is never cut, a reader that stops is dropped after the idle timeout.
 template <class Body>
 void HttpSession::write_some(std::shared_ptr<http::serializer<false, Body>> serializer,
                              bool close) {
-  stream_.expires_after(kIdleTimeout);
+  stream_.expires_after(context_.http_idle_timeout);
   http::serializer<false, Body>& sr = *serializer;
   http::async_write_some(
       stream_, sr,

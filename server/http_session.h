@@ -2,8 +2,8 @@
 // (routes.h), and hands a WebSocket upgrade to a WebSocketSession on the same lane.
 //
 // Limits: headers up to 8 KiB (else 431), bodies up to 8 KiB (else 413; every request is a
-// GET), and 30 s of inactivity, read or write (a log download to a slow client goes on as long
-// as it moves). A request the parser refuses gets 400; an exception in a handler, 500; either
+// GET), and the idle timeout (30 s by default), read or write: inactivity, not length, so a log
+// download to a slow client goes on as long as it moves. A request the parser refuses gets 400; an exception in a handler, 500; either
 // way the connection then closes and the server carries on. A connection over its address's
 // limit (ConnectionLimits) reads its first request only to answer 503 and close.
 #pragma once

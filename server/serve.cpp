@@ -147,6 +147,9 @@ struct Server::Impl {
     if (!(options.speed > 0) || !std::isfinite(options.speed)) {
       throw ServeError(2, "the speed must be a number > 0");
     }
+    if (!(options.idle_timeout_seconds > 0 && options.idle_timeout_seconds <= 86400)) {
+      throw ServeError(2, "the idle timeout must be > 0 and at most a day");
+    }
     if (!(options.rate >= 1 && options.rate <= 60)) {
       throw ServeError(2, "the state rate must be 1..60 Hz");
     }
@@ -210,7 +213,9 @@ struct Server::Impl {
     std::vector<std::string> origins;
     for (const std::string& origin : options.allowed_origins) origins.push_back(normal_origin(origin));
     context = std::make_unique<Context>(
-        Context{hub, *runner, tokens, limits, web_root, log_dir, std::move(origins)});
+        Context{hub, *runner, tokens, limits, web_root, log_dir, std::move(origins),
+                std::chrono::milliseconds(
+                    static_cast<std::int64_t>(options.idle_timeout_seconds * 1000))});
 
     boost::system::error_code address_ec;
     const auto address = net::ip::make_address(options.bind, address_ec);

@@ -49,6 +49,9 @@ struct ServeOptions {
   std::size_t max_viewers = 2000;
   // Origins besides the server's own whose pages may open the WebSocket (`http://host:port`).
   std::vector<std::string> allowed_origins;
+  // An HTTP connection that neither sends nor takes a byte for this long is closed (a download
+  // that keeps moving never is).
+  double idle_timeout_seconds = 30;
   // Both set: https:// and wss:// with this PEM certificate (chain) and private key.
   std::string tls_cert;
   std::string tls_key;
