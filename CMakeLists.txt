@@ -20,6 +20,7 @@ find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 find_package(Eigen3 3.3 CONFIG REQUIRED)
 find_package(box2d 2.4 CONFIG REQUIRED)
+find_package(OpenSSL 3 REQUIRED)  # the server's TLS (--tls-cert), through Asio's ssl
 find_package(Threads REQUIRED)
 find_program(ANTLR4_TOOL antlr4 REQUIRED)
 

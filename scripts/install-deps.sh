@@ -16,7 +16,7 @@ for arg in "$@"; do
 done
 
 packages=(cmake ninja-build g++ antlr4 libantlr4-runtime-dev libboost-dev nlohmann-json3-dev
-          libeigen3-dev libbox2d-dev googletest libgtest-dev libbenchmark-dev)
+          libeigen3-dev libbox2d-dev libssl-dev openssl googletest libgtest-dev libbenchmark-dev)
 if [ "$want_browser" = 1 ]; then
   packages+=(chromium)
   # Node and npm may come from elsewhere (NodeSource's nodejs bundles npm and conflicts with

@@ -6,7 +6,7 @@ add_library(huddle_server STATIC coach.cpp connection_limits.cpp http_session.cp
                                  listener.cpp log_file.cpp match_runner.cpp protocol.cpp
                                  routes.cpp serve.cpp websocket_session.cpp)
 target_link_libraries(huddle_server
-  PUBLIC huddle_match huddle_compiler Boost::headers Threads::Threads
+  PUBLIC huddle_match huddle_compiler Boost::headers OpenSSL::SSL Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json huddle_warnings)
 # The viewer's files when neither --web-root nor $HUDDLE_WEB_ROOT names them.
 set_source_files_properties(serve.cpp PROPERTIES COMPILE_DEFINITIONS

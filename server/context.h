@@ -12,6 +12,10 @@
 #include "server/hub.h"
 #include "server/match_runner.h"
 
+namespace boost::asio::ssl {
+class context;
+}
+
 namespace huddle::server {
 
 struct Context {
@@ -25,6 +29,7 @@ struct Context {
   // server's own (--allow-origin).
   std::vector<std::string> allowed_origins;
   std::chrono::milliseconds http_idle_timeout{30000};  // ServeOptions::idle_timeout_seconds
+  boost::asio::ssl::context* tls = nullptr;            // null: plain HTTP and WebSocket
 };
 
 }  // namespace huddle::server

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <boost/asio/dispatch.hpp>
+#include <boost/beast/ssl.hpp>
 #include <chrono>
 #include <cstdio>
 #include <exception>
@@ -41,24 +42,61 @@ std::optional<std::pair<http::status, std::string>> parse_refusal(beast::error_c
   return std::nullopt;
 }
 
+template <class Stream>
+constexpr bool kTls = std::is_same_v<Stream, TlsStream>;
+
+// The upgrade: the stream goes on as the WebSocket's next layer.
+void start_websocket(PlainStream&& stream, Context& context, std::size_t lane,
+                     std::shared_ptr<void> slot, HttpRequest&& request) {
+  std::make_shared<WebSocketSession>(stream.release_socket(), context, lane, std::move(slot))
+      ->run(std::move(request));
+}
+
+void start_websocket(TlsStream&& stream, Context&, std::size_t, std::shared_ptr<void>,
+                     HttpRequest&&) {
+  // Not reached yet: the server refuses TLS options until the WebSocket session takes a TLS
+  // stream.
+  beast::error_code ignored;
+  beast::get_lowest_layer(stream).socket().close(ignored);
+}
+
 }  // namespace
 
-HttpSession::HttpSession(net::ip::tcp::socket&& socket, Context& context, std::size_t lane,
-                         std::shared_ptr<void> slot)
-    : stream_(std::move(socket)), context_(context), lane_(lane), slot_(std::move(slot)) {
+template <class Stream>
+HttpSession<Stream>::HttpSession(Stream&& stream, Context& context, std::size_t lane,
+                                 std::shared_ptr<void> slot)
+    : stream_(std::move(stream)), context_(context), lane_(lane), slot_(std::move(slot)) {
   // Linux wakes a writer only when half of what is queued has drained: with an autotuned 4 MB
   // buffer a slow log reader would sit seconds between wake-ups, past the idle timeout. A fixed
   // buffer keeps the wake-ups close together for every reader fast enough to be served.
   beast::error_code ignored;
-  stream_.socket().set_option(net::socket_base::send_buffer_size(kSendBufferBytes), ignored);
+  beast::get_lowest_layer(stream_).socket().set_option(
+      net::socket_base::send_buffer_size(kSendBufferBytes), ignored);
 }
 
-void HttpSession::run() {
-  net::dispatch(stream_.get_executor(),
-                beast::bind_front_handler(&HttpSession::do_read, shared_from_this()));
+template <class Stream>
+void HttpSession<Stream>::run() {
+  if constexpr (kTls<Stream>) {
+    net::dispatch(stream_.get_executor(), [self = this->shared_from_this()] {
+      beast::get_lowest_layer(self->stream_).expires_after(self->context_.http_idle_timeout);
+      self->stream_.async_handshake(
+          net::ssl::stream_base::server,
+          beast::bind_front_handler(&HttpSession::on_handshake, self));
+    });
+  } else {
+    net::dispatch(stream_.get_executor(),
+                  beast::bind_front_handler(&HttpSession::do_read, this->shared_from_this()));
+  }
 }
 
-void HttpSession::fail(beast::error_code ec, const char* what) {
+template <class Stream>
+void HttpSession<Stream>::on_handshake(beast::error_code ec) {
+  if (ec) return;  // not TLS, a bad certificate check, a scanner: nothing to answer
+  do_read();
+}
+
+template <class Stream>
+void HttpSession<Stream>::fail(beast::error_code ec, const char* what) {
   if (ec == net::error::operation_aborted || ec == http::error::end_of_stream ||
       ec == beast::error::timeout || ec == net::error::connection_reset || ec == net::error::eof ||
       ec == net::error::broken_pipe || ec == http::error::partial_message) {
@@ -67,18 +105,20 @@ void HttpSession::fail(beast::error_code ec, const char* what) {
   std::fprintf(stderr, "huddle serve: http %s: %s\n", what, ec.message().c_str());
 }
 
-void HttpSession::do_read() {
+template <class Stream>
+void HttpSession<Stream>::do_read() {
   parser_.emplace();
   parser_->header_limit(kHeaderLimit);
   parser_->body_limit(kBodyLimit);
-  stream_.expires_after(slot_ ? context_.http_idle_timeout
-                              : std::min<std::chrono::milliseconds>(context_.http_idle_timeout,
-                                                                    kRefusalTimeout));
+  beast::get_lowest_layer(stream_).expires_after(
+      slot_ ? context_.http_idle_timeout
+            : std::min<std::chrono::milliseconds>(context_.http_idle_timeout, kRefusalTimeout));
   http::async_read(stream_, buffer_, *parser_,
-                   beast::bind_front_handler(&HttpSession::on_read, shared_from_this()));
+                   beast::bind_front_handler(&HttpSession::on_read, this->shared_from_this()));
 }
 
-void HttpSession::on_read(beast::error_code ec, std::size_t) {
+template <class Stream>
+void HttpSession<Stream>::on_read(beast::error_code ec, std::size_t) {
   if (ec == http::error::end_of_stream) return do_close();
   if (ec) {
     if (const auto refusal = parse_refusal(ec)) {
@@ -102,19 +142,21 @@ void HttpSession::on_read(beast::error_code ec, std::size_t) {
   }
 }
 
-void HttpSession::answer(HttpRequest&& request) {
+template <class Stream>
+void HttpSession<Stream>::answer(HttpRequest&& request) {
   Routed routed = route(context_, request);
   if (std::holds_alternative<UpgradeToWebSocket>(routed)) {
-    std::make_shared<WebSocketSession>(stream_.release_socket(), context_, lane_, std::move(slot_))
-        ->run(std::move(request));
+    beast::get_lowest_layer(stream_).expires_never();  // the WebSocket keeps its own timeouts
+    start_websocket(std::move(stream_), context_, lane_, std::move(slot_), std::move(request));
     return;
   }
   if (auto* file = std::get_if<FileResponse>(&routed)) return send(std::move(*file));
   send(std::move(std::get<StringResponse>(routed)));
 }
 
+template <class Stream>
 template <class Body>
-void HttpSession::send(http::response<Body>&& response) {
+void HttpSession<Stream>::send(http::response<Body>&& response) {
   auto message = std::make_shared<http::response<Body>>(std::move(response));
   auto serializer = std::make_shared<http::serializer<false, Body>>(*message);
   const bool close = message->need_eof();
@@ -124,30 +166,41 @@ void HttpSession::send(http::response<Body>&& response) {
 
 // A piece at a time, the timer renewed before each (inactivity, not length): a large log to a
 // slow but steady reader is never cut, a reader that stops is dropped after the idle timeout.
+template <class Stream>
 template <class Body>
-void HttpSession::write_some(std::shared_ptr<http::serializer<false, Body>> serializer,
+void HttpSession<Stream>::write_some(std::shared_ptr<http::serializer<false, Body>> serializer,
                              bool close) {
-  stream_.expires_after(context_.http_idle_timeout);
+  beast::get_lowest_layer(stream_).expires_after(context_.http_idle_timeout);
   http::serializer<false, Body>& sr = *serializer;
   http::async_write_some(
       stream_, sr,
-      [self = shared_from_this(), serializer = std::move(serializer), close](
+      [self = this->shared_from_this(), serializer = std::move(serializer), close](
           beast::error_code ec, std::size_t) mutable {
         if (!ec && !serializer->is_done()) return self->write_some(std::move(serializer), close);
         self->on_write(close, ec);
       });
 }
 
-void HttpSession::on_write(bool close, beast::error_code ec) {
+template <class Stream>
+void HttpSession<Stream>::on_write(bool close, beast::error_code ec) {
   if (ec) return fail(ec, "write");
   response_.reset();
   if (close) return do_close();
   do_read();
 }
 
-void HttpSession::do_close() {
-  beast::error_code ec;
-  stream_.socket().shutdown(net::ip::tcp::socket::shutdown_send, ec);
+template <class Stream>
+void HttpSession<Stream>::do_close() {
+  if constexpr (kTls<Stream>) {
+    beast::get_lowest_layer(stream_).expires_after(std::chrono::seconds(5));
+    stream_.async_shutdown([self = this->shared_from_this()](beast::error_code) {});
+  } else {
+    beast::error_code ec;
+    stream_.socket().shutdown(net::ip::tcp::socket::shutdown_send, ec);
+  }
 }
+
+template class HttpSession<PlainStream>;
+template class HttpSession<TlsStream>;
 
 }  // namespace huddle::server

@@ -1,15 +1,19 @@
-// One HTTP connection: reads requests one at a time (keep-alive), answers each through route()
-// (routes.h), and hands a WebSocket upgrade to a WebSocketSession on the same lane.
+// One HTTP connection, plain or TLS: reads requests one at a time (keep-alive), answers each
+// through route() (routes.h), and hands a WebSocket upgrade to a WebSocketSession on the same
+// lane and the same stream (a TLS connection stays TLS).
 //
 // Limits: headers up to 8 KiB (else 431), bodies up to 8 KiB (else 413; every request is a
 // GET), and the idle timeout (30 s by default), read or write: inactivity, not length, so a log
-// download to a slow client goes on as long as it moves. A request the parser refuses gets 400; an exception in a handler, 500; either
-// way the connection then closes and the server carries on. A connection over its address's
-// limit (ConnectionLimits) reads its first request only to answer 503 and close.
+// download to a slow client goes on as long as it moves. A request the parser refuses gets 400;
+// an exception in a handler, 500; either way the connection then closes and the server carries
+// on. A connection over its address's limit (ConnectionLimits) reads its first request only to
+// answer 503 and close. A TLS handshake must finish within the idle timeout.
 #pragma once
 
+#include <boost/asio/ssl/context.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
+#include <boost/beast/ssl/ssl_stream.hpp>
 #include <memory>
 #include <optional>
 
@@ -18,15 +22,20 @@
 
 namespace huddle::server {
 
-class HttpSession : public std::enable_shared_from_this<HttpSession> {
+using PlainStream = boost::beast::tcp_stream;
+using TlsStream = boost::beast::ssl_stream<boost::beast::tcp_stream>;
+
+// Stream: PlainStream or TlsStream (both instantiated in http_session.cpp).
+template <class Stream>
+class HttpSession : public std::enable_shared_from_this<HttpSession<Stream>> {
  public:
-  // `socket`'s executor is the lane `lane` (hub.h), which an upgraded session stays on. `slot`
+  // `stream`'s executor is the lane `lane` (hub.h), which an upgraded session stays on. `slot`
   // is the connection's place in ConnectionLimits; null: over the limit, refused with 503.
-  HttpSession(boost::asio::ip::tcp::socket&& socket, Context& context, std::size_t lane,
-              std::shared_ptr<void> slot);
+  HttpSession(Stream&& stream, Context& context, std::size_t lane, std::shared_ptr<void> slot);
   void run();
 
  private:
+  void on_handshake(boost::beast::error_code ec);
   void do_read();
   void on_read(boost::beast::error_code ec, std::size_t bytes);
   void answer(HttpRequest&& request);
@@ -39,7 +48,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   void do_close();
   void fail(boost::beast::error_code ec, const char* what);
 
-  boost::beast::tcp_stream stream_;
+  Stream stream_;
   boost::beast::flat_buffer buffer_;
   Context& context_;
   std::size_t lane_;
@@ -47,5 +56,8 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   std::optional<boost::beast::http::request_parser<boost::beast::http::string_body>> parser_;
   std::shared_ptr<void> response_;  // the response being written
 };
+
+extern template class HttpSession<PlainStream>;
+extern template class HttpSession<TlsStream>;
 
 }  // namespace huddle::server

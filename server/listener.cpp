@@ -53,7 +53,15 @@ void Listener::on_accept(boost::system::error_code ec, net::ip::tcp::socket sock
   // A peer gone before we looked has no address; its session fails at its first read.
   std::shared_ptr<void> slot =
       endpoint_ec ? nullptr : context_.limits.admit(peer.address().to_string());
-  std::make_shared<HttpSession>(std::move(socket), context_, next_lane_, std::move(slot))->run();
+  if (context_.tls != nullptr) {
+    std::make_shared<HttpSession<TlsStream>>(TlsStream(std::move(socket), *context_.tls), context_,
+                                             next_lane_, std::move(slot))
+        ->run();
+  } else {
+    std::make_shared<HttpSession<PlainStream>>(PlainStream(std::move(socket)), context_,
+                                               next_lane_, std::move(slot))
+        ->run();
+  }
   next_lane_ = (next_lane_ + 1) % lanes_.size();
   do_accept();
 }
