@@ -45,21 +45,6 @@ std::optional<std::pair<http::status, std::string>> parse_refusal(beast::error_c
 template <class Stream>
 constexpr bool kTls = std::is_same_v<Stream, TlsStream>;
 
-// The upgrade: the stream goes on as the WebSocket's next layer.
-void start_websocket(PlainStream&& stream, Context& context, std::size_t lane,
-                     std::shared_ptr<void> slot, HttpRequest&& request) {
-  std::make_shared<WebSocketSession>(stream.release_socket(), context, lane, std::move(slot))
-      ->run(std::move(request));
-}
-
-void start_websocket(TlsStream&& stream, Context&, std::size_t, std::shared_ptr<void>,
-                     HttpRequest&&) {
-  // Not reached yet: the server refuses TLS options until the WebSocket session takes a TLS
-  // stream.
-  beast::error_code ignored;
-  beast::get_lowest_layer(stream).socket().close(ignored);
-}
-
 }  // namespace
 
 template <class Stream>

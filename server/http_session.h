@@ -10,20 +10,16 @@
 // answer 503 and close. A TLS handshake must finish within the idle timeout.
 #pragma once
 
-#include <boost/asio/ssl/context.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
-#include <boost/beast/ssl/ssl_stream.hpp>
 #include <memory>
 #include <optional>
 
 #include "server/context.h"
 #include "server/routes.h"
+#include "server/streams.h"
 
 namespace huddle::server {
-
-using PlainStream = boost::beast::tcp_stream;
-using TlsStream = boost::beast::ssl_stream<boost::beast::tcp_stream>;
 
 // Stream: PlainStream or TlsStream (both instantiated in http_session.cpp).
 template <class Stream>

@@ -6,6 +6,7 @@
 #include <boost/asio/ip/address.hpp>
 #include <boost/asio/post.hpp>
 #include <boost/asio/signal_set.hpp>
+#include <boost/asio/ssl/context.hpp>
 #include <cctype>
 #include <chrono>
 #include <cmath>
@@ -113,6 +114,24 @@ void raise_descriptor_limit() {
   }
 }
 
+// The server's TLS: 1.2 or later, the certificate chain and key of --tls-cert and --tls-key.
+std::unique_ptr<net::ssl::context> tls_context(const std::string& cert, const std::string& key) {
+  auto context = std::make_unique<net::ssl::context>(net::ssl::context::tls_server);
+  context->set_options(net::ssl::context::default_workarounds | net::ssl::context::no_sslv2 |
+                       net::ssl::context::no_sslv3 | net::ssl::context::no_tlsv1 |
+                       net::ssl::context::no_tlsv1_1 | net::ssl::context::single_dh_use);
+  boost::system::error_code ec;
+  context->use_certificate_chain_file(cert, ec);
+  if (ec) throw ServeError(2, "cannot use the TLS certificate " + cert + ": " + ec.message());
+  context->use_private_key_file(key, net::ssl::context::pem, ec);
+  if (ec) throw ServeError(2, "cannot use the TLS private key " + key + ": " + ec.message());
+  if (SSL_CTX_check_private_key(context->native_handle()) != 1) {
+    throw ServeError(2, "the TLS private key " + key + " does not belong to the certificate " +
+                            cert);
+  }
+  return context;
+}
+
 }  // namespace
 
 std::string token_problem(std::string_view token) {
@@ -163,9 +182,10 @@ struct Server::Impl {
     if (options.home_token == options.away_token && !options.home_token.empty()) {
       throw ServeError(2, "the two teams' tokens must differ");
     }
-    if (!options.tls_cert.empty() || !options.tls_key.empty()) {
-      throw ServeError(2, "TLS is not built into this server yet");
+    if (options.tls_cert.empty() != options.tls_key.empty()) {
+      throw ServeError(2, "TLS needs both a certificate and its private key");
     }
+    if (!options.tls_cert.empty()) tls = tls_context(options.tls_cert, options.tls_key);
     Playbook home = load_playbook(options.home);
     Playbook away = load_playbook(options.away);
 
@@ -215,7 +235,8 @@ struct Server::Impl {
     context = std::make_unique<Context>(
         Context{hub, *runner, tokens, limits, web_root, log_dir, std::move(origins),
                 std::chrono::milliseconds(
-                    static_cast<std::int64_t>(options.idle_timeout_seconds * 1000))});
+                    static_cast<std::int64_t>(options.idle_timeout_seconds * 1000)),
+                tls.get()});
 
     boost::system::error_code address_ec;
     const auto address = net::ip::make_address(options.bind, address_ec);
@@ -256,6 +277,7 @@ struct Server::Impl {
   Hub hub;
   CoachTokens tokens;
   ConnectionLimits limits;
+  std::unique_ptr<net::ssl::context> tls;  // null: plain
   fs::path web_root;
   fs::path log_dir;
   std::unique_ptr<LogFile> log;
@@ -333,7 +355,8 @@ int serve(const ServeOptions& options) {
   std::printf("coach token home: %s\ncoach token away: %s\n", server->token(0).c_str(),
               server->token(1).c_str());
   server->start();
-  std::printf("Huddle serving http://%s:%u/\n", options.bind.c_str(),
+  std::printf("Huddle serving %s://%s:%u/\n", options.tls_cert.empty() ? "http" : "https",
+              options.bind.c_str(),
               static_cast<unsigned>(server->port()));
   std::fflush(stdout);
   int caught = 0;

@@ -27,18 +27,22 @@
 #include <string>
 
 #include "server/context.h"
+#include "server/streams.h"
 #include "server/hub.h"
 
 namespace huddle::server {
 
-class WebSocketSession : public Subscriber, public std::enable_shared_from_this<WebSocketSession> {
+// NextLayer: a plain tcp::socket or a TlsStream (both instantiated in websocket_session.cpp).
+template <class NextLayer>
+class WebSocketSession : public Subscriber,
+                         public std::enable_shared_from_this<WebSocketSession<NextLayer>> {
  public:
   static constexpr std::size_t kMaxQueuedMessages = 256;
   static constexpr int kSendBufferBytes = 64 * 1024;
 
   // `socket`'s executor is the lane `lane` (hub.h): one thread, so no strand is needed. `slot`:
   // the connection's place in ConnectionLimits, held for the session's life.
-  WebSocketSession(boost::asio::ip::tcp::socket&& socket, Context& context, std::size_t lane,
+  WebSocketSession(NextLayer&& next_layer, Context& context, std::size_t lane,
                    std::shared_ptr<void> slot);
   ~WebSocketSession() override;
 
@@ -69,7 +73,7 @@ class WebSocketSession : public Subscriber, public std::enable_shared_from_this<
   void on_close(boost::beast::error_code ec);
   void fail(boost::beast::error_code ec, const char* what);
 
-  boost::beast::websocket::stream<boost::asio::ip::tcp::socket> ws_;
+  boost::beast::websocket::stream<NextLayer> ws_;
   Context& context_;
   std::size_t lane_;
   std::shared_ptr<void> slot_;
@@ -84,5 +88,17 @@ class WebSocketSession : public Subscriber, public std::enable_shared_from_this<
   bool close_sent_ = false;
   boost::beast::websocket::close_reason pending_close_;
 };
+
+extern template class WebSocketSession<boost::asio::ip::tcp::socket>;
+extern template class WebSocketSession<TlsStream>;
+
+// Starts the WebSocket of an upgrade request that an HTTP session read from `stream`, which goes
+// on as the WebSocket's next layer (so a TLS connection stays TLS).
+void start_websocket(PlainStream&& stream, Context& context, std::size_t lane,
+                     std::shared_ptr<void> slot,
+                     boost::beast::http::request<boost::beast::http::string_body>&& request);
+void start_websocket(TlsStream&& stream, Context& context, std::size_t lane,
+                     std::shared_ptr<void> slot,
+                     boost::beast::http::request<boost::beast::http::string_body>&& request);
 
 }  // namespace huddle::server

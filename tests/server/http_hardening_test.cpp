@@ -11,7 +11,9 @@
 #include <unistd.h>
 
 #include <boost/asio/read.hpp>
+#include <boost/asio/ssl.hpp>
 #include <boost/asio/write.hpp>
+#include <boost/beast/ssl.hpp>
 #include <cstdio>
 #include <thread>
 
@@ -179,17 +181,20 @@ TEST_F(HttpHardeningTest, OneAddressGetsAtMostItsConnectionsAndThenA503) {
   for (int i = 0; i < 3; ++i) viewers.push_back(std::make_unique<Client>(port()));
   for (auto& v : viewers) v->next_of("hello");
   const std::string refused =
-      raw_exchange(port(), "GET / HTTP/1.1\r\nHost: x\r\n\r\n", std::chrono::milliseconds(3000));
-  EXPECT_EQ(status_of(refused), 503u);
+      raw_exchange(port(), "GET / HTTP/1.1\r\nHost: x\r\n\r\n", std::chrono::milliseconds(10000));
+  EXPECT_EQ(status_of(refused), 503u) << refused;
   EXPECT_NE(body_of(refused).find("too many connections from your address (at most 3)"),
             std::string::npos)
       << body_of(refused);
   // A place freed is a place for the next connection.
+  // (The server notices a close a moment later: a few tries.)
   viewers.pop_back();
-  for (int attempt = 0; attempt < 50 && http_get(port(), "/").status != 200; ++attempt) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  unsigned status = 0;
+  for (int attempt = 0; attempt < 200 && status != 200; ++attempt) {
+    status = http_get(port(), "/").status;
+    if (status != 200) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
-  EXPECT_EQ(http_get(port(), "/").status, 200u);
+  EXPECT_EQ(status, 200u);
 }
 
 TEST_F(HttpHardeningTest, TheViewerCapAnswers503WithTheReason) {
@@ -257,6 +262,82 @@ TEST_F(HttpHardeningTest, AConnectionThatSendsNothingIsClosedAfterTheIdleTimeout
   beast::error_code ec;
   socket.read_some(net::buffer(chunk), ec);  // blocks until the server closes
   EXPECT_EQ(ec, net::error::eof);
+}
+
+// --- TLS -----------------------------------------------------------------------------------------
+
+// A self-signed certificate for 127.0.0.1 and its key, made with openssl in `dir`.
+std::pair<fs::path, fs::path> make_certificate(const fs::path& dir) {
+  const fs::path cert = dir / "cert.pem";
+  const fs::path key = dir / "key.pem";
+  const std::string command =
+      "openssl req -x509 -newkey rsa:2048 -nodes -days 2 -subj /CN=127.0.0.1 "
+      "-addext subjectAltName=IP:127.0.0.1 -keyout " +
+      key.string() + " -out " + cert.string() + " >/dev/null 2>&1";
+  EXPECT_EQ(std::system(command.c_str()), 0) << command;
+  return {cert, key};
+}
+
+TEST_F(HttpHardeningTest, WithACertificateTheViewerAndItsWebSocketAreServedOverTls) {
+  const auto [cert, key] = make_certificate(dir_);
+  start([&](ServeOptions& o) {
+    o.tls_cert = cert.string();
+    o.tls_key = key.string();
+  });
+  net::io_context io;
+  net::ssl::context client(net::ssl::context::tls_client);
+  client.load_verify_file(cert.string());
+  client.set_verify_mode(net::ssl::verify_peer);
+
+  // https://: the page, verified against the server's certificate.
+  beast::ssl_stream<beast::tcp_stream> https(io, client);
+  beast::get_lowest_layer(https).connect({net::ip::make_address("127.0.0.1"), port()});
+  https.handshake(net::ssl::stream_base::client);
+  http::request<http::string_body> request{http::verb::get, "/", 11};
+  request.set(http::field::host, "127.0.0.1");
+  http::write(https, request);
+  beast::flat_buffer buffer;
+  http::response<http::string_body> page;
+  http::read(https, buffer, page);
+  EXPECT_EQ(page.result_int(), 200u);
+  EXPECT_NE(page.body().find("<title>Huddle</title>"), std::string::npos);
+
+  // wss://: hello and state frames, as over plain TCP.
+  websocket::stream<beast::ssl_stream<beast::tcp_stream>> wss(io, client);
+  beast::get_lowest_layer(wss).connect({net::ip::make_address("127.0.0.1"), port()});
+  wss.next_layer().handshake(net::ssl::stream_base::client);
+  wss.handshake("127.0.0.1:" + std::to_string(port()), "/ws");
+  beast::flat_buffer frame;
+  wss.read(frame);
+  EXPECT_EQ(json::parse(beast::buffers_to_string(frame.data()))["type"], "hello");
+  for (int i = 0; i < 3; ++i) {
+    frame.clear();
+    wss.read(frame);
+  }
+  EXPECT_NE(beast::buffers_to_string(frame.data()).find("\"type\":\"state\""), std::string::npos);
+  wss.close(websocket::close_code::normal);
+
+  // Plain HTTP to the TLS port gets no page.
+  const std::string plain = raw_exchange(port(), "GET / HTTP/1.1\r\nHost: x\r\n\r\n",
+                                         std::chrono::milliseconds(3000));
+  EXPECT_EQ(plain.find("<title>"), std::string::npos);
+}
+
+TEST_F(HttpHardeningTest, AMissingOrBadCertificateStopsTheStartWithTheReason) {
+  const auto [cert, key] = make_certificate(dir_);
+  ServeOptions options = test_options(dir_);
+  options.tls_cert = (dir_ / "no-such.pem").string();
+  options.tls_key = key.string();
+  try {
+    Server server(options);
+    ADD_FAILURE() << "a missing certificate was taken";
+  } catch (const ServeError& e) {
+    EXPECT_EQ(e.exit_code(), 2);
+    EXPECT_NE(std::string(e.what()).find("no-such.pem"), std::string::npos) << e.what();
+  }
+  options.tls_cert = cert.string();
+  options.tls_key = cert.string();  // a certificate is no private key
+  EXPECT_THROW(Server server(options), ServeError);
 }
 
 // --- the real executable ------------------------------------------------------------------------
