@@ -1,6 +1,6 @@
 // huddle serve: the usage is in command.cpp.
-// Parses the flags, reads the coach tokens (flag, file or environment), and runs the server library (server/serve.h), which owns everything else:
-// this file never sees Beast.
+// Parses the flags, reads the coach tokens (flag, file or environment), and runs the server library
+// (server/serve.h), which owns everything else: this file never sees Beast.
 #include <cstdio>
 #include <cstdlib>
 #include <optional>
@@ -48,7 +48,8 @@ std::optional<std::string> read_token(const char* team, const TokenSource& sourc
     }
     return token;
   }
-  const std::string variable = std::string("HUDDLE_") + (team[0] == 'h' ? "HOME" : "AWAY") + "_TOKEN";
+  const std::string variable =
+      std::string("HUDDLE_") + (team[0] == 'h' ? "HOME" : "AWAY") + "_TOKEN";
   if (const char* env = std::getenv(variable.c_str()); env != nullptr) return std::string(env);
   return std::string();
 }

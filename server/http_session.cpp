@@ -35,8 +35,7 @@ std::optional<std::pair<http::status, std::string>> parse_refusal(beast::error_c
                      "the request's body exceeds " + std::to_string(kBodyLimit) + " bytes"};
   }
   if (ec.category() == beast::error_code(http::error::bad_target).category() &&
-      ec != http::error::end_of_stream &&
-      ec != http::error::partial_message) {
+      ec != http::error::end_of_stream && ec != http::error::partial_message) {
     return std::pair{http::status::bad_request, "malformed request: " + ec.message()};
   }
   return std::nullopt;
@@ -64,9 +63,8 @@ void HttpSession<Stream>::run() {
   if constexpr (kTls<Stream>) {
     net::dispatch(stream_.get_executor(), [self = this->shared_from_this()] {
       beast::get_lowest_layer(self->stream_).expires_after(self->context_.http_idle_timeout);
-      self->stream_.async_handshake(
-          net::ssl::stream_base::server,
-          beast::bind_front_handler(&HttpSession::on_handshake, self));
+      self->stream_.async_handshake(net::ssl::stream_base::server,
+                                    beast::bind_front_handler(&HttpSession::on_handshake, self));
     });
   } else {
     net::dispatch(stream_.get_executor(),
@@ -154,16 +152,16 @@ void HttpSession<Stream>::send(http::response<Body>&& response) {
 template <class Stream>
 template <class Body>
 void HttpSession<Stream>::write_some(std::shared_ptr<http::serializer<false, Body>> serializer,
-                             bool close) {
+                                     bool close) {
   beast::get_lowest_layer(stream_).expires_after(context_.http_idle_timeout);
   http::serializer<false, Body>& sr = *serializer;
-  http::async_write_some(
-      stream_, sr,
-      [self = this->shared_from_this(), serializer = std::move(serializer), close](
-          beast::error_code ec, std::size_t) mutable {
-        if (!ec && !serializer->is_done()) return self->write_some(std::move(serializer), close);
-        self->on_write(close, ec);
-      });
+  http::async_write_some(stream_, sr,
+                         [self = this->shared_from_this(), serializer = std::move(serializer),
+                          close](beast::error_code ec, std::size_t) mutable {
+                           if (!ec && !serializer->is_done())
+                             return self->write_some(std::move(serializer), close);
+                           self->on_write(close, ec);
+                         });
 }
 
 template <class Stream>

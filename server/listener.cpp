@@ -58,8 +58,8 @@ void Listener::on_accept(boost::system::error_code ec, net::ip::tcp::socket sock
                                              next_lane_, std::move(slot))
         ->run();
   } else {
-    std::make_shared<HttpSession<PlainStream>>(PlainStream(std::move(socket)), context_,
-                                               next_lane_, std::move(slot))
+    std::make_shared<HttpSession<PlainStream>>(PlainStream(std::move(socket)), context_, next_lane_,
+                                               std::move(slot))
         ->run();
   }
   next_lane_ = (next_lane_ + 1) % lanes_.size();

@@ -8,8 +8,8 @@
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/tcp.hpp>
 #include <boost/asio/steady_timer.hpp>
-#include <chrono>
 #include <boost/system/error_code.hpp>
+#include <chrono>
 #include <memory>
 #include <vector>
 

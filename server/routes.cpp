@@ -134,7 +134,8 @@ bool valid_log_name(std::string_view name) {
 // could lead anywhere on the machine).
 bool is_log_file(const fs::path& dir, const std::string& name) {
   std::error_code ec;
-  return valid_log_name(name) && fs::symlink_status(dir / name, ec).type() == fs::file_type::regular;
+  return valid_log_name(name) &&
+         fs::symlink_status(dir / name, ec).type() == fs::file_type::regular;
 }
 
 std::string lower(std::string_view text) {
@@ -242,9 +243,9 @@ Routed route(const Context& context, const HttpRequest& request) {
     }
     const std::size_t viewers = context.limits.viewers();
     if (viewers > 0 && context.hub.size() >= viewers) {
-      return error(http::status::service_unavailable,
-                   "the server has its most viewers (" + std::to_string(viewers) +
-                       "); try again later");
+      return error(
+          http::status::service_unavailable,
+          "the server has its most viewers (" + std::to_string(viewers) + "); try again later");
     }
     return UpgradeToWebSocket{};
   }

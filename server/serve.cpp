@@ -1,5 +1,7 @@
 #include "server/serve.h"
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <boost/asio/executor_work_guard.hpp>
 #include <boost/asio/io_context.hpp>
@@ -20,8 +22,6 @@
 #include <sstream>
 #include <thread>
 #include <vector>
-
-#include <sys/resource.h>
 
 #include "compiler/compile.h"
 #include "server/coach.h"
@@ -126,8 +126,8 @@ std::unique_ptr<net::ssl::context> tls_context(const std::string& cert, const st
   context->use_private_key_file(key, net::ssl::context::pem, ec);
   if (ec) throw ServeError(2, "cannot use the TLS private key " + key + ": " + ec.message());
   if (SSL_CTX_check_private_key(context->native_handle()) != 1) {
-    throw ServeError(2, "the TLS private key " + key + " does not belong to the certificate " +
-                            cert);
+    throw ServeError(2,
+                     "the TLS private key " + key + " does not belong to the certificate " + cert);
   }
   return context;
 }
@@ -172,8 +172,8 @@ struct Server::Impl {
     if (!(options.rate >= 1 && options.rate <= 60)) {
       throw ServeError(2, "the state rate must be 1..60 Hz");
     }
-    for (const auto& [team, token] : {std::pair{"home", &options.home_token},
-                                       std::pair{"away", &options.away_token}}) {
+    for (const auto& [team, token] :
+         {std::pair{"home", &options.home_token}, std::pair{"away", &options.away_token}}) {
       if (token->empty()) continue;
       if (std::string problem = token_problem(*token); !problem.empty()) {
         throw ServeError(2, std::string("the ") + team + " coach token: " + problem);
@@ -231,12 +231,12 @@ struct Server::Impl {
     runner_options.flush = [this] { log->flush(); };
     runner = std::make_unique<MatchRunner>(std::move(match), hub, std::move(runner_options));
     std::vector<std::string> origins;
-    for (const std::string& origin : options.allowed_origins) origins.push_back(normal_origin(origin));
-    context = std::make_unique<Context>(
-        Context{hub, *runner, tokens, limits, web_root, log_dir, std::move(origins),
-                std::chrono::milliseconds(
-                    static_cast<std::int64_t>(options.idle_timeout_seconds * 1000)),
-                tls.get()});
+    for (const std::string& origin : options.allowed_origins)
+      origins.push_back(normal_origin(origin));
+    context = std::make_unique<Context>(Context{
+        hub, *runner, tokens, limits, web_root, log_dir, std::move(origins),
+        std::chrono::milliseconds(static_cast<std::int64_t>(options.idle_timeout_seconds * 1000)),
+        tls.get()});
 
     boost::system::error_code address_ec;
     const auto address = net::ip::make_address(options.bind, address_ec);
@@ -356,8 +356,7 @@ int serve(const ServeOptions& options) {
               server->token(1).c_str());
   server->start();
   std::printf("Huddle serving %s://%s:%u/\n", options.tls_cert.empty() ? "http" : "https",
-              options.bind.c_str(),
-              static_cast<unsigned>(server->port()));
+              options.bind.c_str(), static_cast<unsigned>(server->port()));
   std::fflush(stdout);
   int caught = 0;
   signals.async_wait([&](const boost::system::error_code& ec, int signal) {

@@ -3,8 +3,8 @@
 //
 // Threads: the match runner's thread (the Match, paced; coach commands run there), and
 // `io_threads` threads running the sockets, each with its own io_context: a lane of hub.h, the
-// only thread its sessions run on. SIGINT/SIGTERM/SIGHUP (serve) or Server::stop() stop cleanly: the
-// runner writes the match log's end record, the log is flushed and closed, every WebSocket is
+// only thread its sessions run on. SIGINT/SIGTERM/SIGHUP (serve) or Server::stop() stop cleanly:
+// the runner writes the match log's end record, the log is flushed and closed, every WebSocket is
 // closed with 1001 (going away).
 //
 // After full time the server keeps serving: the final state keeps streaming so that viewers
@@ -108,8 +108,9 @@ class Server {
 };
 
 // Runs a server until SIGINT, SIGTERM or SIGHUP; raises the soft descriptor limit to the hard one
-// first (a thousand viewers need more than the common default of 1024); prints each team's coach token and
-// `Huddle serving http://ADDR:PORT/` on stdout. Returns the exit code (0, or ServeError's).
+// first (a thousand viewers need more than the common default of 1024); prints each team's coach
+// token and `Huddle serving http://ADDR:PORT/` on stdout. Returns the exit code (0, or
+// ServeError's).
 int serve(const ServeOptions& options);
 
 }  // namespace huddle::server

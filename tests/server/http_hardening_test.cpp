@@ -124,8 +124,8 @@ TEST_F(HttpHardeningTest, PathsThatAreNotUtf8GetAnAnswerAndTheServerCarriesOn) {
 TEST_F(HttpHardeningTest, EveryAnswerCarriesTheSecurityHeadersAndTheApiIsNeverStored) {
   start();
   for (const std::string target : {"/", "/api/match", "/no-such-file"}) {
-    const std::string answer = raw_exchange(
-        port(), "GET " + target + " HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n");
+    const std::string answer =
+        raw_exchange(port(), "GET " + target + " HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n");
     EXPECT_NE(answer.find("X-Content-Type-Options: nosniff\r\n"), std::string::npos) << target;
     EXPECT_NE(answer.find("X-Frame-Options: DENY\r\n"), std::string::npos) << target;
     EXPECT_NE(answer.find("Content-Security-Policy: default-src 'self';"), std::string::npos);
@@ -203,8 +203,8 @@ TEST_F(HttpHardeningTest, TheViewerCapAnswers503WithTheReason) {
   Client b(port());
   a.next_of("hello");
   b.next_of("hello");
-  const std::string refused = raw_exchange(port(), upgrade_request("/ws", ""),
-                                           std::chrono::milliseconds(1500));
+  const std::string refused =
+      raw_exchange(port(), upgrade_request("/ws", ""), std::chrono::milliseconds(1500));
   EXPECT_EQ(status_of(refused), 503u);
   EXPECT_NE(body_of(refused).find("most viewers (2)"), std::string::npos) << body_of(refused);
   EXPECT_EQ(http_get(port(), "/api/match").status, 200u);  // pages still load
@@ -318,8 +318,8 @@ TEST_F(HttpHardeningTest, WithACertificateTheViewerAndItsWebSocketAreServedOverT
   wss.close(websocket::close_code::normal);
 
   // Plain HTTP to the TLS port gets no page.
-  const std::string plain = raw_exchange(port(), "GET / HTTP/1.1\r\nHost: x\r\n\r\n",
-                                         std::chrono::milliseconds(3000));
+  const std::string plain =
+      raw_exchange(port(), "GET / HTTP/1.1\r\nHost: x\r\n\r\n", std::chrono::milliseconds(3000));
   EXPECT_EQ(plain.find("<title>"), std::string::npos);
 }
 
@@ -351,9 +351,14 @@ class ServeProcess {
     const fs::path err = dir / "serve.err";
     fs::remove(out);  // so that the port read below is this server's
     fs::remove(err);
-    std::vector<std::string> argv = {std::string(HUDDLE_BINARY_DIR) + "/huddle", "serve",
-                                     "--port", "0", "--log-dir", (dir / "logs").string(),
-                                     "--web-root", (dir / "web").string()};
+    std::vector<std::string> argv = {std::string(HUDDLE_BINARY_DIR) + "/huddle",
+                                     "serve",
+                                     "--port",
+                                     "0",
+                                     "--log-dir",
+                                     (dir / "logs").string(),
+                                     "--web-root",
+                                     (dir / "web").string()};
     argv.insert(argv.end(), args.begin(), args.end());
     pid_ = fork();
     if (pid_ == 0) {
@@ -404,7 +409,8 @@ class ServeProcess {
   int stop(int signal) {
     kill(pid_, signal);
     const auto end = Clock::now() + std::chrono::seconds(20);
-    while (alive() && Clock::now() < end) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    while (alive() && Clock::now() < end)
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
     return status_;
   }
   // CPU seconds the server has used (user + system).
