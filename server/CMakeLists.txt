@@ -3,7 +3,8 @@
 # http_session.cpp and websocket_session.cpp (serve.cpp uses plain Asio). The only JSON of the
 # server is protocol.cpp's.
 add_library(huddle_server STATIC coach.cpp http_session.cpp hub.cpp listener.cpp log_file.cpp
-                                 match_runner.cpp protocol.cpp serve.cpp websocket_session.cpp)
+                                 login_guard.cpp match_runner.cpp protocol.cpp serve.cpp
+                                 websocket_session.cpp)
 target_link_libraries(huddle_server
   PUBLIC huddle_match huddle_compiler Boost::headers Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json huddle_warnings)

@@ -29,14 +29,14 @@ const char* kNotNow = "only at halftime or during a timeout";
 protocol::Error not_allowed(std::string reason) { return {"not_allowed", std::move(reason)}; }
 
 CoachAnswer refused(const protocol::Command& command, protocol::Error error) {
-  return {protocol::error(command.id, error), false, std::nullopt};
+  return {protocol::error(command.id, error), false, std::nullopt, error.code};
 }
 
 CoachAnswer answer(const protocol::Command& command, const sim::match::CoachResult& result,
                    bool changes_strategy) {
   if (!result.accepted) return refused(command, not_allowed(result.reason));
   return {protocol::ack(command.id, protocol::command_name(command.body)), changes_strategy,
-          std::nullopt};
+          std::nullopt, ""};
 }
 
 // The refusal of a strategy change now, in the protocol's words, or "".
@@ -51,29 +51,17 @@ bool has_play(const ir::Playbook& playbook, std::string_view name) {
                      [&](const ir::Play& p) { return p.name == name; });
 }
 
-CoachAnswer upload(sim::match::Match& match, int team, const protocol::Command& command,
-                   const protocol::UploadPlaybook& body) {
-  if (std::string refusal = strategy_refusal(match, team); !refusal.empty()) {
-    match.replace_playbook(team, nullptr);  // logged as refused, with the reason
-    return refused(command, not_allowed(std::move(refusal)));
+// An upload refused before compiling: logged as refused, with the reason.
+CoachAnswer refuse_upload(sim::match::Match& match, int team, const protocol::Command& command) {
+  std::string refusal = strategy_refusal(match, team);
+  match.replace_playbook(team, nullptr);  // logged as refused, with the Match's reason
+  if (refusal.empty()) {
+    // Allowed by now, but not when it arrived (the hub's permissions lag a tick).
+    refusal = std::string(
+        "strategy changes were not allowed when the upload arrived; send it "
+        "again");
   }
-  diag::SourceManager sources;
-  const diag::FileId file = sources.add(match.playbook(team).source, body.source);
-  compiler::CompileOutput output = compiler::compile(sources, file);
-  const std::string diagnostics = diag::render_json(output.diagnostics.all(), sources, {file});
-  if (!output.playbook) {
-    return {protocol::upload_result(command.id, false, diagnostics,
-                                    "the playbook has errors; the running playbook stays"),
-            false, std::nullopt};
-  }
-  const sim::match::CoachResult result = match.replace_playbook(
-      team, std::make_shared<const ir::Playbook>(std::move(*output.playbook)));
-  if (!result.accepted) {
-    return {protocol::upload_result(command.id, false, diagnostics,
-                                    result.reason + "; the running playbook stays"),
-            false, std::nullopt};
-  }
-  return {protocol::upload_result(command.id, true, diagnostics, ""), true, body.source};
+  return refused(command, not_allowed(std::move(refusal)));
 }
 
 }  // namespace
@@ -107,10 +95,40 @@ std::string CoachTokens::random_token() {
   return token;
 }
 
+CompiledUpload compile_upload(const std::string& file_name, const std::string& source) {
+  diag::SourceManager sources;
+  const diag::FileId file = sources.add(file_name, source);
+  compiler::CompileOutput output = compiler::compile(sources, file);
+  CompiledUpload compiled;
+  compiled.diagnostics = diag::render_json(output.diagnostics.all(), sources, {file});
+  if (output.playbook) {
+    compiled.playbook = std::make_shared<const ir::Playbook>(std::move(*output.playbook));
+  }
+  return compiled;
+}
+
+CoachAnswer failed_upload(std::optional<double> id, const CompiledUpload& upload) {
+  return {protocol::upload_result(id, false, upload.diagnostics,
+                                  "the playbook has errors; the running playbook stays"),
+          false, std::nullopt, ""};
+}
+
+CoachAnswer install_upload(sim::match::Match& match, int team, std::optional<double> id,
+                           const CompiledUpload& upload, std::string source) {
+  if (!upload.playbook) return failed_upload(id, upload);
+  const sim::match::CoachResult result = match.replace_playbook(team, upload.playbook);
+  if (!result.accepted) {
+    return {protocol::upload_result(id, false, upload.diagnostics,
+                                    result.reason + "; the running playbook stays"),
+            false, std::nullopt, ""};
+  }
+  return {protocol::upload_result(id, true, upload.diagnostics, ""), true, std::move(source), ""};
+}
+
 CoachAnswer execute_coach_command(sim::match::Match& match, int team,
                                   const protocol::Command& command) {
-  if (const auto* body = std::get_if<protocol::UploadPlaybook>(&command.body)) {
-    return upload(match, team, command, *body);
+  if (std::holds_alternative<protocol::UploadPlaybook>(command.body)) {
+    return refuse_upload(match, team, command);
   }
   if (std::holds_alternative<protocol::Timeout>(command.body)) {
     return answer(command, match.request_timeout(team), false);
@@ -119,14 +137,16 @@ CoachAnswer execute_coach_command(sim::match::Match& match, int team,
     return answer(command, match.resume(team), false);
   }
   if (const auto* body = std::get_if<protocol::ForcePlay>(&command.body)) {
+    // A refused call is logged with its play name clipped: a name no playbook has is
+    // refused whatever its length.
     if (std::string refusal = strategy_refusal(match, team); !refusal.empty()) {
-      match.force_play(team, body->play);  // logged as refused
+      match.force_play(team, protocol::clip(body->play));  // logged as refused
       return refused(command, not_allowed(std::move(refusal)));
     }
     const ir::Playbook& playbook = match.playbook(team);
     if (!has_play(playbook, body->play)) {
-      return refused(command, {"unknown_play", "no play `" + body->play + "` in " +
-                                                   playbook.source});
+      const sim::match::CoachResult result = match.force_play(team, protocol::clip(body->play));
+      return refused(command, {"unknown_play", result.reason});
     }
     return answer(command, match.force_play(team, body->play), false);
   }
@@ -142,8 +162,8 @@ CoachAnswer execute_coach_command(sim::match::Match& match, int team,
       const auto it = std::find_if(playbook.plays.begin(), playbook.plays.end(),
                                    [&](const ir::Play& p) { return p.name == name; });
       if (it == playbook.plays.end()) {
-        return refused(command,
-                       {"unknown_play", "no play `" + name + "` in " + playbook.source});
+        return refused(command, {"unknown_play",
+                                 "no play `" + protocol::clip(name) + "` in " + playbook.source});
       }
       weights[static_cast<std::size_t>(it - playbook.plays.begin())] = weight;
     }

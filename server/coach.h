@@ -2,11 +2,15 @@
 //
 // Tokens are random 128-bit values (32 hex digits from std::random_device) unless given, are
 // compared in constant time, and are never put in any message. The rules are applied to the
-// Match on the match runner's thread (CoachDesk::execute): the Match's hooks decide what the
-// referee allows and log every call, so every carried-out action is in the match log.
+// Match on the match runner's thread (execute_coach_command, install_upload): the Match's hooks
+// decide what the referee allows and log every call, so every carried-out action is in the match
+// log, refused ones too (with their client text clipped: protocol::clip). An upload is compiled
+// first, off the match thread (compile_upload, on the runner's compiler thread): the match thread
+// only installs the finished IR.
 #pragma once
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -34,13 +38,31 @@ class CoachTokens {
 
 // What the runner sends back for one command.
 struct CoachAnswer {
-  std::string frame;          // ack, error or upload_result
-  bool strategy_changed = false;       // the match info (playbook, weights) changed
+  std::string frame;                  // ack, error or upload_result
+  bool strategy_changed = false;      // the match info (playbook, weights) changed
   std::optional<std::string> source;  // the text of a playbook that replaced the team's
+  std::string refusal;                // the error's code when refused, else ""
 };
 
-// Carries out a coach command of `team` on `match` (auth is the session's, not here).
+// Carries out a coach command of `team` on `match` (auth is the session's, not here). An
+// upload reaches it only when refused before compiling (the hub said strategy changes were not
+// allowed): it is logged as refused and answered `not_allowed`.
 CoachAnswer execute_coach_command(sim::match::Match& match, int team,
                                   const protocol::Command& command);
+
+// An uploaded playbook, compiled. Needs no match: runs on any thread.
+struct CompiledUpload {
+  std::shared_ptr<const ir::Playbook> playbook;  // null when the source has errors
+  std::string diagnostics;                       // the document of `huddle check --format=json`
+};
+// `file_name`: the name the diagnostics give the source (the team's current playbook's).
+CompiledUpload compile_upload(const std::string& file_name, const std::string& source);
+
+// The answer to an upload whose source has errors (any thread: the match is not touched).
+CoachAnswer failed_upload(std::optional<double> id, const CompiledUpload& upload);
+// Installs a compiled upload (with a playbook) for `team`, the Match re-checking that strategy
+// changes are still allowed; answers `command` (the upload, `source` its text).
+CoachAnswer install_upload(sim::match::Match& match, int team, std::optional<double> id,
+                           const CompiledUpload& upload, std::string source);
 
 }  // namespace huddle::server

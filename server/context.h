@@ -6,6 +6,7 @@
 
 #include "server/coach.h"
 #include "server/hub.h"
+#include "server/login_guard.h"
 #include "server/match_runner.h"
 
 namespace huddle::server {
@@ -16,6 +17,7 @@ struct Context {
   const CoachTokens& tokens;
   std::filesystem::path web_root;  // canonical
   std::filesystem::path log_dir;
+  LoginGuard& logins;  // failed coach logins per address, shared by every session
 };
 
 }  // namespace huddle::server

@@ -84,6 +84,12 @@ void Hub::broadcast_by_role(const std::array<Frame, 3>& frames) {
   }
 }
 
+std::vector<std::shared_ptr<Subscriber>> Hub::coaches(int team) const {
+  Batch all = live();
+  std::erase_if(all, [team](const auto& session) { return session->team() != team; });
+  return all;
+}
+
 void Hub::shut_down_all() {
   for (const auto& session : live()) session->shut_down();
 }

@@ -43,6 +43,9 @@ class Subscriber {
   virtual void send(Frame frame, FrameKind kind) = 0;
   // The same, called on the session's own lane.
   virtual void deliver(Frame frame, FrameKind kind) = 0;
+  // The answer to one of this session's commands (a Message); `refusal` is the error's code
+  // when it was refused, "" otherwise (the session counts refusals). Callable from any thread.
+  virtual void answer(Frame frame, std::string refusal) = 0;
   // The team this session coaches, -1 for a spectator; callable from any thread.
   virtual int team() const = 0;
   // Closes the connection with 1001 (going away); callable from any thread.
@@ -67,6 +70,8 @@ class Hub {
   void broadcast(const Frame& frame, FrameKind kind);
   // One `allowed` frame per role: [0] spectators, [1] home's coach, [2] away's coach.
   void broadcast_by_role(const std::array<Frame, 3>& frames);
+  // The sessions that coach `team` now.
+  std::vector<std::shared_ptr<Subscriber>> coaches(int team) const;
   void shut_down_all();
   void drop_all();
 

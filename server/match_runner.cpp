@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <iterator>
 #include <stdexcept>
 
 #include "server/coach.h"
@@ -13,6 +14,30 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 Frame share(std::string text) { return std::make_shared<const std::string>(std::move(text)); }
+
+// What a queued command holds beyond its Job: its client text.
+std::size_t text_bytes(const protocol::Command& command) {
+  if (const auto* body = std::get_if<protocol::ForcePlay>(&command.body)) return body->play.size();
+  if (const auto* body = std::get_if<protocol::SetWeights>(&command.body)) {
+    std::size_t bytes = 0;
+    for (const auto& [name, weight] : body->weights) bytes += name.size() + sizeof weight;
+    return bytes;
+  }
+  if (const auto* body = std::get_if<protocol::UploadPlaybook>(&command.body)) {
+    return body->source.size();
+  }
+  return 0;
+}
+
+bool may(const std::vector<std::string>& allowed, std::string_view command) {
+  return std::find(allowed.begin(), allowed.end(), command) != allowed.end();
+}
+
+void send_answer(const std::weak_ptr<Subscriber>& reply_to, CoachAnswer& answer) {
+  if (auto session = reply_to.lock()) {
+    session->answer(share(std::move(answer.frame)), std::move(answer.refusal));
+  }
+}
 
 double unix_seconds() {
   const auto since = std::chrono::system_clock::now().time_since_epoch();
@@ -39,6 +64,7 @@ MatchRunner::~MatchRunner() { stop(); }
 void MatchRunner::start() {
   if (thread_.joinable()) return;
   thread_ = std::thread([this] { run(); });
+  compiler_ = std::thread([this] { compile_uploads(); });
 }
 
 void MatchRunner::stop() {
@@ -47,6 +73,8 @@ void MatchRunner::stop() {
     stopping_ = true;
   }
   wake_.notify_all();
+  compile_wake_.notify_all();
+  if (compiler_.joinable()) compiler_.join();
   if (thread_.joinable()) thread_.join();
   if (match_) {
     match_->finish();  // the thread is gone (or never ran): safe to touch the match here
@@ -54,12 +82,90 @@ void MatchRunner::stop() {
   }
 }
 
-void MatchRunner::submit(int team, protocol::Command command, std::weak_ptr<Subscriber> reply_to) {
+std::optional<protocol::Error> MatchRunner::submit(int team, protocol::Command command,
+                                                   std::weak_ptr<Subscriber> reply_to) {
+  if (auto* upload = std::get_if<protocol::UploadPlaybook>(&command.body)) {
+    // Checked early from what the hub publishes, so that a refused upload is never compiled;
+    // the match thread checks again when it installs one.
+    if (may(hub_.allowed(team), "upload_playbook")) {
+      std::string file_name = hub_.playbook(team).second;
+      {
+        std::lock_guard lock(mutex_);
+        bool& pending = upload_pending_.at(static_cast<std::size_t>(team));
+        if (pending) {
+          return protocol::Error{"busy",
+                                 "your team's previous playbook is still being compiled: send "
+                                 "the next one after its upload_result"};
+        }
+        pending = true;
+        compiles_.push_back({team, std::move(command), std::move(file_name), std::move(reply_to)});
+      }
+      compile_wake_.notify_one();
+      return std::nullopt;
+    }
+    // Refused on the match thread (logged there): the source is not needed for that.
+    std::string().swap(upload->source);
+  }
   {
     std::lock_guard lock(mutex_);
-    jobs_.push_back({team, std::move(command), std::move(reply_to)});
+    const std::size_t bytes = sizeof(Job) + text_bytes(command);
+    if (jobs_.size() >= kMaxJobs || job_bytes_ + bytes > kMaxJobBytes) {
+      return protocol::Error{"busy",
+                             "the match has too many commands waiting: send it again "
+                             "in a moment"};
+    }
+    job_bytes_ += bytes;
+    jobs_.push_back({team, std::move(command), std::move(reply_to), std::nullopt});
   }
   wake_.notify_all();
+  return std::nullopt;
+}
+
+void MatchRunner::compile_uploads() {
+  for (;;) {
+    Compile job;
+    {
+      std::unique_lock lock(mutex_);
+      compile_wake_.wait(lock, [&] { return stopping_ || !compiles_.empty(); });
+      if (stopping_) return;
+      job = std::move(compiles_.front());
+      compiles_.pop_front();
+    }
+    auto& source = std::get<protocol::UploadPlaybook>(job.command.body).source;
+    CompiledUpload compiled = compile_upload(job.file_name, source);
+    std::unique_lock lock(mutex_);
+    if (compiled.playbook) {
+      // To the match thread, whatever the queue's bound: at most one per team.
+      jobs_.push_back(
+          {job.team, std::move(job.command), std::move(job.reply_to), std::move(compiled)});
+      lock.unlock();
+      wake_.notify_all();
+      continue;
+    }
+    // Cleared before the answer, so that a coach answered can upload again at once.
+    upload_pending_.at(static_cast<std::size_t>(job.team)) = false;
+    lock.unlock();
+    CoachAnswer answer = failed_upload(job.command.id, compiled);
+    send_answer(job.reply_to, answer);
+  }
+}
+
+void MatchRunner::execute(Job& job) {
+  CoachAnswer answer;
+  if (job.compiled) {
+    auto& source = std::get<protocol::UploadPlaybook>(job.command.body).source;
+    answer = install_upload(*match_, job.team, job.command.id, *job.compiled, std::move(source));
+    std::lock_guard lock(mutex_);
+    upload_pending_.at(static_cast<std::size_t>(job.team)) = false;
+  } else {
+    answer = execute_coach_command(*match_, job.team, job.command);
+  }
+  if (answer.strategy_changed) publish_info(true);
+  if (answer.source) {
+    hub_.set_playbook(job.team, std::move(*answer.source), match_->playbook(job.team).source);
+  }
+  send_answer(job.reply_to, answer);
+  publish_allowed(false);
 }
 
 void MatchRunner::publish_info(bool announce) {
@@ -91,7 +197,18 @@ void MatchRunner::publish_allowed(bool force) {
 void MatchRunner::publish_events() {
   // One message for the tick, however many events it had: each broadcast is a write to every
   // viewer, and a kickoff or a forced play changes every robot's role in the same tick.
-  const std::span<const sim::match::LogEvent> events = match_->recent_events();
+  std::span<const sim::match::LogEvent> events = match_->recent_events();
+  // A refused coach call is the log's and its coach's business (its error), not every
+  // viewer's: a flood of them would otherwise be a flood to everyone.
+  const auto refused = [](const sim::match::LogEvent& e) {
+    return e.kind == "coach" && !e.flag("accepted");
+  };
+  std::vector<sim::match::LogEvent> kept;
+  if (std::any_of(events.begin(), events.end(), refused)) {
+    std::copy_if(events.begin(), events.end(), std::back_inserter(kept),
+                 [&](const sim::match::LogEvent& e) { return !refused(e); });
+    events = kept;
+  }
   if (events.empty()) return;
   hub_.broadcast(share(protocol::events(events)), FrameKind::Message);
 }
@@ -130,18 +247,9 @@ void MatchRunner::run() {
       wake_.wait_until(lock, until, [&] { return stopping_ || !jobs_.empty(); });
       if (stopping_) break;
       jobs.swap(jobs_);
+      job_bytes_ = 0;
     }
-    for (Job& job : jobs) {
-      CoachAnswer answer = execute_coach_command(*match_, job.team, job.command);
-      if (answer.strategy_changed) publish_info(true);
-      if (answer.source) {
-        hub_.set_playbook(job.team, std::move(*answer.source), match_->playbook(job.team).source);
-      }
-      if (auto session = job.reply_to.lock()) {
-        session->send(share(std::move(answer.frame)), FrameKind::Message);
-      }
-      publish_allowed(false);
-    }
+    for (Job& job : jobs) execute(job);
     // Ticks that are due, without starving the frames when the simulation falls behind.
     while (!match_->finished() && Clock::now() >= next_tick) {
       match_->tick();

@@ -1,8 +1,13 @@
 // The match on its own thread. It ticks the Match at `speed` times real time, paced by a steady
 // clock (the clock only decides when the next tick runs: the simulation stays deterministic),
 // publishes a state frame to the hub `rate` times a second of wall time and every event as it
-// happens, and carries out the coaches' commands between ticks, answering each from this
-// thread. It never waits for a client: frames are handed to the hub, which queues them.
+// happens (but a refused coach call's, which only the log and its coach get), and carries out
+// the coaches' commands between ticks, answering each from this thread. It never waits for a
+// client (frames are handed to the hub, which queues them) nor for the compiler: an upload is
+// compiled on the runner's compiler thread (one for both teams, at most one upload per team at a
+// time), and the match thread only installs the finished IR. The command queue is bounded
+// (kMaxJobs, kMaxJobBytes): beyond it, and for a team's second upload while one is pending, a
+// command is refused at once with `busy`.
 //
 // When the simulation cannot keep up (a high speed on a slow machine) it ticks as fast as it
 // can and still publishes frames on time; a backlog of more than half a second is dropped rather
@@ -19,8 +24,10 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <thread>
 
+#include "server/coach.h"
 #include "server/hub.h"
 #include "server/protocol.h"
 #include "sim/match/match.h"
@@ -45,8 +52,15 @@ class MatchRunner {
   // Ends the thread after the current tick and writes the end record. Idempotent.
   void stop();
 
-  // Queues a coach command of `team`; its answer goes to `reply_to` (if still connected).
-  void submit(int team, protocol::Command command, std::weak_ptr<Subscriber> reply_to);
+  // Commands waiting for the match thread, and their bytes (client text: play names, …).
+  static constexpr std::size_t kMaxJobs = 64;
+  static constexpr std::size_t kMaxJobBytes = 1 << 20;
+
+  // Queues a coach command of `team`; its answer goes to `reply_to` (if still connected). A
+  // command refused at once (`busy`) is not queued: its error is returned, for the caller to
+  // send. Callable from any thread.
+  std::optional<protocol::Error> submit(int team, protocol::Command command,
+                                        std::weak_ptr<Subscriber> reply_to);
 
   std::int64_t ticks() const { return ticks_.load(std::memory_order_relaxed); }
   std::int64_t frames() const { return frames_.load(std::memory_order_relaxed); }
@@ -57,9 +71,18 @@ class MatchRunner {
     int team;
     protocol::Command command;
     std::weak_ptr<Subscriber> reply_to;
+    std::optional<CompiledUpload> compiled;  // an upload to install (command: its source)
+  };
+  struct Compile {
+    int team;
+    protocol::Command command;  // the upload
+    std::string file_name;      // the team's playbook's, for the diagnostics
+    std::weak_ptr<Subscriber> reply_to;
   };
 
   void run();
+  void compile_uploads();  // the compiler thread
+  void execute(Job& job);
   // The match description for hello and /api/match; `announce`: also a `match` message to
   // every client (a coach changed it).
   void publish_info(bool announce);
@@ -71,9 +94,14 @@ class MatchRunner {
   Hub& hub_;
   RunnerOptions options_;
   std::thread thread_;
-  std::mutex mutex_;
+  std::thread compiler_;
+  std::mutex mutex_;  // guards what follows up to the atomics
   std::condition_variable wake_;
+  std::condition_variable compile_wake_;
   std::deque<Job> jobs_;
+  std::size_t job_bytes_ = 0;
+  std::deque<Compile> compiles_;
+  std::array<bool, 2> upload_pending_ = {false, false};  // queued, compiling or installing
   bool stopping_ = false;
   std::atomic<std::int64_t> ticks_{0};
   std::atomic<std::int64_t> frames_{0};

@@ -92,6 +92,14 @@ std::optional<std::string> string_field(const json& object, const char* key,
 
 }  // namespace
 
+std::string clip(std::string_view text, std::size_t limit) {
+  if (text.size() <= limit) return std::string(text);
+  std::size_t cut = limit;
+  // Back to the first byte of a character: continuation bytes are 10xxxxxx.
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
+  return std::string(text.substr(0, cut)) + "\u2026 (" + std::to_string(text.size()) + " bytes)";
+}
+
 std::string_view command_name(const CommandBody& body) {
   struct Names {
     std::string_view operator()(const Auth&) const { return "auth"; }
@@ -174,7 +182,7 @@ ParseResult parse_command(std::string_view text) {
     SetWeights body;
     for (const auto& [play, weight] : weights->items()) {
       if (!weight.is_number() || !std::isfinite(weight.get<double>())) {
-        error = bad_field("the weight of `" + play +
+        error = bad_field("the weight of `" + clip(play) +
                           "` in `weights` must be a finite number, not " + json_type(weight));
         return result;
       }
@@ -182,7 +190,7 @@ ParseResult parse_command(std::string_view text) {
     }
     command.body = std::move(body);
   } else {
-    error = {"unknown_type", "unknown command `" + name + "`"};
+    error = {"unknown_type", "unknown command `" + clip(name) + "`"};
     return result;
   }
   result.command = std::move(command);
@@ -404,8 +412,37 @@ std::string upload_result(std::optional<double> id, bool ok, std::string_view di
   message["type"] = "upload_result";
   message["id"] = id ? number_json(*id) : json(nullptr);
   message["ok"] = ok;
-  message["diagnostics"] = json::parse(diagnostics_json, nullptr, false);
+  json diagnostics = json::parse(diagnostics_json, nullptr, false);
+  if (diagnostics.is_object() && diagnostics.contains("diagnostics") &&
+      diagnostics["diagnostics"].is_array()) {
+    json& list = diagnostics["diagnostics"];
+    const std::size_t total = list.size();
+    if (total > kMaxDiagnostics) {
+      list.erase(list.begin() + static_cast<std::ptrdiff_t>(kMaxDiagnostics), list.end());
+      diagnostics["omitted"] = total - kMaxDiagnostics;
+    }
+    // A message quotes names from the source, which may be as long as the upload.
+    const auto clip_messages = [](json& entries, const auto& self) -> void {
+      for (json& d : entries) {
+        if (!d.is_object()) continue;
+        if (auto m = d.find("message"); m != d.end() && m->is_string()) {
+          *m = clip(m->get<std::string>(), kDiagnosticBytes);
+        }
+        if (auto c = d.find("children"); c != d.end() && c->is_array()) self(*c, self);
+      }
+    };
+    clip_messages(list, clip_messages);
+  }
+  message["diagnostics"] = std::move(diagnostics);
   if (!message_text.empty()) message["message"] = message_text;
+  return serialise(message);
+}
+
+std::string coach_joined(int team, std::size_t coaches) {
+  json message;
+  message["type"] = "coach_joined";
+  message["team"] = team;
+  message["coaches"] = coaches;
   return serialise(message);
 }
 

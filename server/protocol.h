@@ -23,6 +23,17 @@ inline constexpr int kVersion = 2;
 // The largest frame a client may send; larger ones close the connection with 1009.
 inline constexpr std::size_t kMaxMessageBytes = 65536;
 inline constexpr std::string_view kTooBigReason = "message too big (limit 65536 bytes)";
+// Client text (a play name, a command type) put into a message, an error, the match log or
+// stderr is clipped to this many bytes: a 60 KB name must not be echoed to anyone.
+inline constexpr std::size_t kClipBytes = 64;
+// An upload_result carries at most this many diagnostics (the count of the rest says how many
+// were left off), each message clipped to kDiagnosticBytes: a reply stays small.
+inline constexpr std::size_t kMaxDiagnostics = 100;
+inline constexpr std::size_t kDiagnosticBytes = 1024;
+
+// `text` when it has at most `limit` bytes; else its first bytes up to `limit`, cut at a UTF-8
+// character boundary, then "…" and the original length ("Pressur… (61440 bytes)").
+std::string clip(std::string_view text, std::size_t limit = kClipBytes);
 
 // --- client -> server -------------------------------------------------------------------------
 
@@ -53,7 +64,7 @@ std::string_view command_name(const CommandBody& body);
 
 // A refusal: the `error` message's code and message.
 struct Error {
-  std::string code;  // bad_json, binary_frame, unknown_type, bad_field, not_authorised, …
+  std::string code;  // bad_json, binary_frame, unknown_type, bad_field, not_authorised, busy, …
   std::string message;
 };
 
@@ -101,10 +112,13 @@ std::string state(std::int64_t seq, const sim::match::MatchSnapshot& snapshot,
 std::string events(std::span<const sim::match::LogEvent> events);
 std::string ack(std::optional<double> id, std::string_view command);
 std::string error(std::optional<double> id, const Error& error);
-// `diagnostics_json` is the document of `huddle check --format=json`; `message` (optional) says
-// why a playbook without errors was still refused.
+// `diagnostics_json` is the document of `huddle check --format=json` (cut to kMaxDiagnostics,
+// with `omitted`: how many were left off); `message` (optional) says why a playbook without
+// errors was still refused.
 std::string upload_result(std::optional<double> id, bool ok, std::string_view diagnostics_json,
                           std::string_view message);
+// To every other coach connection of `team` when one more authenticates: `coaches` of them now.
+std::string coach_joined(int team, std::size_t coaches);
 
 // --- HTTP API ---------------------------------------------------------------------------------
 

@@ -139,7 +139,7 @@ struct Server::Impl {
     runner_options.rate = options.rate;
     runner_options.flush = [this] { log->flush(); };
     runner = std::make_unique<MatchRunner>(std::move(match), hub, std::move(runner_options));
-    context = std::make_unique<Context>(Context{hub, *runner, tokens, web_root, log_dir});
+    context = std::make_unique<Context>(Context{hub, *runner, tokens, web_root, log_dir, logins});
 
     boost::system::error_code address_ec;
     const auto address = net::ip::make_address(options.bind, address_ec);
@@ -179,6 +179,7 @@ struct Server::Impl {
 
   Hub hub;
   CoachTokens tokens;
+  LoginGuard logins;
   fs::path web_root;
   fs::path log_dir;
   std::unique_ptr<LogFile> log;

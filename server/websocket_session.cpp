@@ -1,6 +1,10 @@
 #include "server/websocket_session.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <utility>
+#include <vector>
 
 #include "server/protocol.h"
 
@@ -21,9 +25,13 @@ WebSocketSession::WebSocketSession(net::ip::tcp::socket&& socket, Context& conte
   // Frames go out as they are written. With Nagle's algorithm a frame written while the previous
   // one is still unacknowledged waits for the viewer's delayed ACK (up to 40 ms on Linux).
   ws_.next_layer().set_option(net::ip::tcp::no_delay(true), ignored);
+  const net::ip::tcp::endpoint peer = ws_.next_layer().remote_endpoint(ignored);
+  address_ = peer.address().to_string();
+  peer_ = address_ + ":" + std::to_string(peer.port());
 }
 
 WebSocketSession::~WebSocketSession() {
+  summarise_refusals();  // the last line: nothing else holds the session now
   if (joined_) context_.hub.leave(this);
 }
 
@@ -32,9 +40,13 @@ void WebSocketSession::run(http::request<http::string_body> request) {
   ws_.set_option(websocket::stream_base::decorator(
       [](websocket::response_type& response) { response.set(http::field::server, "huddle"); }));
   ws_.auto_fragment(false);
-  // Messages are read in chunks and limited by this session (with the protocol's close reason);
-  // Beast's own limit only stops a frame far past ours.
-  ws_.read_message_max(protocol::kMaxMessageBytes * 16);
+  // Messages are read in chunks and limited by this session, with the protocol's close reason:
+  // Beast's own limit (0: none) would refuse a frame by its declared length, without one.
+  ws_.read_message_max(0);
+  // Called within the read, before Beast answers a close frame (`this` lives as long as it).
+  ws_.control_callback([this](websocket::frame_type kind, beast::string_view) {
+    if (kind == websocket::frame_type::close) on_close_frame();
+  });
   ws_.async_accept(request,
                    beast::bind_front_handler(&WebSocketSession::on_accept, shared_from_this()));
 }
@@ -45,7 +57,8 @@ void WebSocketSession::fail(beast::error_code ec, const char* what) {
       ec == net::error::broken_pipe) {
     return;
   }
-  std::fprintf(stderr, "huddle serve: websocket %s: %s\n", what, ec.message().c_str());
+  std::fprintf(stderr, "huddle serve: websocket %s: %s: %s\n", peer_.c_str(), what,
+               ec.message().c_str());
 }
 
 void WebSocketSession::on_accept(beast::error_code ec) {
@@ -73,8 +86,10 @@ void WebSocketSession::on_read(beast::error_code ec, std::size_t bytes) {
     return do_close({websocket::close_code::too_big, std::string(protocol::kTooBigReason)});
   }
   if (ws_.is_message_done()) {
-    if (ws_.got_binary()) {
-      reply(protocol::error(std::nullopt, {"binary_frame", "only text frames are read"}));
+    if (!take_token()) {
+      drop_message();
+    } else if (ws_.got_binary()) {
+      refuse(std::nullopt, {"binary_frame", "only text frames are read"});
     } else {
       handle(message_);
     }
@@ -86,30 +101,139 @@ void WebSocketSession::on_read(beast::error_code ec, std::size_t bytes) {
 
 void WebSocketSession::handle(const std::string& text) {
   protocol::ParseResult parsed = protocol::parse_command(text);
-  if (!parsed.command) return reply(protocol::error(parsed.id, parsed.error));
+  if (!parsed.command) return refuse(parsed.id, parsed.error);
   protocol::Command& command = *parsed.command;
   if (const auto* auth = std::get_if<protocol::Auth>(&command.body)) {
-    const std::optional<int> team = context_.tokens.team_of(auth->token);
-    if (!team) {
-      return reply(protocol::error(command.id, {"bad_token", "the token is no team's"}));
-    }
-    team_.store(*team, std::memory_order_relaxed);
-    const std::vector<std::string> allowed = context_.hub.allowed(*team);
-    return reply(
-        protocol::hello({*team}, context_.runner.state_rate(), context_.hub.match_info(), allowed));
+    return login(command.id, auth->token);
   }
   const int team = team_.load(std::memory_order_relaxed);
   if (team < 0) {
-    return reply(protocol::error(
-        command.id, {"not_authorised", "`" + std::string(protocol::command_name(command.body)) +
-                                           "` is a coach command: send `auth` with your "
-                                           "team's token first"}));
+    return refuse(command.id,
+                  {"not_authorised", "`" + std::string(protocol::command_name(command.body)) +
+                                         "` is a coach command: send `auth` with your team's "
+                                         "token first"});
   }
-  context_.runner.submit(team, std::move(command), weak_from_this());
+  const std::optional<double> id = command.id;
+  if (auto error = context_.runner.submit(team, std::move(command), weak_from_this())) {
+    refuse(id, *error);
+  }
+}
+
+void WebSocketSession::login(std::optional<double> id, const std::string& token) {
+  if (const std::optional<double> wait = context_.logins.wait(address_)) {
+    char seconds[32];
+    std::snprintf(seconds, sizeof seconds, "%.1f", std::ceil(*wait * 10) / 10);
+    refuse(id, {"rate_limited", std::string("too many failed logins from your address: wait ") +
+                                    seconds + " s before the next"});
+    return failed_login();
+  }
+  const std::optional<int> team = context_.tokens.team_of(token);
+  if (!team) {
+    const int failures = context_.logins.failed(address_);
+    std::fprintf(stderr,
+                 "huddle serve: websocket %s: failed login (%d in a row from %s; the next is "
+                 "checked in %.1f s)\n",
+                 peer_.c_str(), failures, address_.c_str(), LoginGuard::backoff_seconds(failures));
+    refuse(id, {"bad_token", "the token is no team's"});
+    return failed_login();
+  }
+  context_.logins.succeeded(address_);
+  const int before = team_.exchange(*team, std::memory_order_relaxed);
+  const std::vector<std::string> allowed = context_.hub.allowed(*team);
+  reply(protocol::hello({*team}, context_.runner.state_rate(), context_.hub.match_info(), allowed));
+  if (before == *team) return;
+  // Every coach connection of a team coaches it; the others are told that one more does.
+  const std::vector<std::shared_ptr<Subscriber>> coaches = context_.hub.coaches(*team);
+  const Frame joined =
+      std::make_shared<const std::string>(protocol::coach_joined(*team, coaches.size()));
+  for (const auto& coach : coaches) {
+    if (coach.get() != this) coach->send(joined, FrameKind::Message);
+  }
+}
+
+void WebSocketSession::failed_login() {
+  if (++failed_logins_ >= kMaxFailedLogins) {
+    do_close({websocket::close_code::policy_error, "too many failed logins"});
+  }
+}
+
+bool WebSocketSession::take_token() {
+  const Clock::time_point now = Clock::now();
+  tokens_ =
+      std::min(kMessageBurst, tokens_ + std::chrono::duration<double>(now - refilled_).count() *
+                                            kMessagesPerSecond);
+  refilled_ = now;
+  if (tokens_ < 1) return false;
+  tokens_ -= 1;
+  return true;
+}
+
+void WebSocketSession::drop_message() {
+  ++dropped_;
+  count_refusal("rate_limited");
+  const Clock::time_point now = Clock::now();
+  if (notified_ && now - *notified_ < std::chrono::seconds(1)) return;
+  notified_ = now;
+  reply(protocol::error(std::nullopt, {"rate_limited", "too many messages: at most 20 a second; " +
+                                                           std::to_string(dropped_) + " dropped"}));
+}
+
+void WebSocketSession::on_close_frame() {
+  // Beast 1.74 refuses the reserved codes below 3000 itself (1002) but takes any from 3000 up
+  // and would echo it; RFC 6455 defines none from 5000.
+  const std::uint16_t code = ws_.reason().code;
+  if (code < 5000 || close_sent_) return;
+  closing_ = true;
+  close_sent_ = true;
+  while (queue_.size() > (writing_ ? 1u : 0u)) queue_.pop_back();
+  // Started before the read answers the frame: Beast then sends this close frame, not an echo.
+  ws_.async_close({websocket::close_code::protocol_error,
+                   "close code " + std::to_string(code) + " is not valid"},
+                  beast::bind_front_handler(&WebSocketSession::on_close, shared_from_this()));
+}
+
+void WebSocketSession::refuse(std::optional<double> id, const protocol::Error& error) {
+  count_refusal(error.code);
+  reply(protocol::error(id, error));
+}
+
+void WebSocketSession::count_refusal(const std::string& code) {
+  ++refusals_[code];
+  ++refused_;
+  const Clock::time_point now = Clock::now();
+  if (summarised_ && now - *summarised_ < kSummaryPeriod) return;
+  summarised_ = now;
+  summarise_refusals();
+}
+
+// "huddle serve: websocket 127.0.0.1:5555: 1234 commands refused (not_allowed 1200, …)": the
+// refusals since the previous line, the most frequent code first.
+void WebSocketSession::summarise_refusals() {
+  if (refused_ == 0) return;
+  std::vector<std::pair<std::string, std::uint64_t>> codes(refusals_.begin(), refusals_.end());
+  std::stable_sort(codes.begin(), codes.end(),
+                   [](const auto& a, const auto& b) { return a.second > b.second; });
+  std::string line =
+      std::to_string(refused_) + (refused_ == 1 ? " command" : " commands") + " refused (";
+  for (std::size_t i = 0; i < codes.size(); ++i) {
+    if (i > 0) line += ", ";
+    line += codes[i].first + " " + std::to_string(codes[i].second);
+  }
+  std::fprintf(stderr, "huddle serve: websocket %s: %s)\n", peer_.c_str(), line.c_str());
+  refusals_.clear();
+  refused_ = 0;
 }
 
 void WebSocketSession::reply(std::string frame) {
   on_send(std::make_shared<const std::string>(std::move(frame)), FrameKind::Message);
+}
+
+void WebSocketSession::answer(Frame frame, std::string refusal) {
+  net::post(ws_.get_executor(),
+            [self = shared_from_this(), frame = std::move(frame), refusal = std::move(refusal)] {
+              if (!refusal.empty()) self->count_refusal(refusal);
+              self->on_send(frame, FrameKind::Message);
+            });
 }
 
 void WebSocketSession::send(Frame frame, FrameKind kind) {
@@ -134,7 +258,12 @@ void WebSocketSession::on_send(Frame frame, FrameKind kind) {
       return do_close(
           {websocket::close_code::policy_error, "too slow: more than 256 messages waiting"});
     }
+    if (queued_bytes_ + frame->size() > kMaxQueuedBytes) {
+      return do_close(
+          {websocket::close_code::policy_error, "too slow: more than 4 MiB of messages waiting"});
+    }
     ++queued_messages_;
+    queued_bytes_ += frame->size();
   }
   queue_.push_back({std::move(frame), kind});
   if (!writing_) do_write();
@@ -151,7 +280,10 @@ void WebSocketSession::on_write(beast::error_code ec, std::size_t) {
   writing_ = false;
   if (ec) return fail(ec, "write");
   if (!queue_.empty()) {
-    if (queue_.front().kind == FrameKind::Message) --queued_messages_;
+    if (queue_.front().kind == FrameKind::Message) {
+      --queued_messages_;
+      queued_bytes_ -= queue_.front().frame->size();
+    }
     queue_.pop_front();
   }
   if (closing_) {
