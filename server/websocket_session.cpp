@@ -256,11 +256,12 @@ void WebSocketSession::on_send(Frame frame, FrameKind kind) {
   } else {
     if (queued_messages_ >= kMaxQueuedMessages) {
       return do_close(
-          {websocket::close_code::policy_error, "too slow: more than 256 messages waiting"});
+          {websocket::close_code::policy_error, "too slow: more than 256 messages waiting"}, true);
     }
     if (queued_bytes_ + frame->size() > kMaxQueuedBytes) {
       return do_close(
-          {websocket::close_code::policy_error, "too slow: more than 4 MiB of messages waiting"});
+          {websocket::close_code::policy_error, "too slow: more than 4 MiB of messages waiting"},
+          true);
     }
     ++queued_messages_;
     queued_bytes_ += frame->size();
@@ -293,7 +294,7 @@ void WebSocketSession::on_write(beast::error_code ec, std::size_t) {
   if (!queue_.empty()) do_write();
 }
 
-void WebSocketSession::do_close(websocket::close_reason reason) {
+void WebSocketSession::do_close(websocket::close_reason reason, bool too_slow) {
   if (close_sent_) return;
   const bool was_closing = closing_;
   closing_ = true;
@@ -303,7 +304,7 @@ void WebSocketSession::do_close(websocket::close_reason reason) {
   if (writing_) {
     // A write that never completes (a peer that stopped reading) would keep the close waiting
     // for ever: when already closing, or too slow, drop the connection instead.
-    if (was_closing || reason.code == websocket::close_code::policy_error) {
+    if (was_closing || too_slow) {
       beast::error_code ignored;
       ws_.next_layer().shutdown(net::ip::tcp::socket::shutdown_both, ignored);
       ws_.next_layer().close(ignored);

@@ -95,7 +95,8 @@ class WebSocketSession : public Subscriber, public std::enable_shared_from_this<
   void on_send(Frame frame, FrameKind kind);
   void do_write();
   void on_write(boost::beast::error_code ec, std::size_t bytes);
-  void do_close(boost::beast::websocket::close_reason reason);
+  // `too_slow`: the peer does not read, so a write in progress is not waited for.
+  void do_close(boost::beast::websocket::close_reason reason, bool too_slow = false);
   void on_close(boost::beast::error_code ec);
   void fail(boost::beast::error_code ec, const char* what);
 

@@ -4,3 +4,7 @@
 huddle_add_test(server_protocol_test SOURCES protocol_test.cpp LIBS huddle_server
                 nlohmann_json::nlohmann_json)
 huddle_add_test(server_test SOURCES server_test.cpp LIBS huddle_server nlohmann_json::nlohmann_json)
+# What one client can no longer do to the match and to the others (the hardening of the coach
+# commands and the WebSocket); the same fixture, so Beast again.
+huddle_add_test(server_coach_hardening_test SOURCES coach_hardening_test.cpp LIBS huddle_server
+                nlohmann_json::nlohmann_json)

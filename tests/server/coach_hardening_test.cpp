@@ -1,0 +1,295 @@
+// What one client can no longer do to the match and to everyone else (docs/protocol.md, "Limits"):
+// freeze the match with uploads, flood it with commands, pile up replies it never reads, have a
+// refused command's text echoed to every viewer, guess tokens at full speed, or slip a close
+// code or an oversized frame past the protocol's rules. A real server and real clients
+// (server_fixture.h); counts and generous windows, not tight timings.
+#include <thread>
+
+#include "sim/match/match_log.h"
+#include "tests/server/server_fixture.h"
+
+namespace huddle::server {
+namespace {
+
+using namespace huddle::server::test_support;
+
+// The home playbook padded with unused predicates to about 60 KB: valid, and slow enough to
+// compile that a burst of them used to stop the match.
+std::string large_valid_playbook() {
+  std::string source = playbook_text("cmpack_legged.play");
+  const std::string anchor = "# --- Roles of our own";
+  std::string padding;
+  for (int i = 0; source.size() + padding.size() < 60000; ++i) {
+    padding += "PREDICATE padding" + std::to_string(i) + " = ball.x > " + std::to_string(i % 5) +
+               ".5 and ourActive < theirActive HOLD 1\n";
+  }
+  source.insert(source.find(anchor), padding);
+  return source;
+}
+
+// The home playbook with 100 errors, each quoting a 500-byte name: its upload_result is about
+// 70 KB.
+std::string playbook_with_long_errors() {
+  std::string source = playbook_text("cmpack_legged.play");
+  const std::string anchor = "# --- Roles of our own";
+  std::string bad;
+  for (int i = 0; i < 100; ++i) {
+    bad += "PREDICATE bad" + std::to_string(i) + " = nosuch" + std::to_string(i) +
+           std::string(500, 'x') + " > 1\n";
+  }
+  source.insert(source.find(anchor), bad);
+  return source;
+}
+
+json upload(const std::string& source, int id) {
+  return {{"type", "upload_playbook"}, {"source", source}, {"id", id}};
+}
+
+using ServerHardeningTest = ServerTest;
+
+TEST_F(ServerHardeningTest, AnUploadBurstLeavesTheMatchRunningAndTheOtherCoachAnswered) {
+  start();
+  auto home = coach_in_timeout(0);
+  Client away(port());
+  away.auth(kAwayToken);
+  Client viewer(port());
+  viewer.next_of("state");
+  const std::string source = large_valid_playbook();
+  ASSERT_LT(source.size() + 100, 65536u);
+  // 150 uploads at once: each used to be compiled on the match thread, one after the other.
+  for (int i = 0; i < 150; ++i) home->send(upload(source, 100 + i));
+  const json answer = away.command({{"type", "timeout"}, {"id", 7}});
+  EXPECT_EQ(answer["id"], 7) << answer.dump();
+  EXPECT_EQ(answer["code"], "not_allowed") << "a timeout is already running: " << answer.dump();
+  // The viewer keeps getting state frames (20 a second) and the match clock keeps running.
+  const auto t0 = Clock::now();
+  double first = -1;
+  double last = -1;
+  int states = 0;
+  while (Clock::now() - t0 < std::chrono::seconds(3)) {
+    const json m = viewer.next();
+    if (m["type"] != "state") continue;
+    ++states;
+    if (first < 0) first = m["time"];
+    last = m["time"];
+  }
+  EXPECT_GE(states, 30) << "60 expected in 3 s";
+  EXPECT_GE(last - first, 1.5) << "the match clock stood still";
+  // The first upload was compiled and installed; the others were refused at once.
+  int installed = 0;
+  int busy = 0;
+  int limited = 0;
+  home->next_where([&](const json& m) {
+    if (m["type"] == "upload_result" && m.value("ok", false)) ++installed;
+    if (m.value("code", "") == "busy") ++busy;
+    if (m.value("code", "") == "rate_limited") ++limited;
+    return installed >= 1 && busy >= 1 && limited >= 1;
+  });
+  EXPECT_GE(installed, 1);
+  EXPECT_GE(busy, 1);
+  EXPECT_GE(limited, 1);
+}
+
+TEST_F(ServerHardeningTest, ASecondUploadWhileOneIsPendingIsBusy) {
+  start();
+  auto home = coach_in_timeout(0);
+  const std::string source = large_valid_playbook();
+  home->send(upload(source, 1));
+  home->send(upload(source, 2));
+  json first_answer;
+  json second_answer;
+  for (int i = 0; i < 2; ++i) {
+    const json m = home->answer();
+    (m["id"] == 1 ? first_answer : second_answer) = m;
+  }
+  EXPECT_EQ(first_answer["type"], "upload_result") << first_answer.dump();
+  EXPECT_EQ(first_answer["ok"], true) << first_answer.dump();
+  EXPECT_EQ(second_answer["type"], "error") << second_answer.dump();
+  EXPECT_EQ(second_answer["code"], "busy") << second_answer.dump();
+  EXPECT_NE(second_answer["message"].get<std::string>().find("being compiled"), std::string::npos)
+      << second_answer.dump();
+  // Once answered, the next upload is taken.
+  const json again = home->command(upload(source, 3));
+  EXPECT_EQ(again["type"], "upload_result") << again.dump();
+  EXPECT_EQ(again["ok"], true) << again.dump();
+}
+
+TEST_F(ServerHardeningTest, AFloodOfCommandsIsRateLimitedAndTheConnectionStaysUsable) {
+  start();
+  Client flood(port());
+  flood.next_of("hello");
+  for (int i = 0; i < 1000; ++i) flood.send({{"type", "timeout"}, {"id", i}});
+  // Time for the bucket to fill again.
+  std::this_thread::sleep_for(std::chrono::milliseconds(2500));
+  flood.send({{"type", "timeout"}, {"id", 5000}});
+  int answered = 0;
+  int limited = 0;
+  std::string notice;
+  const json last = flood.next_where([&](const json& m) {
+    if (m["type"] != "error") return false;
+    if (m["code"] == "rate_limited") {
+      ++limited;
+      notice = m["message"];
+    } else {
+      ++answered;
+    }
+    return m["id"] == 5000;
+  });
+  EXPECT_EQ(last["id"], 5000);
+  EXPECT_EQ(last["code"], "not_authorised") << last.dump();
+  EXPECT_GE(limited, 1);
+  EXPECT_LE(limited, 5) << "at most one rate_limited error a second";
+  EXPECT_NE(notice.find("at most 20 a second"), std::string::npos) << notice;
+  EXPECT_LE(answered, 200) << "40 at once and 20 a second were to be answered, not 1000";
+  EXPECT_GE(answered, 40);
+}
+
+TEST_F(ServerHardeningTest, ACoachThatNeverReadsIsClosedWhenItsRepliesPileUp) {
+  start();
+  // A tiny receive buffer, and nothing read after the timeout's answer.
+  Client slow(port(), 4096);
+  slow.auth(kHomeToken);
+  ASSERT_EQ(slow.command({{"type", "timeout"}})["type"], "ack");
+  ASSERT_EQ(server_->sessions(), 1u);
+  const std::string source = playbook_with_long_errors();
+  ASSERT_LT(source.size() + 100, 65536u);
+  // 100 uploads of 70 KB answers each, 7 MB in all but far fewer than 256 messages; paced under
+  // the rate limit, and each compiled before the next arrives.
+  for (int i = 0; i < 100; ++i) {
+    try {
+      slow.send(upload(source, i));
+    } catch (const boost::system::system_error&) {
+      break;  // the server closed the connection: what this test waits for
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(55));
+  }
+  const auto end = Clock::now() + std::chrono::seconds(10);
+  while (server_->sessions() > 0 && Clock::now() < end) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  EXPECT_EQ(server_->sessions(), 0u) << "the server still queues replies for a coach who never "
+                                        "reads them";
+}
+
+TEST_F(ServerHardeningTest, ARefusedForcePlayWithAHugeNameReachesNoViewerAndIsClippedInTheLog) {
+  start();
+  Client viewer(port());
+  viewer.next_of("state");
+  Client home(port());
+  home.auth(kHomeToken);
+  const std::string name = std::string(60000, 'Z');
+  const json refused = home.command({{"type", "force_play"}, {"play", name}, {"id", 3}});
+  EXPECT_EQ(refused["code"], "not_allowed") << "play is on";
+  EXPECT_LT(home.last_text().size(), 1000u);
+  // Nothing the viewer gets over the next second and a half carries the name, nor any events
+  // message about the refused call.
+  const auto t0 = Clock::now();
+  while (Clock::now() - t0 < std::chrono::milliseconds(1500)) {
+    const json m = viewer.next();
+    EXPECT_EQ(
+        viewer.last_text().find("ZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZ"
+                                "ZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZ"),
+        std::string::npos)
+        << m["type"];
+    if (m["type"] != "events") continue;
+    for (const json& e : m["events"]) {
+      EXPECT_FALSE(e.value("kind", "") == "coach" && !e.value("accepted", true)) << e.dump();
+    }
+  }
+  // The match log has the refused call (flushed about once a second), its name clipped.
+  bool logged = false;
+  for (const std::string& line : [&] {
+         std::vector<std::string> lines;
+         std::istringstream in(read_text(server_->log_path()));
+         for (std::string l; std::getline(in, l);) lines.push_back(l);
+         return lines;
+       }()) {
+    const json record = json::parse(line, nullptr, false);
+    if (!record.is_object() || record.value("event", "") != "coach") continue;
+    if (record.value("action", "") != "force_play") continue;
+    logged = true;
+    EXPECT_EQ(record["accepted"], false);
+    const std::string play = record["play"];
+    EXPECT_LT(play.size(), 100u) << play.substr(0, 200);
+    EXPECT_NE(play.find("60000 bytes"), std::string::npos) << play.substr(0, 200);
+  }
+  EXPECT_TRUE(logged) << "the refused force_play is not in the log";
+}
+
+TEST_F(ServerHardeningTest, WrongTokensBackOffAndTheTenthFailureCloses) {
+  start();
+  Client guesser(port());
+  guesser.next_of("hello");
+  // Sent together: the second arrives within the first failure's 0.1 s backoff.
+  guesser.send({{"type", "auth"}, {"token", "guess-1"}, {"id", 1}});
+  guesser.send({{"type", "auth"}, {"token", "guess-2"}, {"id", 2}});
+  const json first = guesser.answer();
+  EXPECT_EQ(first["code"], "bad_token") << first.dump();
+  const json second = guesser.answer();
+  EXPECT_EQ(second["code"], "rate_limited") << second.dump();
+  EXPECT_NE(second["message"].get<std::string>().find("wait"), std::string::npos) << second.dump();
+  for (int i = 3; i <= 10; ++i) {
+    guesser.send({{"type", "auth"}, {"token", "guess-" + std::to_string(i)}, {"id", i}});
+  }
+  const beast::error_code ec = guesser.read_until_closed();
+  EXPECT_EQ(ec, websocket::error::closed) << ec.message();
+  EXPECT_EQ(guesser.reason().code, websocket::close_code::policy_error);
+  EXPECT_EQ(std::string(guesser.reason().reason.c_str()), "too many failed logins");
+}
+
+TEST_F(ServerHardeningTest, ARightTokenWorksOnceTheBackoffIsOver) {
+  start();
+  Client coach(port());
+  coach.next_of("hello");
+  coach.send({{"type", "auth"}, {"token", "a-wrong-token"}, {"id", 1}});
+  coach.send({{"type", "auth"}, {"token", kHomeToken}, {"id", 2}});
+  EXPECT_EQ(coach.answer()["code"], "bad_token");
+  const json early = coach.answer();
+  EXPECT_EQ(early["code"], "rate_limited") << "not even the right token during the backoff";
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  coach.auth(kHomeToken);
+  EXPECT_EQ(coach.command({{"type", "timeout"}, {"id", 3}})["type"], "ack");
+}
+
+TEST_F(ServerHardeningTest, ASecondCoachOfATeamCoachesTooAndTheFirstIsTold) {
+  start();
+  Client first(port());
+  first.auth(kHomeToken);
+  Client second(port());
+  second.auth(kHomeToken);
+  const json joined = first.next_of("coach_joined");
+  EXPECT_EQ(joined["team"], 0);
+  EXPECT_EQ(joined["coaches"], 2);
+  EXPECT_EQ(second.command({{"type", "timeout"}, {"id", 1}})["type"], "ack");
+  EXPECT_EQ(first.command({{"type", "resume"}, {"id", 2}})["type"], "ack")
+      << "both connections coach the team";
+}
+
+TEST_F(ServerHardeningTest, ACloseCodeFrom5000FailsTheConnectionWith1002) {
+  start();
+  Client client(port());
+  client.next_of("hello");
+  beast::error_code ec;
+  client.stream().close(websocket::close_reason(static_cast<std::uint16_t>(5000)), ec);
+  EXPECT_EQ(client.reason().code, websocket::close_code::protocol_error)
+      << "the server echoed " << client.reason().code;
+  // A valid code is still echoed.
+  Client other(port());
+  other.next_of("hello");
+  other.stream().close(websocket::close_reason(static_cast<std::uint16_t>(4000)), ec);
+  EXPECT_EQ(static_cast<int>(other.reason().code), 4000);
+}
+
+TEST_F(ServerHardeningTest, AFrameDeclaringTwoMebibytesGets1009WithTheReason) {
+  start();
+  Client big(port());
+  big.next_of("hello");
+  big.send_text(std::string(2 << 20, ' '));
+  const beast::error_code ec = big.read_until_closed();
+  EXPECT_EQ(ec, websocket::error::closed) << ec.message();
+  EXPECT_EQ(big.reason().code, websocket::close_code::too_big);
+  EXPECT_EQ(std::string(big.reason().reason.c_str()), "message too big (limit 65536 bytes)");
+}
+
+}  // namespace
+}  // namespace huddle::server
