@@ -41,6 +41,19 @@ std::string playbook_with_long_errors() {
   return source;
 }
 
+// Reads until the server closes the connection, for at most `limit` (state frames never stop
+// coming, so Client::read_until_closed would wait for ever on a server that does not close).
+// The close reason is then the client's reason().
+bool closed_within(Client& client, std::chrono::seconds limit = std::chrono::seconds(10)) {
+  const auto end = Clock::now() + limit;
+  try {
+    while (Clock::now() < end) client.next();
+  } catch (const std::runtime_error&) {
+    return true;
+  }
+  return false;
+}
+
 json upload(const std::string& source, int id) {
   return {{"type", "upload_playbook"}, {"source", source}, {"id", id}};
 }
@@ -58,7 +71,7 @@ TEST_F(ServerHardeningTest, AnUploadBurstLeavesTheMatchRunningAndTheOtherCoachAn
   ASSERT_LT(source.size() + 100, 65536u);
   // 150 uploads at once: each used to be compiled on the match thread, one after the other.
   for (int i = 0; i < 150; ++i) home->send(upload(source, 100 + i));
-  const json answer = away.command({{"type", "timeout"}, {"id", 7}});
+  json answer = away.command({{"type", "timeout"}, {"id", 7}});
   EXPECT_EQ(answer["id"], 7) << answer.dump();
   EXPECT_EQ(answer["code"], "not_allowed") << "a timeout is already running: " << answer.dump();
   // The viewer keeps getting state frames (20 a second) and the match clock keeps running.
@@ -231,8 +244,7 @@ TEST_F(ServerHardeningTest, WrongTokensBackOffAndTheTenthFailureCloses) {
   for (int i = 3; i <= 10; ++i) {
     guesser.send({{"type", "auth"}, {"token", "guess-" + std::to_string(i)}, {"id", i}});
   }
-  const beast::error_code ec = guesser.read_until_closed();
-  EXPECT_EQ(ec, websocket::error::closed) << ec.message();
+  EXPECT_TRUE(closed_within(guesser));
   EXPECT_EQ(guesser.reason().code, websocket::close_code::policy_error);
   EXPECT_EQ(std::string(guesser.reason().reason.c_str()), "too many failed logins");
 }
@@ -257,7 +269,7 @@ TEST_F(ServerHardeningTest, ASecondCoachOfATeamCoachesTooAndTheFirstIsTold) {
   first.auth(kHomeToken);
   Client second(port());
   second.auth(kHomeToken);
-  const json joined = first.next_of("coach_joined");
+  json joined = first.next_of("coach_joined");
   EXPECT_EQ(joined["team"], 0);
   EXPECT_EQ(joined["coaches"], 2);
   EXPECT_EQ(second.command({{"type", "timeout"}, {"id", 1}})["type"], "ack");
@@ -284,9 +296,10 @@ TEST_F(ServerHardeningTest, AFrameDeclaringTwoMebibytesGets1009WithTheReason) {
   start();
   Client big(port());
   big.next_of("hello");
+  // One frame, not the client's default fragments of a few KB each.
+  big.stream().auto_fragment(false);
   big.send_text(std::string(2 << 20, ' '));
-  const beast::error_code ec = big.read_until_closed();
-  EXPECT_EQ(ec, websocket::error::closed) << ec.message();
+  EXPECT_TRUE(closed_within(big));
   EXPECT_EQ(big.reason().code, websocket::close_code::too_big);
   EXPECT_EQ(std::string(big.reason().reason.c_str()), "message too big (limit 65536 bytes)");
 }
