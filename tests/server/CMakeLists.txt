@@ -3,6 +3,7 @@
 # other Beast file of the project, heavy to compile: keep the client in it).
 huddle_add_test(server_protocol_test SOURCES protocol_test.cpp LIBS huddle_server
                 nlohmann_json::nlohmann_json)
+huddle_add_test(server_login_guard_test SOURCES login_guard_test.cpp LIBS huddle_server)
 huddle_add_test(server_test SOURCES server_test.cpp LIBS huddle_server nlohmann_json::nlohmann_json)
 # What one client can no longer do to the match and to the others (the hardening of the coach
 # commands and the WebSocket); the same fixture, so Beast again.

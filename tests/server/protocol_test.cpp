@@ -27,9 +27,9 @@ TEST(ProtocolTest, ParsesEveryCommandIntoItsStruct) {
   EXPECT_EQ(command_name(weights.command->body), "set_weights");
   EXPECT_TRUE(parse_command(R"({"type":"timeout"})").command);
   EXPECT_TRUE(parse_command(R"({"type":"resume"})").command);
-  EXPECT_EQ(std::get<ForcePlay>(parse_command(R"({"type":"force_play","play":"X"})").command->body)
-                .play,
-            "X");
+  EXPECT_EQ(
+      std::get<ForcePlay>(parse_command(R"({"type":"force_play","play":"X"})").command->body).play,
+      "X");
   EXPECT_EQ(std::get<UploadPlaybook>(
                 parse_command(R"({"type":"upload_playbook","source":"TEAM 4"})").command->body)
                 .source,
@@ -88,6 +88,41 @@ TEST(ProtocolTest, ASpectatorMayOnlyAuthenticate) {
   const std::vector<std::string> coach = allowed_commands({0}, &stoppage);
   EXPECT_EQ(coach, (std::vector<std::string>{"auth", "resume", "force_play", "set_weights",
                                              "upload_playbook"}));
+}
+
+TEST(ProtocolTest, ClipKeepsShortTextAndCutsLongTextAtACharacterBoundary) {
+  EXPECT_EQ(clip("Pressure"), "Pressure");
+  EXPECT_EQ(clip(std::string(64, 'a')), std::string(64, 'a'));
+  EXPECT_EQ(clip(std::string(60000, 'Z')), std::string(64, 'Z') + "\u2026 (60000 bytes)");
+  // 63 bytes, then a two-byte character across the limit: cut before it, not in it.
+  const std::string text = std::string(63, 'a') + "\u00e9" + std::string(10, 'b');
+  EXPECT_EQ(clip(text), std::string(63, 'a') + "\u2026 (75 bytes)");
+  // The unknown command's name in an error is clipped too.
+  const Error error = error_of(R"({"type":")" + std::string(5000, 'q') + R"("})");
+  EXPECT_EQ(error.code, "unknown_type");
+  EXPECT_LT(error.message.size(), 200u) << error.message.substr(0, 200);
+  EXPECT_NE(error.message.find("(5000 bytes)"), std::string::npos) << error.message;
+}
+
+TEST(ProtocolTest, AnUploadResultKeepsAHundredDiagnosticsAndCountsTheRest) {
+  nlohmann::json diagnostics;
+  diagnostics["version"] = 1;
+  diagnostics["diagnostics"] = nlohmann::json::array();
+  for (int i = 0; i < 150; ++i) {
+    diagnostics["diagnostics"].push_back({{"code", "PB205"},
+                                          {"level", "error"},
+                                          {"message", std::string(5000, 'n')},
+                                          {"spans", nlohmann::json::array()},
+                                          {"children", nlohmann::json::array()}});
+  }
+  diagnostics["errors"] = 150;
+  const nlohmann::json result =
+      nlohmann::json::parse(upload_result(4, false, diagnostics.dump(), "has errors"));
+  EXPECT_EQ(result["diagnostics"]["diagnostics"].size(), kMaxDiagnostics);
+  EXPECT_EQ(result["diagnostics"]["omitted"], 50);
+  EXPECT_EQ(result["diagnostics"]["errors"], 150);
+  EXPECT_LE(result["diagnostics"]["diagnostics"][0]["message"].get<std::string>().size(),
+            kDiagnosticBytes + 32);
 }
 
 }  // namespace
