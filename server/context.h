@@ -10,6 +10,7 @@
 #include "server/coach.h"
 #include "server/connection_limits.h"
 #include "server/hub.h"
+#include "server/login_guard.h"
 #include "server/match_runner.h"
 
 namespace boost::asio::ssl {
@@ -30,6 +31,7 @@ struct Context {
   std::vector<std::string> allowed_origins;
   std::chrono::milliseconds http_idle_timeout{30000};  // ServeOptions::idle_timeout_seconds
   boost::asio::ssl::context* tls = nullptr;            // null: plain HTTP and WebSocket
+  LoginGuard& logins;  // failed coach logins per address, shared by every session
 };
 
 }  // namespace huddle::server

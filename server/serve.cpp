@@ -236,7 +236,7 @@ struct Server::Impl {
     context = std::make_unique<Context>(Context{
         hub, *runner, tokens, limits, web_root, log_dir, std::move(origins),
         std::chrono::milliseconds(static_cast<std::int64_t>(options.idle_timeout_seconds * 1000)),
-        tls.get()});
+        tls.get(), logins});
 
     boost::system::error_code address_ec;
     const auto address = net::ip::make_address(options.bind, address_ec);
@@ -278,6 +278,7 @@ struct Server::Impl {
   CoachTokens tokens;
   ConnectionLimits limits;
   std::unique_ptr<net::ssl::context> tls;  // null: plain
+  LoginGuard logins;
   fs::path web_root;
   fs::path log_dir;
   std::unique_ptr<LogFile> log;

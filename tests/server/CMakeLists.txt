@@ -3,6 +3,7 @@
 # other Beast file of the project, heavy to compile: keep the client in it).
 huddle_add_test(server_protocol_test SOURCES protocol_test.cpp LIBS huddle_server
                 nlohmann_json::nlohmann_json)
+huddle_add_test(server_login_guard_test SOURCES login_guard_test.cpp LIBS huddle_server)
 huddle_add_test(server_test SOURCES server_test.cpp LIBS huddle_server nlohmann_json::nlohmann_json)
 # The HTTP side against hostile clients; some tests run the real executable as a child process.
 huddle_add_test(server_http_hardening_test SOURCES http_hardening_test.cpp LIBS huddle_server
@@ -10,3 +11,7 @@ huddle_add_test(server_http_hardening_test SOURCES http_hardening_test.cpp LIBS 
 if(TARGET huddle)
   add_dependencies(server_http_hardening_test huddle)
 endif()
+# What one client can no longer do to the match and to the others (the hardening of the coach
+# commands and the WebSocket); the same fixture, so Beast again.
+huddle_add_test(server_coach_hardening_test SOURCES coach_hardening_test.cpp LIBS huddle_server
+                nlohmann_json::nlohmann_json)
