@@ -96,6 +96,7 @@ void WebSocketSession::on_read(beast::error_code ec, std::size_t bytes) {
     message_.clear();
     if (message_.capacity() > 2 * chunk_.size()) message_.shrink_to_fit();
   }
+  if (closing_) return;  // the message closed the connection (too many failed logins)
   do_read();
 }
 
