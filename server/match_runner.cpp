@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <iterator>
 #include <stdexcept>
 
@@ -63,7 +64,20 @@ MatchRunner::~MatchRunner() { stop(); }
 
 void MatchRunner::start() {
   if (thread_.joinable()) return;
-  thread_ = std::thread([this] { run(); });
+  thread_ = std::thread([this] {
+    try {
+      run();
+    } catch (const std::exception& e) {
+      // Our bug, not a client's: the match stops here, its log is completed, and the server
+      // goes on serving the last state and the logs.
+      std::fprintf(stderr, "huddle serve: the match stopped on an internal error: %s\n", e.what());
+      try {
+        match_->finish();
+        if (options_.flush) options_.flush();
+      } catch (const std::exception&) {
+      }
+    }
+  });
   compiler_ = std::thread([this] { compile_uploads(); });
 }
 
@@ -132,7 +146,14 @@ void MatchRunner::compile_uploads() {
       compiles_.pop_front();
     }
     auto& source = std::get<protocol::UploadPlaybook>(job.command.body).source;
-    CompiledUpload compiled = compile_upload(job.file_name, source);
+    CompiledUpload compiled;
+    try {
+      compiled = compile_upload(job.file_name, source);
+    } catch (const std::exception& e) {
+      // The compiler never throws on user input; whatever did is answered as a failed upload.
+      std::fprintf(stderr, "huddle serve: internal error compiling an upload: %s\n", e.what());
+      compiled = {};
+    }
     std::unique_lock lock(mutex_);
     if (compiled.playbook) {
       // To the match thread, whatever the queue's bound: at most one per team.

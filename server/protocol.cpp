@@ -433,7 +433,8 @@ std::string upload_result(std::optional<double> id, bool ok, std::string_view di
     };
     clip_messages(list, clip_messages);
   }
-  message["diagnostics"] = std::move(diagnostics);
+  // A discarded parse would serialise as no JSON at all: null says "no diagnostics to show".
+  message["diagnostics"] = diagnostics.is_discarded() ? json(nullptr) : std::move(diagnostics);
   if (!message_text.empty()) message["message"] = message_text;
   return serialise(message);
 }

@@ -1,11 +1,11 @@
 // `huddle serve`: a match between two playbooks, streamed to browsers (docs/protocol.md).
 // Beast-free, so that the cli can call it without compiling Beast.
 //
-// Threads: the match runner's thread (the Match, paced; coach commands run there), and
-// `io_threads` threads running the sockets, each with its own io_context: a lane of hub.h, the
-// only thread its sessions run on. SIGINT/SIGTERM/SIGHUP (serve) or Server::stop() stop cleanly:
-// the runner writes the match log's end record, the log is flushed and closed, every WebSocket is
-// closed with 1001 (going away).
+// Threads: the match runner's thread (the Match, paced; coach commands are carried out there),
+// its compiler thread (uploaded playbooks), and `io_threads` threads running the sockets, each with
+// its own io_context: a lane of hub.h, the only thread its sessions run on. SIGINT/SIGTERM/SIGHUP
+// (serve) or Server::stop() stop cleanly: the runner writes the match log's end record, the log is
+// flushed and closed, every WebSocket is closed with 1001 (going away).
 //
 // After full time the server keeps serving: the final state keeps streaming so that viewers
 // show the result, and the logs stay available; a new match needs a new `huddle serve`.

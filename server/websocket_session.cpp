@@ -111,7 +111,15 @@ void WebSocketSession<NextLayer>::on_read(beast::error_code ec, std::size_t byte
     } else if (ws_.got_binary()) {
       refuse(std::nullopt, {"binary_frame", "only text frames are read"});
     } else {
-      handle(message_);
+      try {
+        handle(message_);
+      } catch (const std::exception& e) {
+        // Our bug, not the client's: this connection closes with 1011, nothing else is touched.
+        std::fprintf(stderr, "huddle serve: websocket %s: internal error: %s\n", peer_.c_str(),
+                     e.what());
+        message_.clear();
+        return do_close({websocket::close_code::internal_error, "internal error"});
+      }
     }
     message_.clear();
     if (message_.capacity() > 2 * chunk_.size()) message_.shrink_to_fit();
