@@ -19,3 +19,9 @@ if(TARGET huddle_server)
   target_link_libraries(load_bench PRIVATE huddle_server huddle_warnings)
   target_compile_definitions(load_bench PRIVATE HUDDLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# What the hardening issue's attacks do to one or more `huddle` executables, side by side: the
+# viewer's frame rate, the server's memory and CPU, whether it survives. Runs them as children.
+add_executable(attack_bench attack_bench.cpp)
+target_link_libraries(attack_bench PRIVATE huddle_warnings Threads::Threads)
+target_compile_definitions(attack_bench PRIVATE HUDDLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
