@@ -9,16 +9,30 @@ endif()
 # The ANTLR runtime itself is the distribution's GCC build and stays uninstrumented.
 set(huddle_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer)
-foreach(lib huddle_diag huddle_ir huddle_syntax huddle_compiler)
+# The server's own code (the protocol parser, the HTTP routes) gets the same; the simulator it
+# links is only reached through a Match that is built and never stepped, and stays as it is.
+foreach(lib huddle_diag huddle_ir huddle_syntax huddle_compiler huddle_server)
   target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link ${huddle_sanitizers})
 endforeach()
 target_compile_options(huddle_syntax_gen PRIVATE -fsanitize=fuzzer-no-link,address
                                                  -fno-omit-frame-pointer)
 
-add_executable(compiler_fuzz compiler_fuzz.cpp)
-target_link_libraries(compiler_fuzz PRIVATE huddle_compiler huddle_warnings)
-target_compile_options(compiler_fuzz PRIVATE -fsanitize=fuzzer ${huddle_sanitizers})
-target_link_options(compiler_fuzz PRIVATE -fsanitize=fuzzer ${huddle_sanitizers})
+# huddle_fuzz_target(NAME LIBS…): NAME.cpp linked with libFuzzer's main and the sanitizers.
+function(huddle_fuzz_target name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${ARGN} huddle_warnings)
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer ${huddle_sanitizers})
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer ${huddle_sanitizers})
+endfunction()
+
+# The compiler: any bytes as a playbook.
+huddle_fuzz_target(compiler_fuzz huddle_compiler)
+# The WebSocket command parser: any bytes as one text frame (seeds: fuzz/seeds/protocol/).
+huddle_fuzz_target(protocol_fuzz huddle_server)
+# The HTTP request parser and the routes: any bytes as a request (seeds: fuzz/seeds/http/),
+# against the source tree's plays/ and web/.
+huddle_fuzz_target(http_fuzz huddle_server)
+target_compile_definitions(http_fuzz PRIVATE HUDDLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The seed corpus: every realistic playbook and the prelude, copied next to the binary at build
 # time (the fuzzer writes what it finds into a working corpus of its own, never into these).

@@ -138,7 +138,10 @@ CoachAnswer execute_coach_command(sim::match::Match& match, int team,
       match.set_weights(team, weights);  // logged as refused
       return refused(command, not_allowed(std::move(refusal)));
     }
-    for (const auto& [name, weight] : body->weights) {
+    // Not a structured binding: clang 14 (the fuzz preset) cannot capture one in a lambda.
+    for (const auto& entry : body->weights) {
+      const std::string& name = entry.first;
+      const double weight = entry.second;
       const auto it = std::find_if(playbook.plays.begin(), playbook.plays.end(),
                                    [&](const ir::Play& p) { return p.name == name; });
       if (it == playbook.plays.end()) {

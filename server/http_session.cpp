@@ -16,8 +16,6 @@ namespace net = boost::asio;
 
 namespace {
 
-constexpr std::size_t kHeaderLimit = 8 * 1024;
-constexpr std::size_t kBodyLimit = 8 * 1024;
 // Inactivity, not length: renewed before every read and every piece of a response written.
 constexpr auto kIdleTimeout = std::chrono::seconds(30);
 // A connection over its address's limit gets this long to send the request it is refused.

@@ -18,6 +18,11 @@
 
 namespace huddle::server {
 
+// The parser's limits for one request, in bytes (431 and 413 beyond them); http_fuzz parses
+// with the same.
+inline constexpr std::size_t kHeaderLimit = 8 * 1024;
+inline constexpr std::size_t kBodyLimit = 8 * 1024;
+
 class HttpSession : public std::enable_shared_from_this<HttpSession> {
  public:
   // `socket`'s executor is the lane `lane` (hub.h), which an upgraded session stays on. `slot`
