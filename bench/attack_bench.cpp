@@ -33,7 +33,7 @@
 //     fd-exhaustion  server under RLIMIT_NOFILE 1024 (set in the child before exec, as
 //                    `prlimit --nofile=1024:1024` does): how many of 1000 WebSockets from one
 //                    client were accepted (101), and whether a new viewer then got 101, 503 or
-//                    nothing within 3 s
+//                    nothing within 3 s, from the same address and from another (127.0.0.2)
 //     refused-flood  force_play with a 60 KB play name while the game is on (refused), as fast
 //                    as the server answers (at most 64 unanswered): replies per second
 //     auth-guessing  auth with a wrong token as fast as the server answers on one connection (at
@@ -274,12 +274,20 @@ class Socket {
   int fd_ = -1;
 };
 
-// A non-blocking socket whose connect to 127.0.0.1:port has been started.
-Socket start_connect(int port) {
+// A non-blocking socket whose connect to 127.0.0.1:port has been started, from `source` (an
+// address of the loopback network, 127.0.0.0/8: another client as the server counts them).
+Socket start_connect(int port, const char* source = "127.0.0.1") {
   Socket s(::socket(AF_INET, SOCK_STREAM | SOCK_NONBLOCK, 0));
   if (!s) return s;
   const int one = 1;
   ::setsockopt(s.fd(), IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
+  sockaddr_in from{};
+  from.sin_family = AF_INET;
+  ::inet_pton(AF_INET, source, &from.sin_addr);
+  if (::bind(s.fd(), reinterpret_cast<const sockaddr*>(&from), sizeof from) != 0) {
+    s.reset();
+    return s;
+  }
   sockaddr_in address{};
   address.sin_family = AF_INET;
   address.sin_port = htons(static_cast<std::uint16_t>(port));
@@ -302,8 +310,8 @@ bool wait_for(int fd, short events, Clock::time_point deadline) {
 }
 
 // A connected socket, or an empty one when the connect failed or did not finish by `deadline`.
-Socket connect_to(int port, Clock::time_point deadline) {
-  Socket s = start_connect(port);
+Socket connect_to(int port, Clock::time_point deadline, const char* source = "127.0.0.1") {
+  Socket s = start_connect(port, source);
   if (!s || !wait_for(s.fd(), POLLOUT, deadline)) return {};
   int error = 0;
   socklen_t len = sizeof error;
@@ -450,9 +458,10 @@ struct WebSocket {
 
 // Connects and upgrades; `status` says how it went (0: no answer by the deadline, -2: no
 // connect).
-WebSocket open_websocket(int port, Clock::time_point deadline, std::string_view origin = {}) {
+WebSocket open_websocket(int port, Clock::time_point deadline, std::string_view origin = {},
+                         const char* source = "127.0.0.1") {
   WebSocket ws;
-  ws.socket = connect_to(port, deadline);
+  ws.socket = connect_to(port, deadline, source);
   if (!ws.socket) {
     ws.status = -2;
     return ws;
@@ -748,13 +757,16 @@ std::string fd_exhaustion(const Target& t) {
   const std::string request = upgrade_request(t.port, {});
   // Until half the window: finish the connects, send the upgrades, read the answers; after that
   // keep reading (and dropping) what arrives, so that it is the descriptors, not a slow reader.
-  auto new_viewer = std::string("not tried");
+  std::string same_address = "not tried";
+  std::string other_address = "not tried";
   bool tried = false;
   while (Clock::now() < t.end) {
     if (!tried && Clock::now() >= open_by) {
       tried = true;
-      new_viewer =
+      same_address =
           describe_upgrade(open_websocket(t.port, Clock::now() + milliseconds(3000)).status);
+      other_address = describe_upgrade(
+          open_websocket(t.port, Clock::now() + milliseconds(3000), {}, "127.0.0.2").status);
     }
     polls.clear();
     std::vector<int> index;
@@ -806,9 +818,11 @@ std::string fd_exhaustion(const Target& t) {
   for (const auto& [status, k] : outcome) {
     if (status > 0 && status != 101) refused += k;
   }
-  return text_of("%ld/%d upgraded (%ld refused, %ld closed, %ld unanswered); new viewer: %s",
-                 count(101), kSockets, refused, count(-1) + count(-2) + no_socket, count(0),
-                 new_viewer.c_str());
+  return text_of(
+      "%ld/%d upgraded (%ld refused, %ld closed, %ld unanswered); new viewer: %s, from "
+      "127.0.0.2: %s",
+      count(101), kSockets, refused, count(-1) + count(-2) + no_socket, count(0),
+      same_address.c_str(), other_address.c_str());
 }
 
 std::string refused_flood(const Target& t) {
