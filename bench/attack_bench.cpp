@@ -274,19 +274,24 @@ class Socket {
   int fd_ = -1;
 };
 
-// A non-blocking socket whose connect to 127.0.0.1:port has been started, from `source` (an
+// A non-blocking socket whose connect to 127.0.0.1:port has been started, from `source` if set (an
 // address of the loopback network, 127.0.0.0/8: another client as the server counts them).
-Socket start_connect(int port, const char* source = "127.0.0.1") {
+Socket start_connect(int port, const char* source = nullptr) {
   Socket s(::socket(AF_INET, SOCK_STREAM | SOCK_NONBLOCK, 0));
   if (!s) return s;
   const int one = 1;
   ::setsockopt(s.fd(), IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
-  sockaddr_in from{};
-  from.sin_family = AF_INET;
-  ::inet_pton(AF_INET, source, &from.sin_addr);
-  if (::bind(s.fd(), reinterpret_cast<const sockaddr*>(&from), sizeof from) != 0) {
-    s.reset();
-    return s;
+  if (source != nullptr) {
+    // The port is picked at connect, as without bind: a bind to port 0 would need one no other
+    // socket of that address holds, the bad-utf8-path rows' thousands in TIME_WAIT included.
+    ::setsockopt(s.fd(), IPPROTO_IP, IP_BIND_ADDRESS_NO_PORT, &one, sizeof one);
+    sockaddr_in from{};
+    from.sin_family = AF_INET;
+    ::inet_pton(AF_INET, source, &from.sin_addr);
+    if (::bind(s.fd(), reinterpret_cast<const sockaddr*>(&from), sizeof from) != 0) {
+      s.reset();
+      return s;
+    }
   }
   sockaddr_in address{};
   address.sin_family = AF_INET;
@@ -310,7 +315,7 @@ bool wait_for(int fd, short events, Clock::time_point deadline) {
 }
 
 // A connected socket, or an empty one when the connect failed or did not finish by `deadline`.
-Socket connect_to(int port, Clock::time_point deadline, const char* source = "127.0.0.1") {
+Socket connect_to(int port, Clock::time_point deadline, const char* source = nullptr) {
   Socket s = start_connect(port, source);
   if (!s || !wait_for(s.fd(), POLLOUT, deadline)) return {};
   int error = 0;
@@ -459,7 +464,7 @@ struct WebSocket {
 // Connects and upgrades; `status` says how it went (0: no answer by the deadline, -2: no
 // connect).
 WebSocket open_websocket(int port, Clock::time_point deadline, std::string_view origin = {},
-                         const char* source = "127.0.0.1") {
+                         const char* source = nullptr) {
   WebSocket ws;
   ws.socket = connect_to(port, deadline, source);
   if (!ws.socket) {
