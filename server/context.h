@@ -2,6 +2,7 @@
 // which outlives every session.
 #pragma once
 
+#include <chrono>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -10,6 +11,10 @@
 #include "server/connection_limits.h"
 #include "server/hub.h"
 #include "server/match_runner.h"
+
+namespace boost::asio::ssl {
+class context;
+}
 
 namespace huddle::server {
 
@@ -23,6 +28,8 @@ struct Context {
   // Origins (`scheme://host[:port]`, lower case) whose pages may open the WebSocket besides the
   // server's own (--allow-origin).
   std::vector<std::string> allowed_origins;
+  std::chrono::milliseconds http_idle_timeout{30000};  // ServeOptions::idle_timeout_seconds
+  boost::asio::ssl::context* tls = nullptr;            // null: plain HTTP and WebSocket
 };
 
 }  // namespace huddle::server

@@ -1,11 +1,14 @@
 #include "server/serve.h"
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <boost/asio/executor_work_guard.hpp>
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/address.hpp>
 #include <boost/asio/post.hpp>
 #include <boost/asio/signal_set.hpp>
+#include <boost/asio/ssl/context.hpp>
 #include <cctype>
 #include <chrono>
 #include <cmath>
@@ -19,8 +22,6 @@
 #include <sstream>
 #include <thread>
 #include <vector>
-
-#include <sys/resource.h>
 
 #include "compiler/compile.h"
 #include "server/coach.h"
@@ -113,6 +114,24 @@ void raise_descriptor_limit() {
   }
 }
 
+// The server's TLS: 1.2 or later, the certificate chain and key of --tls-cert and --tls-key.
+std::unique_ptr<net::ssl::context> tls_context(const std::string& cert, const std::string& key) {
+  auto context = std::make_unique<net::ssl::context>(net::ssl::context::tls_server);
+  context->set_options(net::ssl::context::default_workarounds | net::ssl::context::no_sslv2 |
+                       net::ssl::context::no_sslv3 | net::ssl::context::no_tlsv1 |
+                       net::ssl::context::no_tlsv1_1 | net::ssl::context::single_dh_use);
+  boost::system::error_code ec;
+  context->use_certificate_chain_file(cert, ec);
+  if (ec) throw ServeError(2, "cannot use the TLS certificate " + cert + ": " + ec.message());
+  context->use_private_key_file(key, net::ssl::context::pem, ec);
+  if (ec) throw ServeError(2, "cannot use the TLS private key " + key + ": " + ec.message());
+  if (SSL_CTX_check_private_key(context->native_handle()) != 1) {
+    throw ServeError(2,
+                     "the TLS private key " + key + " does not belong to the certificate " + cert);
+  }
+  return context;
+}
+
 }  // namespace
 
 std::string token_problem(std::string_view token) {
@@ -147,11 +166,14 @@ struct Server::Impl {
     if (!(options.speed > 0) || !std::isfinite(options.speed)) {
       throw ServeError(2, "the speed must be a number > 0");
     }
+    if (!(options.idle_timeout_seconds > 0 && options.idle_timeout_seconds <= 86400)) {
+      throw ServeError(2, "the idle timeout must be > 0 and at most a day");
+    }
     if (!(options.rate >= 1 && options.rate <= 60)) {
       throw ServeError(2, "the state rate must be 1..60 Hz");
     }
-    for (const auto& [team, token] : {std::pair{"home", &options.home_token},
-                                       std::pair{"away", &options.away_token}}) {
+    for (const auto& [team, token] :
+         {std::pair{"home", &options.home_token}, std::pair{"away", &options.away_token}}) {
       if (token->empty()) continue;
       if (std::string problem = token_problem(*token); !problem.empty()) {
         throw ServeError(2, std::string("the ") + team + " coach token: " + problem);
@@ -160,9 +182,10 @@ struct Server::Impl {
     if (options.home_token == options.away_token && !options.home_token.empty()) {
       throw ServeError(2, "the two teams' tokens must differ");
     }
-    if (!options.tls_cert.empty() || !options.tls_key.empty()) {
-      throw ServeError(2, "TLS is not built into this server yet");
+    if (options.tls_cert.empty() != options.tls_key.empty()) {
+      throw ServeError(2, "TLS needs both a certificate and its private key");
     }
+    if (!options.tls_cert.empty()) tls = tls_context(options.tls_cert, options.tls_key);
     Playbook home = load_playbook(options.home);
     Playbook away = load_playbook(options.away);
 
@@ -208,9 +231,12 @@ struct Server::Impl {
     runner_options.flush = [this] { log->flush(); };
     runner = std::make_unique<MatchRunner>(std::move(match), hub, std::move(runner_options));
     std::vector<std::string> origins;
-    for (const std::string& origin : options.allowed_origins) origins.push_back(normal_origin(origin));
-    context = std::make_unique<Context>(
-        Context{hub, *runner, tokens, limits, web_root, log_dir, std::move(origins)});
+    for (const std::string& origin : options.allowed_origins)
+      origins.push_back(normal_origin(origin));
+    context = std::make_unique<Context>(Context{
+        hub, *runner, tokens, limits, web_root, log_dir, std::move(origins),
+        std::chrono::milliseconds(static_cast<std::int64_t>(options.idle_timeout_seconds * 1000)),
+        tls.get()});
 
     boost::system::error_code address_ec;
     const auto address = net::ip::make_address(options.bind, address_ec);
@@ -251,6 +277,7 @@ struct Server::Impl {
   Hub hub;
   CoachTokens tokens;
   ConnectionLimits limits;
+  std::unique_ptr<net::ssl::context> tls;  // null: plain
   fs::path web_root;
   fs::path log_dir;
   std::unique_ptr<LogFile> log;
@@ -328,8 +355,8 @@ int serve(const ServeOptions& options) {
   std::printf("coach token home: %s\ncoach token away: %s\n", server->token(0).c_str(),
               server->token(1).c_str());
   server->start();
-  std::printf("Huddle serving http://%s:%u/\n", options.bind.c_str(),
-              static_cast<unsigned>(server->port()));
+  std::printf("Huddle serving %s://%s:%u/\n", options.tls_cert.empty() ? "http" : "https",
+              options.bind.c_str(), static_cast<unsigned>(server->port()));
   std::fflush(stdout);
   int caught = 0;
   signals.async_wait([&](const boost::system::error_code& ec, int signal) {
