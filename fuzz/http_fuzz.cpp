@@ -15,6 +15,7 @@
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket/rfc6455.hpp>
 #include <cctype>
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -27,6 +28,7 @@
 #include <string_view>
 #include <system_error>
 #include <variant>
+#include <vector>
 
 #include "compiler/compile.h"
 #include "server/coach.h"
@@ -97,8 +99,11 @@ struct Server {
     hub.set_playbook(1, away_text, away.filename().string());
     runner = std::make_unique<server::MatchRunner>(
         std::make_unique<sim::match::Match>(std::move(config)), hub, server::RunnerOptions{});
-    context = std::make_unique<server::Context>(server::Context{
-        hub, *runner, tokens, limits, web_root, log_dir, {std::string(kAllowedOrigin)}});
+    // Plain HTTP (no TLS context) and the default idle timeout, as `huddle serve` without flags.
+    std::vector<std::string> origins = {std::string(kAllowedOrigin)};
+    context = std::make_unique<server::Context>(
+        server::Context{hub, *runner, tokens, limits, web_root, log_dir, std::move(origins),
+                        std::chrono::seconds(30), nullptr});
   }
   ~Server() {
     std::error_code ignored;
