@@ -29,7 +29,9 @@
 //     bad-utf8-path  requests answered per second and their statuses: GET /%ff, /%c0%af,
 //                    /%ed%a0%80, a raw 0xff byte, … each on its own connection
 //     upload-flood   the coach's timeout (ack or refusal), then how many of 200 pipelined
-//                    60 KB upload_playbook frames the server took in the window, replies unread
+//                    upload_playbook frames the server took in the window, replies unread; the
+//                    playbook is 60 KB that compiles clean, so each one is compiled and
+//                    installed (a longer --window shows how long the server takes to recover)
 //     fd-exhaustion  server under RLIMIT_NOFILE 1024 (set in the child before exec, as
 //                    `prlimit --nofile=1024:1024` does): how many of 1000 WebSockets from one
 //                    client were accepted (101), and whether a new viewer then got 101, 503 or
