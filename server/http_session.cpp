@@ -18,8 +18,6 @@ namespace net = boost::asio;
 
 namespace {
 
-constexpr std::size_t kHeaderLimit = 8 * 1024;
-constexpr std::size_t kBodyLimit = 8 * 1024;
 constexpr int kSendBufferBytes = 256 * 1024;
 // A connection over its address's limit gets this long to send the request it is refused.
 constexpr auto kRefusalTimeout = std::chrono::seconds(5);
