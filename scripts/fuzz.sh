@@ -8,7 +8,7 @@
 #            protocol_fuzz            any bytes as a WebSocket text frame: parse_command + answer
 #            http_fuzz                any bytes as an HTTP request: Beast's parser + the routes
 #            all                      each of them in turn, SECONDS each
-#   SECONDS  default 60. CI (scripts/test.sh --fuzz) runs each target for 20 s: a smoke test
+#   SECONDS  default 60. CI (scripts/test.sh) runs each target for 20 s: a smoke test
 #            that the targets build and the corpus still passes. Real searching takes longer:
 #            an hour per target after a change to the parser, the protocol or the routes
 #            (scripts/fuzz.sh protocol_fuzz 3600), overnight before a release. The working corpus
