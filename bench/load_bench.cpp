@@ -531,6 +531,8 @@ double run_huddle(int viewers, const Setup& setup) {
   options.io_threads = setup.io_threads;
   options.log_dir = (dir / "logs").string();
   options.web_root = (dir / "web").string();
+  // A thousand viewers from one loopback address: the per-address cap would refuse all but 64.
+  options.max_per_address = 0;
   const long rss_before = resident_kib(getpid());
   huddle::server::Server server(options);
   server.start();
