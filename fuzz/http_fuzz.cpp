@@ -101,9 +101,18 @@ struct Server {
         std::make_unique<sim::match::Match>(std::move(config)), hub, server::RunnerOptions{});
     // Plain HTTP (no TLS context) and the default idle timeout, as `huddle serve` without flags.
     std::vector<std::string> origins = {std::string(kAllowedOrigin)};
-    context = std::make_unique<server::Context>(
-        server::Context{hub, *runner, tokens, limits, web_root, log_dir, std::move(origins),
-                        std::chrono::seconds(30), nullptr});
+    context = std::make_unique<server::Context>(server::Context{
+        .hub = hub,
+        .runner = *runner,
+        .tokens = tokens,
+        .limits = limits,
+        .web_root = web_root,
+        .log_dir = log_dir,
+        .allowed_origins = std::move(origins),
+        .http_idle_timeout = std::chrono::seconds(30),
+        .tls = nullptr,
+        .logins = logins,
+    });
   }
   ~Server() {
     std::error_code ignored;
@@ -111,6 +120,7 @@ struct Server {
   }
 
   server::Hub hub;
+  server::LoginGuard logins;
   server::CoachTokens tokens{"0123456789abcdef0123456789abcdef",
                              "fedcba9876543210fedcba9876543210"};
   server::ConnectionLimits limits{8, 64};

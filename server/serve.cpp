@@ -234,9 +234,18 @@ struct Server::Impl {
     for (const std::string& origin : options.allowed_origins)
       origins.push_back(normal_origin(origin));
     context = std::make_unique<Context>(Context{
-        hub, *runner, tokens, limits, web_root, log_dir, std::move(origins),
-        std::chrono::milliseconds(static_cast<std::int64_t>(options.idle_timeout_seconds * 1000)),
-        tls.get(), logins});
+        .hub = hub,
+        .runner = *runner,
+        .tokens = tokens,
+        .limits = limits,
+        .web_root = web_root,
+        .log_dir = log_dir,
+        .allowed_origins = std::move(origins),
+        .http_idle_timeout = std::chrono::milliseconds(
+            static_cast<std::int64_t>(options.idle_timeout_seconds * 1000)),
+        .tls = tls.get(),
+        .logins = logins,
+    });
 
     boost::system::error_code address_ec;
     const auto address = net::ip::make_address(options.bind, address_ec);

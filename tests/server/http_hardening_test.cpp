@@ -310,11 +310,14 @@ TEST_F(HttpHardeningTest, WithACertificateTheViewerAndItsWebSocketAreServedOverT
   beast::flat_buffer frame;
   wss.read(frame);
   EXPECT_EQ(json::parse(beast::buffers_to_string(frame.data()))["type"], "hello");
-  for (int i = 0; i < 3; ++i) {
+  // Two state frames among the next messages (events and `allowed` may come between them).
+  int states = 0;
+  for (int i = 0; i < 200 && states < 2; ++i) {
     frame.clear();
     wss.read(frame);
+    if (json::parse(beast::buffers_to_string(frame.data()))["type"] == "state") ++states;
   }
-  EXPECT_NE(beast::buffers_to_string(frame.data()).find("\"type\":\"state\""), std::string::npos);
+  EXPECT_EQ(states, 2);
   wss.close(websocket::close_code::normal);
 
   // Plain HTTP to the TLS port gets no page.
