@@ -9,6 +9,21 @@
 
 namespace huddle::cli {
 
+// The fault flags of `run` and `serve` (MatchFlags, cli/flags.h): one text for both usages.
+#define HUDDLE_FAULT_FLAGS_HELP                                                               \
+  "\n"                                                                                         \
+  "Faults (TEAM is home or away, NUMBER a robot 1..TEAM, times s of match time from the\n"     \
+  "first kickoff, pauses included; each may be given many times):\n"                          \
+  "  --penalise TEAM:NUMBER@T[+S]  take the robot off at T for S s (default 30)\n"            \
+  "  --crash TEAM:NUMBER@T     the robot crashes at T and leaves for good\n"                  \
+  "  --crash-leader TEAM@T     whichever robot leads the team at T crashes\n"                 \
+  "  --radio-out TEAM@T1-T2    nothing of the team's radio gets through from T1 to T2\n"       \
+  "  --penalty-rate R, --crash-rate R\n"                                                      \
+  "                            random penalties, crashes per robot per minute of play\n"       \
+  "                            (default 0), from the match seed\n"                            \
+  "  --faults FILE             the faults of FILE, one a line in the words above without\n"   \
+  "                            their --: `crash away:3@120`; `#` starts a comment\n"
+
 std::span<const Command> commands() {
   static const std::array<Command, 4> kCommands = {{
       {"check", "check playbooks and report their diagnostics",
@@ -33,7 +48,7 @@ std::span<const Command> commands() {
       {"run", "play a headless match and print its coordination metrics",
        "usage: huddle run [--home FILE] [--away FILE] [--profile legged|midsize] [--seed N]\n"
        "                  [--half-seconds S] [--halftime-seconds S] [--latency SECONDS]\n"
-       "                  [--jitter SECONDS] [--loss FRACTION] [--log FILE] [--json]\n"
+       "                  [--jitter SECONDS] [--loss FRACTION] [FAULTS] [--log FILE] [--json]\n"
        "\n"
        "Compiles both playbooks, plays one match between them as fast as the machine allows,\n"
        "and prints the score and, per team, the time per play, the time per role of each\n"
@@ -53,6 +68,7 @@ std::span<const Command> commands() {
        "  --loss F                  fraction of messages lost, 0 to 1 (default 0)\n"
        "  --log FILE                also write the match log (JSON Lines) to FILE\n"
        "  --json                    print the metrics as one JSON document instead\n"
+       HUDDLE_FAULT_FLAGS_HELP
        "\n"
        "Exit status: 0 after a match, 1 when a playbook has errors (its diagnostics are\n"
        "printed), 2 on a usage or I/O error.\n",
@@ -64,7 +80,7 @@ std::span<const Command> commands() {
        "                    [--log-dir DIR] [--web-root DIR] [--home-token-file F]\n"
        "                    [--away-token-file F] [--home-token T] [--away-token T]\n"
        "                    [--max-viewers N] [--max-per-address N] [--allow-origin URL]...\n"
-       "                    [--tls-cert FILE --tls-key FILE]\n"
+       "                    [--tls-cert FILE --tls-key FILE] [FAULTS]\n"
        "\n"
        "Compiles both playbooks, plays one match between them in real time and serves it: the\n"
        "viewer's files, a JSON API and a WebSocket that streams state and events\n"
@@ -103,6 +119,7 @@ std::span<const Command> commands() {
        "  --tls-cert FILE, --tls-key FILE\n"
        "                            serve https:// and wss:// with this PEM certificate\n"
        "                            (chain) and private key\n"
+       HUDDLE_FAULT_FLAGS_HELP
        "\n"
        "Exit status: 0 after a clean stop, 1 when a playbook has errors (its diagnostics are\n"
        "printed), 2 on a usage error or when the server cannot start.\n",
@@ -110,6 +127,8 @@ std::span<const Command> commands() {
   }};
   return kCommands;
 }
+
+#undef HUDDLE_FAULT_FLAGS_HELP
 
 bool wants_help(std::span<const std::string_view> args) {
   for (std::string_view arg : args) {

@@ -10,6 +10,8 @@
 #include <string>
 #include <string_view>
 
+#include "sim/referee/referee.h"
+
 namespace huddle::cli {
 
 // A finite decimal number, all of `text`.
@@ -56,8 +58,24 @@ struct MatchFlags {
   std::optional<double> latency;           // --latency: s, both radios' one-way delay, >= 0
   std::optional<double> jitter;            // --jitter: s, >= 0
   std::optional<double> loss;              // --loss: fraction of messages lost, 0..1
+  // The faults the referee scripts (referee.h), from --penalise, --crash, --crash-leader,
+  // --radio-out and the lines of --faults files, in the order given. Times: s of match time.
+  sim::referee::FaultScript faults;
+  std::optional<double> penalty_rate;  // --penalty-rate: per robot per minute of play, >= 0
+  std::optional<double> crash_rate;    // --crash-rate: per robot per minute of play, >= 0
   // Unset optionals leave the profile's, the referee's and sim/net's defaults.
 };
+
+// Adds one fault, in the words of the fault flags without their `--` (`crash`, `home:2@120`),
+// to `match`. On a bad fault, what it needs ("TEAM:NUMBER@SECONDS ...") and nothing is added.
+std::optional<std::string> add_fault(std::string_view word, std::string_view value,
+                                     MatchFlags& match);
+
+// Adds every fault of a fault file (`text`, read from `name`): one fault per line, the flag's
+// word and its value (`crash away:3@120`), `#` to the end of a line a comment. On the first bad
+// line, "NAME:LINE: what is wrong", and nothing of the file is added.
+std::optional<std::string> add_fault_file(std::string_view name, std::string_view text,
+                                          MatchFlags& match);
 
 // What read_match_flag made of one argument.
 enum class MatchFlagResult {

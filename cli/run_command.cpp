@@ -1,5 +1,6 @@
 // huddle run [--home FILE] [--away FILE] [--profile NAME] [--seed N] [--half-seconds S]
-//            [--halftime-seconds S] [--latency S] [--jitter S] [--loss F] [--log FILE] [--json]
+//            [--halftime-seconds S] [--latency S] [--jitter S] [--loss F] [fault flags]
+//            [--log FILE] [--json]
 // Compiles both playbooks, plays one headless match as fast as the machine allows (sim/match),
 // and prints the metrics computed from the match's log.
 #include <algorithm>
@@ -175,6 +176,9 @@ int run_run(std::span<const std::string_view> args) {
   // As fast as the machine allows: with a second core the agents decide while physics steps.
   config.agents_thread = std::thread::hardware_concurrency() > 1;
   if (flags.halftime_seconds) config.referee.halftime_seconds = *flags.halftime_seconds;
+  if (flags.penalty_rate) config.referee.random_penalty_rate = *flags.penalty_rate;
+  if (flags.crash_rate) config.referee.random_crash_rate = *flags.crash_rate;
+  config.faults = flags.faults;
   for (auto& network : config.network) {
     if (flags.latency) network.latency = *flags.latency;
     if (flags.jitter) network.jitter = *flags.jitter;

@@ -133,6 +133,9 @@ std::optional<server::ServeOptions> parse(std::span<const std::string_view> args
   o.latency = match.latency;
   o.jitter = match.jitter;
   o.loss = match.loss;
+  o.faults = match.faults;
+  o.penalty_rate = match.penalty_rate;
+  o.crash_rate = match.crash_rate;
   const std::optional<std::string> home = read_token("home", home_token);
   if (!home) return std::nullopt;
   const std::optional<std::string> away = read_token("away", away_token);

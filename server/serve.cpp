@@ -207,6 +207,9 @@ struct Server::Impl {
     config.seed = options.seed;
     config.half_seconds = options.half_seconds;
     if (options.halftime_seconds) config.referee.halftime_seconds = *options.halftime_seconds;
+    if (options.penalty_rate) config.referee.random_penalty_rate = *options.penalty_rate;
+    if (options.crash_rate) config.referee.random_crash_rate = *options.crash_rate;
+    config.faults = options.faults;
     for (auto& network : config.network) {
       if (options.latency) network.latency = *options.latency;
       if (options.jitter) network.jitter = *options.jitter;

@@ -19,6 +19,8 @@
 #include <string_view>
 #include <vector>
 
+#include "sim/referee/referee.h"
+
 namespace huddle::server {
 
 struct ServeOptions {
@@ -36,6 +38,9 @@ struct ServeOptions {
   std::optional<double> loss;
   std::optional<double> half_seconds;      // unset: the profile's
   std::optional<double> halftime_seconds;  // the break between the halves; unset: the referee's
+  sim::referee::FaultScript faults;        // scripted penalties, crashes, radio outages
+  std::optional<double> penalty_rate;      // per robot per minute of play; unset: the referee's
+  std::optional<double> crash_rate;        // likewise
   double rate = 20;                        // state frames per second, 1..60
   std::string log_dir = "logs";            // created when missing
   std::string web_root;                    // empty: $HUDDLE_WEB_ROOT, else the source tree's web/

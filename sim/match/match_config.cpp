@@ -105,8 +105,12 @@ std::vector<std::string> match_config_problems(const MatchConfig& config) {
   for (const referee::RobotFault& fault : faults.robot_faults) {
     if ((fault.robot.team != 0 && fault.robot.team != 1) || fault.robot.number < 1 ||
         (size > 0 && fault.robot.number > size)) {
-      problems.push_back("fault script: no robot " + std::to_string(fault.robot.number) +
-                         " in team " + std::to_string(fault.robot.team));
+      std::string team = fault.robot.team == 0 || fault.robot.team == 1
+                             ? std::string("the ") + side(fault.robot.team) + " team"
+                             : "team " + std::to_string(fault.robot.team);
+      if (size > 0) team += " (TEAM " + std::to_string(size) + ")";
+      problems.push_back("fault script: no robot " + std::to_string(fault.robot.number) + " in " +
+                         team);
     }
     if (!std::isfinite(fault.at) || fault.at < 0 || !std::isfinite(fault.duration) ||
         fault.duration < 0) {

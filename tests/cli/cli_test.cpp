@@ -197,6 +197,62 @@ TEST_F(CliTest, RunAndServeRejectBadMatchFlagsAlike) {
   }
 }
 
+// The fault flags and fault files (cli/flags.h) are match flags too: a bad fault is the same
+// usage error from both, naming the flag, or the file and line, and what it needs.
+TEST_F(CliTest, RunAndServeRejectBadFaultsAlike) {
+  const fs::path bad_word = write("bad_word.faults", "# faults\ncrash home:2@10\nexplode home:1@3\n");
+  const fs::path bad_value = write("bad_value.faults", "\n\n  radio-out away@30-20  # backwards\n");
+  const fs::path two_values = write("two_values.faults", "crash home:2@10 away:1@5\n");
+  const std::string robot =
+      "TEAM:NUMBER@SECONDS, TEAM home or away, NUMBER 1 to 6 (e.g. away:3@120)";
+  const std::string penalty =
+      "TEAM:NUMBER@SECONDS[+SECONDS], TEAM home or away, NUMBER 1 to 6 (e.g. home:2@60+30)";
+  const std::string outage =
+      "TEAM@FROM-TO, TEAM home or away, FROM < TO seconds (e.g. away@100-130)";
+  const struct {
+    std::string args;
+    std::string message;
+  } cases[] = {
+      {"--crash visitors:2@10", "`--crash` needs " + robot + ", not `visitors:2@10`"},
+      {"--crash home:0@10", "`--crash` needs " + robot + ", not `home:0@10`"},
+      {"--crash home:2", "`--crash` needs " + robot + ", not `home:2`"},
+      {"--crash home:2@10+5", "`--crash` needs " + robot + ", not `home:2@10+5`"},
+      {"--penalise=away:7@10", "`--penalise` needs " + penalty + ", not `away:7@10`"},
+      {"--penalise away:1@-1", "`--penalise` needs " + penalty + ", not `away:1@-1`"},
+      {"--penalise away:1@5+0", "`--penalise` needs " + penalty + ", not `away:1@5+0`"},
+      {"--crash-leader home:1@5",
+       "`--crash-leader` needs TEAM@SECONDS, TEAM home or away (e.g. home@200), not `home:1@5`"},
+      {"--radio-out away@30-20", "`--radio-out` needs " + outage + ", not `away@30-20`"},
+      {"--radio-out away@30", "`--radio-out` needs " + outage + ", not `away@30`"},
+      {"--penalty-rate -0.1",
+       "`--penalty-rate` needs a rate per robot per minute of play >= 0, not `-0.1`"},
+      {"--crash-rate often",
+       "`--crash-rate` needs a rate per robot per minute of play >= 0, not `often`"},
+      {"--crash", "`--crash` needs a value"},
+      {"--faults " + bad_word.string(),
+       bad_word.string() + ":3: unknown fault `explode` (the faults: penalise, crash, "
+                           "crash-leader, radio-out, penalty-rate, crash-rate)"},
+      {"--faults " + bad_value.string(),
+       bad_value.string() + ":3: `radio-out` needs " + outage + ", not `away@30-20`"},
+      {"--faults " + two_values.string(), two_values.string() + ":1: `crash` needs one value"},
+      {"--faults " + (dir_ / "missing.faults").string(),
+       "cannot read the fault file " + (dir_ / "missing.faults").string()},
+  };
+  for (const char* command : {"run", "serve"}) {
+    for (const auto& c : cases) {
+      const std::string args = std::string(command) + " " + c.args;
+      const CommandResult run = huddle(args, "timeout 60 ");
+      EXPECT_EQ(run.exit_code, 2) << args;
+      const std::string prefix = "huddle " + std::string(command) + ": " + c.message;
+      EXPECT_EQ(run.err.substr(0, prefix.size()), prefix) << args;
+      EXPECT_NE(run.err.find("(see `huddle " + std::string(command) + " --help`)\n"),
+                std::string::npos)
+          << args;
+      EXPECT_EQ(run.out, "") << args;
+    }
+  }
+}
+
 TEST_F(CliTest, EverySubcommandHasHelp) {
   const CommandResult top = huddle("--help");
   EXPECT_EQ(top.exit_code, 0);

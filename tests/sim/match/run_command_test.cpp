@@ -16,7 +16,9 @@ TEST(RunCommandTest, HelpDescribesEveryFlag) {
   const CommandResult run = huddle("run --help", scratch_dir());
   EXPECT_EQ(run.exit_code, 0);
   for (const char* flag : {"--home", "--away", "--profile", "--seed", "--half-seconds",
-                           "--latency", "--jitter", "--loss", "--log", "--json"}) {
+                           "--latency", "--jitter", "--loss", "--log", "--json", "--penalise",
+                           "--crash", "--crash-leader", "--radio-out", "--penalty-rate",
+                           "--crash-rate", "--faults"}) {
     EXPECT_NE(run.out.find(flag), std::string::npos) << flag;
   }
 }
@@ -96,6 +98,73 @@ TEST(RunCommandTest, PlaysTheDefaultMatchAndWritesItsLog) {
                 .exit_code,
             0);
   EXPECT_TRUE(read_text(again) == read_text(log_path));
+}
+
+// The fault flags reach the match: its log's configuration holds them, the referee acts on them,
+// and a fault file in the same words scripts the same match, byte for byte.
+TEST(RunCommandTest, FaultFlagsAndAFaultFileScriptTheSameMatch) {
+  const auto dir = scratch_dir();
+  const std::string faults =
+      " --penalise away:1@2.5+3 --crash home:2@2.2 --crash-leader away@2.8"
+      " --radio-out home@2.1-4.5 --penalty-rate 0.5 --crash-rate 0.25";
+  const auto flags_log = dir / "flags.jsonl";
+  const CommandResult run = huddle(std::string("run ") + kQuick + faults + " --seed 3 --log " +
+                                       flags_log.string(),
+                                   dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  std::string error;
+  const auto log = read_match_log(read_text(flags_log), error);
+  ASSERT_TRUE(log) << error;
+  const std::string& configuration = log->header.configuration_json;
+  for (const char* part :
+       {R"("random_penalty_rate":0.5)", R"("random_crash_rate":0.25)",
+        R"({"team":1,"number":1,"at":2.5,"duration":3,"for_good":false})",
+        R"({"team":0,"number":2,"at":2.2,"duration":0,"for_good":true})",
+        R"("network_outages":[{"team":0,"start":2.1,"end":4.5}])",
+        R"("leader_crashes":[{"team":1,"at":2.8}])"}) {
+    EXPECT_NE(configuration.find(part), std::string::npos) << part << "\n" << configuration;
+  }
+  bool crashed = false;
+  bool penalised = false;
+  bool outage = false;
+  bool leader = false;
+  for (const LogEvent& e : log->events) {
+    crashed |= e.kind == "crash" && e.integer("team") == 0 && e.integer("number") == 2;
+    penalised |= e.kind == "penalty" && e.integer("team") == 1 && e.integer("number") == 1;
+    outage |= e.kind == "network_outage_start" && e.integer("team") == 0;
+    leader |= e.kind == "leader_crash" && e.integer("team") == 1;
+  }
+  EXPECT_TRUE(crashed);
+  EXPECT_TRUE(penalised);
+  EXPECT_TRUE(outage);
+  EXPECT_TRUE(leader);
+
+  const auto file = dir / "faults.txt";
+  std::ofstream(file) << "# the same faults as the flags\n"
+                         "penalise away:1@2.5+3\n"
+                         "  crash   home:2@2.2   # the home team's number 2 for good\n"
+                         "\n"
+                         "crash-leader away@2.8\n"
+                         "radio-out home@2.1-4.5\n"
+                         "penalty-rate 0.5\n"
+                         "crash-rate 0.25\n";
+  const auto file_log = dir / "file.jsonl";
+  ASSERT_EQ(huddle(std::string("run ") + kQuick + " --faults " + file.string() +
+                       " --seed 3 --log " + file_log.string(),
+                   dir)
+                .exit_code,
+            0);
+  EXPECT_TRUE(read_text(file_log) == read_text(flags_log));
+}
+
+// A fault for a robot the playbooks do not field is caught once the TEAM is known.
+TEST(RunCommandTest, AFaultForARobotTheTeamDoesNotFieldIsAUsageError) {
+  const CommandResult run = huddle(std::string("run ") + kQuick + " --crash away:5@1",
+                                   scratch_dir());
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("fault script: no robot 5 in the away team (TEAM 4)"), std::string::npos)
+      << run.err;
+  EXPECT_EQ(run.out, "");
 }
 
 }  // namespace
