@@ -126,13 +126,14 @@ void print_summary(const sim::match::MatchMetrics& m) {
     std::printf("  role changes: %d (%.2f per minute)\n", t.role_changes,
                 t.role_switches_per_minute);
     if (b.count > 0) {
-      std::printf("  time between role changes: %.2f +- %.2f s (%d interval%s)\n", b.mean, b.stddev,
-                  b.count, b.count == 1 ? "" : "s");
+      std::printf("  time between role changes: %.2f +- %.2f s of play (%d interval%s)\n", b.mean,
+                  b.stddev, b.count, b.count == 1 ? "" : "s");
     } else {
       std::printf("  time between role changes: - (fewer than two changes per robot)\n");
     }
-    std::printf("  oscillations (A -> B -> A within %g s): %d\n", m.oscillation_window,
-                t.oscillations);
+    std::printf("  oscillations (A -> B -> A within %g s of play): %d, %.1f %% of %d changes after "
+                "a change\n",
+                m.oscillation_window, t.oscillations, 100.0 * t.oscillation_share, b.count);
     std::printf("  fallback: %.1f robot-seconds of play, %d time%s entered\n", t.fallback_seconds,
                 t.fallback_entries, t.fallback_entries == 1 ? "" : "s");
     std::printf("  leader changes: %d\n", t.leader_changes);

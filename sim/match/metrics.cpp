@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "sim/behavior/behavior.h"
+#include "sim/physics/profile.h"
 
 namespace huddle::sim::match {
 
@@ -59,10 +60,33 @@ std::vector<std::string> action_order() {
 struct RoleHistory {
   std::optional<std::string> last_role;  // the last role held (not none)
   std::optional<std::string> before;     // the role the last change left
-  double last_change = 0;                // s, match time of the last change
+  double last_change = 0;                // s, the play clock at the last change
+  int last_half = 0;                     // the half of the last change
   bool changed = false;                  // a change has been counted
   std::vector<double> intervals;
 };
+
+// The play clock, from the state records: where it stood at each record, and how far it runs
+// until the next (the record's interval when in play, else 0).
+struct ClockMark {
+  double time = 0;    // s, match time of the record
+  double played = 0;  // s of play before it
+  double runs = 0;    // s of play it stands for
+  int half = 1;
+};
+struct PlayTime {
+  double played = 0;  // s of play
+  int half = 1;
+};
+PlayTime play_time(const std::vector<ClockMark>& marks, double t) {
+  const auto after = std::upper_bound(marks.begin(), marks.end(), t,
+                                      [](double time, const ClockMark& m) { return time < m.time; });
+  if (after == marks.begin()) return {0, marks.empty() ? 1 : marks.front().half};
+  const ClockMark& m = *(after - 1);
+  return {m.played + std::clamp(t - m.time, 0.0, m.runs), m.half};
+}
+
+double share(int part, int whole) { return whole > 0 ? static_cast<double>(part) / whole : 0; }
 
 }  // namespace
 
@@ -107,6 +131,15 @@ MatchMetrics compute_metrics(const MatchLog& log, const MetricsOptions& options)
     if (team < 0 || team > 1 || number < 1 || number > team_size) return -1;
     return team * team_size + number - 1;
   };
+  // The profile's fixed goalkeeper (none in the legged league) is left out of the time per play.
+  const physics::Profile* profile = physics::find_profile(header.profile);
+  const int goalkeeper =
+      profile != nullptr && profile->fixed_goalkeeper ? profile->goalkeeper_number : 0;
+  const auto field_player = [&](const LogRobot& r) {
+    return robot_index(r.team, r.number) >= 0 && r.number != goalkeeper;
+  };
+  std::vector<ClockMark> clock;
+  clock.reserve(log.states.size());
 
   for (std::size_t i = 0; i < log.states.size(); ++i) {
     const LogState& s = log.states[i];
@@ -119,11 +152,13 @@ MatchMetrics compute_metrics(const MatchLog& log, const MetricsOptions& options)
       until = s.time + state_period;
     }
     const double dt = std::max(0.0, until - s.time);
-    if (s.phase != "playing" || dt <= 0) continue;
+    const bool playing = s.phase == "playing" && dt > 0;
+    clock.push_back({s.time, metrics.played_seconds, playing ? dt : 0, s.half});
+    if (!playing) continue;
     metrics.played_seconds += dt;
-    std::array<int, 2> active = {0, 0};
+    std::array<int, 2> field_players = {0, 0};
     for (const LogRobot& r : s.robots) {
-      if (r.active && (r.team == 0 || r.team == 1)) ++active[static_cast<std::size_t>(r.team)];
+      if (r.active && field_player(r)) ++field_players[static_cast<std::size_t>(r.team)];
     }
     for (const LogRobot& r : s.robots) {
       const int index = robot_index(r.team, r.number);
@@ -133,7 +168,7 @@ MatchMetrics compute_metrics(const MatchLog& log, const MetricsOptions& options)
         off[static_cast<std::size_t>(index)] += dt;
         continue;
       }
-      plays[team].add(r.play, dt / active[team]);
+      if (field_player(r)) plays[team].add(r.play, dt / field_players[team]);
       roles[static_cast<std::size_t>(index)].add(r.role, dt);
       if (r.fallback) fallback[static_cast<std::size_t>(index)] += dt;
       auto& table = actions[team];
@@ -180,8 +215,9 @@ MatchMetrics compute_metrics(const MatchLog& log, const MetricsOptions& options)
       if (to.empty()) continue;  // off the field, or a sequence ran out: not a change
       RoleHistory& h = history[static_cast<std::size_t>(index)];
       if (h.last_role && *h.last_role != to) {
-        if (h.changed) {
-          const double interval = e.time - h.last_change;
+        const PlayTime now = play_time(clock, e.time);
+        if (h.changed && h.last_half == now.half) {
+          const double interval = now.played - h.last_change;
           h.intervals.push_back(interval);
           if (h.before && *h.before == to && interval <= options.oscillation_window) {
             ++robot_oscillations[static_cast<std::size_t>(index)];
@@ -189,7 +225,8 @@ MatchMetrics compute_metrics(const MatchLog& log, const MetricsOptions& options)
         }
         ++robot_changes[static_cast<std::size_t>(index)];
         h.before = h.last_role;
-        h.last_change = e.time;
+        h.last_change = now.played;
+        h.last_half = now.half;
         h.changed = true;
       }
       h.last_role = std::string(to);
@@ -215,6 +252,7 @@ MatchMetrics compute_metrics(const MatchLog& log, const MetricsOptions& options)
       robot.role_changes = robot_changes[index];
       robot.between_role_changes = summarise(history[index].intervals);
       robot.oscillations = robot_oscillations[index];
+      robot.oscillation_share = share(robot.oscillations, robot.between_role_changes.count);
       robot.fallback_seconds = fallback[index];
       pooled.insert(pooled.end(), history[index].intervals.begin(), history[index].intervals.end());
       out.role_changes += robot.role_changes;
@@ -223,6 +261,7 @@ MatchMetrics compute_metrics(const MatchLog& log, const MetricsOptions& options)
       out.robots.push_back(std::move(robot));
     }
     out.between_role_changes = summarise(pooled);
+    out.oscillation_share = share(out.oscillations, out.between_role_changes.count);
     out.role_switches_per_minute =
         metrics.match_seconds > 0 ? out.role_changes / (metrics.match_seconds / 60.0) : 0;
     out.fallback_entries = fallback_entries[t];

@@ -10,21 +10,29 @@
 //    1/state_rate), and counts only when its phase is "playing" (the game clock runs: kickoff
 //    set-ups, goal pauses, halftime and timeouts are left out, as a game's 2 x 10 minutes are
 //    minutes of play). `played_seconds` is their sum.
-//  - Time per play (a team's strategy): each active robot of the team contributes an equal
-//    share of the interval to the play it runs, so a team that agrees spends the whole interval
-//    in its play, and a team split 3-1 spends 3/4 and 1/4 of it.
+//  - Time per play (a team's strategy) is over the field players: each active robot of the team
+//    but the profile's fixed goalkeeper (Profile::fixed_goalkeeper, the middle-size league's
+//    goalkeeper with its own hardware, as Spaan et al. leave it out of their strategies)
+//    contributes an equal share of the interval to the play it runs, so a team that agrees
+//    spends the whole interval in its play, and a team split 3-1 spends 3/4 and 1/4 of it. An
+//    interval with no field player on the field counts for no play.
 //  - Time per role: per robot, while it is on the field; "" is a robot on the field holding no
 //    role. Time per action type: per role, summed over the team's robots on the field in it.
 //  - A role change is a robot taking a role other than the last role it held (from the
 //    role_change events): taking none (leaving the field) is not a change, and X -> none -> X is
-//    none, X -> none -> Y one. The time between role changes is the match time between a robot's
-//    consecutive changes (as on the wall clock of Spaan et al.'s Fig. 1), pooled over the team's
-//    robots, as the paper pooled its robots and games; its deviation is the sample standard
-//    deviation (n - 1), 0 below two intervals.
+//    none, X -> none -> Y one. The time between role changes is the time of play between a
+//    robot's consecutive changes in the same half: the play clock (the sampled time in phase
+//    "playing", as above, at the event's time) runs only while the ball is in play, so
+//    stoppages and halftime are left out, and the first change of the second half starts afresh
+//    (an interval is never counted across the half). Pooled over the team's robots, as Spaan et
+//    al. pooled their robots and games; its deviation is the sample standard deviation (n - 1),
+//    0 below two intervals.
 //  - An oscillation is a change B -> A that undoes the robot's previous change A -> B within
-//    `oscillation_window` seconds.
+//    `oscillation_window` seconds of play (so in the same half). The oscillation share is the
+//    oscillations over the changes that could be one, those with an interval: of the changes
+//    that follow an earlier change of the robot in the half, the share that reverses it.
 //  - Role switches per minute: the team's role changes per minute of match time (events are
-//    counted in every phase, so they are divided by the whole match, like the intervals).
+//    counted in every phase, so they are divided by the whole match).
 //  - A leader change is the team's leader (team_leader_change events: the lowest-numbered robot
 //    on the field that believes it leads) passing to a different robot than the one that led
 //    last; a spell with no leader (every robot in fallback) between the same robot's spells is
@@ -42,7 +50,7 @@
 namespace huddle::sim::match {
 
 struct MetricsOptions {
-  double oscillation_window = 2.0;  // s, A -> B -> A within it is an oscillation
+  double oscillation_window = 2.0;  // s of play, A -> B -> A within it is an oscillation
 };
 
 struct NamedTime {
@@ -66,7 +74,8 @@ struct RobotMetrics {
   int role_changes = 0;
   Summary between_role_changes;
   int oscillations = 0;
-  double fallback_seconds = 0;  // s of play in fallback
+  double oscillation_share = 0;  // oscillations / between_role_changes.count; 0 when no interval
+  double fallback_seconds = 0;   // s of play in fallback
 };
 
 struct RoleActions {
@@ -88,6 +97,7 @@ struct TeamMetrics {
   Summary between_role_changes;  // pooled over the robots
   double role_switches_per_minute = 0;
   int oscillations = 0;
+  double oscillation_share = 0;  // oscillations / between_role_changes.count; 0 when no interval
   double fallback_seconds = 0;  // robot-seconds of play in fallback, summed over the robots
   int fallback_entries = 0;     // fallback_entered events
   int leader_changes = 0;
@@ -102,7 +112,7 @@ struct MatchMetrics {
   double match_seconds = 0;   // s, the end record's time (or the last record's)
   double played_seconds = 0;  // s in phase "playing"
   std::array<int, 2> score = {0, 0};
-  double oscillation_window = 0;  // s, as used
+  double oscillation_window = 0;  // s of play, as used
   std::array<TeamMetrics, 2> teams;
 };
 

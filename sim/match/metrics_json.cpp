@@ -74,6 +74,7 @@ std::string metrics_json(const MatchMetrics& m) {
       robot["role_changes"] = r.role_changes;
       robot["between_role_changes"] = summary(r.between_role_changes);
       robot["oscillations"] = r.oscillations;
+      robot["oscillation_share"] = ms(r.oscillation_share);
       robot["fallback_seconds"] = ms(r.fallback_seconds);
       robots.push_back(std::move(robot));
     }
@@ -90,6 +91,7 @@ std::string metrics_json(const MatchMetrics& m) {
     team["between_role_changes"] = summary(t.between_role_changes);
     team["role_switches_per_minute"] = ms(t.role_switches_per_minute);
     team["oscillations"] = t.oscillations;
+    team["oscillation_share"] = ms(t.oscillation_share);
     team["fallback_seconds"] = ms(t.fallback_seconds);
     team["fallback_entries"] = t.fallback_entries;
     team["leader_changes"] = t.leader_changes;

@@ -281,5 +281,132 @@ TEST_F(MetricsTest, JsonNamesTheEmptyRole) {
   EXPECT_EQ(json.back(), '\n');
 }
 
+// A match of two halves with stoppages, states once a second, to hold the papers' definitions:
+//   t 0       kickoff                          half 1
+//   t 1-4     playing (the play clock 0 -> 4)
+//   t 5       goal_scored: a stoppage
+//   t 6-7     playing (4 -> 6)
+//   t 8-9     half_time
+//   t 10      kickoff                          half 2
+//   t 11-13   playing (6 -> 9)
+//   t 14      full_time
+// The middle-size league: robot 1 of each team is the fixed goalkeeper. Team 0's reports play
+// Q, team 1's P; team 0's robot 2 runs P and
+// changes role A -> B at 4.5 (clock 3.5), B -> A at 7.5 (clock 5.5: 2 s of play, 3 s of match
+// time), A -> B at 12 in the second half (clock 7), B -> A at 13.5 (clock 8.5).
+std::string make_halves_log() {
+  StringLogSink sink;
+  LogWriter writer(sink);
+  LogHeader h;
+  h.seed = 5;
+  h.profile = "midsize";
+  h.team_size = 2;
+  h.half_seconds = 4.5;
+  h.step_seconds = 0.01;
+  h.state_rate = 1;
+  for (int t = 0; t < 2; ++t) {
+    LogTeam& team = h.teams[static_cast<std::size_t>(t)];
+    team.team = t;
+    team.name = t == 0 ? "keeper.play" : "open.play";
+    team.scheme = "utility";
+    team.team_size = 2;
+    team.default_play = "P";
+    team.plays = {"P", "Q"};
+    team.roles = {"A", "B", "G"};
+  }
+  writer.write_header(h);
+  const auto role = [&](double t, const char* from, const char* to) {
+    LogEvent e;
+    e.time = t;
+    e.kind = "role_change";
+    e.fields = {{"team", std::int64_t{0}},
+                {"number", std::int64_t{2}},
+                {"from", from == nullptr ? LogValue{} : LogValue{std::string(from)}},
+                {"to", LogValue{std::string(to)}},
+                {"reason", std::string("assigned")}};
+    writer.write_event(e);
+  };
+  const char* const phases[15] = {"kickoff", "playing",   "playing",   "playing",  "playing",
+                                  "goal_scored", "playing", "playing", "half_time", "half_time",
+                                  "kickoff", "playing",   "playing",   "playing",  "full_time"};
+  for (int t = 0; t <= 14; ++t) {
+    LogState state;
+    state.time = t;
+    state.phase = phases[t];
+    state.half = t < 10 ? 1 : 2;
+    const bool b = (t >= 5 && t < 8) || t >= 12;  // robot 2 in B (by the second's start)
+    for (int team = 0; team < 2; ++team) {
+      for (int number = 1; number <= 2; ++number) {
+        LogRobot r;
+        r.team = team;
+        r.number = number;
+        r.play = team == 0 && number == 1 ? "Q" : "P";
+        r.role = team == 1 ? "A" : number == 1 ? "G" : b ? "B" : "A";
+        r.action = "move";
+        state.robots.push_back(r);
+      }
+    }
+    writer.write_state(state);
+    if (t == 0) role(0.5, nullptr, "A");  // the first role: no change
+    if (t == 4) role(4.5, "A", "B");
+    if (t == 7) role(7.5, "B", "A");
+    if (t == 12) role(12.0, "A", "B");
+    if (t == 13) role(13.5, "B", "A");
+  }
+  LogEnd end;
+  end.time = 14;
+  end.finished = true;
+  writer.write_end(end);
+  return sink.take();
+}
+
+MatchMetrics halves_metrics() {
+  std::string error;
+  const auto log = read_match_log(make_halves_log(), error);
+  EXPECT_TRUE(log) << error;
+  return log ? compute_metrics(*log) : MatchMetrics{};
+}
+
+// Spaan et al.'s Table 3 is the field players' strategy: the fixed goalkeeper's play is not a
+// share of the team's.
+TEST(MetricsPapersTest, TimePerPlayLeavesTheFixedGoalkeeperOut) {
+  const MatchMetrics m = halves_metrics();
+  EXPECT_DOUBLE_EQ(m.played_seconds, 9);
+  EXPECT_DOUBLE_EQ(seconds(m.teams[0].time_per_play, "P"), 9);
+  EXPECT_DOUBLE_EQ(seconds(m.teams[0].time_per_play, "Q"), 0);
+  EXPECT_DOUBLE_EQ(seconds(m.teams[1].time_per_play, "P"), 9);
+  // The goalkeeper's own time per role is still its own.
+  EXPECT_DOUBLE_EQ(seconds(m.teams[0].robots[0].time_per_role, "G"), 9);
+}
+
+// The time between role changes runs on the play clock and never across the half.
+TEST(MetricsPapersTest, TimeBetweenRoleChangesIsPlayingTimeWithinAHalf) {
+  const MatchMetrics m = halves_metrics();
+  const RobotMetrics& robot = m.teams[0].robots[1];
+  EXPECT_EQ(robot.role_changes, 4);
+  ASSERT_EQ(robot.between_role_changes.count, 2);           // 7.5 -> 12 crosses the half
+  EXPECT_DOUBLE_EQ(robot.between_role_changes.mean, 1.75);  // 2 s and 1.5 s of play
+  EXPECT_NEAR(robot.between_role_changes.stddev, std::sqrt(2 * 0.25 * 0.25), 1e-12);
+  EXPECT_EQ(m.teams[0].between_role_changes.count, 2);
+}
+
+// A reversal is judged on the play clock too: B -> A 3 s of match time but 2 s of play after
+// A -> B is one; the share is of the changes that follow a change in the same half.
+TEST(MetricsPapersTest, OscillationShareIsOfTheChangesThatFollowAChange) {
+  const MatchMetrics m = halves_metrics();
+  EXPECT_EQ(m.teams[0].robots[1].oscillations, 2);
+  EXPECT_DOUBLE_EQ(m.teams[0].robots[1].oscillation_share, 1.0);
+  EXPECT_EQ(m.teams[0].oscillations, 2);
+  EXPECT_DOUBLE_EQ(m.teams[0].oscillation_share, 1.0);
+  EXPECT_DOUBLE_EQ(m.teams[1].oscillation_share, 0.0);  // no change, no share
+  EXPECT_NE(metrics_json(m).find("\"oscillation_share\": 1.0"), std::string::npos);
+}
+
+// The first log: robot 1's second change reverses its first within 2 s, its third does not.
+TEST_F(MetricsTest, OscillationShareOfTheChangesAfterAChange) {
+  EXPECT_DOUBLE_EQ(metrics_.teams[0].robots[0].oscillation_share, 0.5);
+  EXPECT_DOUBLE_EQ(metrics_.teams[0].oscillation_share, 0.5);  // robot 2 has no interval
+}
+
 }  // namespace
 }  // namespace huddle::sim::match

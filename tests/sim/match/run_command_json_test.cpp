@@ -30,14 +30,15 @@ TEST(RunCommandJsonTest, PrintsTheMetricsAsOneDocument) {
   ASSERT_EQ(home["robots"].size(), 4u);
   EXPECT_EQ(home["robots"][0]["number"], 1);
   for (const char* key : {"time_per_role", "off_seconds", "role_changes", "between_role_changes",
-                          "oscillations", "fallback_seconds"}) {
+                          "oscillations", "oscillation_share", "fallback_seconds"}) {
     EXPECT_TRUE(home["robots"][0].contains(key)) << key;
   }
   for (const char* key : {"mean", "stddev", "count"}) {
     EXPECT_TRUE(home["between_role_changes"].contains(key)) << key;
   }
   for (const char* key : {"goals", "time_per_action", "role_changes", "role_switches_per_minute",
-                          "oscillations", "fallback_seconds", "fallback_entries",
+                          "oscillations", "oscillation_share", "fallback_seconds",
+                          "fallback_entries",
                           "leader_changes", "play_changes", "network"}) {
     EXPECT_TRUE(home.contains(key)) << key;
   }
