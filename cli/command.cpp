@@ -10,18 +10,18 @@
 namespace huddle::cli {
 
 // The fault flags of `run` and `serve` (MatchFlags, cli/flags.h): one text for both usages.
-#define HUDDLE_FAULT_FLAGS_HELP                                                               \
-  "\n"                                                                                         \
-  "Faults (TEAM is home or away, NUMBER a robot 1..TEAM, times s of match time from the\n"     \
-  "first kickoff, pauses included; each may be given many times):\n"                          \
-  "  --penalise TEAM:NUMBER@T[+S]  take the robot off at T for S s (default 30)\n"            \
-  "  --crash TEAM:NUMBER@T     the robot crashes at T and leaves for good\n"                  \
-  "  --crash-leader TEAM@T     whichever robot leads the team at T crashes\n"                 \
-  "  --radio-out TEAM@T1-T2    nothing of the team's radio gets through from T1 to T2\n"       \
-  "  --penalty-rate R, --crash-rate R\n"                                                      \
-  "                            random penalties, crashes per robot per minute of play\n"       \
-  "                            (default 0), from the match seed\n"                            \
-  "  --faults FILE             the faults of FILE, one a line in the words above without\n"   \
+#define HUDDLE_FAULT_FLAGS_HELP                                                             \
+  "\n"                                                                                      \
+  "Faults (TEAM is home or away, NUMBER a robot 1..TEAM, times s of match time from the\n"  \
+  "first kickoff, pauses included; each may be given many times):\n"                        \
+  "  --penalise TEAM:NUMBER@T[+S]  take the robot off at T for S s (default 30)\n"          \
+  "  --crash TEAM:NUMBER@T     the robot crashes at T and leaves for good\n"                \
+  "  --crash-leader TEAM@T     whichever robot leads the team at T crashes\n"               \
+  "  --radio-out TEAM@T1-T2    nothing of the team's radio gets through from T1 to T2\n"    \
+  "  --penalty-rate R, --crash-rate R\n"                                                    \
+  "                            random penalties, crashes per robot per minute of play\n"    \
+  "                            (default 0), from the match seed\n"                          \
+  "  --faults FILE             the faults of FILE, one a line in the words above without\n" \
   "                            their --: `crash away:3@120`; `#` starts a comment\n"
 
 std::span<const Command> commands() {

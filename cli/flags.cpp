@@ -92,9 +92,10 @@ std::optional<std::string> add_fault(std::string_view word, std::string_view val
   const std::size_t at = value.find('@');
   const std::optional<int> team = parse_team(value.substr(0, std::min(at, value.find(':'))));
   if (word == "crash-leader" || word == "radio-out") {
-    const char* form = word == "crash-leader"
-                           ? "TEAM@SECONDS, TEAM home or away (e.g. home@200)"
-                           : "TEAM@FROM-TO, TEAM home or away, FROM < TO seconds (e.g. away@100-130)";
+    const char* form =
+        word == "crash-leader"
+            ? "TEAM@SECONDS, TEAM home or away (e.g. home@200)"
+            : "TEAM@FROM-TO, TEAM home or away, FROM < TO seconds (e.g. away@100-130)";
     if (at == value.npos || !team || value.substr(0, at).find(':') != value.npos) return form;
     const std::string_view time = value.substr(at + 1);
     if (word == "crash-leader") {
@@ -113,9 +114,10 @@ std::optional<std::string> add_fault(std::string_view word, std::string_view val
   }
   // penalise and crash: TEAM:NUMBER@SECONDS, a penalty with an optional +SECONDS off.
   const bool crash = word == "crash";
-  const char* form = crash ? "TEAM:NUMBER@SECONDS, TEAM home or away, NUMBER 1 to 6 (e.g. away:3@120)"
-                           : "TEAM:NUMBER@SECONDS[+SECONDS], TEAM home or away, NUMBER 1 to 6 "
-                             "(e.g. home:2@60+30)";
+  const char* form = crash
+                         ? "TEAM:NUMBER@SECONDS, TEAM home or away, NUMBER 1 to 6 (e.g. away:3@120)"
+                         : "TEAM:NUMBER@SECONDS[+SECONDS], TEAM home or away, NUMBER 1 to 6 "
+                           "(e.g. home:2@60+30)";
   const std::size_t colon = value.find(':');
   if (colon == value.npos || at == value.npos || colon > at || !team) return form;
   const auto number = parse_whole<int>(value.substr(colon + 1, at - colon - 1));
@@ -171,8 +173,8 @@ std::optional<std::string> add_fault_file(std::string_view name, std::string_vie
       return where + "`" + std::string(word) + "` needs one value";
     }
     if (const auto what = add_fault(word, value, scratch)) {
-      return where + "`" + std::string(word) + "` needs " + *what + ", not `" +
-             std::string(value) + "`";
+      return where + "`" + std::string(word) + "` needs " + *what + ", not `" + std::string(value) +
+             "`";
     }
   }
   match = std::move(scratch);

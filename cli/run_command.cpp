@@ -131,9 +131,10 @@ void print_summary(const sim::match::MatchMetrics& m) {
     } else {
       std::printf("  time between role changes: - (fewer than two changes per robot)\n");
     }
-    std::printf("  oscillations (A -> B -> A within %g s of play): %d, %.1f %% of %d changes after "
-                "a change\n",
-                m.oscillation_window, t.oscillations, 100.0 * t.oscillation_share, b.count);
+    std::printf(
+        "  oscillations (A -> B -> A within %g s of play): %d, %.1f %% of %d changes after "
+        "a change\n",
+        m.oscillation_window, t.oscillations, 100.0 * t.oscillation_share, b.count);
     std::printf("  fallback: %.1f robot-seconds of play, %d time%s entered\n", t.fallback_seconds,
                 t.fallback_entries, t.fallback_entries == 1 ? "" : "s");
     std::printf("  leader changes: %d\n", t.leader_changes);

@@ -79,8 +79,8 @@ struct PlayTime {
   int half = 1;
 };
 PlayTime play_time(const std::vector<ClockMark>& marks, double t) {
-  const auto after = std::upper_bound(marks.begin(), marks.end(), t,
-                                      [](double time, const ClockMark& m) { return time < m.time; });
+  const auto after = std::upper_bound(
+      marks.begin(), marks.end(), t, [](double time, const ClockMark& m) { return time < m.time; });
   if (after == marks.begin()) return {0, marks.empty() ? 1 : marks.front().half};
   const ClockMark& m = *(after - 1);
   return {m.played + std::clamp(t - m.time, 0.0, m.runs), m.half};

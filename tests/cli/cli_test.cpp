@@ -200,7 +200,8 @@ TEST_F(CliTest, RunAndServeRejectBadMatchFlagsAlike) {
 // The fault flags and fault files (cli/flags.h) are match flags too: a bad fault is the same
 // usage error from both, naming the flag, or the file and line, and what it needs.
 TEST_F(CliTest, RunAndServeRejectBadFaultsAlike) {
-  const fs::path bad_word = write("bad_word.faults", "# faults\ncrash home:2@10\nexplode home:1@3\n");
+  const fs::path bad_word =
+      write("bad_word.faults", "# faults\ncrash home:2@10\nexplode home:1@3\n");
   const fs::path bad_value = write("bad_value.faults", "\n\n  radio-out away@30-20  # backwards\n");
   const fs::path two_values = write("two_values.faults", "crash home:2@10 away:1@5\n");
   const std::string robot =

@@ -326,9 +326,9 @@ std::string make_halves_log() {
                 {"reason", std::string("assigned")}};
     writer.write_event(e);
   };
-  const char* const phases[15] = {"kickoff", "playing",   "playing",   "playing",  "playing",
+  const char* const phases[15] = {"kickoff",     "playing", "playing", "playing",   "playing",
                                   "goal_scored", "playing", "playing", "half_time", "half_time",
-                                  "kickoff", "playing",   "playing",   "playing",  "full_time"};
+                                  "kickoff",     "playing", "playing", "playing",   "full_time"};
   for (int t = 0; t <= 14; ++t) {
     LogState state;
     state.time = t;

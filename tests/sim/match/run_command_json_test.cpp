@@ -38,8 +38,7 @@ TEST(RunCommandJsonTest, PrintsTheMetricsAsOneDocument) {
   }
   for (const char* key : {"goals", "time_per_action", "role_changes", "role_switches_per_minute",
                           "oscillations", "oscillation_share", "fallback_seconds",
-                          "fallback_entries",
-                          "leader_changes", "play_changes", "network"}) {
+                          "fallback_entries", "leader_changes", "play_changes", "network"}) {
     EXPECT_TRUE(home.contains(key)) << key;
   }
   // The flags reached the radio: a tenth of the copies lost, 0.2 s on average.

@@ -15,10 +15,10 @@ using namespace testing_support;
 TEST(RunCommandTest, HelpDescribesEveryFlag) {
   const CommandResult run = huddle("run --help", scratch_dir());
   EXPECT_EQ(run.exit_code, 0);
-  for (const char* flag : {"--home", "--away", "--profile", "--seed", "--half-seconds",
-                           "--latency", "--jitter", "--loss", "--log", "--json", "--penalise",
-                           "--crash", "--crash-leader", "--radio-out", "--penalty-rate",
-                           "--crash-rate", "--faults"}) {
+  for (const char* flag :
+       {"--home", "--away", "--profile", "--seed", "--half-seconds", "--latency", "--jitter",
+        "--loss", "--log", "--json", "--penalise", "--crash", "--crash-leader", "--radio-out",
+        "--penalty-rate", "--crash-rate", "--faults"}) {
     EXPECT_NE(run.out.find(flag), std::string::npos) << flag;
   }
 }
@@ -108,20 +108,18 @@ TEST(RunCommandTest, FaultFlagsAndAFaultFileScriptTheSameMatch) {
       " --penalise away:1@2.5+3 --crash home:2@2.2 --crash-leader away@2.8"
       " --radio-out home@2.1-4.5 --penalty-rate 0.5 --crash-rate 0.25";
   const auto flags_log = dir / "flags.jsonl";
-  const CommandResult run = huddle(std::string("run ") + kQuick + faults + " --seed 3 --log " +
-                                       flags_log.string(),
-                                   dir);
+  const CommandResult run =
+      huddle(std::string("run ") + kQuick + faults + " --seed 3 --log " + flags_log.string(), dir);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   std::string error;
   const auto log = read_match_log(read_text(flags_log), error);
   ASSERT_TRUE(log) << error;
   const std::string& configuration = log->header.configuration_json;
-  for (const char* part :
-       {R"("random_penalty_rate":0.5)", R"("random_crash_rate":0.25)",
-        R"({"team":1,"number":1,"at":2.5,"duration":3,"for_good":false})",
-        R"({"team":0,"number":2,"at":2.2,"duration":0,"for_good":true})",
-        R"("network_outages":[{"team":0,"start":2.1,"end":4.5}])",
-        R"("leader_crashes":[{"team":1,"at":2.8}])"}) {
+  for (const char* part : {R"("random_penalty_rate":0.5)", R"("random_crash_rate":0.25)",
+                           R"({"team":1,"number":1,"at":2.5,"duration":3,"for_good":false})",
+                           R"({"team":0,"number":2,"at":2.2,"duration":0,"for_good":true})",
+                           R"("network_outages":[{"team":0,"start":2.1,"end":4.5}])",
+                           R"("leader_crashes":[{"team":1,"at":2.8}])"}) {
     EXPECT_NE(configuration.find(part), std::string::npos) << part << "\n" << configuration;
   }
   bool crashed = false;
@@ -159,8 +157,8 @@ TEST(RunCommandTest, FaultFlagsAndAFaultFileScriptTheSameMatch) {
 
 // A fault for a robot the playbooks do not field is caught once the TEAM is known.
 TEST(RunCommandTest, AFaultForARobotTheTeamDoesNotFieldIsAUsageError) {
-  const CommandResult run = huddle(std::string("run ") + kQuick + " --crash away:5@1",
-                                   scratch_dir());
+  const CommandResult run =
+      huddle(std::string("run ") + kQuick + " --crash away:5@1", scratch_dir());
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find("fault script: no robot 5 in the away team (TEAM 4)"), std::string::npos)
       << run.err;
