@@ -1,5 +1,6 @@
 // huddle run [--home FILE] [--away FILE] [--profile NAME] [--seed N] [--half-seconds S]
-//            [--halftime-seconds S] [--latency S] [--jitter S] [--loss F] [--log FILE] [--json]
+//            [--halftime-seconds S] [--latency S] [--jitter S] [--loss F] [fault flags]
+//            [--log FILE] [--json]
 // Compiles both playbooks, plays one headless match as fast as the machine allows (sim/match),
 // and prints the metrics computed from the match's log.
 #include <algorithm>
@@ -125,13 +126,15 @@ void print_summary(const sim::match::MatchMetrics& m) {
     std::printf("  role changes: %d (%.2f per minute)\n", t.role_changes,
                 t.role_switches_per_minute);
     if (b.count > 0) {
-      std::printf("  time between role changes: %.2f +- %.2f s (%d interval%s)\n", b.mean, b.stddev,
-                  b.count, b.count == 1 ? "" : "s");
+      std::printf("  time between role changes: %.2f +- %.2f s of play (%d interval%s)\n", b.mean,
+                  b.stddev, b.count, b.count == 1 ? "" : "s");
     } else {
       std::printf("  time between role changes: - (fewer than two changes per robot)\n");
     }
-    std::printf("  oscillations (A -> B -> A within %g s): %d\n", m.oscillation_window,
-                t.oscillations);
+    std::printf(
+        "  oscillations (A -> B -> A within %g s of play): %d, %.1f %% of %d changes after "
+        "a change\n",
+        m.oscillation_window, t.oscillations, 100.0 * t.oscillation_share, b.count);
     std::printf("  fallback: %.1f robot-seconds of play, %d time%s entered\n", t.fallback_seconds,
                 t.fallback_entries, t.fallback_entries == 1 ? "" : "s");
     std::printf("  leader changes: %d\n", t.leader_changes);
@@ -175,6 +178,9 @@ int run_run(std::span<const std::string_view> args) {
   // As fast as the machine allows: with a second core the agents decide while physics steps.
   config.agents_thread = std::thread::hardware_concurrency() > 1;
   if (flags.halftime_seconds) config.referee.halftime_seconds = *flags.halftime_seconds;
+  if (flags.penalty_rate) config.referee.random_penalty_rate = *flags.penalty_rate;
+  if (flags.crash_rate) config.referee.random_crash_rate = *flags.crash_rate;
+  config.faults = flags.faults;
   for (auto& network : config.network) {
     if (flags.latency) network.latency = *flags.latency;
     if (flags.jitter) network.jitter = *flags.jitter;
