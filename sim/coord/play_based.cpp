@@ -121,10 +121,13 @@ void PlayBasedCoordinator::follow(bool connected, const CoordinationInput& input
     return;
   }
   const Reason reason = fallback_ ? Reason::Recovered : Reason::Broadcast;
+  // A team that differs from the assignment's is the game controller's news, not the leader's:
+  // the role comes from this robot's own reallocation (own_role_in).
+  const bool team_changed = team_reason || assigned_robots(*known_) != assignable_;
   set_fallback(false, Reason::Recovered, known_->play);
   set_leader(known_->leader, reason);
   set_play(known_->play, reason);
-  set_role(own_role_in(*known_, input.team, evaluator), team_reason ? Reason::TeamChanged : reason);
+  set_role(own_role_in(*known_, input.team, evaluator), team_changed ? Reason::TeamChanged : reason);
 }
 
 void PlayBasedCoordinator::take_broadcasts(std::span<const PlayBroadcast> broadcasts, int elected) {
@@ -232,10 +235,12 @@ std::int32_t PlayBasedCoordinator::own_role_in(const PlayBroadcast& assignment,
                                                ir::PredicateEvaluator& evaluator) {
   if (!active_.contains(self_)) return -1;
   if (fixed_.contains(self_)) return fixed_role(self_);
-  const std::int32_t role = assignment.role_of_robot[static_cast<std::size_t>(self_ - 1)];
-  if (role >= 0) return role;
-  // Not in the assignment yet: the role the leader's reallocation for the changed team will give
-  // it, computed the same way on this robot's own evaluator and reports.
+  if (assigned_robots(assignment) == assignable_) {
+    return assignment.role_of_robot[static_cast<std::size_t>(self_ - 1)];
+  }
+  // The game controller has taken a robot off or put one back since the assignment was made:
+  // the role the leader's reallocation for the changed team will give this robot, computed the
+  // same way (ROLES k, role-preserving from the assignment) on its own evaluator and reports.
   PlayBroadcast predicted = assignment;
   allocate_roles(predicted, predicted.play, team, evaluator);
   return predicted.role_of_robot[static_cast<std::size_t>(self_ - 1)];

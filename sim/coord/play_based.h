@@ -22,11 +22,15 @@
 // Follower. It adopts the newest broadcast: one from the robot it would elect as leader beats one
 // from anybody else (two robots can both believe they lead while a link is down); among equals
 // the later sent_at, then the higher epoch, wins; older, repeated and malformed ones are ignored.
-// It runs the adopted play and takes its role from it. A robot on the field that the broadcast
-// gives no role (it has just come back and the leader's reallocation is still in the air) runs,
-// until a broadcast names it, the role that reallocation will give it: the same role-preserving
-// allocation from the broadcast's assignment, on its own evaluator and its teammates' reports
-// (exact whenever the leader's utilities agree, and with one robot returning they rarely matter).
+// It runs the adopted play and takes its role from it while the broadcast's robots are those
+// the game controller lists. When they are not (a robot is out or back, and the leader's
+// reallocation is still in the air), it runs at once the role that reallocation will give it:
+// the same role-preserving allocation of ROLES k from the broadcast's assignment, on its own
+// evaluator and its teammates' reports, so the team re-forms without a message (McMillen &
+// Veloso §3: the ROLES k lines let a team "adapt to the loss of team members without the need
+// for additional communication"). Every robot keeps its role if the new ROLES k still has it,
+// so the prediction is exact whenever that leaves one role for one robot, and otherwise
+// whenever the leader's utilities agree; the leader's next broadcast confirms or corrects it.
 //
 // Fallback. A robot that is not the leader and has adopted no broadcast within COMM_TIMEOUT, or
 // hears no teammate on the field at all, runs the default play with the role the pre-agreed rule

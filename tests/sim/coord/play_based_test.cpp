@@ -98,6 +98,35 @@ TEST(PlayBasedTest, PenaltyAppliesTheSamePlaysRolesForOneRobotFewerPreservingRol
   EXPECT_EQ(team.roles(), (Roles{kGoalkeeper, kDefender, kMidfielder, kStriker}));
 }
 
+TEST(PlayBasedTest, PenaltyReformsTheTeamWithoutWaitingForTheLeadersBroadcast) {
+  TeamHarness team = settled_team(legged());
+  // The leader's messages are in the air for as long as the test likes: nobody hears it again
+  // within COMM_TIMEOUT. What the followers do meanwhile is theirs alone.
+  for (int r = 2; r <= 4; ++r) team.set_link(1, r, false);
+  team.set_active({1, 3, 4});  // the Defender is penalised
+  team.tick();
+  // Balanced ROLES 3 = Goalkeeper Defender Striker: the Goalkeeper and the Striker keep theirs,
+  // the Midfielder (robot 3) takes the Defender the penalised robot leaves, at the tick the game
+  // controller says so, as the leader does.
+  EXPECT_EQ(team.roles(), (Roles{kGoalkeeper, -1, kDefender, kStriker}));
+  ASSERT_TRUE(team.out(3).has(EventKind::RoleChanged));
+  for (const auto& event : team.out(3).events) {
+    if (event.kind == EventKind::RoleChanged) {
+      EXPECT_EQ(event.reason, Reason::TeamChanged);
+    }
+  }
+  // The leader's broadcast, when it comes, confirms what everyone already runs.
+  for (int r = 2; r <= 4; ++r) team.set_link(1, r, true);
+  for (int tick = 0; tick < 10; ++tick) {
+    team.tick();
+    for (int r = 1; r <= 4; ++r) {
+      EXPECT_FALSE(team.out(r).has(EventKind::RoleChanged)) << "robot " << r;
+      EXPECT_FALSE(team.out(r).fallback) << "robot " << r;
+    }
+  }
+  EXPECT_EQ(team.roles(), (Roles{kGoalkeeper, -1, kDefender, kStriker}));
+}
+
 TEST(PlayBasedTest, ReturningRobotTakesTheRoleTheLeaderWillGiveItAtOnce) {
   TeamHarness team = settled_team(legged());
   team.set_active({1, 3, 4});  // the Defender is penalised; robot 3 takes Defender over

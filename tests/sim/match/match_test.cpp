@@ -387,6 +387,49 @@ TEST(MatchFaultTest, APenaltyMakesTheTeamPlayRolesForOneRobotFewer) {
   EXPECT_EQ(back, roles_for(*playbook, back_play, 4));
 }
 
+// The seconds from the penalty of team 0's Defender at match time 5 to the first moment another
+// robot of team 0 takes the Defender over, with both radios at `latency` (s) one way.
+double seconds_without_a_defender(double latency) {
+  MatchConfig config = short_config("cmpack_legged.play", "greedy_baseline.play", 10);
+  for (auto& network : config.network) network.latency = latency;
+  referee::RobotFault penalty;
+  penalty.robot = {0, 2};
+  penalty.at = 5.0;
+  penalty.duration = 8.0;
+  config.faults.robot_faults.push_back(penalty);
+  const MatchLog log = read_log(play_to_log(std::move(config), 8.0));
+
+  for (const LogRobot& r : state_at(log, 4.9).robots) {
+    if (r.team == 0 && r.number == 2) {
+      EXPECT_EQ(r.role, "Defender") << "robot 2 must defend";
+    }
+  }
+  const auto penalties = events_of(log, "penalty");
+  EXPECT_EQ(penalties.size(), 1u);
+  if (penalties.empty()) return -1;
+  const double at = penalties[0].time;
+  for (const LogEvent& e : events_of(log, "role_change")) {
+    if (e.integer("team") == 0 && e.time >= at && e.text("to") == "Defender") return e.time - at;
+  }
+  ADD_FAILURE() << "nobody took the Defender over";
+  return -1;
+}
+
+TEST(MatchFaultTest, APenaltyReformsTheTeamWithinOneDecisionTickAtHighLatency) {
+  // McMillen & Veloso: ROLES k lets a team "adapt to the loss of team members without the need
+  // for additional communication". The robots are told of a penalty by the game controller and
+  // decide on their next camera frame (30 Hz in the legged league), which takes effect a frame
+  // later; the leader's broadcast, 1.5 s away, changes nothing.
+  const double frame = 1.0 / 30;
+  const double without = seconds_without_a_defender(1.5);
+  RecordProperty("seconds_without_a_defender_at_1_5_s", std::to_string(without));
+  EXPECT_GE(without, 0);
+  EXPECT_LE(without, 2 * frame + 0.011) << "the team waited for the leader's broadcast";
+  const double without_at_low_latency = seconds_without_a_defender(0.05);
+  RecordProperty("seconds_without_a_defender_at_0_05_s", std::to_string(without_at_low_latency));
+  EXPECT_LE(without_at_low_latency, 2 * frame + 0.011);
+}
+
 // --- FORBID ------------------------------------------------------------------------------------
 
 TEST(MatchForbidTest, ClockworkOrange2002NeverGoesFromDefendToIntercept) {
