@@ -200,6 +200,8 @@ function describe(msg) {
     case 'role_change': return `${who} role ${arrow(msg.from, msg.to)}${msg.reason ? ` (${msg.reason})` : ''}`;
     case 'leader_change': return `${who} follows ${arrow(msg.from, msg.to)}`;
     case 'team_leader_change': return `${team} leader ${arrow(msg.from, msg.to)}`;
+    case 'leaders_split': return `${team} split: leaders ${(msg.leaders || []).join(', ')}`;
+    case 'leaders_merged': return `${team} one leader again: ${msg.leader ?? 'none'}`;
     case 'fallback_entered': return `${who} falls back to ${msg.to}`;
     case 'fallback_left': return `${who} hears the leader again: ${msg.to}`;
     case 'penalty': return `${who} penalised (${msg.reason})`;

@@ -150,7 +150,8 @@ struct Match::Impl {
       network_config.seed = Random::stream(config.seed, "match.network", t).next_u64();
       for (const referee::NetworkOutage& outage : config.faults.network_outages) {
         if (outage.team == team) {
-          network_config.outages.push_back(net::Outage{outage.team, outage.start, outage.end});
+          network_config.outages.push_back(
+              net::Outage{outage.team, outage.start, outage.end, outage.robots});
         }
       }
       networks[t] = std::make_unique<net::Network<agent::TeamMessage>>(network_config,
@@ -556,6 +557,33 @@ struct Match::Impl {
         add(e, "to", robot_or_null(leader));
         last = leader;
       }
+      report_split_leadership(team, t);
+    }
+  }
+
+  // Two robots or more on the field that each believe they lead (a partition: each side elects
+  // its own) are reported when it starts, with every such robot, and when one leader is left.
+  void report_split_leadership(int team, double t) {
+    const referee::GameState& game = referee.state();
+    std::vector<double>& leading = leading_scratch;
+    leading.clear();
+    for (int number = 1; number <= profile.team_size; ++number) {
+      const std::size_t i = index(RobotId{team, number});
+      if (active(game, i) && reports[i].status.leader == number) {
+        leading.push_back(static_cast<double>(number));
+      }
+    }
+    bool& split = split_leadership[static_cast<std::size_t>(team)];
+    if (leading.size() >= 2 && !split) {
+      LogEvent& e = add_event(t, "leaders_split");
+      add(e, "team", static_cast<std::int64_t>(team));
+      add(e, "leaders", leading);
+      split = true;
+    } else if (leading.size() < 2 && split) {
+      LogEvent& e = add_event(t, "leaders_merged");
+      add(e, "team", static_cast<std::int64_t>(team));
+      add(e, "leader", robot_or_null(believed_leader(team)));
+      split = false;
     }
   }
 
@@ -860,6 +888,8 @@ struct Match::Impl {
   alignas(64) bool in_flight = false;
   std::uint32_t frames_done_seen = 0;
   std::array<int, 2> leaders = {-1, -1};
+  std::array<bool, 2> split_leadership = {false, false};  // per team: two leaders or more now
+  std::vector<double> leading_scratch;  // report_split_leadership's, kept to spare allocations
   std::vector<int> pending_leader_crashes;
   std::vector<LogEvent> events;  // this tick's, the first event_count of them
   std::size_t event_count = 0;

@@ -314,6 +314,9 @@ void write_network(JsonOut& out, const net::NetworkConfig& n) {
     out.key("team").integer(o.team);
     out.key("start").number(o.start);
     out.key("end").number(o.end);
+    out.key("robots").begin_array();
+    for (int robot : o.robots) out.integer(robot);
+    out.end_array();
     out.end_object();
   }
   out.end_array();
@@ -729,6 +732,9 @@ std::string match_config_json(const MatchConfig& c) {
     out.key("team").integer(o.team);
     out.key("start").number(o.start);
     out.key("end").number(o.end);
+    out.key("robots").begin_array();
+    for (int robot : o.robots) out.integer(robot);
+    out.end_array();
     out.end_object();
   }
   out.end_array();

@@ -1,5 +1,6 @@
 #include "sim/net/network.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -50,6 +51,12 @@ std::vector<std::string> network_config_problems(const NetworkConfig& config,
     if (!std::isfinite(outage.start) || !std::isfinite(outage.end) || outage.end < outage.start) {
       problems.push_back("outage [" + number(outage.start) + ", " + number(outage.end) +
                          ") must be finite with start <= end");
+    }
+    for (int robot : outage.robots) {
+      if (robot < 1 || robot > kMaxRobotsPerTeam) {
+        problems.push_back("outage robot must be 1.." + std::to_string(kMaxRobotsPerTeam) +
+                           ", not " + std::to_string(robot));
+      }
     }
   }
   for (int team = 0; team < kTeams; ++team) {
@@ -104,9 +111,17 @@ bool NetworkCore::admit(RobotId sender, double now) {
 
 std::uint64_t NetworkCore::next_sequence(RobotId sender) { return sequence_[robot(sender)]++; }
 
-bool NetworkCore::blacked_out(int team, double sent_at, double arrives_at) const {
+bool NetworkCore::blacked_out(RobotId sender, RobotId receiver, double sent_at,
+                              double arrives_at) const {
+  const auto on_side = [](const Outage& outage, int number) {
+    return std::find(outage.robots.begin(), outage.robots.end(), number) != outage.robots.end();
+  };
   for (const Outage& outage : config_.outages) {
-    if (outage.team == team && sent_at < outage.end && arrives_at >= outage.start) return true;
+    if (outage.team != sender.team || sent_at >= outage.end || arrives_at < outage.start) continue;
+    if (outage.robots.empty() ||
+        on_side(outage, sender.number) != on_side(outage, receiver.number)) {
+      return true;
+    }
   }
   return false;
 }
@@ -121,7 +136,7 @@ std::optional<double> NetworkCore::route(RobotId sender, RobotId receiver, doubl
   const double half_width = std::min(config_.jitter, config_.latency);
   const double arrives_at = now + (config_.latency + half_width * spread);
 
-  if (blacked_out(sender.team, now, arrives_at)) {
+  if (blacked_out(sender, receiver, now, arrives_at)) {
     ++stats.blacked_out;
     return std::nullopt;
   }

@@ -34,10 +34,13 @@ using sim::RobotId;
 
 // Every message of `team` whose transit overlaps [start, end) is lost: nothing of that team is
 // received during the window and nothing sent in it ever arrives. Other teams are unaffected.
+// With `robots`, a partition: only the copies between those robots and the rest of the team are
+// lost, so each side still hears itself (and may elect a leader of its own).
 struct Outage {
   int team = 0;
   double start = 0;  // s, match time, inclusive
   double end = 0;    // s, exclusive
+  std::vector<int> robots;  // robot numbers of one side; empty: the whole radio
 };
 
 struct NetworkConfig {
@@ -134,7 +137,7 @@ class NetworkCore {
   static std::size_t link(RobotId from, RobotId to) {
     return robot(from) * kMaxRobotsPerTeam + static_cast<std::size_t>(to.number - 1);
   }
-  bool blacked_out(int team, double sent_at, double arrives_at) const;
+  bool blacked_out(RobotId sender, RobotId receiver, double sent_at, double arrives_at) const;
 
   static constexpr std::size_t kRobots = kTeams * kMaxRobotsPerTeam;
   static constexpr std::size_t kLinks = kRobots * kMaxRobotsPerTeam;

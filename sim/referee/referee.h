@@ -96,11 +96,14 @@ struct RobotFault {
   bool for_good = false;  // a crash: it never comes back
 };
 // The network layer applies these (the referee only records them and reports their start and
-// end as events): nothing of `team`'s radio gets through in [start, end).
+// end as events): nothing of `team`'s radio gets through in [start, end), or, for a partition,
+// nothing between `robots` and the rest of the team.
 struct NetworkOutage {
   int team = physics::kHome;
   double start = 0;  // s, inclusive
   double end = 0;    // s, exclusive
+  // Robot numbers of one side of a partition; empty: the whole radio is out.
+  std::vector<int> robots;
 };
 // "The leader of team X crashes at t": the referee cannot know who leads, so at `at` it yields a
 // LeaderCrashRequested event and the match runner, which can ask the team's agents, resolves it

@@ -66,7 +66,7 @@ TEST(MatchDeterminismTest, TheAgentsThreadPlaysTheSameMatch) {
   const auto play = [](bool agents_thread, std::vector<std::string>& snapshots) {
     MatchConfig config = short_config("cmpack_legged.play", "clockwork_orange_2002.play", 8);
     config.agents_thread = agents_thread;
-    config.faults.network_outages.push_back({1, 2.0, 3.5});
+    config.faults.network_outages.push_back({1, 2.0, 3.5, {}});
     config.faults.leader_crashes.push_back({0, 3.0});
     config.faults.robot_faults.push_back({physics::RobotId{1, 3}, 1.5, 2.0, false});
     StringLogSink sink;
@@ -233,7 +233,7 @@ TEST(MatchDecisionRateTest, AgentsDecideOncePerCameraFrame) {
 
 TEST(MatchFaultTest, OutageSendsTheTeamToItsDefaultPlayAndItRecovers) {
   MatchConfig config = short_config("cmpack_legged.play", "greedy_baseline.play", 10);
-  config.faults.network_outages.push_back({0, 5.0, 8.0});
+  config.faults.network_outages.push_back({0, 5.0, 8.0, {}});
   const MatchLog log = read_log(play_to_log(std::move(config), 10.0));
 
   std::set<int> entered;
@@ -314,6 +314,47 @@ TEST(MatchFaultTest, ACrashedLeaderIsReplacedByTheNextRobot) {
   }
   const MatchMetrics metrics = compute_metrics(log);
   EXPECT_EQ(metrics.teams[0].leader_changes, 1);
+}
+
+TEST(MatchFaultTest, APartitionsTwoLeadersAreReportedAndMergedWhenItHeals) {
+  // Robots 3 and 4 of team 0 hear each other but not robots 1 and 2 from 5 s to 8 s: each side
+  // elects its lowest-numbered robot, and robot 3 gives way to robot 1 once it hears it again.
+  MatchConfig config = short_config("cmpack_legged.play", "greedy_baseline.play", 10);
+  referee::NetworkOutage partition;
+  partition.team = 0;
+  partition.start = 5.0;
+  partition.end = 8.0;
+  partition.robots = {3, 4};
+  config.faults.network_outages.push_back(partition);
+  const MatchLog log = read_log(play_to_log(std::move(config), 9.5));
+
+  const auto splits = events_of(log, "leaders_split");
+  ASSERT_EQ(splits.size(), 1u);
+  EXPECT_EQ(splits[0].integer("team"), 0);
+  EXPECT_GT(splits[0].time, 5.0);
+  EXPECT_LT(splits[0].time, 5.0 + 1.0 + 0.2) << "robot 3 leads once robot 1 is unheard";
+  const LogValue* leaders = splits[0].find("leaders");
+  ASSERT_NE(leaders, nullptr);
+  EXPECT_EQ(std::get<std::vector<double>>(*leaders), (std::vector<double>{1, 3}));
+  const LogState& during = state_at(log, 7.5);
+  for (const LogRobot& r : during.robots) {
+    if (r.team == 0) {
+      EXPECT_EQ(r.leader, r.number <= 2 ? 1 : 3) << "robot " << r.number;
+    }
+  }
+
+  const auto merges = events_of(log, "leaders_merged");
+  ASSERT_EQ(merges.size(), 1u);
+  EXPECT_EQ(merges[0].integer("team"), 0);
+  EXPECT_GE(merges[0].time, 8.0);
+  EXPECT_LT(merges[0].time, 8.0 + 0.3) << "robot 3 gives way at robot 1's first message";
+  EXPECT_EQ(merges[0].integer("leader"), 1);
+  for (const LogRobot& r : state_at(log, 9.0).robots) {
+    if (r.team == 0) {
+      EXPECT_EQ(r.leader, 1) << "robot " << r.number;
+      EXPECT_FALSE(r.fallback) << "robot " << r.number;
+    }
+  }
 }
 
 // The roles the active robots of `team` hold in `state`, sorted, and the play they agree on

@@ -193,7 +193,7 @@ TEST(NetworkTest, OutageLosesEveryMessageOfThatTeamInItsWindowOnly) {
   NetworkConfig config = quiet_config();
   config.latency = 0.1;
   config.jitter = 0.05;
-  config.outages = {{0, 2.0, 3.0}};
+  config.outages = {{0, 2.0, 3.0, {}}};
   Network<Note> network(config, kFourASide);
   const auto received = run(network, {{0, 1}, {1, 1}}, 5, 500);
 
@@ -313,7 +313,7 @@ TEST(NetworkTest, RejectsAnUnusableConfiguration) {
   EXPECT_TRUE(network_config_problems(config, kFourASide).empty());
   config.loss = 1.5;
   config.jitter = -0.1;
-  config.outages = {{2, 1.0, 0.5}};
+  config.outages = {{2, 1.0, 0.5, {}}};
   EXPECT_EQ(network_config_problems(config, kFourASide).size(), 4u);
   EXPECT_THROW({ Network<Note> network(config, kFourASide); }, std::invalid_argument);
   EXPECT_FALSE(network_config_problems(default_network_config(), {4, 12}).empty());

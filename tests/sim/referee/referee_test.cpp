@@ -368,7 +368,7 @@ TEST(RefereeTest, ScriptedCrashTakesARobotOffForGood) {
 TEST(RefereeTest, LeaderCrashIsRequestedAndResolvedByTheRunner) {
   FaultScript faults;
   faults.leader_crashes.push_back({kHome, 0.8});
-  faults.network_outages.push_back({kAway, 0.5, 1.5});
+  faults.network_outages.push_back({kAway, 0.5, 1.5, {}});
   Match m(physics::legged_profile(), quick_config(), faults);
   EXPECT_FALSE(m.referee.outage_active(kAway, 0.4));
   EXPECT_TRUE(m.referee.outage_active(kAway, 0.5));
