@@ -109,7 +109,7 @@ std::optional<std::string> add_fault(std::string_view word, std::string_view val
     const auto from = parse_seconds(time.substr(0, dash));
     const auto to = parse_seconds(time.substr(dash + 1));
     if (!from || !to || *to <= *from) return form;
-    match.faults.network_outages.push_back({*team, *from, *to});
+    match.faults.network_outages.push_back({*team, *from, *to, {}});  // the whole radio
     return std::nullopt;
   }
   // penalise and crash: TEAM:NUMBER@SECONDS, a penalty with an optional +SECONDS off.

@@ -118,7 +118,7 @@ TEST(RunCommandTest, FaultFlagsAndAFaultFileScriptTheSameMatch) {
   for (const char* part : {R"("random_penalty_rate":0.5)", R"("random_crash_rate":0.25)",
                            R"({"team":1,"number":1,"at":2.5,"duration":3,"for_good":false})",
                            R"({"team":0,"number":2,"at":2.2,"duration":0,"for_good":true})",
-                           R"("network_outages":[{"team":0,"start":2.1,"end":4.5}])",
+                           R"("network_outages":[{"team":0,"start":2.1,"end":4.5,"robots":[]}])",
                            R"("leader_crashes":[{"team":1,"at":2.8}])"}) {
     EXPECT_NE(configuration.find(part), std::string::npos) << part << "\n" << configuration;
   }
