@@ -63,6 +63,10 @@ world::WorldModelConfig world_config(const AgentConfig& config, const ir::Playbo
   w.number = config.number;
   w.team_size = playbook.team_size;
   w.field_size = Vector2d(config.field.length, config.field.width);
+  // Ball control is judged at the sizes of this robot and the ball (every robot of a profile is
+  // as large as the others), so that a middle-size robot at the ball has it as an AIBO does.
+  w.robot_radius = config.robot.radius;
+  w.ball_radius = config.ball.radius;
   w.teammate_timeout = playbook.comm_timeout;
   return w;
 }
@@ -390,8 +394,8 @@ AgentOutput Agent::tick(double now, const perception::Observation& observation,
     in.ball.ever_known = a.ball_ever_known;
     in.ball.lost_for =
         ball.known ? 0.0 : now - (a.ball_ever_known ? a.ball_known_at : a.first_tick);
-    in.has_ball =
-        ball.known && (in.ball.position - self.position).norm() <= a.config.world.control_distance;
+    in.has_ball = ball.known && (in.ball.position - self.position).norm() <=
+                                    a.world.config().control_distance();
     in.teammates = a.mates_info;
     in.opponents = a.opponents;
     in.previous_action = a.previous_action;

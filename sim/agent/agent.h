@@ -128,8 +128,9 @@ struct AgentConfig {
   // The coordinator's options; `scheme` unset runs the playbook's COORDINATION.
   coord::CoordinatorOptions coordination;
   // The belief's tunables. The agent sets team, number, team_size (the playbook's TEAM),
-  // field_size (from `field`) and teammate_timeout (the playbook's COMM_TIMEOUT at construction:
-  // a replaced playbook keeps the belief, and with it this timeout) itself.
+  // field_size (from `field`), robot_radius and ball_radius (from `robot` and `ball`: the ball
+  // control distances follow them) and teammate_timeout (the playbook's COMM_TIMEOUT at
+  // construction: a replaced playbook keeps the belief, and with it this timeout) itself.
   world::WorldModelConfig world;
   behavior::BehaviorParams behavior;
   // Hz, how often the agent broadcasts its TeamMessage: the radio's 10 Hz rate cap

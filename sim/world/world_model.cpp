@@ -84,8 +84,9 @@ void WorldModel::update_control() {
   // long, is checked when possession is read, because it changes with time alone.
   const Eigen::Vector2d ball = fused_.position();
   // Squared distances: the same comparisons without a square root per robot and decision.
-  const double control_sq = config_.control_distance * config_.control_distance;
-  const double release = std::max(config_.control_distance, config_.release_distance);
+  const double control = config_.control_distance();
+  const double control_sq = control * control;
+  const double release = config_.release_distance();
   const double release_sq = release * release;
   auto holds = [&](bool held, const Eigen::Vector2d& at) {
     const double distance_sq = (at - ball).squaredNorm();

@@ -72,16 +72,32 @@ struct WorldModelConfig {
   double robot_decay = 1.0;           // s, time constant of a robot sighting's confidence
   double robot_forget_after = 3.0;    // s after its last sighting a seen robot is dropped
   double association_distance = 0.5;  // m: a sighting this close to a track updates it
-  double control_distance = 0.3;      // m, robot centre to ball: within it, a robot gains the ball
-  // m, robot centre to ball: a robot that has the ball (this one, or an opponent track) keeps it
-  // until the ball is farther than this. The dead band is the hysteresis of a real world model:
-  // the distance is the difference of two estimates (the robot's pose or a sighting, and the
-  // ball), each with 0.1-0.15 m of noise drawn afresh at every camera frame, so it scatters by
-  // about 0.15 m; a robot standing at the ball would otherwise gain and lose it frame by frame,
-  // and with it the team's possession, play and roles (Clockwork Orange changed roles every
-  // 0.03-0.08 s without it). Two standard deviations above control_distance. Below
-  // control_distance counts as control_distance (no dead band).
-  double release_distance = 0.6;
+  // m, the robot's radius and the ball's, from the rules (physics::RobotSpec and BallSpec; the
+  // agent sets them): a robot touches the ball with their centres this far apart. Every robot
+  // of a profile is this size (the middle-size goalkeeper too), so an opponent track's control is
+  // judged by the same distances. The defaults are the legged profile's.
+  double robot_radius = 0.15;
+  double ball_radius = 0.0425;
+  // m beyond contact, robot centre to ball: within it, a robot gains the ball. About the reach of
+  // a kick or a dribble plus a few centimetres of the camera's noise in the ball's distance; on
+  // the legged field it gives the 0.3 m the legged world model was tuned with.
+  double control_margin = 0.1075;
+  // m beyond control_distance(), robot centre to ball: a robot that has the ball (this one, or an
+  // opponent track) keeps it until the ball is farther than control_distance() plus this. The
+  // dead band is the hysteresis of a real world model: the distance is the difference of two
+  // estimates (the robot's pose or a sighting, and the ball), each with 0.1-0.15 m of noise drawn
+  // afresh at every camera frame, so it scatters by about 0.15 m; a robot standing at the ball
+  // would otherwise gain and lose it frame by frame, and with it the team's possession, play and
+  // roles (Clockwork Orange changed roles every 0.03-0.08 s without it). Two standard
+  // deviations; both profiles' localisation is that noisy. Negative counts as 0 (no dead band).
+  double release_margin = 0.3;
+  // m, robot centre to ball: within it, a robot gains the ball (legged: 0.3 m, midsize 0.4675 m).
+  double control_distance() const { return robot_radius + ball_radius + control_margin; }
+  // m, robot centre to ball: beyond it, a robot that had the ball has lost it (legged: 0.6 m,
+  // midsize 0.7675 m).
+  double release_distance() const {
+    return control_distance() + (release_margin > 0 ? release_margin : 0.0);
+  }
   double possession_memory = 0.5;     // s: an opponent seen this recently can hold the ball
 };
 
@@ -118,8 +134,8 @@ struct RobotTrack {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  // m, at the last sighting
   double last_seen = 0;                                // s
   int sightings = 0;
-  // Opponents: the track held the ball at its last update (gained within control_distance, kept
-  // within release_distance; WorldModelConfig).
+  // Opponents: the track held the ball at its last update (gained within control_distance(),
+  // kept within release_distance(); WorldModelConfig).
   bool controls_ball = false;
 };
 
@@ -162,13 +178,13 @@ class WorldModel {
   double confidence(const RobotTrack& track) const;
   std::span<const RobotTrack> seen_teammates() const { return seen_teammates_; }
 
-  // The ball is known and this robot controls it: it came within control_distance of this
-  // robot's own pose estimate and has not since been farther than release_distance (the
+  // The ball is known and this robot controls it: it came within control_distance() of this
+  // robot's own pose estimate and has not since been farther than release_distance() (the
   // hysteresis is updated at each observation and accepted report).
   bool self_has_ball() const;
   // Ours: this robot has the ball, or a teammate whose report is younger than teammate_timeout
   // says it has. Theirs: the ball is known and an opponent seen within possession_memory
-  // controls it (came within control_distance, not since beyond release_distance). Both or
+  // controls it (came within control_distance(), not since beyond release_distance()). Both or
   // neither: None (a contested ball is nobody's).
   Possession possession() const;
   // time_to_reach() from `pose` to the believed ball.
@@ -179,7 +195,7 @@ class WorldModel {
   void integrate_robots(const perception::Observation& observation);
   const TeammateBelief& teammate(int number) const;
   // Moves this robot's and each opponent track's ball control through the dead band
-  // (WorldModelConfig::release_distance) after the ball, the pose or a track has changed.
+  // (WorldModelConfig::release_distance()) after the ball, the pose or a track has changed.
   void update_control();
 
   WorldModelConfig config_;

@@ -7,7 +7,10 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <string>
+#include <string_view>
 
+#include "sim/physics/profile.h"
 #include "tests/sim/agent/agent_test_support.h"
 
 namespace huddle::sim::agent {
@@ -74,6 +77,39 @@ TEST(AgentTest, AwayTeamShootsAtTheGoalAtNegativeWorldX) {
   EXPECT_EQ(out.action, ActionType::Shoot);
   EXPECT_TRUE(out.command.kick);
   EXPECT_LT(out.command.kick_direction.x(), 0);
+}
+
+// The fidelity issue's item 1: a robot whose ball sits where its dribbler holds it (touching,
+// one Box2D slop off) has the ball on both profiles, dribbles it and, in front of their goal,
+// shoots. The middle-size robot and ball are larger than an AIBO and its ball, so a control
+// distance tuned for the legged field left a middle-size robot at the ball chasing it forever.
+TEST(AgentTest, ARobotAtTheBallHasItDribblesAndShootsOnEveryProfile) {
+  for (const std::string_view name : physics::profile_names()) {
+    SCOPED_TRACE(std::string(name));
+    const physics::Profile& profile = *physics::find_profile(name);
+    auto tick_at = [&](const Vector2d& self) {
+      AgentConfig c = config(0, 1);
+      c.robot = profile.robot;
+      c.field = profile.field;
+      c.ball = profile.ball;
+      Agent agent(c, compile(kSolo));
+      Game game({1});
+      const double touching = profile.robot.radius + profile.ball.radius + 0.005;
+      const AgentOutput out = agent.tick(
+          0, observation(0, 0, 1, self, 0.0, self + Vector2d(touching, 0)), {}, game.info);
+      EXPECT_TRUE(agent.status().has_ball);
+      EXPECT_TRUE(agent.world_model().report().has_ball);
+      return out;
+    };
+    const AgentOutput midfield = tick_at({-1.0, -0.2});
+    EXPECT_EQ(midfield.action, ActionType::Dribble);
+    EXPECT_TRUE(midfield.command.dribble);
+    EXPECT_GT(midfield.command.velocity.x(), 0);
+    const AgentOutput near_goal = tick_at({profile.field.length / 2 - 1.0, 0.1});
+    EXPECT_EQ(near_goal.action, ActionType::Shoot);
+    EXPECT_TRUE(near_goal.command.kick);
+    EXPECT_GT(near_goal.command.kick_direction.x(), 0);
+  }
 }
 
 TEST(AgentTest, StatusIsInWorldCoordinates) {

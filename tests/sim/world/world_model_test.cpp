@@ -316,11 +316,37 @@ TEST(WorldModelTest, PossessionHoldsWhileASeenDistanceOscillatesInsideTheDeadBan
 
   // Without the dead band the same frames flip possession (what the band is for).
   WorldModelConfig no_band = robot(1);
-  no_band.release_distance = no_band.control_distance;
+  no_band.release_margin = 0;
   const std::vector<Possession> flicker = play(no_band);
   int flips = 0;
   for (std::size_t k = 1; k < distances.size(); ++k) flips += flicker[k] != flicker[k - 1];
   EXPECT_GE(flips, 5);
+}
+
+// Control is judged at the robot's and the ball's sizes: the legged figures are the 0.3 m and
+// 0.6 m the world model was tuned with (exactly, so legged matches are unchanged), and a
+// middle-size robot (0.25 m) touching its ball (0.11 m), 0.36 m centre to centre, has it.
+TEST(WorldModelTest, ControlDistancesFollowTheRobotAndBallSizes) {
+  const WorldModelConfig legged = robot(1);
+  EXPECT_EQ(legged.control_distance(), 0.3);
+  EXPECT_EQ(legged.release_distance(), 0.6);
+
+  WorldModelConfig midsize = robot(1);
+  midsize.robot_radius = 0.25;
+  midsize.ball_radius = 0.11;
+  const Eigen::Vector2d ball(1.0, 0.0);
+  auto has_ball_at = [&](WorldModel& model, double k, double offset) {
+    model.integrate(observation(k * kFrame, Pose{{ball.x() - offset, 0.0}, 0}, ball));
+    return model.self_has_ball();
+  };
+  WorldModel mid(midsize);
+  EXPECT_TRUE(has_ball_at(mid, 0, 0.365)) << "touching the ball";
+  EXPECT_TRUE(has_ball_at(mid, 1, 0.7)) << "inside the dead band";
+  EXPECT_FALSE(has_ball_at(mid, 2, 0.8)) << "beyond the release distance";
+  EXPECT_FALSE(has_ball_at(mid, 3, 0.7)) << "not regained inside the dead band";
+  // An AIBO as far from its ball is not touching it.
+  WorldModel aibo(legged);
+  EXPECT_FALSE(has_ball_at(aibo, 0, 0.365));
 }
 
 // This robot's own localisation jitters around the ball it stands at: it keeps the ball, tells
