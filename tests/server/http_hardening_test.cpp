@@ -490,7 +490,10 @@ TEST_F(HttpHardeningTest, OutOfDescriptorsTheServerPausesInsteadOfSpinningAndRec
        at = err.find("pausing new connections", at + 1)) {
     ++pauses;
   }
-  EXPECT_EQ(pauses, 1u) << err.substr(0, 2000);
+  // Once an episode: a descriptor freed for a moment may end one and start another, but the log
+  // stays a few lines, where the spinning server wrote thousands a second.
+  EXPECT_GE(pauses, 1u);
+  EXPECT_LE(pauses, 5u) << err.substr(0, 2000);
   hogs.clear();
   // Descriptors free again: a new client is served.
   unsigned status = 0;
