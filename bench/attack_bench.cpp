@@ -903,8 +903,9 @@ Row run_row(const Attack& attack, const std::string& huddle, int index, double b
   Row row;
   row.attack = attack.name;
   row.huddle = index;
-  char dir_template[] = "/tmp/attack_bench.XXXXXX";
-  if (::mkdtemp(dir_template) == nullptr) {
+  // The system's temporary folder ($TMPDIR or its default), a folder of this row's own.
+  std::string dir_template = (fs::temp_directory_path() / "attack_bench.XXXXXX").string();
+  if (::mkdtemp(dir_template.data()) == nullptr) {
     row.error = "mkdtemp failed";
     return row;
   }

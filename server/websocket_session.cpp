@@ -208,8 +208,10 @@ void WebSocketSession<NextLayer>::drop_message() {
   const Clock::time_point now = Clock::now();
   if (notified_ && now - *notified_ < std::chrono::seconds(1)) return;
   notified_ = now;
-  reply(protocol::error(std::nullopt, {"rate_limited", "too many messages: at most 20 a second; " +
-                                                           std::to_string(dropped_) + " dropped"}));
+  reply(protocol::error(
+      std::nullopt, {"rate_limited", "too many messages: at most " +
+                                         std::to_string(static_cast<int>(kMessagesPerSecond)) +
+                                         " a second; " + std::to_string(dropped_) + " dropped"}));
 }
 
 template <class NextLayer>
@@ -298,12 +300,15 @@ void WebSocketSession<NextLayer>::on_send(Frame frame, FrameKind kind) {
   } else {
     if (queued_messages_ >= kMaxQueuedMessages) {
       return do_close(
-          {websocket::close_code::policy_error, "too slow: more than 256 messages waiting"}, true);
+          {websocket::close_code::policy_error,
+           "too slow: more than " + std::to_string(kMaxQueuedMessages) + " messages waiting"},
+          true);
     }
     if (queued_bytes_ + frame->size() > kMaxQueuedBytes) {
-      return do_close(
-          {websocket::close_code::policy_error, "too slow: more than 4 MiB of messages waiting"},
-          true);
+      return do_close({websocket::close_code::policy_error,
+                       "too slow: more than " + std::to_string(kMaxQueuedBytes >> 20) +
+                           " MiB of messages waiting"},
+                      true);
     }
     ++queued_messages_;
     queued_bytes_ += frame->size();
