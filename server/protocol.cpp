@@ -403,6 +403,7 @@ std::string error(std::optional<double> id, const Error& e) {
   message["id"] = id ? number_json(*id) : json(nullptr);
   message["code"] = e.code;
   message["message"] = e.message;
+  if (e.retry_after_seconds) message["retry_after"] = number_json(*e.retry_after_seconds);
   return serialise(message);
 }
 

@@ -66,6 +66,9 @@ std::string_view command_name(const CommandBody& body);
 struct Error {
   std::string code;  // bad_json, binary_frame, unknown_type, bad_field, not_authorised, busy, …
   std::string message;
+  // When the same command may succeed after a wait (a login during the backoff), the wait, s:
+  // sent as `retry_after`, so a client can retry without reading the message.
+  std::optional<double> retry_after_seconds = std::nullopt;
 };
 
 struct ParseResult {

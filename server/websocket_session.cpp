@@ -152,10 +152,13 @@ void WebSocketSession<NextLayer>::handle(const std::string& text) {
 template <class NextLayer>
 void WebSocketSession<NextLayer>::login(std::optional<double> id, const std::string& token) {
   if (const std::optional<double> wait = context_.logins.wait(address_)) {
+    const double tenths = std::ceil(*wait * 10) / 10;  // never says "wait 0.0 s"
     char seconds[32];
-    std::snprintf(seconds, sizeof seconds, "%.1f", std::ceil(*wait * 10) / 10);
-    refuse(id, {"rate_limited", std::string("too many failed logins from your address: wait ") +
-                                    seconds + " s before the next"});
+    std::snprintf(seconds, sizeof seconds, "%.1f", tenths);
+    refuse(id, {"rate_limited",
+                std::string("too many failed logins from your address: wait ") + seconds +
+                    " s before the next",
+                tenths});
     return failed_login();
   }
   const std::optional<int> team = context_.tokens.team_of(token);

@@ -14,6 +14,9 @@ import { PlaybookEditor } from './editor.js';
 // The server closes the socket on a frame beyond 65 536 bytes (docs/protocol.md); a playbook
 // that would make one is refused here, with a message, instead.
 const FRAME_LIMIT = 65536;
+// A sign-in the server asks to repeat later is repeated by itself up to this wait; past it the
+// refusal is shown, and the coach decides.
+const MAX_RETRY_AFTER_S = 5;
 
 export class CoachPanel {
   constructor(conn, doc = document) {
@@ -26,6 +29,7 @@ export class CoachPanel {
     this.filledKey = null; // controlsKey() of what the controls show
     this.token = null; // the last token the server accepted
     this.authId = null;
+    this.retryTimer = null; // a sign-in repeated after the server's backoff
     this.reauthed = false;
     this.editor = new PlaybookEditor({
       textarea: this.$('editor-text'), gutter: this.$('editor-gutter'), marks: this.$('editor-marks'),
@@ -92,6 +96,15 @@ export class CoachPanel {
       this.setAllowed(msg.allowed || []);
     } else if (msg.type === 'error' && msg.id !== undefined && msg.id === this.authId) {
       this.authId = null;
+      if (typeof msg.retry_after === 'number' && msg.retry_after <= MAX_RETRY_AFTER_S) {
+        // The token was not checked (the backoff after a failed login): check it when the
+        // server will. Only this refusal is retried, so a wrong token is never resent.
+        const token = this.pendingToken;
+        this.log(`sign-in waits ${msg.retry_after} s: ${msg.message}`, null);
+        clearTimeout(this.retryTimer);
+        this.retryTimer = setTimeout(() => this.auth(token), msg.retry_after * 1000);
+        return;
+      }
       this.log(`sign-in refused: ${msg.message || msg.code}`, false);
     }
   }
@@ -101,6 +114,7 @@ export class CoachPanel {
       this.log('not connected to the server', false);
       return;
     }
+    clearTimeout(this.retryTimer); // a sign-in sent now replaces one waiting for the backoff
     this.pendingToken = token;
     // The answer to `auth` is a new `hello` (or an `error`), matched in onMessage; a late or
     // absent ack is of no interest, so the promise's outcome is ignored here.

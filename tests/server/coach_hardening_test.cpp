@@ -5,6 +5,7 @@
 // (server_fixture.h); counts and generous windows, not tight timings.
 #include <thread>
 
+#include "server/login_guard.h"
 #include "sim/match/match_log.h"
 #include "tests/server/server_fixture.h"
 
@@ -255,10 +256,17 @@ TEST_F(ServerHardeningTest, ARightTokenWorksOnceTheBackoffIsOver) {
   coach.next_of("hello");
   coach.send({{"type", "auth"}, {"token", "a-wrong-token"}, {"id", 1}});
   coach.send({{"type", "auth"}, {"token", kHomeToken}, {"id", 2}});
-  EXPECT_EQ(coach.answer()["code"], "bad_token");
+  const json wrong = coach.answer();
+  EXPECT_EQ(wrong["code"], "bad_token");
+  EXPECT_FALSE(wrong.contains("retry_after")) << "a wrong token is not worth sending again";
   const json early = coach.answer();
   EXPECT_EQ(early["code"], "rate_limited") << "not even the right token during the backoff";
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  // The refusal says when to send it again (what the viewer does by itself), and then it works.
+  ASSERT_TRUE(early.contains("retry_after") && early["retry_after"].is_number()) << early.dump();
+  const double retry_after = early["retry_after"];
+  EXPECT_GT(retry_after, 0);
+  EXPECT_LE(retry_after, LoginGuard::kFirstBackoffSeconds);
+  std::this_thread::sleep_for(std::chrono::duration<double>(retry_after));
   coach.auth(kHomeToken);
   EXPECT_EQ(coach.command({{"type", "timeout"}, {"id", 3}})["type"], "ack");
 }

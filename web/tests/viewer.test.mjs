@@ -145,8 +145,17 @@ test('a coach calls a timeout and the buttons follow what the server allows', { 
   await page.waitForSelector('#coach-log li[data-ok="false"]');
   assert.notEqual(await page.getAttribute('#coach-identity', 'data-role'), 'coach');
 
-  await page.fill('#token', TOKENS.home);
-  await page.click('#auth-button');
+  // A typo sent and its fix sent straight after: the fix reaches the server inside the backoff
+  // after the failed login, is refused unchecked with `retry_after`, and the page sends it
+  // again by itself when the backoff is over.
+  await page.evaluate((good) => {
+    const form = document.getElementById('auth-form');
+    for (const token of ['not-a-real-token-either', good]) {
+      document.getElementById('token').value = token;
+      form.requestSubmit();
+    }
+  }, TOKENS.home);
+  await page.waitForSelector('#coach-log li:has-text("sign-in waits")');
   await page.waitForSelector('#coach-identity[data-role="coach"]');
   assert.match(await page.textContent('#coach-identity'), /home/);
   await page.waitForSelector('#timeout-button:enabled', { timeout: 60000 });
