@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs what Huddle needs on a Debian 12 machine, and only what is missing.
 # Usage: scripts/install-deps.sh [--browser] [--fuzz]
-#   --browser  adds Chromium and the npm test tools (the viewer's tests)
+#   --browser  adds Chromium, Node and the npm test tools (the viewer's and the editor's tests)
 #   --fuzz     adds clang 14 and its runtime (the libFuzzer targets)
 set -euo pipefail
 
@@ -39,6 +39,11 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-if [ "$want_browser" = 1 ] && [ -f web/tests/package.json ]; then
-  (cd web/tests && [ -d node_modules ] || PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund)
+if [ "$want_browser" = 1 ]; then
+  # npm ci again whenever the lock file changed since the last install (npm writes its own copy
+  # of the lock into node_modules).
+  for dir in web/tests editors/tests; do
+    (cd "$dir" && [ node_modules/.package-lock.json -nt package-lock.json ] ||
+       PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund)
+  done
 fi
