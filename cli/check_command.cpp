@@ -1,4 +1,4 @@
-// huddle check [--format=text|json] FILE...
+// huddle check [--format=text|json] [-Wno-CODE…] [-Werror] FILE...
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -15,12 +15,15 @@ int run_check(std::span<const std::string_view> args) {
     return kExitOk;
   }
   OutputFormat format = OutputFormat::Text;
+  diag::WarningPolicy warnings;
   std::vector<std::string> paths;
   for (std::string_view arg : args) {
     if (arg.starts_with("--format=")) {
       auto parsed = parse_format(arg.substr(9));
       if (!parsed) return usage_error("check", "unknown format `" + std::string(arg.substr(9)) + "`");
       format = *parsed;
+    } else if (diag::is_warning_flag(arg)) {
+      if (auto error = diag::add_warning_flag(arg, warnings)) return usage_error("check", *error);
     } else if (arg.starts_with("-") && arg != "-") {
       return usage_error("check", "unknown option `" + std::string(arg) + "`");
     } else {
@@ -32,6 +35,7 @@ int run_check(std::span<const std::string_view> args) {
   diag::SourceManager sources;
   std::vector<diag::FileId> files;
   std::vector<diag::Diagnostic> all;
+  std::vector<diag::SilencedWarning> silenced;
   bool io_error = false;
   for (const std::string& path : paths) {
     std::string error;
@@ -42,12 +46,13 @@ int run_check(std::span<const std::string_view> args) {
       continue;
     }
     const diag::FileId file = sources.add(path, std::move(*text));
-    compiler::CompileOutput output = compiler::compile(sources, file);
+    compiler::CompileOutput output = compiler::compile(sources, file, warnings);
     files.push_back(file);
     const auto& list = output.diagnostics.all();
     all.insert(all.end(), list.begin(), list.end());
+    silenced.insert(silenced.end(), output.silenced.begin(), output.silenced.end());
   }
-  const bool has_errors = print_diagnostics(all, sources, files, format, stdout);
+  const bool has_errors = print_diagnostics(all, sources, files, format, stdout, warnings, silenced);
   if (io_error) return kExitUsage;
   return has_errors ? kExitInvalid : kExitOk;
 }

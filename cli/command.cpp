@@ -24,24 +24,34 @@ namespace huddle::cli {
   "  --faults FILE             the faults of FILE, one a line in the words above without\n" \
   "                            their --: `crash away:3@120`; `#` starts a comment\n"
 
+// The warning flags of every command that compiles (compiler/diag/warning_policy.h).
+#define HUDDLE_WARNING_FLAGS_HELP                                                           \
+  "  -Wno-CODE                 do not report warning CODE (e.g. -Wno-PB503); a comment\n"  \
+  "                            `# huddle: allow CODE` silences the one on the next line\n"  \
+  "  -Werror                   report every warning left as an error (then there is no IR)\n"
+
 std::span<const Command> commands() {
   static const std::array<Command, 4> kCommands = {{
       {"check", "check playbooks and report their diagnostics",
-       "usage: huddle check [--format=text|json] FILE...\n"
+       "usage: huddle check [--format=text|json] [-Wno-CODE]... [-Werror] FILE...\n"
        "\n"
        "Checks each playbook and reports every error, warning and note:\n"
        "  FILE:LINE:COL: error[CODE]: message   (then the line and a caret), on stderr;\n"
        "  with --format=json, one JSON document on stdout instead (docs/language.md).\n"
        "\n"
+       HUDDLE_WARNING_FLAGS_HELP
+       "\n"
        "Exit status: 0 when every file is valid (warnings allowed), 1 when any file has an\n"
        "error, 2 on a usage or I/O error.\n",
        run_check},
       {"compile", "compile a playbook to its IR (JSON)",
-       "usage: huddle compile [--format=text|json] FILE [-o OUT]\n"
+       "usage: huddle compile [--format=text|json] [-Wno-CODE]... [-Werror] FILE [-o OUT]\n"
        "\n"
        "Compiles FILE and writes its IR as JSON (docs/ir.md) to OUT, or to stdout. The output\n"
        "is byte-identical for the same input. Diagnostics go to stderr (as JSON with\n"
        "--format=json). On any error nothing is written, and an existing OUT stays as it was.\n"
+       "\n"
+       HUDDLE_WARNING_FLAGS_HELP
        "\n"
        "Exit status: 0 on success, 1 when FILE has an error, 2 on a usage or I/O error.\n",
        run_compile},
@@ -49,6 +59,7 @@ std::span<const Command> commands() {
        "usage: huddle run [--home FILE] [--away FILE] [--profile legged|midsize] [--seed N]\n"
        "                  [--half-seconds S] [--halftime-seconds S] [--latency SECONDS]\n"
        "                  [--jitter SECONDS] [--loss FRACTION] [FAULTS] [--log FILE] [--json]\n"
+       "                  [-Wno-CODE]... [-Werror]\n"
        "\n"
        "Compiles both playbooks, plays one match between them as fast as the machine allows,\n"
        "and prints the score and, per team, the time per play, the time per role of each\n"
@@ -68,6 +79,7 @@ std::span<const Command> commands() {
        "  --loss F                  fraction of messages lost, 0 to 1 (default 0)\n"
        "  --log FILE                also write the match log (JSON Lines) to FILE\n"
        "  --json                    print the metrics as one JSON document instead\n"
+       HUDDLE_WARNING_FLAGS_HELP
        HUDDLE_FAULT_FLAGS_HELP
        "\n"
        "Exit status: 0 after a match, 1 when a playbook has errors (its diagnostics are\n"
@@ -80,7 +92,7 @@ std::span<const Command> commands() {
        "                    [--log-dir DIR] [--web-root DIR] [--home-token-file F]\n"
        "                    [--away-token-file F] [--home-token T] [--away-token T]\n"
        "                    [--max-viewers N] [--max-per-address N] [--allow-origin URL]...\n"
-       "                    [--tls-cert FILE --tls-key FILE] [FAULTS]\n"
+       "                    [--tls-cert FILE --tls-key FILE] [FAULTS] [-Wno-CODE]... [-Werror]\n"
        "\n"
        "Compiles both playbooks, plays one match between them in real time and serves it: the\n"
        "viewer's files, a JSON API and a WebSocket that streams state and events\n"
@@ -119,6 +131,8 @@ std::span<const Command> commands() {
        "  --tls-cert FILE, --tls-key FILE\n"
        "                            serve https:// and wss:// with this PEM certificate\n"
        "                            (chain) and private key\n"
+       HUDDLE_WARNING_FLAGS_HELP
+       "                            (for both playbooks and every coach's upload)\n"
        HUDDLE_FAULT_FLAGS_HELP
        "\n"
        "Exit status: 0 after a clean stop, 1 when a playbook has errors (its diagnostics are\n"

@@ -1,4 +1,4 @@
-// huddle compile [--format=text|json] FILE [-o OUT]
+// huddle compile [--format=text|json] [-Wno-CODE…] [-Werror] FILE [-o OUT]
 #include <cstdio>
 #include <string>
 
@@ -15,6 +15,7 @@ int run_compile(std::span<const std::string_view> args) {
     return kExitOk;
   }
   OutputFormat format = OutputFormat::Text;
+  diag::WarningPolicy warnings;
   std::string path;
   std::string out_path;
   for (std::size_t i = 0; i < args.size(); ++i) {
@@ -26,6 +27,8 @@ int run_compile(std::span<const std::string_view> args) {
       auto parsed = parse_format(arg.substr(9));
       if (!parsed) return usage_error("compile", "unknown format `" + std::string(arg.substr(9)) + "`");
       format = *parsed;
+    } else if (diag::is_warning_flag(arg)) {
+      if (auto error = diag::add_warning_flag(arg, warnings)) return usage_error("compile", *error);
     } else if (arg.starts_with("-")) {
       return usage_error("compile", "unknown option `" + std::string(arg) + "`");
     } else if (path.empty()) {
@@ -44,10 +47,10 @@ int run_compile(std::span<const std::string_view> args) {
   }
   diag::SourceManager sources;
   const diag::FileId file = sources.add(path, std::move(*text));
-  compiler::CompileOutput output = compiler::compile(sources, file);
+  compiler::CompileOutput output = compiler::compile(sources, file, warnings);
   // Diagnostics go to stderr in both formats: stdout carries the IR.
-  const bool has_errors =
-      print_diagnostics(output.diagnostics.all(), sources, {file}, format, stderr);
+  const bool has_errors = print_diagnostics(output.diagnostics.all(), sources, {file}, format,
+                                            stderr, warnings, output.silenced);
   if (has_errors || !output.playbook) return kExitInvalid;
 
   const std::string ir_text = ir::to_json_text(*output.playbook);

@@ -185,6 +185,13 @@ MatchFlagResult read_match_flag(std::string_view command, const FlagArgument& ar
                                 std::span<const std::string_view> args, std::size_t& i,
                                 MatchFlags& match) {
   const std::string_view flag = argument.flag;
+  if (diag::is_warning_flag(argument.flag) && !argument.value) {
+    if (auto error = diag::add_warning_flag(flag, match.warnings)) {
+      usage_error(command, *error);
+      return MatchFlagResult::Bad;
+    }
+    return MatchFlagResult::Read;
+  }
   const bool known = flag == "--home" || flag == "--away" || flag == "--profile" ||
                      flag == "--seed" || flag == "--half-seconds" || flag == "--halftime-seconds" ||
                      flag == "--latency" || flag == "--jitter" || flag == "--loss" ||

@@ -10,6 +10,7 @@
 #include <string>
 #include <string_view>
 
+#include "compiler/diag/warning_policy.h"
 #include "sim/referee/referee.h"
 
 namespace huddle::cli {
@@ -63,6 +64,7 @@ struct MatchFlags {
   sim::referee::FaultScript faults;
   std::optional<double> penalty_rate;  // --penalty-rate: per robot per minute of play, >= 0
   std::optional<double> crash_rate;    // --crash-rate: per robot per minute of play, >= 0
+  diag::WarningPolicy warnings;        // -Wno-CODE, -Werror: how both playbooks are compiled
   // Unset optionals leave the profile's, the referee's and sim/net's defaults.
 };
 

@@ -68,7 +68,9 @@ std::optional<Options> parse(std::span<const std::string_view> args) {
 
 // Compiles one playbook. nullptr with the exit code in `exit` when it cannot be read (2) or has
 // errors (1, its diagnostics printed as `huddle check` prints them).
-std::shared_ptr<const ir::Playbook> compile_playbook(const std::string& path, int& exit) {
+std::shared_ptr<const ir::Playbook> compile_playbook(const std::string& path,
+                                                     const diag::WarningPolicy& warnings,
+                                                     int& exit) {
   std::string error;
   std::optional<std::string> text = read_file(path, error);
   if (!text) {
@@ -78,9 +80,10 @@ std::shared_ptr<const ir::Playbook> compile_playbook(const std::string& path, in
   }
   diag::SourceManager sources;
   const diag::FileId file = sources.add(path, std::move(*text));
-  compiler::CompileOutput output = compiler::compile(sources, file);
+  compiler::CompileOutput output = compiler::compile(sources, file, warnings);
   if (!output.playbook) {
-    print_diagnostics(output.diagnostics.all(), sources, {file}, OutputFormat::Text, stderr);
+    print_diagnostics(output.diagnostics.all(), sources, {file}, OutputFormat::Text, stderr,
+                      warnings, output.silenced);
     exit = std::max(exit, kExitInvalid);
     return nullptr;
   }
@@ -166,8 +169,8 @@ int run_run(std::span<const std::string_view> args) {
 
   int exit = kExitOk;
   const MatchFlags& flags = options->match;
-  auto home = compile_playbook(flags.home, exit);
-  auto away = compile_playbook(flags.away, exit);
+  auto home = compile_playbook(flags.home, flags.warnings, exit);
+  auto away = compile_playbook(flags.away, flags.warnings, exit);
   if (!home || !away) return exit;
 
   sim::match::MatchConfig config = sim::match::default_match_config(flags.profile);

@@ -126,6 +126,7 @@ std::optional<server::ServeOptions> parse(std::span<const std::string_view> args
   }
   o.home = match.home;
   o.away = match.away;
+  o.warnings = match.warnings;
   o.profile = match.profile;
   o.seed = match.seed;
   o.half_seconds = match.half_seconds;

@@ -95,12 +95,14 @@ std::string CoachTokens::random_token() {
   return token;
 }
 
-CompiledUpload compile_upload(const std::string& file_name, const std::string& source) {
+CompiledUpload compile_upload(const std::string& file_name, const std::string& source,
+                              const diag::WarningPolicy& warnings) {
   diag::SourceManager sources;
   const diag::FileId file = sources.add(file_name, source);
-  compiler::CompileOutput output = compiler::compile(sources, file);
+  compiler::CompileOutput output = compiler::compile(sources, file, warnings);
   CompiledUpload compiled;
-  compiled.diagnostics = diag::render_json(output.diagnostics.all(), sources, {file});
+  compiled.diagnostics =
+      diag::render_json(output.diagnostics.all(), sources, {file}, warnings, output.silenced);
   if (output.playbook) {
     compiled.playbook = std::make_shared<const ir::Playbook>(std::move(*output.playbook));
   }

@@ -15,6 +15,7 @@
 #include <string>
 #include <string_view>
 
+#include "compiler/diag/warning_policy.h"
 #include "server/protocol.h"
 #include "sim/match/match.h"
 
@@ -56,7 +57,8 @@ struct CompiledUpload {
   std::string diagnostics;                       // the document of `huddle check --format=json`
 };
 // `file_name`: the name the diagnostics give the source (the team's current playbook's).
-CompiledUpload compile_upload(const std::string& file_name, const std::string& source);
+CompiledUpload compile_upload(const std::string& file_name, const std::string& source,
+                              const diag::WarningPolicy& warnings = {});
 
 // The answer to an upload whose source has errors (any thread: the match is not touched).
 CoachAnswer failed_upload(std::optional<double> id, const CompiledUpload& upload);

@@ -148,7 +148,7 @@ void MatchRunner::compile_uploads() {
     auto& source = std::get<protocol::UploadPlaybook>(job.command.body).source;
     CompiledUpload compiled;
     try {
-      compiled = compile_upload(job.file_name, source);
+      compiled = compile_upload(job.file_name, source, options_.warnings);
     } catch (const std::exception& e) {
       // The compiler never throws on user input; whatever did is answered as a failed upload.
       std::fprintf(stderr, "huddle serve: internal error compiling an upload: %s\n", e.what());

@@ -39,6 +39,7 @@ struct RunnerOptions {
   double rate = 20.0;  // state frames per wall second, 1..60
   // Called on the runner thread about once a second and after the end record (flush the log).
   std::function<void()> flush;
+  diag::WarningPolicy warnings;  // how coaches' uploads are compiled (the playbooks' policy)
 };
 
 class MatchRunner {

@@ -48,14 +48,14 @@ struct Playbook {
   std::string source;
 };
 
-Playbook load_playbook(const std::string& path) {
+Playbook load_playbook(const std::string& path, const diag::WarningPolicy& warnings) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ServeError(2, "cannot read " + path);
   std::ostringstream text;
   text << in.rdbuf();
   diag::SourceManager sources;
   const diag::FileId file = sources.add(path, text.str());
-  compiler::CompileOutput output = compiler::compile(sources, file);
+  compiler::CompileOutput output = compiler::compile(sources, file, warnings);
   if (!output.playbook) {
     std::string diagnostics;
     for (const diag::Diagnostic& d : output.diagnostics.all()) {
@@ -186,8 +186,8 @@ struct Server::Impl {
       throw ServeError(2, "TLS needs both a certificate and its private key");
     }
     if (!options.tls_cert.empty()) tls = tls_context(options.tls_cert, options.tls_key);
-    Playbook home = load_playbook(options.home);
-    Playbook away = load_playbook(options.away);
+    Playbook home = load_playbook(options.home, options.warnings);
+    Playbook away = load_playbook(options.away, options.warnings);
 
     std::error_code ec;
     web_root = fs::weakly_canonical(resolve_web_root(options), ec);
@@ -232,6 +232,7 @@ struct Server::Impl {
     runner_options.speed = options.speed;
     runner_options.rate = options.rate;
     runner_options.flush = [this] { log->flush(); };
+    runner_options.warnings = options.warnings;
     runner = std::make_unique<MatchRunner>(std::move(match), hub, std::move(runner_options));
     std::vector<std::string> origins;
     for (const std::string& origin : options.allowed_origins)

@@ -19,6 +19,7 @@
 #include <string_view>
 #include <vector>
 
+#include "compiler/diag/warning_policy.h"
 #include "sim/referee/referee.h"
 
 namespace huddle::server {
@@ -39,6 +40,7 @@ struct ServeOptions {
   std::optional<double> half_seconds;      // unset: the profile's
   std::optional<double> halftime_seconds;  // the break between the halves; unset: the referee's
   sim::referee::FaultScript faults;        // scripted penalties, crashes, radio outages
+  diag::WarningPolicy warnings;            // both playbooks' and every upload's (-Wno-, -Werror)
   std::optional<double> penalty_rate;      // per robot per minute of play; unset: the referee's
   std::optional<double> crash_rate;        // likewise
   double rate = 20;                        // state frames per second, 1..60

@@ -40,7 +40,7 @@ void render_one(std::string& out, const Diagnostic& d, const SourceManager& sour
     out += ':' + std::to_string(d.range.line) + ':' + std::to_string(d.range.column) + ": ";
   }
   out += severity_name(d.severity);
-  out += '[' + d.code + "]: " + d.message + '\n';
+  out += '[' + d.code + "]: " + d.message + (d.promoted ? " [-Werror]\n" : "\n");
   if (!d.range.valid()) return;
   const std::string_view line = sources.line_text(d.range.file, d.range.line);
   // A 1 MB line is not worth quoting in full: the position says where it is.

@@ -46,6 +46,7 @@ struct Diagnostic {
   std::string message;
   SourceRange range;  // may be invalid for a diagnostic about a whole file
   std::vector<Diagnostic> notes;  // related places: "first declared here"
+  bool promoted = false;          // a warning made an error by -Werror (warning_policy.h)
 };
 
 Diagnostic make_diagnostic(DiagKind kind, SourceRange range, std::initializer_list<std::string> args);
@@ -60,6 +61,8 @@ class Diagnostics {
                        std::initializer_list<std::string> args = {});
 
   const std::vector<Diagnostic>& all() const { return list_; }
+  // For the driver's warning policy (warning_policy.h), which removes and promotes warnings.
+  std::vector<Diagnostic>& mutable_all() { return list_; }
   std::size_t error_count() const;
   std::size_t warning_count() const;
   bool has_errors() const { return error_count() > 0; }

@@ -163,6 +163,85 @@ TEST_F(CliTest, CompileWithAnErrorLeavesTheOutputAsItWas) {
   EXPECT_NE(run.err.find("error[PB202]"), std::string::npos);
 }
 
+// Two warnings: PB503 on line 3 (ball.x) and on line 4 (ball.y).
+const char* kTwoWarnings =
+    "TEAM 1\n"
+    "DEFAULT Lonely\n"
+    "PREDICATE upfield = ball.x > 1\n"
+    "PREDICATE left = ball.y > 0\n"
+    "PLAY Lonely\n"
+    "  APPLICABLE upfield left\n"
+    "  ROLES 1 Striker\n";
+
+TEST_F(CliTest, WarningsCanBeTurnedOffByCodeAndBecomeErrorsWithWerror) {
+  const fs::path file = write("warn.play", kTwoWarnings);
+  const CommandResult plain = huddle("check " + file.string());
+  EXPECT_EQ(plain.exit_code, 0);
+  EXPECT_NE(plain.err.find("0 errors and 2 warnings\n"), std::string::npos) << plain.err;
+
+  const CommandResult off = huddle("check -Wno-PB503 " + file.string());
+  EXPECT_EQ(off.exit_code, 0);
+  EXPECT_EQ(off.err.find("warning[PB503]"), std::string::npos) << off.err;
+  EXPECT_NE(off.err.find("0 errors and 0 warnings (2 more silenced)"), std::string::npos) << off.err;
+
+  // -Werror: the warnings are errors, so there is no IR and nothing is written.
+  const fs::path out = write("kept.ir.json", "the good one\n");
+  const CommandResult strict = huddle("compile -Werror " + file.string() + " -o " + out.string());
+  EXPECT_EQ(strict.exit_code, 1);
+  EXPECT_NE(strict.err.find(":3:21: error[PB503]: comparison on continuous feature `ball.x`"),
+            std::string::npos) << strict.err;
+  EXPECT_NE(strict.err.find("it can oscillate [-Werror]"), std::string::npos) << strict.err;
+  EXPECT_EQ(read_text(out), "the good one\n");
+  // Both together: what is turned off is not made an error.
+  EXPECT_EQ(huddle("compile -Werror -Wno-PB503 " + file.string() + " -o " + out.string()).exit_code,
+            0);
+  // Only a warning's code can be turned off, and run and serve take the flags too.
+  const CommandResult error_code = huddle("check -Wno-PB202 " + file.string());
+  EXPECT_EQ(error_code.exit_code, 2);
+  EXPECT_NE(error_code.err.find("`PB202` is an error, and only warnings can be silenced"),
+            std::string::npos) << error_code.err;
+  EXPECT_EQ(huddle("check -Wno-PB999 " + file.string()).exit_code, 2);
+  EXPECT_EQ(huddle("check -Wno- " + file.string()).exit_code, 2);
+  const CommandResult run = huddle("run -Werror --home " + file.string() + " --away " +
+                                   file.string() + " --half-seconds 1");
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find("error[PB503]"), std::string::npos) << run.err;
+  const CommandResult serve =
+      huddle("serve --port 0 -Werror --home " + file.string() + " --away " + file.string(),
+             "timeout 20 ");
+  EXPECT_EQ(serve.exit_code, 1) << "serve does not start on a playbook that -Werror refuses";
+}
+
+TEST_F(CliTest, AnAllowCommentSilencesTheWarningOnTheNextLineOnly) {
+  std::string text = kTwoWarnings;
+  text.insert(text.find("PREDICATE left"), "# huddle: allow PB503\n");
+  const fs::path file = write("allow.play", text);
+  const CommandResult run = huddle("check --format=json " + file.string());
+  EXPECT_EQ(run.exit_code, 0);
+  const auto json = nlohmann::json::parse(run.out);
+  ASSERT_EQ(json["warnings"], 1) << run.out;
+  EXPECT_EQ(json["diagnostics"].at(0)["spans"].at(0)["line_start"], 3) << "ball.x's stays";
+  ASSERT_EQ(json["silenced"].size(), 1u) << run.out;
+  EXPECT_EQ(json["silenced"].at(0)["code"], "PB503");
+  EXPECT_EQ(json["silenced"].at(0)["silenced_by"], "comment");
+  EXPECT_EQ(json["silenced"].at(0)["spans"].at(0)["line_start"], 5);
+  EXPECT_EQ(json["warning_policy"]["warnings_as_errors"], false);
+
+  const CommandResult strict = huddle("check --format=json -Werror -Wno-PB503 " + file.string());
+  EXPECT_EQ(strict.exit_code, 0);
+  const auto both = nlohmann::json::parse(strict.out);
+  EXPECT_EQ(both["warning_policy"]["disabled"], nlohmann::json::array({"PB503"}));
+  EXPECT_EQ(both["warning_policy"]["warnings_as_errors"], true);
+  EXPECT_EQ(both["silenced"].size(), 2u);
+  EXPECT_EQ(both["silenced"].at(0)["silenced_by"], "flag");
+
+  const CommandResult promoted = huddle("check --format=json -Werror " + file.string());
+  EXPECT_EQ(promoted.exit_code, 1);
+  const auto error = nlohmann::json::parse(promoted.out)["diagnostics"].at(0);
+  EXPECT_EQ(error["level"], "error");
+  EXPECT_EQ(error["promoted_from"], "warning");
+}
+
 // `run` and `serve` share the flags that shape a match (cli/flags.h): each bad value is the
 // same usage error, word for word, from both. serve would start a server if a case slipped
 // through, so each call is bounded by `timeout`.
