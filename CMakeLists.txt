@@ -38,6 +38,7 @@ add_compile_options(-ffp-contract=off)
 include_directories(${PROJECT_SOURCE_DIR})
 
 add_subdirectory(compiler)
+add_subdirectory(lsp)
 foreach(dir sim server)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

@@ -25,3 +25,9 @@ endif()
 add_executable(attack_bench attack_bench.cpp)
 target_link_libraries(attack_bench PRIVATE huddle_warnings Threads::Threads)
 target_compile_definitions(attack_bench PRIVATE HUDDLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# How long an editor waits for diagnostics after an edit: the real `huddle lsp` as a child,
+# every playbook in plays/ (target under 50 ms).
+add_executable(lsp_bench lsp_bench.cpp)
+target_link_libraries(lsp_bench PRIVATE huddle_lsp huddle_warnings)
+target_compile_definitions(lsp_bench PRIVATE HUDDLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -2,7 +2,7 @@
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(cli_sources)
   add_executable(huddle ${cli_sources})
-  target_link_libraries(huddle PRIVATE huddle_compiler huddle_match huddle_warnings)
+  target_link_libraries(huddle PRIVATE huddle_compiler huddle_lsp huddle_match huddle_warnings)
   set_target_properties(huddle PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
   # `huddle serve` (serve_command.cpp) calls the server library; the cli never includes Beast.
   if(TARGET huddle_server)

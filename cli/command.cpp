@@ -25,7 +25,7 @@ namespace huddle::cli {
   "                            their --: `crash away:3@120`; `#` starts a comment\n"
 
 std::span<const Command> commands() {
-  static const std::array<Command, 4> kCommands = {{
+  static const std::array<Command, 5> kCommands = {{
       {"check", "check playbooks and report their diagnostics",
        "usage: huddle check [--format=text|json] FILE...\n"
        "\n"
@@ -124,6 +124,20 @@ std::span<const Command> commands() {
        "Exit status: 0 after a clean stop, 1 when a playbook has errors (its diagnostics are\n"
        "printed), 2 on a usage error or when the server cannot start.\n",
        run_serve},
+      {"lsp", "the language server for editors, on stdin/stdout",
+       "usage: huddle lsp [--prelude-dir DIR]\n"
+       "\n"
+       "Speaks the Language Server Protocol (JSON-RPC) on stdin and stdout, for an editor to\n"
+       "start (editors/vscode/ does). It answers from the compiler itself: the diagnostics of\n"
+       "`huddle check` as you type, hover, go to definition and find references (the\n"
+       "prelude's too), completion in context, document symbols and rename (docs/editor.md).\n"
+       "\n"
+       "  --prelude-dir DIR         where to write the prelude, read-only, for the editor to\n"
+       "                            open (default: $TMPDIR, else /tmp)\n"
+       "\n"
+       "Exit status: 0 after the client's shutdown and exit, 1 when the client exits or\n"
+       "closes the input without a shutdown, 2 on a usage error.\n",
+       run_lsp},
   }};
   return kCommands;
 }

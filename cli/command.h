@@ -27,6 +27,7 @@ int run_check(std::span<const std::string_view> args);
 int run_compile(std::span<const std::string_view> args);
 int run_run(std::span<const std::string_view> args);
 int run_serve(std::span<const std::string_view> args);
+int run_lsp(std::span<const std::string_view> args);
 
 // Helpers for the commands.
 bool wants_help(std::span<const std::string_view> args);

@@ -25,6 +25,7 @@ struct FeatureInfo {
   ValueType type;
   bool robot_only;  // describes the robot whose utility is computed: only allowed in a UTILITY
   Variation variation;
+  std::string_view meaning;  // one line for a reader: docs/language.md's "Meaning" column
 };
 
 // Every feature, in the order of the Feature enumeration.

@@ -29,6 +29,19 @@ constexpr std::array<Named<Behavior>, 9> kBehaviors = {{
 }};
 static_assert(in_order(kBehaviors) && kBehaviors.back().value == Behavior::Advance);
 
+// Parallel to kBehaviors; the words of docs/language.md's table of behaviours.
+constexpr std::array<std::string_view, kBehaviors.size()> kBehaviorMeanings = {
+    "stays on our goal line between the ball and the goal; clears the ball in its region",
+    "stands between the ball and our goal; chases the ball when it is in the region",
+    "waits in front of our goal; engages only a ball deep in its region",
+    "stays behind and beside the ball, ready for a loose ball; chases in the region",
+    "covers the part of its region where the ball is likeliest to come; chases in the region",
+    "pushes forward; chases, dribbles and shoots when the ball is in the region",
+    "goes for the ball wherever it is in the region to gain control of it",
+    "with the ball: dribbles towards their goal, then shoots",
+    "moves up towards their goal alongside the attack, without chasing",
+};
+
 constexpr std::array<Named<Scheme>, 3> kSchemes = {{
     {Scheme::PlayBased, "plays"},
     {Scheme::UtilityBased, "utility"},
@@ -108,6 +121,9 @@ std::span<const Named<Behavior>> all_behaviors() { return kBehaviors; }
 std::optional<Behavior> find_behavior(std::string_view name) { return find_in(kBehaviors, name); }
 std::string_view name(Behavior behavior) { return name_in(kBehaviors, behavior); }
 bool is_valid(Behavior behavior) { return valid_in(kBehaviors, behavior); }
+std::string_view describe(Behavior behavior) {
+  return is_valid(behavior) ? kBehaviorMeanings[static_cast<std::size_t>(behavior)] : "?";
+}
 
 std::span<const Named<Scheme>> all_schemes() { return kSchemes; }
 std::optional<Scheme> find_scheme(std::string_view name) { return find_in(kSchemes, name); }

@@ -22,6 +22,8 @@ struct Named {
 std::span<const Named<Behavior>> all_behaviors();
 std::optional<Behavior> find_behavior(std::string_view name);
 std::string_view name(Behavior behavior);
+// What a robot in a role with this behaviour does, in one line (docs/language.md, Roles).
+std::string_view describe(Behavior behavior);
 
 // Coordination schemes as `COORDINATION plays|utility|greedy` spells them.
 std::span<const Named<Scheme>> all_schemes();

@@ -2,6 +2,7 @@
 
 #include "compiler/sema/checks.h"
 #include "compiler/sema/dependencies.h"
+#include "compiler/sema/references.h"
 #include "compiler/sema/scope.h"
 #include "compiler/sema/warnings.h"
 
@@ -21,6 +22,7 @@ SemanticModel analyze(const ast::Playbook& prelude, const ast::Playbook& playboo
   check_roles(model, diagnostics);
   check_plays(model, diagnostics);
   report_warnings(model, diagnostics);
+  model.references = collect_references(model);
   return model;
 }
 

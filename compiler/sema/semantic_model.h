@@ -98,6 +98,19 @@ struct Settings {
   std::vector<ir::Forbid> forbids;  // the valid FORBID lines, as written (duplicates kept)
 };
 
+// What a name can stand for, for the tools that follow names (the language server).
+enum class SymbolKind : std::uint8_t { Predicate, Role, Play, Feature, Behavior };
+
+// One use of a declared or built-in name: a predicate in an expression or an APPLICABLE line, a
+// role in ROLES, ORDER or FIXED, a play in DEFAULT or FORBID, a feature in an expression, a
+// behaviour in BEHAVIOR. Declarations themselves are not references (their names are in Scope).
+struct Reference {
+  SymbolKind kind = SymbolKind::Predicate;
+  // Predicate, Role, Play: the index into Scope's list; Feature, Behavior: the enumerator.
+  std::int32_t index = -1;
+  diag::SourceRange range;  // the name as written (`ball.x` whole for a member feature)
+};
+
 struct SemanticModel {
   const ast::Playbook* prelude = nullptr;
   const ast::Playbook* playbook = nullptr;
@@ -111,6 +124,8 @@ struct SemanticModel {
   std::vector<std::int32_t> predicate_order;
   // The meaning of every expression node that was checked, keyed by the node.
   std::unordered_map<const ast::Expr*, ExprInfo> exprs;
+  // Every name that resolved, in both files, ordered by position (file, line, column).
+  std::vector<Reference> references;
 
   // The node must have been checked (every node of a declaration in scope is).
   const ExprInfo& info(const ast::Expr& expr) const { return exprs.at(&expr); }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cctype>
 #include <cmath>
 #include <string>
 
@@ -622,6 +623,30 @@ std::size_t find_invalid_utf8(std::string_view text) {
     i += length;
   }
   return std::string_view::npos;
+}
+
+std::vector<Token> tokenize(std::string_view text) {
+  std::vector<Token> out;
+  if (text.size() > kMaxFileBytes || find_invalid_utf8(text) != std::string_view::npos) return out;
+  try {
+    ScannedTokenSource source(text);
+    for (std::unique_ptr<antlr4::Token> token = source.nextToken();
+         token->getType() != antlr4::Token::EOF; token = source.nextToken()) {
+      if (token->getChannel() != antlr4::Token::DEFAULT_CHANNEL) continue;  // UNEXPECTED_CHAR
+      Token& t = out.emplace_back();
+      t.text = token->getText();
+      t.range = token_range(0, token.get());
+      const std::size_t type = token->getType();
+      t.kind = type == PlaybookLexer::NAME     ? Token::Kind::Name
+               : type == PlaybookLexer::NUMBER ? Token::Kind::Number
+               : std::isalpha(static_cast<unsigned char>(t.text.front())) != 0
+                   ? Token::Kind::Keyword
+                   : Token::Kind::Symbol;
+    }
+  } catch (const std::exception&) {
+    out.clear();  // as in parse: a failure inside the ANTLR runtime is our bug, not the user's
+  }
+  return out;
 }
 
 ast::Playbook parse(const diag::SourceManager& sources, diag::FileId file,

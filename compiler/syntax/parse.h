@@ -2,6 +2,11 @@
 // tree never leaves that file.
 #pragma once
 
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
 #include "compiler/diag/diagnostic.h"
 #include "compiler/syntax/ast.h"
 
@@ -20,6 +25,24 @@ inline constexpr int kMaxSyntaxErrors = 100;
 // recovered are returned.
 ast::Playbook parse(const diag::SourceManager& sources, diag::FileId file,
                     diag::Diagnostics& diagnostics);
+
+// One token as the parser sees it, for tools that need the words before a position (the language
+// server's completion) without a second lexer.
+struct Token {
+  enum class Kind : std::uint8_t {
+    Keyword,  // PLAY, ROLES… and the expression words and, or, not, true, false
+    Name,
+    Number,
+    Symbol,   // an operator or punctuation: `->`, `=`, `!`, `.`, `(`…
+  };
+  Kind kind = Kind::Symbol;
+  std::string text;
+  diag::SourceRange range;  // in file 0; columns in code points, as every range
+};
+
+// The tokens of `text` in order, comments and unexpected characters left out. Empty when the
+// text is not valid UTF-8 or larger than kMaxFileBytes (the scanner reads neither).
+std::vector<Token> tokenize(std::string_view text);
 
 // The byte offset of the first invalid UTF-8 sequence in `text`, or npos when it is valid.
 std::size_t find_invalid_utf8(std::string_view text);

@@ -1,6 +1,6 @@
 // The VS Code side of Huddle's editor support: the highlighting comes from the TextMate grammar
-// (syntaxes/), everything else (diagnostics, hover, definitions, completion, symbols, rename,
-// formatting) from the real compiler, through `huddle lsp` on stdin/stdout. This file only
+// (syntaxes/), everything else (diagnostics, hover, definitions, references, completion, symbols,
+// rename) from the real compiler, through `huddle lsp` on stdin/stdout. This file only
 // starts that process; it knows nothing of the language.
 'use strict';
 

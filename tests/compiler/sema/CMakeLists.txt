@@ -5,5 +5,6 @@ huddle_add_test(compiler_sema_test
     compile_test.cpp
     conditions_test.cpp
     lower_test.cpp
+    references_test.cpp
     scope_test.cpp
   LIBS huddle_compiler huddle_ir)

@@ -1,0 +1,34 @@
+// huddle lsp [--prelude-dir DIR]
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "cli/command.h"
+#include "lsp/server.h"
+
+namespace huddle::cli {
+
+int run_lsp(std::span<const std::string_view> args) {
+  if (wants_help(args)) {
+    std::fputs(commands()[4].usage.data(), stdout);
+    return kExitOk;
+  }
+  const char* tmpdir = std::getenv("TMPDIR");
+  std::string prelude_dir = tmpdir != nullptr && *tmpdir != '\0' ? tmpdir : "/tmp";
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--prelude-dir" && i + 1 < args.size()) {
+      prelude_dir = std::string(args[++i]);
+    } else if (args[i].starts_with("--prelude-dir=")) {
+      prelude_dir = std::string(args[i].substr(14));
+    } else if (args[i] == "--stdio") {
+      // What vscode-languageclient and others add by default: stdio is all we speak.
+    } else {
+      return usage_error("lsp", "unknown argument `" + std::string(args[i]) + "`");
+    }
+  }
+  return lsp::run_stdio(STDIN_FILENO, STDOUT_FILENO, prelude_dir);
+}
+
+}  // namespace huddle::cli
