@@ -37,11 +37,21 @@ std::string json_string(std::string_view text) {
   std::string out = "\"";
   for (const char c : text) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
       default:
         if (static_cast<unsigned char>(c) < 0x20) {
           char escaped[8];
@@ -82,7 +92,8 @@ class Child {
   }
 
   void send(const std::string& content) {
-    const std::string frame = "Content-Length: " + std::to_string(content.size()) + "\r\n\r\n" + content;
+    const std::string frame =
+        "Content-Length: " + std::to_string(content.size()) + "\r\n\r\n" + content;
     std::string_view rest = frame;
     while (!rest.empty()) {
       const ssize_t n = write(in_, rest.data(), rest.size());
@@ -136,7 +147,8 @@ struct Figures {
 Figures figures(std::vector<double> samples) {
   std::sort(samples.begin(), samples.end());
   const auto at = [&](double q) {
-    return samples[std::min(samples.size() - 1, static_cast<std::size_t>(q * static_cast<double>(samples.size())))];
+    return samples[std::min(samples.size() - 1,
+                            static_cast<std::size_t>(q * static_cast<double>(samples.size())))];
   };
   return {at(0.5), at(0.95), samples.back()};
 }
@@ -157,13 +169,15 @@ int main(int argc, char** argv) {
   std::sort(files.begin(), files.end());
 
   Child server(argv[1]);
-  server.send(R"({"jsonrpc":"2.0","id":1,"method":"initialize","params":{"processId":null,"rootUri":null,"capabilities":{}}})");
+  server.send(
+      R"({"jsonrpc":"2.0","id":1,"method":"initialize","params":{"processId":null,"rootUri":null,"capabilities":{}}})");
   server.receive();
   server.send(R"({"jsonrpc":"2.0","method":"initialized","params":{}})");
 
-  std::printf("%d edits per playbook; ms from didChange to publishDiagnostics (debounce %lld ms "
-              "included), and the analysis alone in-process\n\n",
-              edits, static_cast<long long>(huddle::lsp::kDebounce.count()));
+  std::printf(
+      "%d edits per playbook; ms from didChange to publishDiagnostics (debounce %lld ms "
+      "included), and the analysis alone in-process\n\n",
+      edits, static_cast<long long>(huddle::lsp::kDebounce.count()));
   std::printf("%-30s %6s %8s %8s %8s %10s\n", "playbook", "lines", "median", "p95", "max",
               "analysis");
   double worst = 0;
@@ -173,9 +187,10 @@ int main(int argc, char** argv) {
     read << in.rdbuf();
     const std::string text = read.str() + "\n# edit x\n";
     const std::string uri = "file://" + file.string();
-    server.send(R"({"jsonrpc":"2.0","method":"textDocument/didOpen","params":{"textDocument":{"uri":)" +
-                json_string(uri) + R"(,"languageId":"huddle-playbook","version":0,"text":)" +
-                json_string(text) + "}}}");
+    server.send(
+        R"({"jsonrpc":"2.0","method":"textDocument/didOpen","params":{"textDocument":{"uri":)" +
+        json_string(uri) + R"(,"languageId":"huddle-playbook","version":0,"text":)" +
+        json_string(text) + "}}}");
     server.receive_diagnostics();
 
     std::vector<double> latency;
@@ -185,8 +200,8 @@ int main(int argc, char** argv) {
       edited[edited.size() - 2] = k % 2 == 0 ? 'x' : 'y';  // one keystroke in the last comment
       const std::string change =
           R"({"jsonrpc":"2.0","method":"textDocument/didChange","params":{"textDocument":{"uri":)" +
-          json_string(uri) + R"(,"version":)" + std::to_string(k) + R"(},"contentChanges":[{"text":)" +
-          json_string(edited) + "}]}}";
+          json_string(uri) + R"(,"version":)" + std::to_string(k) +
+          R"(},"contentChanges":[{"text":)" + json_string(edited) + "}]}}";
       const Clock::time_point sent = Clock::now();
       server.send(change);
       const std::string published = server.receive_diagnostics();

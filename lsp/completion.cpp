@@ -18,9 +18,9 @@ using Within = CompletionContext::Within;
 using syntax::Token;
 
 // The keywords that start a declaration, and what each declaration may go on with.
-constexpr std::array<std::string_view, 9> kDeclarations = {
-    "PLAY", "PREDICATE", "ROLE", "TEAM", "DEFAULT", "COMM_TIMEOUT", "FORBID", "FIXED",
-    "COORDINATION"};
+constexpr std::array<std::string_view, 9> kDeclarations = {"PLAY",   "PREDICATE", "ROLE",
+                                                           "TEAM",   "DEFAULT",   "COMM_TIMEOUT",
+                                                           "FORBID", "FIXED",     "COORDINATION"};
 constexpr std::array<std::string_view, 4> kPlayDirectives = {"APPLICABLE", "ROLES", "ORDER",
                                                              "WEIGHT"};
 constexpr std::array<std::string_view, 3> kRoleClauses = {"BEHAVIOR", "REGION", "UTILITY"};
@@ -33,7 +33,8 @@ bool is_declaration(std::string_view word) {
 // A keyword of the playbook's structure, as opposed to the expression words (and, or, not,
 // true, false), which are lower case.
 bool is_structure_keyword(const Token& token) {
-  return token.kind == Token::Kind::Keyword && std::isupper(static_cast<unsigned char>(token.text[0]));
+  return token.kind == Token::Kind::Keyword &&
+         std::isupper(static_cast<unsigned char>(token.text[0]));
 }
 
 bool ends_operand(const Token& token) {
@@ -120,15 +121,13 @@ CompletionContext completion_context(std::string_view text, Place place) {
     if (k == "BEHAVIOR") return n == 0 ? Kind::Behaviors : Kind::Keywords;
     if (k == "COORDINATION") return n == 0 ? Kind::Schemes : Kind::Keywords;
     if (k == "REGION") {
-      const auto numbers = std::count_if(args.begin(), args.end(), [](const Token* t) {
-        return t->kind == Token::Kind::Number;
-      });
+      const auto numbers = std::count_if(
+          args.begin(), args.end(), [](const Token* t) { return t->kind == Token::Kind::Number; });
       return numbers < 4 ? Kind::Nothing : Kind::Keywords;
     }
     // TEAM, COMM_TIMEOUT, WEIGHT, HYSTERESIS, HOLD: one number (WEIGHT's may have a sign).
-    const bool number_seen = std::any_of(args.begin(), args.end(), [](const Token* t) {
-      return t->kind == Token::Kind::Number;
-    });
+    const bool number_seen = std::any_of(
+        args.begin(), args.end(), [](const Token* t) { return t->kind == Token::Kind::Number; });
     return number_seen ? Kind::Keywords : Kind::Nothing;
   };
   context.kind = kind();
@@ -178,11 +177,13 @@ std::vector<CompletionItem> complete(const compiler::Analysis& analysis,
       break;
     case Kind::Behaviors:
       for (const auto& behavior : ir::all_behaviors()) {
-        add(behavior.name, CompletionItem::Kind::Behavior, std::string(ir::describe(behavior.value)));
+        add(behavior.name, CompletionItem::Kind::Behavior,
+            std::string(ir::describe(behavior.value)));
       }
       break;
     case Kind::Schemes:
-      for (const auto& scheme : ir::all_schemes()) add(scheme.name, CompletionItem::Kind::Scheme, {});
+      for (const auto& scheme : ir::all_schemes())
+        add(scheme.name, CompletionItem::Kind::Scheme, {});
       break;
     case Kind::Expression: {
       predicates();
@@ -213,7 +214,8 @@ std::vector<CompletionItem> complete(const compiler::Analysis& analysis,
     case Kind::Member:
       for (const ir::FeatureInfo& feature : ir::all_features()) {
         if (feature.name.size() > context.object.size() + 1 &&
-            feature.name.starts_with(context.object) && feature.name[context.object.size()] == '.') {
+            feature.name.starts_with(context.object) &&
+            feature.name[context.object.size()] == '.') {
           add(feature.name.substr(context.object.size() + 1), CompletionItem::Kind::Feature,
               std::string(feature.meaning));
         }

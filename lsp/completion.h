@@ -40,8 +40,17 @@ struct CompletionContext {
 CompletionContext completion_context(std::string_view text, Place place);
 
 struct CompletionItem {
-  enum class Kind : std::uint8_t { Keyword, Predicate, Role, Play, Behavior, Scheme, Feature,
-                                   Function, Constant };
+  enum class Kind : std::uint8_t {
+    Keyword,
+    Predicate,
+    Role,
+    Play,
+    Behavior,
+    Scheme,
+    Feature,
+    Function,
+    Constant
+  };
   std::string label;
   Kind kind = Kind::Keyword;
   std::string detail;  // one line: a predicate's definition, a feature's type…

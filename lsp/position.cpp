@@ -14,9 +14,12 @@ struct Step {
 Step step(std::string_view text, std::size_t at) {
   const auto lead = static_cast<unsigned char>(text[at]);
   std::size_t bytes = 1;
-  if ((lead & 0xE0) == 0xC0) bytes = 2;
-  else if ((lead & 0xF0) == 0xE0) bytes = 3;
-  else if ((lead & 0xF8) == 0xF0) bytes = 4;
+  if ((lead & 0xE0) == 0xC0)
+    bytes = 2;
+  else if ((lead & 0xF0) == 0xE0)
+    bytes = 3;
+  else if ((lead & 0xF8) == 0xF0)
+    bytes = 4;
   if (at + bytes > text.size()) bytes = 1;
   for (std::size_t k = 1; k < bytes; ++k) {
     if ((static_cast<unsigned char>(text[at + k]) & 0xC0) != 0x80) return {1, 1};

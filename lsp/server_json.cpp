@@ -45,15 +45,24 @@ Json to_json(const Diagnostic& d) {
 // The protocol's CompletionItemKind.
 int completion_kind(CompletionItem::Kind kind) {
   switch (kind) {
-    case CompletionItem::Kind::Keyword: return 14;
-    case CompletionItem::Kind::Predicate: return 12;  // Function: it has a value
-    case CompletionItem::Kind::Role: return 8;        // Interface
-    case CompletionItem::Kind::Play: return 7;        // Class
-    case CompletionItem::Kind::Behavior: return 20;   // EnumMember
-    case CompletionItem::Kind::Scheme: return 20;
-    case CompletionItem::Kind::Feature: return 10;    // Property
-    case CompletionItem::Kind::Function: return 3;
-    case CompletionItem::Kind::Constant: return 21;
+    case CompletionItem::Kind::Keyword:
+      return 14;
+    case CompletionItem::Kind::Predicate:
+      return 12;  // Function: it has a value
+    case CompletionItem::Kind::Role:
+      return 8;  // Interface
+    case CompletionItem::Kind::Play:
+      return 7;  // Class
+    case CompletionItem::Kind::Behavior:
+      return 20;  // EnumMember
+    case CompletionItem::Kind::Scheme:
+      return 20;
+    case CompletionItem::Kind::Feature:
+      return 10;  // Property
+    case CompletionItem::Kind::Function:
+      return 3;
+    case CompletionItem::Kind::Constant:
+      return 21;
   }
   return 1;
 }
@@ -124,7 +133,8 @@ Position position_of(const Json& params) {
   const Json& p = params.at("position");
   const auto coordinate = [&](const char* key) {
     const Json& value = p.at(key);
-    if (!value.is_number_unsigned()) throw std::invalid_argument(std::string(key) + " must be a whole number");
+    if (!value.is_number_unsigned())
+      throw std::invalid_argument(std::string(key) + " must be a whole number");
     return value.get<std::uint32_t>();
   };
   return Position{coordinate("line"), coordinate("character")};
@@ -167,8 +177,8 @@ class Dispatch {
       return answer(id, ws.definition(uri_of(params), position_of(params)));
     }
     if (method == "textDocument/references") {
-      const bool declaration = params.contains("context") &&
-                               params["context"].value("includeDeclaration", false);
+      const bool declaration =
+          params.contains("context") && params["context"].value("includeDeclaration", false);
       return answer(id, ws.references(uri_of(params), position_of(params), declaration));
     }
     if (method == "textDocument/completion") {
@@ -226,7 +236,8 @@ class Dispatch {
     // parse error, which is this reply too.
     const Json message = Json::parse(text, nullptr, /*allow_exceptions=*/false);
     if (message.is_discarded()) {
-      return dump(error_reply(nullptr, ErrorCode::ParseError, "the message is not valid JSON (UTF-8)"));
+      return dump(
+          error_reply(nullptr, ErrorCode::ParseError, "the message is not valid JSON (UTF-8)"));
     }
     const Json no_id;
     const Json& id = message.is_object() && message.contains("id") ? message["id"] : no_id;
@@ -271,8 +282,8 @@ std::string Server::unreadable_frame(std::string_view why) const {
 std::vector<std::string> Server::publish_pending() {
   std::vector<std::string> out;
   for (const std::string& uri : pending_) {
-    Json list = to_json(workspace_.is_open(uri) ? workspace_.diagnostics(uri)
-                                                : std::vector<Diagnostic>{});
+    Json list =
+        to_json(workspace_.is_open(uri) ? workspace_.diagnostics(uri) : std::vector<Diagnostic>{});
     out.push_back(dump({{"jsonrpc", "2.0"},
                         {"method", "textDocument/publishDiagnostics"},
                         {"params", {{"uri", uri}, {"diagnostics", std::move(list)}}}}));

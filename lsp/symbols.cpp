@@ -52,11 +52,15 @@ std::optional<Occurrence> symbol_at(const compiler::Analysis& analysis, diag::Fi
 const ast::Name* declaration_name(const compiler::Analysis& analysis, Symbol symbol) {
   const sema::Scope& scope = analysis.model.scope;
   switch (symbol.kind) {
-    case SymbolKind::Predicate: return name_in(scope.predicates, symbol.index);
-    case SymbolKind::Role: return name_in(scope.roles, symbol.index);
-    case SymbolKind::Play: return name_in(scope.plays, symbol.index);
+    case SymbolKind::Predicate:
+      return name_in(scope.predicates, symbol.index);
+    case SymbolKind::Role:
+      return name_in(scope.roles, symbol.index);
+    case SymbolKind::Play:
+      return name_in(scope.plays, symbol.index);
     case SymbolKind::Feature:
-    case SymbolKind::Behavior: return nullptr;
+    case SymbolKind::Behavior:
+      return nullptr;
   }
   return nullptr;
 }
@@ -68,10 +72,14 @@ diag::SourceRange declaration_range(const compiler::Analysis& analysis, Symbol s
   };
   if (declaration_name(analysis, symbol) == nullptr) return {};
   switch (symbol.kind) {
-    case SymbolKind::Predicate: return at(scope.predicates);
-    case SymbolKind::Role: return at(scope.roles);
-    case SymbolKind::Play: return at(scope.plays);
-    default: return {};
+    case SymbolKind::Predicate:
+      return at(scope.predicates);
+    case SymbolKind::Role:
+      return at(scope.roles);
+    case SymbolKind::Play:
+      return at(scope.plays);
+    default:
+      return {};
   }
 }
 

@@ -9,8 +9,8 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cctype>
+#include <cerrno>
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
@@ -77,7 +77,8 @@ Frame next_frame(std::string& buffer, std::size_t& skip) {
     if (name != "content-length") continue;
     const std::string value = line.substr(colon + 1);
     const std::size_t digits = value.find_first_of("0123456789");
-    if (digits == std::string::npos || value.find_first_not_of(" \t0123456789") != std::string::npos ||
+    if (digits == std::string::npos ||
+        value.find_first_not_of(" \t0123456789") != std::string::npos ||
         value.size() - digits > 12) {
       break;
     }

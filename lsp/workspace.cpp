@@ -18,9 +18,12 @@ using sema::SymbolKind;
 
 int severity(diag::Severity s) {
   switch (s) {
-    case diag::Severity::Error: return 1;
-    case diag::Severity::Warning: return 2;
-    case diag::Severity::Note: return 3;
+    case diag::Severity::Error:
+      return 1;
+    case diag::Severity::Warning:
+      return 2;
+    case diag::Severity::Note:
+      return 3;
   }
   return 1;
 }
@@ -29,7 +32,8 @@ int severity(diag::Severity s) {
 std::string percent_decoded(std::string_view uri) {
   std::string out;
   for (std::size_t i = 0; i < uri.size(); ++i) {
-    if (uri[i] == '%' && i + 2 < uri.size() && std::isxdigit(static_cast<unsigned char>(uri[i + 1])) &&
+    if (uri[i] == '%' && i + 2 < uri.size() &&
+        std::isxdigit(static_cast<unsigned char>(uri[i + 1])) &&
         std::isxdigit(static_cast<unsigned char>(uri[i + 2]))) {
       out += static_cast<char>(std::stoi(std::string(uri.substr(i + 1, 2)), nullptr, 16));
       i += 2;
@@ -172,8 +176,8 @@ std::string Workspace::hover_text(const compiler::Analysis& analysis, Symbol sym
   const auto index = static_cast<std::size_t>(symbol.index);
   if (symbol.kind == SymbolKind::Feature) {
     const ir::FeatureInfo& feature = ir::info(static_cast<ir::Feature>(symbol.index));
-    std::string text = "**feature** `" + std::string(feature.name) + "`: " +
-                       std::string(ir::name(feature.type)) + ", " +
+    std::string text = "**feature** `" + std::string(feature.name) +
+                       "`: " + std::string(ir::name(feature.type)) + ", " +
                        std::string(ir::name(feature.variation));
     if (feature.robot_only) text += ", the robot's own (in a UTILITY only)";
     return text + "\n\n" + std::string(feature.meaning);
@@ -217,7 +221,8 @@ Answer<std::optional<Hover>> Workspace::hover(const std::string& uri, Position p
   Answer<Pointed> p = pointed(uri, position);
   if (auto* failure = std::get_if<Failure>(&p)) return *failure;
   const Pointed& at = std::get<Pointed>(p);
-  const std::optional<Occurrence> occurrence = symbol_at(*at.target.analysis, at.target.file, at.place);
+  const std::optional<Occurrence> occurrence =
+      symbol_at(*at.target.analysis, at.target.file, at.place);
   if (!occurrence) return std::optional<Hover>{};
   return std::optional<Hover>{Hover{hover_text(*at.target.analysis, occurrence->symbol),
                                     to_lsp(at.target.analysis->sources, occurrence->range)}};
@@ -228,7 +233,8 @@ Answer<std::vector<Location>> Workspace::definition(const std::string& uri, Posi
   if (auto* failure = std::get_if<Failure>(&p)) return *failure;
   const Pointed& at = std::get<Pointed>(p);
   std::vector<Location> out;
-  const std::optional<Occurrence> occurrence = symbol_at(*at.target.analysis, at.target.file, at.place);
+  const std::optional<Occurrence> occurrence =
+      symbol_at(*at.target.analysis, at.target.file, at.place);
   if (!occurrence) return out;
   if (const ast::Name* name = declaration_name(*at.target.analysis, occurrence->symbol)) {
     out.push_back(location(at.target, uri, name->range));
@@ -242,7 +248,8 @@ Answer<std::vector<Location>> Workspace::references(const std::string& uri, Posi
   if (auto* failure = std::get_if<Failure>(&p)) return *failure;
   const Pointed& at = std::get<Pointed>(p);
   std::vector<Location> out;
-  const std::optional<Occurrence> occurrence = symbol_at(*at.target.analysis, at.target.file, at.place);
+  const std::optional<Occurrence> occurrence =
+      symbol_at(*at.target.analysis, at.target.file, at.place);
   if (!occurrence) return out;
   for (const diag::SourceRange& range :
        occurrences(*at.target.analysis, occurrence->symbol, include_declaration)) {
@@ -264,7 +271,8 @@ Answer<std::vector<DocumentSymbol>> Workspace::symbols(const std::string& uri) {
   if (auto* failure = std::get_if<Failure>(&t)) return *failure;
   const Target& at = std::get<Target>(t);
   const compiler::Analysis& analysis = *at.analysis;
-  const ast::Playbook& file = at.file == analysis.prelude_file ? analysis.prelude : analysis.playbook;
+  const ast::Playbook& file =
+      at.file == analysis.prelude_file ? analysis.prelude : analysis.playbook;
   std::vector<DocumentSymbol> out;
   const auto add = [&](const auto& decls, int kind) {
     for (const auto& decl : decls) {
@@ -308,7 +316,8 @@ Answer<std::optional<RenameTarget>> Workspace::prepare_rename(const std::string&
   Answer<Pointed> p = pointed(uri, position);
   if (auto* failure = std::get_if<Failure>(&p)) return *failure;
   const Pointed& at = std::get<Pointed>(p);
-  if (!symbol_at(*at.target.analysis, at.target.file, at.place)) return std::optional<RenameTarget>{};
+  if (!symbol_at(*at.target.analysis, at.target.file, at.place))
+    return std::optional<RenameTarget>{};
   Occurrence occurrence;
   Answer<Symbol> symbol = renamable(at, uri, occurrence);
   if (auto* failure = std::get_if<Failure>(&symbol)) return *failure;
@@ -329,8 +338,9 @@ Answer<std::vector<TextEdit>> Workspace::rename(const std::string& uri, Position
   const compiler::Analysis& analysis = *at.target.analysis;
   if (!is_name(new_name)) {
     return Failure{ErrorCode::InvalidParams,
-                   "`" + new_name + "` is not a name: a letter or `_`, then letters, digits or `_`, "
-                   "and not a keyword"};
+                   "`" + new_name +
+                       "` is not a name: a letter or `_`, then letters, digits or `_`, "
+                       "and not a keyword"};
   }
   const sema::Scope& scope = analysis.model.scope;
   const std::int32_t taken = symbol.kind == SymbolKind::Predicate ? scope.find_predicate(new_name)

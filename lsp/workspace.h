@@ -64,7 +64,7 @@ struct DocumentSymbol {
   std::string name;
   std::string detail;
   int kind = 0;  // the protocol's SymbolKind: 5 class (a play), 11 interface (a role), 12 function
-  Range range;      // the whole declaration
+  Range range;   // the whole declaration
   Range selection;  // its name
 };
 

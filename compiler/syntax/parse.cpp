@@ -635,7 +635,12 @@ std::vector<Token> tokenize(std::string_view text) {
       if (token->getChannel() != antlr4::Token::DEFAULT_CHANNEL) continue;  // UNEXPECTED_CHAR
       Token& t = out.emplace_back();
       t.text = token->getText();
-      t.range = token_range(0, token.get());
+      // Not token_range: a token straight from the source has no index in a stream yet.
+      const auto line = static_cast<std::uint32_t>(token->getLine());
+      const auto column = static_cast<std::uint32_t>(token->getCharPositionInLine() + 1);
+      const auto length =
+          static_cast<std::uint32_t>(token->getStopIndex() - token->getStartIndex() + 1);
+      t.range = SourceRange{0, line, column, line, column + length};
       const std::size_t type = token->getType();
       t.kind = type == PlaybookLexer::NAME     ? Token::Kind::Name
                : type == PlaybookLexer::NUMBER ? Token::Kind::Number

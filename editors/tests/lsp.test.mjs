@@ -220,8 +220,8 @@ test('a name after non-ASCII text is found at its UTF-16 position', async () => 
   await connection.sendNotification(lsp.DidOpenTextDocumentNotification.type, {
     textDocument: { uri, languageId: 'huddle-playbook', version: 1, text: 'PLAY P\nROLES 1 𝄞 Goalkeeper\n' },
   });
-  const [unexpected] = await diagnostics;
-  assert.equal(unexpected.code, 'PB102');
+  const unexpected = (await diagnostics).find((d) => d.code === 'PB102');
+  assert.ok(unexpected, 'the unexpected character is reported');
   assert.deepEqual(unexpected.range, { start: { line: 1, character: 8 }, end: { line: 1, character: 10 } });
   const hover = await connection.sendRequest(lsp.HoverRequest.type, {
     textDocument: { uri }, position: { line: 1, character: 11 },

@@ -23,7 +23,7 @@ CompletionContext at_end(std::string_view text) {
 TEST(CompletionContextTest, RolesOnlyAfterRolesAndItsCount) {
   EXPECT_EQ(at_end("PLAY P\nROLES 2 ").kind, Kind::Roles);
   EXPECT_EQ(at_end("PLAY P\nROLES 2 Goalkeeper ").kind, Kind::Roles);
-  EXPECT_EQ(at_end("PLAY P\nROLES ").kind, Kind::Nothing);  // the count comes first
+  EXPECT_EQ(at_end("PLAY P\nROLES ").kind, Kind::Nothing);   // the count comes first
   EXPECT_EQ(at_end("PLAY P\nROLES 2").kind, Kind::Nothing);  // typing the count
   EXPECT_EQ(at_end("PLAY P\nORDER ").kind, Kind::Roles);
   EXPECT_EQ(at_end("FIXED 1 ").kind, Kind::Roles);
@@ -72,12 +72,15 @@ TEST(CompletionContextTest, KeywordsOfTheEnclosingDeclaration) {
 }
 
 TEST(CompletionTest, RolesAfterRolesAreTheScopesRolesOnly) {
-  const auto analysis = compiler::analyze_text("p.play", "ROLE Mine BEHAVIOR roam\nPLAY P\nROLES 1 \n");
+  const auto analysis =
+      compiler::analyze_text("p.play", "ROLE Mine BEHAVIOR roam\nPLAY P\nROLES 1 \n");
   const std::vector<CompletionItem> items = complete(*analysis, at_end("PLAY P\nROLES 1 "));
   ASSERT_FALSE(items.empty());
-  for (const CompletionItem& item : items) EXPECT_EQ(item.kind, CompletionItem::Kind::Role) << item.label;
+  for (const CompletionItem& item : items)
+    EXPECT_EQ(item.kind, CompletionItem::Kind::Role) << item.label;
   const auto has = [&](std::string_view label) {
-    return std::any_of(items.begin(), items.end(), [&](const CompletionItem& i) { return i.label == label; });
+    return std::any_of(items.begin(), items.end(),
+                       [&](const CompletionItem& i) { return i.label == label; });
   };
   EXPECT_TRUE(has("Mine"));
   EXPECT_TRUE(has("Goalkeeper"));  // the prelude's

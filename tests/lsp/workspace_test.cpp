@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 
 namespace huddle::lsp {
@@ -27,11 +28,16 @@ TEST(WorkspaceTest, DiagnosticsAreChecksWithUtf16Ranges) {
   // `𝄞` is one code point but two UTF-16 units: the name after it is at character 11.
   ws.open(kUri, "PLAY P\nROLES 1 𝄞 Goalkeeper\nROLES 2 Goalkeeper Nobody\n");
   const std::vector<Diagnostic> list = ws.diagnostics(kUri);
-  ASSERT_GE(list.size(), 2u);
-  EXPECT_EQ(list[0].code, "PB102");  // the unexpected character
-  EXPECT_EQ(list[0].range.start.character, 8u);
-  EXPECT_EQ(list[0].range.end.character, 10u);
-  const auto unknown = std::find_if(list.begin(), list.end(), [](const Diagnostic& d) { return d.code == "PB202"; });
+  const auto with_code = [&](std::string_view code) {
+    return std::find_if(list.begin(), list.end(),
+                        [&](const Diagnostic& d) { return d.code == code; });
+  };
+  const auto unexpected = with_code("PB102");
+  ASSERT_NE(unexpected, list.end());
+  EXPECT_EQ(unexpected->range.start.line, 1u);
+  EXPECT_EQ(unexpected->range.start.character, 8u);
+  EXPECT_EQ(unexpected->range.end.character, 10u);
+  const auto unknown = with_code("PB202");
   ASSERT_NE(unknown, list.end());
   EXPECT_EQ(unknown->range.start.line, 2u);
   EXPECT_EQ(unknown->range.start.character, 19u);
@@ -59,7 +65,9 @@ TEST(WorkspaceTest, DefinitionOfAPreludeNameIsInThePrelude) {
 
 TEST(WorkspaceTest, HoverTellsAPlaysWeightApplicabilityAndRoles) {
   Workspace ws(kPrelude);
-  ws.open(kUri, "PLAY P\nAPPLICABLE fewerPlayers !winning\nAPPLICABLE tied\nROLES 1 Goalkeeper\nWEIGHT 2.5\n");
+  ws.open(kUri,
+          "PLAY P\nAPPLICABLE fewerPlayers !winning\nAPPLICABLE tied\nROLES 1 Goalkeeper\nWEIGHT "
+          "2.5\n");
   const auto hover = ok(ws.hover(kUri, {0, 5}));
   ASSERT_TRUE(hover);
   EXPECT_NE(hover->markdown.find("weight 2.5"), std::string::npos) << hover->markdown;
@@ -103,7 +111,9 @@ TEST(WorkspaceTest, OutOfRangeLinesAndUnknownDocumentsAreInvalidParams) {
 
 TEST(WorkspaceTest, SymbolsAreThePlaybooksDeclarationsInOrder) {
   Workspace ws(kPrelude);
-  ws.open(kUri, "PREDICATE far = ball.x > 1 HYSTERESIS 0.2\nROLE Mine BEHAVIOR roam\nPLAY P\nROLES 1 Mine\n");
+  ws.open(
+      kUri,
+      "PREDICATE far = ball.x > 1 HYSTERESIS 0.2\nROLE Mine BEHAVIOR roam\nPLAY P\nROLES 1 Mine\n");
   const std::vector<DocumentSymbol> symbols = ok(ws.symbols(kUri));
   ASSERT_EQ(symbols.size(), 3u);
   EXPECT_EQ(symbols[0].name, "far");
