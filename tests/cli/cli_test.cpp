@@ -259,7 +259,8 @@ TEST_F(CliTest, EverySubcommandHasHelp) {
   EXPECT_EQ(top.exit_code, 0);
   EXPECT_NE(top.out.find("check"), std::string::npos);
   EXPECT_NE(top.out.find("compile"), std::string::npos);
-  for (const char* command : {"check", "compile"}) {
+  EXPECT_NE(top.out.find("lsp"), std::string::npos);
+  for (const char* command : {"check", "compile", "lsp"}) {
     const CommandResult help = huddle(std::string(command) + " --help");
     EXPECT_EQ(help.exit_code, 0) << command;
     EXPECT_NE(help.out.find(std::string("usage: huddle ") + command), std::string::npos);
