@@ -31,7 +31,7 @@ namespace huddle::cli {
   "  -Werror                   report every warning left as an error (then there is no IR)\n"
 
 std::span<const Command> commands() {
-  static const std::array<Command, 4> kCommands = {{
+  static const std::array<Command, 5> kCommands = {{
       {"check", "check playbooks and report their diagnostics",
        "usage: huddle check [--format=text|json] [-Wno-CODE]... [-Werror] FILE...\n"
        "\n"
@@ -138,11 +138,27 @@ std::span<const Command> commands() {
        "Exit status: 0 after a clean stop, 1 when a playbook has errors (its diagnostics are\n"
        "printed), 2 on a usage error or when the server cannot start.\n",
        run_serve},
+      {"lsp", "the language server for editors, on stdin/stdout",
+       "usage: huddle lsp [--prelude-dir DIR] [-Wno-CODE]... [-Werror]\n"
+       "\n"
+       "Speaks the Language Server Protocol (JSON-RPC) on stdin and stdout, for an editor to\n"
+       "start (editors/vscode/ does). It answers from the compiler itself: the diagnostics of\n"
+       "`huddle check` as you type, hover, go to definition and find references (the\n"
+       "prelude's too), completion in context, document symbols and rename (docs/editor.md).\n"
+       "\n"
+       "  --prelude-dir DIR         where to write the prelude, read-only, for the editor to\n"
+       "                            open (default: $TMPDIR, else /tmp)\n"
+       HUDDLE_WARNING_FLAGS_HELP
+       "\n"
+       "Exit status: 0 after the client's shutdown and exit, 1 when the client exits or\n"
+       "closes the input without a shutdown, 2 on a usage error.\n",
+       run_lsp},
   }};
   return kCommands;
 }
 
 #undef HUDDLE_FAULT_FLAGS_HELP
+#undef HUDDLE_WARNING_FLAGS_HELP
 
 bool wants_help(std::span<const std::string_view> args) {
   for (std::string_view arg : args) {

@@ -2,6 +2,7 @@
 //   prelude + file --syntax::parse--> ASTs --sema::analyze--> SemanticModel --lower--> ir::Playbook
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -9,6 +10,8 @@
 #include "compiler/diag/diagnostic.h"
 #include "compiler/diag/warning_policy.h"
 #include "compiler/ir/ir.h"
+#include "compiler/sema/semantic_model.h"
+#include "compiler/syntax/ast.h"
 
 namespace huddle::compiler {
 
@@ -27,5 +30,28 @@ CompileOutput compile(diag::SourceManager& sources, diag::FileId file,
 // Adds `text` to `sources` under `path`, then compiles it.
 CompileOutput compile_text(diag::SourceManager& sources, std::string path, std::string text,
                            const diag::WarningPolicy& warnings = {});
+
+// The front end's whole result for one file, kept for the tools that ask about names and
+// positions (the language server): the same phases and diagnostics as `compile`, without
+// lowering. The model points into the ASTs, so an Analysis stays where it was made.
+struct Analysis {
+  diag::SourceManager sources;  // the file, then the prelude
+  diag::FileId file = 0;
+  diag::FileId prelude_file = 0;
+  ast::Playbook prelude;
+  ast::Playbook playbook;
+  sema::SemanticModel model;
+  diag::Diagnostics diagnostics;  // exactly `compile`'s, sorted by position
+  std::vector<diag::SilencedWarning> silenced;
+
+  Analysis() = default;
+  Analysis(const Analysis&) = delete;
+  Analysis& operator=(const Analysis&) = delete;
+};
+
+// Parses and analyses `text` (under `path`) against the prelude, then applies the warning
+// policy as `compile` does. Never throws on any input.
+std::unique_ptr<const Analysis> analyze_text(std::string path, std::string text,
+                                             const diag::WarningPolicy& warnings = {});
 
 }  // namespace huddle::compiler
