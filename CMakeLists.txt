@@ -46,6 +46,38 @@ foreach(dir sim server)
 endforeach()
 add_subdirectory(cli)
 
+# --- Installing: `cmake --install BUILD --prefix P`, and the Debian package (`cpack` in BUILD).
+# huddle finds its share folder from its own path (cli/install_paths.h), so P may be anywhere.
+include(GNUInstallDirs)
+set(HUDDLE_SHARE_DIR ${CMAKE_INSTALL_DATADIR}/huddle)
+install(TARGETS huddle RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY web/ DESTINATION ${HUDDLE_SHARE_DIR}/web
+        PATTERN tests EXCLUDE PATTERN node_modules EXCLUDE)
+install(DIRECTORY plays docs editors DESTINATION ${HUDDLE_SHARE_DIR}
+        PATTERN node_modules EXCLUDE REGEX "editors/tests" EXCLUDE)
+install(FILES README.md ARCHITECTURE.md DESTINATION ${HUDDLE_SHARE_DIR})
+# The man pages, written by the huddle just built from its own --help texts.
+set(HUDDLE_MAN_DIR ${PROJECT_BINARY_DIR}/man)
+add_custom_command(OUTPUT ${HUDDLE_MAN_DIR}/huddle.1
+                   COMMAND $<TARGET_FILE:huddle> --man-pages ${HUDDLE_MAN_DIR}
+                   DEPENDS huddle
+                   COMMENT "Writing the man pages from huddle's --help texts")
+add_custom_target(huddle_man_pages ALL DEPENDS ${HUDDLE_MAN_DIR}/huddle.1)
+install(DIRECTORY ${HUDDLE_MAN_DIR}/ DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME huddle)
+set(CPACK_PACKAGE_VENDOR "Huddle")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+    "Coordination server for robot teams: playbook compiler, simulated matches, live viewer")
+set(CPACK_PACKAGE_CONTACT "Huddle developers <huddle@localhost>")
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)  # huddle_<version>_<arch>.deb
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)  # the shared libraries' packages, from dpkg-shlibdeps
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_STRIP_FILES ON)
+include(CPack)
+
 if(HUDDLE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -6,6 +6,7 @@
 #include <cstdlib>
 
 #include "cli/command.h"
+#include "cli/install_paths.h"
 #include "sim/physics/profile.h"
 
 namespace huddle::cli {
@@ -179,6 +180,20 @@ std::optional<std::string> add_fault_file(std::string_view name, std::string_vie
   }
   match = std::move(scratch);
   return std::nullopt;
+}
+
+bool resolve_default_playbooks(std::string_view command, MatchFlags& match) {
+  if (!match.home.empty() && !match.away.empty()) return true;
+  const std::string home = example_playbook("cmpack_legged.play");
+  const std::string away = example_playbook("clockwork_orange_2001.play");
+  if (home.empty()) {
+    usage_error(command, "cannot find the example playbooks (" + where_data_was_looked_for() +
+                             "): give --home and --away, or reinstall huddle");
+    return false;
+  }
+  if (match.home.empty()) match.home = home;
+  if (match.away.empty()) match.away = away;
+  return true;
 }
 
 MatchFlagResult read_match_flag(std::string_view command, const FlagArgument& argument,

@@ -48,10 +48,10 @@ void bad_value(std::string_view command, std::string_view flag, std::string_view
 
 // The flags that shape a match, taken alike by `run` and `serve`, with the defaults of both.
 struct MatchFlags {
-  // --home, --away: the legged league's CMPack-style playbook against Clockwork Orange's 2001
-  // plays (both TEAM 4), relative to the working directory (the repository root).
-  std::string home = "plays/cmpack_legged.play";
-  std::string away = "plays/clockwork_orange_2001.play";
+  // --home, --away; empty: the example playbooks huddle ships (install_paths.h), the legged
+  // league's CMPack-style playbook against Clockwork Orange's 2001 plays (both TEAM 4).
+  std::string home;
+  std::string away;
   std::string profile = "legged";          // --profile: a name find_profile knows
   std::uint64_t seed = 1;                  // --seed
   std::optional<double> half_seconds;      // --half-seconds: s of play per half, > 0
@@ -78,6 +78,10 @@ std::optional<std::string> add_fault(std::string_view word, std::string_view val
 // line, "NAME:LINE: what is wrong", and nothing of the file is added.
 std::optional<std::string> add_fault_file(std::string_view name, std::string_view text,
                                           MatchFlags& match);
+
+// The example playbooks for --home and --away when they were not given, from huddle's data
+// folder. False, with the usage error printed, when there is no data folder to take them from.
+bool resolve_default_playbooks(std::string_view command, MatchFlags& match);
 
 // What read_match_flag made of one argument.
 enum class MatchFlagResult {

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "cli/command.h"
+#include "cli/man_pages.h"
 
 namespace {
 
@@ -13,7 +14,9 @@ void print_help() {
     std::printf("  %-10.*s %.*s\n", static_cast<int>(command.name.size()), command.name.data(),
                 static_cast<int>(command.summary.size()), command.summary.data());
   }
-  std::printf("\n`huddle COMMAND --help` tells more about one command.\n");
+  std::printf("\n`huddle COMMAND --help` tells more about one command (and `man huddle-COMMAND`\n"
+              "where huddle is installed). `huddle --version` prints the version, and\n"
+              "`huddle --man-pages DIR` writes the man pages to DIR.\n");
 }
 
 }  // namespace
@@ -25,7 +28,18 @@ int main(int argc, char** argv) {
     return args.empty() ? huddle::cli::kExitUsage : huddle::cli::kExitOk;
   }
   if (args[0] == "--version") {
-    std::printf("huddle 0.1.0\n");
+    std::printf("huddle %s\n", HUDDLE_VERSION);
+    return huddle::cli::kExitOk;
+  }
+  if (args[0] == "--man-pages") {
+    if (args.size() != 2) {
+      return huddle::cli::usage_error("--man-pages", "give the one folder to write them to");
+    }
+    std::string error;
+    if (!huddle::cli::write_man_pages(std::string(args[1]), error)) {
+      std::fprintf(stderr, "huddle --man-pages: %s\n", error.c_str());
+      return huddle::cli::kExitUsage;
+    }
     return huddle::cli::kExitOk;
   }
   for (const huddle::cli::Command& command : huddle::cli::commands()) {

@@ -164,8 +164,8 @@ int run_run(std::span<const std::string_view> args) {
     std::fputs(this_command().usage.data(), stdout);
     return kExitOk;
   }
-  const std::optional<Options> options = parse(args);
-  if (!options) return kExitUsage;
+  std::optional<Options> options = parse(args);
+  if (!options || !resolve_default_playbooks(kName, options->match)) return kExitUsage;
 
   int exit = kExitOk;
   const MatchFlags& flags = options->match;

@@ -3,11 +3,13 @@
 // (server/serve.h), which owns everything else: this file never sees Beast.
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <optional>
 #include <string>
 
 #include "cli/command.h"
 #include "cli/flags.h"
+#include "cli/install_paths.h"
 #include "server/serve.h"
 
 namespace huddle::cli {
@@ -123,6 +125,17 @@ std::optional<server::ServeOptions> parse(std::span<const std::string_view> args
       if (text.empty()) return bad("a file");
       (flag == "--tls-cert" ? o.tls_cert : o.tls_key) = text;
     }
+  }
+  if (!resolve_default_playbooks(kName, match)) return std::nullopt;
+  const char* web_root_env = std::getenv("HUDDLE_WEB_ROOT");
+  if (o.web_root.empty() && (web_root_env == nullptr || *web_root_env == '\0')) {
+    const std::optional<std::filesystem::path> data = data_dir();
+    if (!data) {
+      usage_error(kName, "cannot find the viewer's files (" + where_data_was_looked_for() +
+                             "): give --web-root DIR, or reinstall huddle");
+      return std::nullopt;
+    }
+    o.web_root = (*data / "web").string();
   }
   o.home = match.home;
   o.away = match.away;

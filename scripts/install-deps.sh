@@ -16,7 +16,8 @@ for arg in "$@"; do
 done
 
 packages=(cmake ninja-build g++ antlr4 libantlr4-runtime-dev libboost-dev nlohmann-json3-dev
-          libeigen3-dev libbox2d-dev libssl-dev openssl googletest libgtest-dev libbenchmark-dev)
+          libeigen3-dev libbox2d-dev libssl-dev openssl googletest libgtest-dev libbenchmark-dev
+          dpkg-dev file)  # dpkg-shlibdeps and file: the Debian package's dependencies (CPack)
 if [ "$want_browser" = 1 ]; then
   packages+=(chromium)
   # Node and npm may come from elsewhere (NodeSource's nodejs bundles npm and conflicts with

@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 
 scripts/install-deps.sh
 cmake --preset release >/dev/null
-cmake --build --preset release -j "$(nproc)" --target huddle
+cmake --build --preset release -j "$(nproc)" --target huddle huddle_man_pages
 
 echo "Starting huddle serve: open the address it prints (http://127.0.0.1:8080/ by default)."
 echo "Ctrl-C stops it; the match log stays in logs/."

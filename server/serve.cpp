@@ -194,6 +194,11 @@ struct Server::Impl {
     if (ec || !fs::is_directory(web_root)) {
       throw ServeError(2, "the web root " + resolve_web_root(options) + " is not a folder");
     }
+    if (!fs::is_regular_file(web_root / "index.html", ec)) {
+      throw ServeError(2, "the web root " + resolve_web_root(options) +
+                              " has no index.html: it must be the viewer's folder (web/ of "
+                              "the sources, share/huddle/web where huddle is installed)");
+    }
     log_dir = options.log_dir;
     fs::create_directories(log_dir, ec);
     if (ec)
