@@ -16,6 +16,7 @@ declaration
     | teamDecl
     | defaultDecl
     | commTimeoutDecl
+    | leaderDecl
     | forbidDecl
     | fixedDecl
     | coordinationDecl
@@ -37,6 +38,7 @@ literal : BANG? NAME ;
 teamDecl         : TEAM NUMBER ;
 defaultDecl      : DEFAULT NAME ;
 commTimeoutDecl  : COMM_TIMEOUT NUMBER ;
+leaderDecl       : LEADER (NAME | NUMBER) ;
 forbidDecl       : FORBID NAME ARROW NAME ;
 fixedDecl        : FIXED NUMBER NAME ;
 coordinationDecl : COORDINATION NAME (HYSTERESIS NUMBER)? ;
@@ -89,6 +91,7 @@ WEIGHT       : 'WEIGHT' ;
 TEAM         : 'TEAM' ;
 DEFAULT      : 'DEFAULT' ;
 COMM_TIMEOUT : 'COMM_TIMEOUT' ;
+LEADER       : 'LEADER' ;
 FORBID       : 'FORBID' ;
 FIXED        : 'FIXED' ;
 COORDINATION : 'COORDINATION' ;

@@ -10,7 +10,7 @@
 
 namespace huddle::ir {
 
-inline constexpr int kIrVersion = 1;
+inline constexpr int kIrVersion = 2;
 
 // ---------------------------------------------------------------------------------------------
 // Expressions, lowered to a tape: nodes in evaluation order, each reading only earlier nodes,
@@ -168,6 +168,9 @@ struct Playbook {
   int team_size = 4;                 // TEAM: robots per team, 1..11
   std::int32_t default_play = 0;     // index into plays
   double comm_timeout = 1.0;         // s, COMM_TIMEOUT
+  // LEADER (play-based scheme): 0 for `lowest`, the election with takeover; n for `LEADER n`,
+  // robot n always leads and nobody takes over (McMillen & Veloso's literal scheme).
+  std::int32_t fixed_leader = 0;
   Scheme scheme = Scheme::PlayBased; // COORDINATION
   double greedy_hysteresis = 0;      // s of time-to-ball advantage a greedy switch needs
   std::vector<Fixed> fixed;          // sorted by robot

@@ -111,6 +111,7 @@ void to_json(ordered_json& j, const Playbook& playbook) {
   j["scheme"] = name(playbook.scheme);
   j["default_play"] = playbook.default_play;
   j["comm_timeout"] = playbook.comm_timeout;
+  j["fixed_leader"] = playbook.fixed_leader;
   j["greedy_hysteresis"] = playbook.greedy_hysteresis;
   j["fixed"] = playbook.fixed;
   j["forbidden"] = playbook.forbidden;
@@ -604,7 +605,8 @@ class Reader {
     const std::string root;
     if (!object(value, root,
                 {"ir_version", "source", "team_size", "scheme", "default_play", "comm_timeout",
-                 "greedy_hysteresis", "fixed", "forbidden", "predicates", "roles", "plays"})) {
+                 "fixed_leader", "greedy_hysteresis", "fixed", "forbidden", "predicates", "roles",
+                 "plays"})) {
       return;
     }
     field(value, root, "source",
@@ -621,6 +623,8 @@ class Reader {
           [&](const json& v, const std::string& p) { read(v, p, playbook.default_play); });
     field(value, root, "comm_timeout",
           [&](const json& v, const std::string& p) { read(v, p, playbook.comm_timeout); });
+    field(value, root, "fixed_leader",
+          [&](const json& v, const std::string& p) { read(v, p, playbook.fixed_leader); });
     field(value, root, "greedy_hysteresis",
           [&](const json& v, const std::string& p) { read(v, p, playbook.greedy_hysteresis); });
     field(value, root, "fixed",

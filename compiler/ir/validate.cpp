@@ -148,6 +148,12 @@ class Validator {
       error("/comm_timeout", "comm_timeout must be a finite number of seconds > 0, found " +
                                  number_text(playbook_.comm_timeout));
     }
+    // 0 is the election; a robot number is the fixed leader.
+    if (playbook_.fixed_leader < 0 || playbook_.fixed_leader > playbook_.team_size) {
+      error("/fixed_leader", "fixed_leader " + std::to_string(playbook_.fixed_leader) +
+                                 " out of range 0..team_size (" +
+                                 std::to_string(playbook_.team_size) + ")");
+    }
     check_non_negative("/greedy_hysteresis", playbook_.greedy_hysteresis, "greedy_hysteresis");
   }
 

@@ -35,6 +35,7 @@ class Lowerer {
     out.team_size = settings.team_size;
     out.default_play = settings.default_play;
     out.comm_timeout = settings.comm_timeout;
+    out.fixed_leader = settings.fixed_leader;
     out.scheme = settings.scheme;
     out.greedy_hysteresis = settings.greedy_hysteresis;
 

@@ -142,6 +142,34 @@ void check_coordination(SemanticModel& model, diag::Diagnostics& diagnostics) {
   model.settings.greedy_hysteresis = band.value;
 }
 
+// leaderDecl : LEADER (NAME | NUMBER). After TEAM and COORDINATION, which it is checked against.
+void check_leader(SemanticModel& model, diag::Diagnostics& diagnostics) {
+  Settings& settings = model.settings;
+  const ast::LeaderSetting* leader = first_setting(model.playbook->leaders, "LEADER", diagnostics);
+  if (leader == nullptr) return;
+  // Only the play-based scheme has a leader; under the others every robot decides for itself.
+  if (settings.scheme != ir::Scheme::PlayBased) {
+    diagnostics.report(DiagKind::LeaderUnused, leader->range,
+                       {std::string(ir::name(settings.scheme))});
+  }
+  if (leader->rule) {
+    if (leader->rule->text != "lowest") {
+      diagnostics.report(DiagKind::UnknownLeader, leader->rule->range, {leader->rule->text});
+    }
+    return;  // `lowest`: the election, the default
+  }
+  const ast::Number& robot = *leader->robot;
+  if (!expect_whole(robot, diagnostics)) return;
+  if (robot.value < 1 || robot.value > (settings.team_size_known ? settings.team_size : kMaxTeamSize)) {
+    if (settings.team_size_known) {
+      diagnostics.report(DiagKind::LeaderRobotOutOfRange, robot.range,
+                         {robot.text, std::to_string(settings.team_size)});
+    }
+    return;
+  }
+  settings.fixed_leader = static_cast<int>(robot.value);
+}
+
 // defaultDecl : DEFAULT NAME
 void check_default(SemanticModel& model, diag::Diagnostics& diagnostics) {
   Settings& settings = model.settings;
@@ -431,6 +459,7 @@ void check_settings(SemanticModel& model, diag::Diagnostics& diagnostics) {
   check_team(model, diagnostics);
   check_comm_timeout(model, diagnostics);
   check_coordination(model, diagnostics);
+  check_leader(model, diagnostics);
   check_default(model, diagnostics);
   check_fixed(model, diagnostics);
   check_forbids(model, diagnostics);

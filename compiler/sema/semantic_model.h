@@ -90,6 +90,7 @@ struct Settings {
   int assignable = 4;           // TEAM minus the FIXED robots: what ROLES and ORDER serve
   bool assignable_known = true; // false when team_size is unknown or every robot is FIXED
   double comm_timeout = 1.0;    // s
+  int fixed_leader = 0;         // LEADER n: robot n; 0 for `LEADER lowest`, the election
   ir::Scheme scheme = ir::Scheme::PlayBased;
   double greedy_hysteresis = 0;  // s
   std::int32_t default_play = -1;  // index into Scope::plays; -1 when there is none

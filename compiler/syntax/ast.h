@@ -125,6 +125,11 @@ struct Role {
 struct TeamSetting { Number size; SourceRange range; };             // TEAM n
 struct DefaultSetting { Name play; SourceRange range; };            // DEFAULT play
 struct CommTimeoutSetting { Number seconds; SourceRange range; };   // COMM_TIMEOUT s
+struct LeaderSetting {                                              // LEADER rule | LEADER robot
+  std::optional<Name> rule;     // a word: `lowest` is the only one (sema checks it)
+  std::optional<Number> robot;  // a robot number
+  SourceRange range;
+};
 struct CoordinationSetting {                                        // COORDINATION scheme [HYSTERESIS h]
   Name scheme;
   std::optional<Number> hysteresis;
@@ -142,6 +147,7 @@ struct Playbook {
   std::vector<TeamSetting> teams;
   std::vector<DefaultSetting> defaults;
   std::vector<CommTimeoutSetting> comm_timeouts;
+  std::vector<LeaderSetting> leaders;
   std::vector<CoordinationSetting> coordinations;
   std::vector<Forbid> forbids;
   std::vector<Fixed> fixeds;

@@ -256,8 +256,8 @@ class AstBuilder {
     return n;
   }
 
-  // declaration : playDecl | teamDecl | defaultDecl | commTimeoutDecl | forbidDecl | fixedDecl
-  //             | coordinationDecl | predicateDecl | roleDecl
+  // declaration : playDecl | teamDecl | defaultDecl | commTimeoutDecl | leaderDecl | forbidDecl
+  //             | fixedDecl | coordinationDecl | predicateDecl | roleDecl
   void add_declaration(ast::Playbook& book, PlaybookParser::DeclarationContext* ctx) {
     if (ctx == nullptr) return;
     if (auto* play = ctx->playDecl()) {
@@ -268,6 +268,10 @@ class AstBuilder {
       if (auto n = name(default_decl->NAME())) book.defaults.push_back({*n, range(default_decl)});
     } else if (auto* timeout = ctx->commTimeoutDecl()) {
       if (auto n = number(timeout->NUMBER())) book.comm_timeouts.push_back({*n, range(timeout)});
+    } else if (auto* leader = ctx->leaderDecl()) {
+      // leaderDecl : LEADER (NAME | NUMBER)
+      ast::LeaderSetting setting{name(leader->NAME()), number(leader->NUMBER()), range(leader)};
+      if (setting.rule || setting.robot) book.leaders.push_back(std::move(setting));
     } else if (auto* forbid = ctx->forbidDecl()) {
       // forbidDecl : FORBID NAME ARROW NAME
       auto names = forbid->NAME();

@@ -8,10 +8,11 @@
 // puts the output's `broadcast` (when set) and `utilities` (when not empty) into its radio
 // message. Three schemes (ir::Scheme):
 //
-//  - PlayBased (McMillen & Veloso §3): a leader runs SELECT_PLAY (Fig. 3) continuously, allocates
-//    roles role-preservingly only when a play is newly selected or the team changes, and
-//    broadcasts play + assignment; the others follow the newest broadcast, and fall back to the
-//    default play by a pre-agreed rule when they hear none within COMM_TIMEOUT.
+//  - PlayBased (McMillen & Veloso §3): a leader (elected, or robot n under the playbook's
+//    LEADER n) runs SELECT_PLAY (Fig. 3) continuously, allocates roles role-preservingly only
+//    when a play is newly selected or the team changes, and broadcasts play + assignment; the
+//    others follow the newest broadcast, and fall back to the default play by a pre-agreed rule
+//    when they hear none within COMM_TIMEOUT.
 //  - UtilityBased (Spaan, Vlassis & Groen §3.1): every robot selects the play itself, reports its
 //    utility for every role, and assigns the play's role sequence M' to the robots it hears.
 //  - Greedy: the baseline McMillen & Veloso improve on: Attacker, Defender, Supporter recomputed

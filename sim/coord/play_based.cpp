@@ -23,12 +23,23 @@ PlayBasedCoordinator::PlayBasedCoordinator(const ir::Playbook& playbook, int sel
 
 void PlayBasedCoordinator::run(const CoordinationInput& input, ir::PredicateEvaluator& evaluator) {
   const bool self_active = active_.contains(self_);
-  RobotSet others = active_;
-  others.erase(self_);
-  const bool connected = others.empty() || !heard_.empty();
-  const int lowest_heard = heard_.lowest();
-  const bool leads = self_active && connected && (lowest_heard < 0 || self_ < lowest_heard);
-  const int elected = leads ? self_ : lowest_heard;
+  const int fixed_leader = playbook_.fixed_leader;
+  bool connected = true;
+  bool leads = false;
+  int elected = fixed_leader;
+  if (fixed_leader > 0) {
+    // LEADER n: robot n leads whenever it is on the field, whoever it hears; a follower has only
+    // its broadcasts, and their age alone decides fallback (a cut-off follower's last broadcast
+    // runs out COMM_TIMEOUT after the leader was last heard, as the paper's rule has it).
+    leads = self_active && self_ == fixed_leader;
+  } else {
+    RobotSet others = active_;
+    others.erase(self_);
+    connected = others.empty() || !heard_.empty();
+    const int lowest_heard = heard_.lowest();
+    leads = self_active && connected && (lowest_heard < 0 || self_ < lowest_heard);
+    elected = leads ? self_ : lowest_heard;
+  }
 
   for (const PlayBroadcast& broadcast : input.broadcasts) {
     if (broadcast.leader != self_ && valid(broadcast)) {
@@ -133,6 +144,10 @@ void PlayBasedCoordinator::follow(bool connected, const CoordinationInput& input
 void PlayBasedCoordinator::take_broadcasts(std::span<const PlayBroadcast> broadcasts, int elected) {
   for (const PlayBroadcast& broadcast : broadcasts) {
     if (broadcast.leader == self_ || !valid(broadcast)) continue;
+    // A robot off the field leads nobody: what still comes from it (a crashed robot's radio
+    // repeats its last broadcast) is no decision. Under a fixed leader only robot n leads.
+    if (!active_.contains(broadcast.leader)) continue;
+    if (playbook_.fixed_leader > 0 && broadcast.leader != playbook_.fixed_leader) continue;
     bool adopt = !known_fresh();
     if (!adopt) {
       const PlayBroadcast& known = *known_;

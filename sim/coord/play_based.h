@@ -1,8 +1,8 @@
 // McMillen & Veloso's distributed play-based role assignment (§3), for one robot.
 //
-// Leader. The lowest-numbered robot on the field among this robot and the teammates it has heard
-// from within COMM_TIMEOUT, provided this robot hears at least one teammate on the field (or is
-// alone on it). The proviso is ours: without it a network outage would make every robot its own
+// Leader (`LEADER lowest`, the default; `LEADER n` is below). The lowest-numbered robot on the
+// field among this robot and the teammates it has heard from within COMM_TIMEOUT, provided this
+// robot hears at least one teammate on the field (or is alone on it). The proviso is ours: without it a network outage would make every robot its own
 // leader and the default play, "triggered by a failure of the leader or a network problem"
 // (§3.2), would never run; with it a cut-off robot knows it is cut off and falls back.
 //
@@ -49,6 +49,15 @@
 // air. So a follower keeps its leader's last broadcast as long as it hears that leader at all;
 // a leader whose broadcasts are lost while its other messages arrive is not detected, which is
 // why the agent should put the leader's newest broadcast into every message it sends.
+//
+// Fixed leader (`LEADER n`, ir::Playbook::fixed_leader; McMillen & Veloso's literal scheme: the
+// play selector runs "on one robot that is arbitrarily chosen to be the leader"). Robot n leads
+// whenever it is on the field, whether or not it hears anyone, and no other robot ever leads or
+// takes over. The others follow its broadcasts only, as above, and fall back when they have
+// adopted none within COMM_TIMEOUT (or while n's messages keep arriving, its last broadcast
+// still stands), until its next broadcast brings them back. So a crashed or penalised leader, or
+// a radio partition, leaves the robots that do not hear it in the default play instead of
+// electing a second leader. Everything else is as for the election.
 //
 // FIXED robots always hold their role and are never assigned; a robot off the field holds none.
 #pragma once

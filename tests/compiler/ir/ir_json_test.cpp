@@ -85,6 +85,7 @@ TEST(IrJsonTest, LoadGivesBackTheSameStructs) {
   EXPECT_EQ(loaded.team_size, 4);
   EXPECT_EQ(loaded.default_play, 2);
   EXPECT_EQ(loaded.comm_timeout, 1.5);
+  EXPECT_EQ(loaded.fixed_leader, 3);
   EXPECT_EQ(loaded.greedy_hysteresis, 0.25);
   ASSERT_EQ(loaded.fixed.size(), 1u);
   EXPECT_EQ(loaded.fixed[0].role, 0);
@@ -159,7 +160,7 @@ TEST(IrJsonTest, TheDocumentedExampleIsCanonical) {
 
 TEST(IrJsonTest, LayoutIsPrettyWithIrVersionFirst) {
   const std::string text = to_json_text(sample_playbook());
-  EXPECT_EQ(text.rfind("{\n  \"ir_version\": 1,\n  \"source\": \"sample.play\",\n", 0), 0u);
+  EXPECT_EQ(text.rfind("{\n  \"ir_version\": 2,\n  \"source\": \"sample.play\",\n", 0), 0u);
   EXPECT_EQ(text.back(), '\n');
   EXPECT_EQ(text.substr(text.size() - 2), "}\n");
   EXPECT_EQ(text.find('\t'), std::string::npos);

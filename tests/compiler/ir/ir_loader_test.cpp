@@ -82,10 +82,12 @@ TEST_P(BadTextTest, IsRejectedWithItsPlace) {
 }
 
 const TextCase kTextCases[] = {
-    {"OtherVersion", "\"ir_version\": 1", "\"ir_version\": 7", "/ir_version",
-     "ir_version 7 is not supported (this build reads 1)"},
-    {"NoVersion", "\"ir_version\": 1,\n", "", "/ir_version", "required, but missing"},
-    {"VersionAsString", "\"ir_version\": 1", "\"ir_version\": \"1\"", "/ir_version",
+    {"OtherVersion", "\"ir_version\": 2", "\"ir_version\": 7", "/ir_version",
+     "ir_version 7 is not supported (this build reads 2)"},
+    {"FormerVersion", "\"ir_version\": 2", "\"ir_version\": 1", "/ir_version",
+     "ir_version 1 is not supported (this build reads 2)"},
+    {"NoVersion", "\"ir_version\": 2,\n", "", "/ir_version", "required, but missing"},
+    {"VersionAsString", "\"ir_version\": 2", "\"ir_version\": \"2\"", "/ir_version",
      "expected an integer, found a string"},
     {"TeamSizeAsString", "\"team_size\": 4", "\"team_size\": \"four\"", "/team_size",
      "expected an integer, found a string"},
@@ -99,6 +101,9 @@ const TextCase kTextCases[] = {
      "unknown coordination scheme `play_based` (expected one of plays, utility, greedy)"},
     {"TimeoutNull", "\"comm_timeout\": 1.5", "\"comm_timeout\": null", "/comm_timeout",
      "expected a number, found null"},
+    {"NoFixedLeader", "\"fixed_leader\": 3,\n", "", "/fixed_leader", "required, but missing"},
+    {"FixedLeaderAsName", "\"fixed_leader\": 3", "\"fixed_leader\": \"lowest\"", "/fixed_leader",
+     "expected an integer, found a string"},
     {"TimeoutOverflow", "\"comm_timeout\": 1.5", "\"comm_timeout\": 1e400", "",
      "invalid JSON: number overflow"},
     {"NotANumber", "\"weight\": 3.0", "\"weight\": NaN", "", "invalid JSON at line"},
@@ -224,8 +229,8 @@ const double kNaN = std::numeric_limits<double>::quiet_NaN();
 const double kInf = std::numeric_limits<double>::infinity();
 
 const StructCase kStructCases[] = {
-    {"OtherVersion", [](Playbook& p) { p.ir_version = 2; }, "/ir_version",
-     "ir_version 2 is not supported (this build reads 1)"},
+    {"OtherVersion", [](Playbook& p) { p.ir_version = 3; }, "/ir_version",
+     "ir_version 3 is not supported (this build reads 2)"},
     {"TeamSizeZero", [](Playbook& p) { p.team_size = 0; }, "/team_size",
      "team_size 0 out of range 1..11"},
     {"TeamSizeTwelve", [](Playbook& p) { p.team_size = 12; }, "/team_size",
@@ -236,6 +241,10 @@ const StructCase kStructCases[] = {
      "must be a finite number of seconds > 0, found 0"},
     {"CommTimeoutNaN", [](Playbook& p) { p.comm_timeout = kNaN; }, "/comm_timeout",
      "must be a finite number of seconds > 0"},
+    {"FixedLeaderNegative", [](Playbook& p) { p.fixed_leader = -1; }, "/fixed_leader",
+     "fixed_leader -1 out of range 0..team_size (4)"},
+    {"FixedLeaderOutsideTheTeam", [](Playbook& p) { p.fixed_leader = 5; }, "/fixed_leader",
+     "fixed_leader 5 out of range 0..team_size (4)"},
     {"GreedyHysteresisNegative", [](Playbook& p) { p.greedy_hysteresis = -1; },
      "/greedy_hysteresis", "must be a finite number >= 0, found -1"},
     {"UnknownScheme", [](Playbook& p) { p.scheme = static_cast<Scheme>(7); }, "/scheme",
@@ -477,7 +486,7 @@ TEST(IrLoaderTest, StopsAfterTheErrorLimit) {
   ASSERT_EQ(errors.size(), kMaxIrErrors + 1);
   EXPECT_EQ(errors.back().message, "too many errors; stopped after 100");
 
-  std::string text = "{\"ir_version\": 1";
+  std::string text = "{\"ir_version\": 2";
   for (int i = 0; i < 500; ++i) text += ", \"unknown" + std::to_string(i) + "\": 0";
   text += "}";
   const LoadResult result = load_ir(text);
@@ -519,7 +528,7 @@ TEST(IrLoaderTest, SurvivesGarbage) {
                                 "0",
                                 "\"ir\"",
                                 "{}",
-                                "{\"ir_version\": 1}",
+                                "{\"ir_version\": 2}",
                                 "{\"ir_version\": -1}",
                                 "{\"ir_version\": 1.0}",
                                 "{\"ir_version\": null}",
@@ -527,7 +536,7 @@ TEST(IrLoaderTest, SurvivesGarbage) {
                                 "{\"ir_version\": 18446744073709551616}",
                                 std::string("{\"ir_version\"\0: 1}", 17),
                                 "\xef\xbb\xbf{}",
-                                "{\"ir_version\": 1, \"plays\": [[[[[[[[[[[[[[[]]]]]]]]]]]]]]]}",
+                                "{\"ir_version\": 2, \"plays\": [[[[[[[[[[[[[[[]]]]]]]]]]]]]]]}",
                                 nested_arrays,
                                 nested_objects,
                                 sample_text() + "x",

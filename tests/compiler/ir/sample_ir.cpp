@@ -94,6 +94,7 @@ Playbook sample_playbook(Scheme scheme) {
   playbook.team_size = 4;
   playbook.scheme = scheme;
   playbook.comm_timeout = 1.5;
+  playbook.fixed_leader = 3;
   playbook.greedy_hysteresis = 0.25;
 
   // Every node is built in a statement of its own: the order in which a function's arguments

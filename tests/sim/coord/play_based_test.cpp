@@ -386,6 +386,155 @@ TEST_F(FollowerTest, RobotTheBroadcastLeavesOutPredictsItsRoleAndHasNoneOffTheFi
   EXPECT_EQ(out.events[0].reason, Reason::TeamChanged);
 }
 
+// --- A fixed leader (LEADER n): McMillen & Veloso's literal scheme, without takeover.
+
+ir::Playbook with_fixed_leader(int leader) {
+  ir::Playbook playbook = legged();
+  playbook.fixed_leader = leader;
+  return playbook;
+}
+
+// No robot but `leader` leads or broadcasts at this tick.
+void expect_only_leader_leads(const TeamHarness& team, int leader) {
+  for (int r = 1; r <= team.size(); ++r) {
+    if (r == leader) continue;
+    EXPECT_NE(team.out(r).leader, r) << "robot " << r << " leads";
+    EXPECT_FALSE(team.out(r).broadcast.has_value()) << "robot " << r << " broadcasts";
+  }
+}
+
+TEST(PlayBasedTest, FixedLeadersSilencePutsEveryoneElseInTheDefaultPlayUntilItIsHeardAgain) {
+  // Robot 3 leads although robots 1 and 2 are lower-numbered.
+  TeamHarness team = settled_team(with_fixed_leader(3));
+  score(team);
+  team.run(0.1);
+  for (int r = 1; r <= 4; ++r) {
+    EXPECT_EQ(team.out(r).leader, 3) << "robot " << r;
+    EXPECT_EQ(team.out(r).play, kPressure) << "robot " << r;
+  }
+  expect_only_leader_leads(team, 3);
+
+  team.isolate(3);
+  // Its last broadcast stands for COMM_TIMEOUT (1 s)...
+  for (int tick = 0; tick < 90; ++tick) {
+    team.tick();
+    expect_only_leader_leads(team, 3);
+  }
+  for (int r : {1, 2, 4}) {
+    EXPECT_FALSE(team.out(r).fallback) << "robot " << r;
+    EXPECT_EQ(team.out(r).play, kPressure) << "robot " << r;
+  }
+  // ...and within a decision tick after it every other robot runs the default play by the rule,
+  // with no leader: nobody takes over. Robot 3 leads on, on its own.
+  for (int tick = 0; tick < 11; ++tick) {
+    team.tick();
+    expect_only_leader_leads(team, 3);
+  }
+  for (int r : {1, 2, 4}) {
+    EXPECT_TRUE(team.out(r).fallback) << "robot " << r;
+    EXPECT_EQ(team.out(r).play, kBalanced) << "robot " << r;
+    EXPECT_EQ(team.out(r).leader, -1) << "robot " << r;
+  }
+  EXPECT_EQ(team.out(3).leader, 3);
+  EXPECT_FALSE(team.out(3).fallback);
+  EXPECT_EQ(team.out(3).play, kPressure);
+  EXPECT_EQ(team.roles(), (Roles{kGoalkeeper, kDefender, kMidfielder, kStriker}));
+  team.run(2);
+  expect_only_leader_leads(team, 3);
+  for (int r : {1, 2, 4}) EXPECT_TRUE(team.out(r).fallback) << "robot " << r;
+
+  // Heard again: its next broadcast (within a broadcast period) brings everyone back.
+  team.isolate(3, false);
+  team.run(0.27);
+  for (int r = 1; r <= 4; ++r) {
+    EXPECT_FALSE(team.out(r).fallback) << "robot " << r;
+    EXPECT_EQ(team.out(r).leader, 3) << "robot " << r;
+    EXPECT_EQ(team.out(r).play, kPressure) << "robot " << r;
+  }
+}
+
+TEST(PlayBasedTest, FixedLeaderOffTheFieldIsNotReplacedAndLeadsAgainWhenItReturns) {
+  TeamHarness team = settled_team(with_fixed_leader(1));
+  team.set_active({2, 3, 4});  // robot 1 is penalised (a crash looks the same, for good)
+  for (int tick = 0; tick < 101; ++tick) {
+    team.tick();
+    expect_only_leader_leads(team, 1);
+  }
+  EXPECT_FALSE(team.out(1).broadcast.has_value());
+  // Balanced ROLES 3 = Goalkeeper Defender Striker, by rank among robots 2, 3 and 4.
+  for (int r = 2; r <= 4; ++r) {
+    EXPECT_TRUE(team.out(r).fallback) << "robot " << r;
+    EXPECT_EQ(team.out(r).leader, -1) << "robot " << r;
+  }
+  EXPECT_EQ(team.roles(), (Roles{-1, kGoalkeeper, kDefender, kStriker}));
+
+  team.set_active({1, 2, 3, 4});
+  team.run(0.05);
+  for (int r = 1; r <= 4; ++r) {
+    EXPECT_FALSE(team.out(r).fallback) << "robot " << r;
+    EXPECT_EQ(team.out(r).leader, 1) << "robot " << r;
+  }
+}
+
+TEST(PlayBasedTest, InAPartitionTheSideCutOffFromTheFixedLeaderFallsBackInsteadOfElecting) {
+  const auto partition = [](TeamHarness& team, bool cut) {
+    for (int a : {1, 2}) {
+      for (int b : {3, 4}) {
+        team.set_link(a, b, !cut);
+        team.set_link(b, a, !cut);
+      }
+    }
+  };
+  // The election: robot 3 leads robots 3 and 4.
+  TeamHarness elected = settled_team(legged());
+  partition(elected, true);
+  elected.run(1.1);
+  EXPECT_EQ(elected.out(3).leader, 3);
+  EXPECT_EQ(elected.out(4).leader, 3);
+
+  // LEADER 1: robots 3 and 4 run the default play, and nobody but robot 1 ever leads.
+  TeamHarness team = settled_team(with_fixed_leader(1));
+  score(team);
+  team.run(0.1);
+  partition(team, true);
+  for (int tick = 0; tick < 150; ++tick) {
+    team.tick();
+    expect_only_leader_leads(team, 1);
+  }
+  for (int r : {1, 2}) {
+    EXPECT_FALSE(team.out(r).fallback) << "robot " << r;
+    EXPECT_EQ(team.out(r).leader, 1) << "robot " << r;
+    EXPECT_EQ(team.out(r).play, kPressure) << "robot " << r;
+  }
+  for (int r : {3, 4}) {
+    EXPECT_TRUE(team.out(r).fallback) << "robot " << r;
+    EXPECT_EQ(team.out(r).leader, -1) << "robot " << r;
+    EXPECT_EQ(team.out(r).play, kBalanced) << "robot " << r;
+  }
+  // Healed: robot 1's next broadcast brings robots 3 and 4 back.
+  partition(team, false);
+  team.run(0.27);
+  for (int r = 1; r <= 4; ++r) {
+    EXPECT_FALSE(team.out(r).fallback) << "robot " << r;
+    EXPECT_EQ(team.out(r).leader, 1) << "robot " << r;
+    EXPECT_EQ(team.out(r).play, kPressure) << "robot " << r;
+  }
+}
+
+TEST_F(FollowerTest, UnderAFixedLeaderFollowsOnlyItsBroadcasts) {
+  playbook_.fixed_leader = 2;
+  coordinator_ = Coordinator::make(playbook_, 3);
+  CoordinationOutput out = step(1.0, {broadcast(1, kPressure, kMidfielder, 5, 0.99)});
+  EXPECT_TRUE(out.fallback) << "robot 1 does not lead under LEADER 2";
+  out = step(1.01, {broadcast(2, kPressure, kMidfielder, 5, 1.0)});
+  EXPECT_FALSE(out.fallback);
+  EXPECT_EQ(out.leader, 2);
+  EXPECT_EQ(out.role, kMidfielder);
+  out = step(1.02, {broadcast(1, kBalanced, kIndependent, 9, 1.015)});
+  EXPECT_EQ(out.leader, 2);
+  EXPECT_EQ(out.play, kPressure);
+}
+
 TEST(PlayBasedTest, CoachForcedPlayHoldsUntilItsEndThenSelectionResumes) {
   TeamHarness team = settled_team(legged());
   for (int r = 1; r <= 4; ++r) team.coordinator(r).force_play(kPressure, team.now() + 2);

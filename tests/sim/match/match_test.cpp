@@ -357,6 +357,61 @@ TEST(MatchFaultTest, APartitionsTwoLeadersAreReportedAndMergedWhenItHeals) {
   }
 }
 
+// LEADER 1, the paper's literal scheme: a crashed leader is not replaced, and the team runs the
+// default play from COMM_TIMEOUT after its last broadcast to the end.
+TEST(MatchFaultTest, ACrashedFixedLeaderSendsTheTeamToTheDefaultPlayForGood) {
+  MatchConfig config = short_config("cmpack_legged.play", "greedy_baseline.play", 10);
+  config.teams[0].playbook = compile_play("cmpack_legged.play", "LEADER 1");
+  config.faults.leader_crashes.push_back({0, 5.0});
+  const MatchLog log = read_log(play_to_log(std::move(config), 9.5));
+
+  const auto crashes = events_of(log, "leader_crash");
+  ASSERT_EQ(crashes.size(), 1u);
+  EXPECT_EQ(crashes[0].integer("number"), 1);
+  for (const LogEvent& e : events_of(log, "team_leader_change")) {
+    if (e.integer("team") == 0 && e.time > 5.0) {
+      EXPECT_EQ(e.integer("to"), -1) << "robot " << e.integer("to") << " took over";
+    }
+  }
+  // COMM_TIMEOUT (1 s) after the last broadcast, plus a decision tick and a state record.
+  for (const double t : {6.2, 9.0}) {
+    for (const LogRobot& r : state_at(log, t).robots) {
+      if (r.team != 0 || r.number == 1) continue;
+      EXPECT_TRUE(r.fallback) << "robot " << r.number << " at " << t;
+      EXPECT_EQ(r.play, "Balanced") << "robot " << r.number << " at " << t;
+      EXPECT_EQ(r.leader, -1) << "robot " << r.number << " at " << t;
+    }
+  }
+  EXPECT_EQ(compute_metrics(log).teams[0].leader_changes, 0);
+}
+
+TEST(MatchFaultTest, APartitionUnderAFixedLeaderSendsTheSideCutOffToTheDefaultPlayWithoutASecondLeader) {
+  // As in the election's partition test above, but with LEADER 1: robots 3 and 4 do not hear
+  // robot 1 from 5 s to 8 s, fall back, and follow it again when the partition heals.
+  MatchConfig config = short_config("cmpack_legged.play", "greedy_baseline.play", 10);
+  config.teams[0].playbook = compile_play("cmpack_legged.play", "LEADER 1");
+  referee::NetworkOutage partition;
+  partition.team = 0;
+  partition.start = 5.0;
+  partition.end = 8.0;
+  partition.robots = {3, 4};
+  config.faults.network_outages.push_back(partition);
+  const MatchLog log = read_log(play_to_log(std::move(config), 9.5));
+
+  EXPECT_TRUE(events_of(log, "leaders_split").empty());
+  EXPECT_TRUE(events_of(log, "leaders_merged").empty());
+  for (const LogRobot& r : state_at(log, 7.5).robots) {
+    if (r.team != 0) continue;
+    EXPECT_EQ(r.leader, r.number <= 2 ? 1 : -1) << "robot " << r.number;
+    EXPECT_EQ(r.fallback, r.number > 2) << "robot " << r.number;
+  }
+  for (const LogRobot& r : state_at(log, 9.0).robots) {
+    if (r.team != 0) continue;
+    EXPECT_EQ(r.leader, 1) << "robot " << r.number;
+    EXPECT_FALSE(r.fallback) << "robot " << r.number;
+  }
+}
+
 // The roles the active robots of `team` hold in `state`, sorted, and the play they agree on
 // ("" when they do not agree or some robot is in fallback).
 std::pair<std::string, std::vector<std::string>> team_roles(const LogState& state, int team) {

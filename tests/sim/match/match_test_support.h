@@ -19,13 +19,15 @@
 
 namespace huddle::sim::match::testing_support {
 
-// A playbook of plays/ by file name, compiled as `huddle run` compiles it; fails the test and
-// returns nullptr when it does not compile.
-inline std::shared_ptr<const ir::Playbook> compile_play(const std::string& name) {
+// A playbook of plays/ by file name, compiled as `huddle run` compiles it, with `extra`
+// declarations appended (such as "LEADER 1"); fails the test and returns nullptr when it does not
+// compile.
+inline std::shared_ptr<const ir::Playbook> compile_play(const std::string& name,
+                                                        const std::string& extra = "") {
   const std::filesystem::path path = std::filesystem::path(HUDDLE_SOURCE_DIR) / "plays" / name;
   std::ifstream in(path, std::ios::binary);
   std::ostringstream text;
-  text << in.rdbuf();
+  text << in.rdbuf() << "\n" << extra << "\n";
   diag::SourceManager sources;
   compiler::CompileOutput output = compiler::compile_text(sources, name, text.str());
   EXPECT_TRUE(output.playbook.has_value()) << name << " does not compile";
