@@ -160,7 +160,8 @@ void check_leader(SemanticModel& model, diag::Diagnostics& diagnostics) {
   }
   const ast::Number& robot = *leader->robot;
   if (!expect_whole(robot, diagnostics)) return;
-  if (robot.value < 1 || robot.value > (settings.team_size_known ? settings.team_size : kMaxTeamSize)) {
+  const double robots = settings.team_size_known ? settings.team_size : kMaxTeamSize;
+  if (robot.value < 1 || robot.value > robots) {
     if (settings.team_size_known) {
       diagnostics.report(DiagKind::LeaderRobotOutOfRange, robot.range,
                          {robot.text, std::to_string(settings.team_size)});

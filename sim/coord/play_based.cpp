@@ -144,8 +144,8 @@ void PlayBasedCoordinator::follow(bool connected, const CoordinationInput& input
 void PlayBasedCoordinator::take_broadcasts(std::span<const PlayBroadcast> broadcasts, int elected) {
   for (const PlayBroadcast& broadcast : broadcasts) {
     if (broadcast.leader == self_ || !valid(broadcast)) continue;
-    // A robot off the field leads nobody: what still comes from it (a crashed robot's radio
-    // repeats its last broadcast) is no decision. Under a fixed leader only robot n leads.
+    // A robot off the field leads nobody (see the header comment); under a fixed leader only
+    // robot n leads.
     if (!active_.contains(broadcast.leader)) continue;
     if (playbook_.fixed_leader > 0 && broadcast.leader != playbook_.fixed_leader) continue;
     bool adopt = !known_fresh();

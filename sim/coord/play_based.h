@@ -2,9 +2,10 @@
 //
 // Leader (`LEADER lowest`, the default; `LEADER n` is below). The lowest-numbered robot on the
 // field among this robot and the teammates it has heard from within COMM_TIMEOUT, provided this
-// robot hears at least one teammate on the field (or is alone on it). The proviso is ours: without it a network outage would make every robot its own
-// leader and the default play, "triggered by a failure of the leader or a network problem"
-// (§3.2), would never run; with it a cut-off robot knows it is cut off and falls back.
+// robot hears at least one teammate on the field (or is alone on it). The proviso is ours:
+// without it a network outage would make every robot its own leader and the default play,
+// "triggered by a failure of the leader or a network problem" (§3.2), would never run; with it a
+// cut-off robot knows it is cut off and falls back.
 //
 // The leader runs SELECT_PLAY every tick on its own belief and allocates roles only when a play
 // is newly selected or the set of active assignable robots changes (then ROLES k of the same
@@ -21,7 +22,8 @@
 //
 // Follower. It adopts the newest broadcast: one from the robot it would elect as leader beats one
 // from anybody else (two robots can both believe they lead while a link is down); among equals
-// the later sent_at, then the higher epoch, wins; older, repeated and malformed ones are ignored.
+// the later sent_at, then the higher epoch, wins; older, repeated and malformed ones are ignored,
+// and so are those from a robot off the field (a crashed robot's radio still repeats its last).
 // It runs the adopted play and takes its role from it while the broadcast's robots are those
 // the game controller lists. When they are not (a robot is out or back, and the leader's
 // reallocation is still in the air), it runs at once the role that reallocation will give it:

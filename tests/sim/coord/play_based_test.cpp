@@ -521,6 +521,14 @@ TEST(PlayBasedTest, InAPartitionTheSideCutOffFromTheFixedLeaderFallsBackInsteadO
   }
 }
 
+TEST_F(FollowerTest, IgnoresBroadcastsFromARobotOffTheField) {
+  // Robot 1 has crashed, and its radio still repeats its last broadcast: it decides nothing.
+  active_ = {2, 3, 4};
+  const CoordinationOutput out = step(1.0, {broadcast(1, kPressure, kMidfielder, 5, 0.99)});
+  EXPECT_TRUE(out.fallback);
+  EXPECT_EQ(out.play, kBalanced);
+}
+
 TEST_F(FollowerTest, UnderAFixedLeaderFollowsOnlyItsBroadcasts) {
   playbook_.fixed_leader = 2;
   coordinator_ = Coordinator::make(playbook_, 3);
