@@ -18,9 +18,9 @@ using Within = CompletionContext::Within;
 using syntax::Token;
 
 // The keywords that start a declaration, and what each declaration may go on with.
-constexpr std::array<std::string_view, 9> kDeclarations = {"PLAY",   "PREDICATE", "ROLE",
-                                                           "TEAM",   "DEFAULT",   "COMM_TIMEOUT",
-                                                           "FORBID", "FIXED",     "COORDINATION"};
+constexpr std::array<std::string_view, 10> kDeclarations = {
+    "PLAY", "PREDICATE", "ROLE", "TEAM", "DEFAULT", "COMM_TIMEOUT", "FORBID", "FIXED",
+    "COORDINATION", "LEADER"};
 constexpr std::array<std::string_view, 4> kPlayDirectives = {"APPLICABLE", "ROLES", "ORDER",
                                                              "WEIGHT"};
 constexpr std::array<std::string_view, 3> kRoleClauses = {"BEHAVIOR", "REGION", "UTILITY"};
@@ -120,6 +120,7 @@ CompletionContext completion_context(std::string_view text, Place place) {
     }
     if (k == "BEHAVIOR") return n == 0 ? Kind::Behaviors : Kind::Keywords;
     if (k == "COORDINATION") return n == 0 ? Kind::Schemes : Kind::Keywords;
+    if (k == "LEADER") return n == 0 ? Kind::Nothing : Kind::Keywords;  // `lowest` or a number
     if (k == "REGION") {
       const auto numbers = std::count_if(
           args.begin(), args.end(), [](const Token* t) { return t->kind == Token::Kind::Number; });
