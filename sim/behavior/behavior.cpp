@@ -15,11 +15,9 @@ using perception::wrap_angle;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // The legged field's length, which the positioning offsets of BehaviorParams are given for.
 constexpr double kReferenceLength = 6.0;
-// m, how far behind the ball (beyond contact) a chasing robot lines up before it goes in.
-constexpr double kStaging = 0.15;
-// m beyond contact a chasing robot keeps from the ball while it goes round it.
-constexpr double kDetour = 0.2;
-// m between two robots' surfaces that a positioning robot leaves to a teammate standing there.
+// m between two robots' surfaces that a positioning robot leaves to a teammate standing there:
+// about the robots' localisation error, which is alike on both profiles (0.1-0.15 m), so a
+// figure of its own rather than a share of the robot's size.
 constexpr double kSpacing = 0.1;
 // m, a robot stands this far in front of a line it guards, so that it is wholly inside the field.
 constexpr double kLineGap = 0.05;
@@ -118,6 +116,12 @@ double scale(const physics::FieldSpec& field) { return field.length / kReference
 // The ball's distance from the robot's centre at which the two touch.
 double contact(const BehaviorInput& in) { return in.robot.radius + in.ball_spec.radius; }
 
+// m beyond contact: how far behind the ball a chasing robot lines up before it goes in (a
+// robot's radius: room to turn square to the ball), and how far from it a robot going round it
+// keeps (the ball's width more: it passes the ball without brushing it).
+double staging(const BehaviorInput& in) { return in.robot.radius; }
+double detour(const BehaviorInput& in) { return in.robot.radius + in.ball_spec.radius; }
+
 // Whether the ball is under the robot's control: it has it, and the ball is in the cone in front
 // of it where a kick or dribble reaches it.
 bool controls_ball(const BehaviorInput& in) {
@@ -146,12 +150,33 @@ BehaviorDecision hold_or_move(const BehaviorInput& in, const BehaviorParams& par
   return out;
 }
 
-// keep_goal's place: on our goal line (just in front of it), at the ball's y within the mouth.
-Vector2d goal_line_position(const BehaviorInput& in, const Box& region) {
+// keep_goal's place. A ball coming at our goal (rolling towards our goal line and crossing it
+// within the mouth, or a robot's radius past a post) is met where its path crosses the line the
+// keeper stands on, so a straight shot hits the keeper. Otherwise the keeper stands on the line
+// from the centre of our goal to the ball, half a goal mouth out from the goal line, where its
+// body covers the most of the mouth as the ball sees it; never behind its line (a radius
+// and a gap in front of the goal line) and never wider than the mouth.
+Vector2d keeper_position(const BehaviorInput& in, const Box& region) {
   const physics::FieldSpec& f = in.field;
   const double half_mouth = std::max(0.0, f.goal_width / 2 - in.robot.radius / 2);
-  const Vector2d p(-f.length / 2 + in.robot.radius + kLineGap,
-                   std::clamp(in.ball.position.y(), -half_mouth, half_mouth));
+  const double line = -f.length / 2 + in.robot.radius + kLineGap;
+  const Vector2d goal = our_goal(f);
+  const Vector2d ball = in.ball.position;
+  const Vector2d v = in.ball.velocity;
+  // A ball slower than this would stop before it mattered: a tenth of a kick.
+  const double shot_speed = 0.1 * in.robot.kick_speed;
+  if (v.x() < 0 && v.norm() > shot_speed) {
+    const double stand_x = std::max(line, std::min(in.self.position.x(), ball.x()));
+    const double at_stand = ball.y() + v.y() * (stand_x - ball.x()) / v.x();
+    const double at_line = ball.y() + v.y() * (goal.x() - ball.x()) / v.x();
+    if (std::abs(at_line) <= f.goal_width / 2 + in.robot.radius) {
+      return region.clamp(Vector2d(stand_x, std::clamp(at_stand, -half_mouth, half_mouth)));
+    }
+  }
+  const Vector2d towards = unit_or(ball - goal, Vector2d::UnitX());
+  Vector2d p = goal + towards * (f.goal_width / 2);
+  p.x() = std::max(p.x(), line);
+  p.y() = std::clamp(p.y(), -half_mouth, half_mouth);
   return region.clamp(p);
 }
 
@@ -174,7 +199,7 @@ Vector2d objective(const BehaviorInput& in, const BehaviorParams& params, const 
   const double s = scale(f);
   switch (in.behavior) {
     case ir::Behavior::KeepGoal:
-      return goal_line_position(in, region);
+      return keeper_position(in, region);
     case ir::Behavior::Defend: {
       const Vector2d goal = our_goal(f);
       return goal + (ball - goal) * params.defend_fraction;
@@ -210,7 +235,7 @@ Vector2d objective(const BehaviorInput& in, const BehaviorParams& params, const 
 Vector2d position_for(const BehaviorInput& in, const BehaviorParams& params, const Box& region) {
   Vector2d p = region.clamp(objective(in, params, region));
   if (in.behavior == ir::Behavior::KeepGoal) return inside_field(p, in.field, in.robot.radius);
-  p = keep_clear(p, in.ball.position, params.clearance, in.field);
+  p = keep_clear(p, in.ball.position, clearance_distance(in.robot, params), in.field);
   p = spaced(p, in.teammates, in.robot.radius);
   p = outside_goal_area(p, in.field, in.robot.radius);
   return inside_field(p, in.field, in.robot.radius);
@@ -237,16 +262,16 @@ BehaviorDecision chase(const BehaviorInput& in) {
   if (along < -0.5 * touch && std::abs(lateral) <= 0.5 * touch) {
     // Lined up: onto the ball, slowly enough for the dribbler to catch it rather than bump it.
     target = ball - forward * (touch - in.robot.dribble_distance / 2);
-    if (offset.norm() < touch + kStaging + in.robot.dribble_distance) {
+    if (offset.norm() < touch + staging(in) + in.robot.dribble_distance) {
       speed = in.robot.dribble_speed;
       out.command.dribble = true;
     }
-  } else if (along > -touch && std::abs(lateral) < touch + kDetour) {
+  } else if (along > -touch && std::abs(lateral) < touch + detour(in)) {
     // On the ball's wrong side: round it, on the robot's own side of it.
     const double side = lateral >= 0 ? 1.0 : -1.0;
-    target = ball + across * (side * (touch + kDetour)) - forward * touch;
+    target = ball + across * (side * (touch + detour(in))) - forward * touch;
   } else {
-    target = ball - forward * (touch + kStaging);
+    target = ball - forward * (touch + staging(in));
   }
   target = inside_walls(target, in.field, in.robot.radius);
   // Only the goalkeeper may stand in our goal area: the others go for the ball from outside it.
@@ -296,6 +321,32 @@ std::optional<Vector2d> their_keeper(const BehaviorInput& in) {
   return keeper;
 }
 
+// Whether a robot with the ball in our half, an opponent at the ball, kicks it up the field
+// instead of dribbling: at dribble speed it would be caught with the ball in front of our goal,
+// while a kick sends the ball past the press to where the forwards wait. The play-based roles
+// that fetch the ball from our half do this (defend, support, roam; the dribble behaviour's
+// robot, which only ever dribbles, does not). It kicks only when facing up the field (within
+// 60 degrees of straight) with no opponent in the way over the first three robot diameters.
+bool clears_under_pressure(const BehaviorInput& in, const BehaviorParams& params,
+                           const Vector2d& facing) {
+  const bool clearing_role = in.behavior == ir::Behavior::Defend ||
+                             in.behavior == ir::Behavior::Support ||
+                             in.behavior == ir::Behavior::Roam;
+  if (!clearing_role || in.self.position.x() >= 0 || facing.x() < 0.5) return false;
+  const double press = clearance_distance(in.robot, params);
+  const double gap = in.robot.radius + in.ball_spec.radius;
+  const double lookahead = 3 * (2 * in.robot.radius);
+  bool pressed = false;
+  for (const Vector2d& opponent : in.opponents) {
+    if ((opponent - in.ball.position).norm() <= press) pressed = true;
+    const Vector2d d = opponent - in.self.position;
+    const double ahead = d.dot(facing);
+    const double beside = std::abs(d.x() * facing.y() - d.y() * facing.x());
+    if (ahead > 0 && ahead < lookahead && beside < gap) return false;
+  }
+  return pressed;
+}
+
 BehaviorDecision with_ball(const BehaviorInput& in, const BehaviorParams& params) {
   BehaviorDecision out;
   const physics::FieldSpec& f = in.field;
@@ -313,10 +364,10 @@ BehaviorDecision with_ball(const BehaviorInput& in, const BehaviorParams& params
   const double half_mouth = shooting ? mouth : params.shoot_aim * mouth;
   const std::optional<Vector2d> keeper = their_keeper(in);
   const double keeper_gap = in.robot.radius + in.ball_spec.radius;
+  const double window = params.shoot_aim * mouth;
   double aim_y = 0;
   if (keeper) {
     const double side = keeper->y() > 0 || (keeper->y() == 0 && self.y() < 0) ? -1.0 : 1.0;
-    const double window = params.shoot_aim * mouth;
     aim_y = side * (std::abs(keeper->y()) + window) / 2;
     if (std::abs(aim_y - keeper->y()) < keeper_gap) aim_y = side * window;
   }
@@ -324,7 +375,30 @@ BehaviorDecision with_ball(const BehaviorInput& in, const BehaviorParams& params
   const double to_line = goal.x() - self.x();
   const double crossing =
       facing.x() > 0.2 ? self.y() + facing.y() * to_line / facing.x() : kInfinity;
-  const double range = params.shoot_range * f.length * (shooting ? 1.2 : 1.0);
+  // An open line: of the points across the window whose line from the robot passes every seen
+  // opponent (keeper, defenders) by a robot's radius and the ball's, the one nearest the current
+  // heading's crossing, so that the robot turns least and does not swing from side to side. With
+  // one in range the robot turns to it and shoots; without, it keeps the keeper's open side.
+  constexpr int kAimPoints = 9;
+  bool open = false;
+  for (int i = 0; i < kAimPoints; ++i) {
+    const double y = window * (2.0 * i / (kAimPoints - 1) - 1);
+    const Vector2d line = unit_or(Vector2d(goal.x(), y) - self, Vector2d::UnitX());
+    bool clear = true;
+    for (const Vector2d& opponent : in.opponents) {
+      const Vector2d d = opponent - self;
+      if (d.dot(line) > 0 && opponent.x() < goal.x() &&
+          std::abs(d.x() * line.y() - d.y() * line.x()) < keeper_gap) {
+        clear = false;
+      }
+    }
+    if (clear && (!open || std::abs(y - crossing) < std::abs(aim_y - crossing))) {
+      aim_y = y;
+      open = true;
+    }
+  }
+  const double range =
+      shoot_range(in.robot, in.ball_spec, f.length, params) * (shooting ? 1.2 : 1.0);
   const bool in_range = (goal - self).norm() <= range;
   const double gap = shooting ? in.robot.radius : keeper_gap;
   bool on_target =
@@ -336,8 +410,10 @@ BehaviorDecision with_ball(const BehaviorInput& in, const BehaviorParams& params
     const double beside = std::abs(d.x() * facing.y() - d.y() * facing.x());
     if (ahead > 0 && opponent.x() < goal.x() && beside < gap) on_target = false;
   }
-  // keep_goal clears the ball (a kick up the field) rather than dribbling out of its area.
-  const bool clear = in.behavior == ir::Behavior::KeepGoal && facing.x() > 0.2;
+  // keep_goal clears the ball (a kick up the field) rather than dribbling out of its area; so
+  // does a pressed defender or supporter in our half (clears_under_pressure()).
+  const bool clear = (in.behavior == ir::Behavior::KeepGoal && facing.x() > 0.2) ||
+                     clears_under_pressure(in, params, facing);
   if ((in_range && on_target) || clear) {
     out.action = ActionType::Shoot;
     out.command.kick = true;
@@ -350,7 +426,10 @@ BehaviorDecision with_ball(const BehaviorInput& in, const BehaviorParams& params
     return out;
   }
   out.action = ActionType::Dribble;
-  const Vector2d aim = dribble_aim(in, in_range ? Vector2d(goal.x(), aim_y) : goal);
+  // With an open line in range, straight at it (turning on the spot with the ball); otherwise
+  // on towards the goal, round an opponent in the way.
+  const Vector2d aim = in_range && open ? Vector2d(goal.x(), aim_y)
+                                        : dribble_aim(in, in_range ? Vector2d(goal.x(), aim_y) : goal);
   out.target = aim;
   const double heading = bearing(self, aim);
   out.command.heading = wrap_angle(heading);
@@ -428,6 +507,38 @@ std::string_view name(ActionType action) {
   return "?";
 }
 
+double region_margin(const physics::RobotSpec& robot, const BehaviorParams& params) {
+  return params.region_hysteresis * robot.radius;
+}
+
+double contest_distance(const physics::RobotSpec& robot, const physics::BallSpec& ball,
+                        const BehaviorParams& params) {
+  return robot.radius + ball.radius + params.contest_radius * 2 * robot.radius;
+}
+
+double clearance_distance(const physics::RobotSpec& robot, const BehaviorParams& params) {
+  return params.clearance * 2 * robot.radius;
+}
+
+double shoot_range(const physics::RobotSpec& robot, const physics::BallSpec& ball,
+                   double field_length, const BehaviorParams& params) {
+  // The ball slows by dv/dt = -a - k v (rolling deceleration a, damping k). From v0 to v1 it
+  // rolls (v0 - v1) / k - (a / k) t, with t = ln((v0 + a/k) / (v1 + a/k)) / k; without damping
+  // (v0² - v1²) / (2a); with neither it would roll on for ever.
+  const double v0 = std::max(0.0, robot.kick_speed);
+  const double v1 = v0 * (1 - std::clamp(params.shot_pace_lost, 0.0, 1.0));
+  const double a = std::max(0.0, ball.rolling_deceleration);
+  const double k = std::max(0.0, ball.linear_damping);
+  double distance = kInfinity;
+  if (k > 1e-9) {
+    const double t = std::log((v0 + a / k) / (v1 + a / k)) / k;
+    distance = (v0 - v1) / k - a / k * t;
+  } else if (a > 0) {
+    distance = (v0 * v0 - v1 * v1) / (2 * a);
+  }
+  return std::min(distance, field_length);
+}
+
 Box region_box(const ir::Region& region, const physics::FieldSpec& field) {
   const double hx = field.length / 2;
   const double hy = field.width / 2;
@@ -435,10 +546,11 @@ Box region_box(const ir::Region& region, const physics::FieldSpec& field) {
 }
 
 bool wants_ball(ir::Behavior behavior, const ir::Region& region, const Vector2d& ball,
-                const physics::FieldSpec& field, bool chasing, const BehaviorParams& params) {
+                const physics::FieldSpec& field, const physics::RobotSpec& robot, bool chasing,
+                const BehaviorParams& params) {
   if (behavior == ir::Behavior::Advance) return false;
   const Box box = region_box(region, field);
-  const double margin = chasing ? params.region_hysteresis : 0.0;
+  const double margin = chasing ? region_margin(robot, params) : 0.0;
   if (!box.contains(ball, margin)) return false;
   if (behavior == ir::Behavior::Guard) {
     // "Engage only a ball deep in its region": the half of it nearer our goal.
@@ -457,7 +569,7 @@ bool yields_to_teammate(const BehaviorInput& in, const BehaviorParams& params) {
       const bool chasing = goes_for_ball(mate.action);
       const bool contends = mate.has_ball || chasing ||
                             (mate.behavior && wants_ball(*mate.behavior, mate.region, ball,
-                                                         in.field, chasing, params));
+                                                         in.field, in.robot, chasing, params));
       if (!contends) continue;
       double key = -kInfinity;
       if (!mate.has_ball) {
@@ -468,7 +580,7 @@ bool yields_to_teammate(const BehaviorInput& in, const BehaviorParams& params) {
       if (key < own_key || (key == own_key && mate.number < in.number)) return true;
     } else {
       const double distance = (ball - mate.position).norm();
-      if (distance > params.contest_radius) continue;
+      if (distance > contest_distance(in.robot, in.ball_spec, params)) continue;
       if (distance / in.robot.max_speed + params.chase_margin < own_key) return true;
     }
   }
@@ -480,13 +592,14 @@ BehaviorDecision decide(const BehaviorInput& in, const BehaviorParams& params) {
   if (!in.ball.known) return out_of_goal_area(seek(in, params, region), in);
   const bool chasing = goes_for_ball(in.previous_action);
   const bool in_region =
-      region.contains(in.ball.position, chasing ? params.region_hysteresis : 0.0);
+      region.contains(in.ball.position, chasing ? region_margin(in.robot, params) : 0.0);
   if (controls_ball(in)) {
     BehaviorDecision out = with_ball(in, params);
     out.ball_in_region = in_region;
     return out;
   }
-  bool wanted = wants_ball(in.behavior, in.region, in.ball.position, in.field, chasing, params);
+  bool wanted =
+      wants_ball(in.behavior, in.region, in.ball.position, in.field, in.robot, chasing, params);
   // Only the goalkeeper goes into our goal area after the ball when there is one.
   if (wanted && in.behavior != ir::Behavior::KeepGoal &&
       in_our_goal_area(in.ball.position, in.field)) {

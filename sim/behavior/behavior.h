@@ -69,26 +69,32 @@ struct Box {
 // -length/2 (our goal line) to +length/2, y from -width/2 to +width/2.
 Box region_box(const ir::Region& region, const physics::FieldSpec& field);
 
-// Tunables, with the reason for each default. Times in s. Distances in m as on the 6 m legged
-// field; the positioning offsets (support_*, attack_ahead) scale with the field's length.
+// Tunables, with the reason for each default. Times in s. Every distance is derived from the
+// profile (the robot's and the ball's size, the kick and the ball's rolling; the functions below
+// the struct), so one set of defaults serves the legged and the middle-size field alike; the
+// positioning offsets (support_*, attack_ahead) scale with the field's length.
 struct BehaviorParams {
   // s added to a challenger's time to the ball before it displaces a robot already chasing: the
   // hysteresis that keeps two robots with nearly equal times from swapping the ball every tick
   // (a legged robot covers 0.17 m in 0.5 s).
   double chase_margin = 0.5;
-  // m a ball may stray outside the region before a chasing robot gives it up, so that a ball on
-  // the region's edge does not flip the robot between chasing and positioning.
-  double region_hysteresis = 0.15;
-  // m: a teammate seen (not heard) this close to the ball is taken to be going for it.
-  double contest_radius = 0.5;
-  // m, how close to the ball a robot that backs off, or positions itself, may stand: out of the
-  // chaser's way (two robot diameters for the legged robots).
-  double clearance = 0.6;
-  // Fraction of the field length within which a robot with the ball shoots (legged: 2.1 m, about
-  // what a 2.5 m/s kick rolls on carpet with some pace left).
-  double shoot_range = 0.35;
+  // Robot radii a ball may stray outside the region before a chasing robot gives it up, so that
+  // a ball on the region's edge does not flip the robot between chasing and positioning (legged
+  // 0.15 m, midsize 0.25 m: about the scatter of a ball seen from across the field on both).
+  double region_hysteresis = 1.0;
+  // Robot diameters beyond touching the ball within which a teammate seen (not heard) is taken
+  // to be going for it: one step from the ball (legged 0.49 m, midsize 0.86 m).
+  double contest_radius = 1.0;
+  // Robot diameters from the ball that a robot that backs off, or positions itself, keeps: out
+  // of the chaser's way, room for it to turn with the ball (legged 0.6 m, midsize 1.0 m).
+  double clearance = 2.0;
+  // A robot with the ball shoots from within the distance a kick rolls before it has lost this
+  // fraction of its speed: the ball still arrives with pace (legged: 2.38 m, midsize 9.5 m; the
+  // ball's rolling friction and drag, profile.h). Never from farther than the field is long.
+  double shot_pace_lost = 0.5;
   // Fraction of the goal mouth (less a ball radius at each post) the heading's line must cross
-  // the goal line within to shoot; it must also pass a seen goalkeeper by a robot's radius.
+  // the goal line within to shoot; it must also pass a seen goalkeeper by a robot's radius. A
+  // ratio of the mouth, so the same on every field.
   double shoot_aim = 0.8;
   // s ahead that roam predicts the ball, and support/advance place themselves by.
   double roam_horizon = 1.0;
@@ -104,6 +110,20 @@ struct BehaviorParams {
   // m ahead of the ball where attack and advance wait.
   double attack_ahead = 1.0;
 };
+
+// The figures of BehaviorParams in metres for a robot of `robot`'s size and the profile's ball.
+// m the ball may stray outside a chasing robot's region (region_hysteresis).
+double region_margin(const physics::RobotSpec& robot, const BehaviorParams& params);
+// m, robot centre to ball: a seen teammate this close contends for it (contest_radius).
+double contest_distance(const physics::RobotSpec& robot, const physics::BallSpec& ball,
+                        const BehaviorParams& params);
+// m, robot centre to ball, that a positioning robot keeps (clearance).
+double clearance_distance(const physics::RobotSpec& robot, const BehaviorParams& params);
+// m from the centre of their goal within which a robot with the ball shoots (shot_pace_lost):
+// how far a kick at robot.kick_speed rolls, under the ball's constant rolling deceleration and
+// its linear damping, before its speed is down by that fraction; at most `field_length`.
+double shoot_range(const physics::RobotSpec& robot, const physics::BallSpec& ball,
+                   double field_length, const BehaviorParams& params);
 
 // A teammate as this robot knows it: from its last report (heard within the communication
 // timeout), or from a camera sighting of a robot in our colour that matches no report.
@@ -153,16 +173,18 @@ struct BehaviorDecision {
 };
 
 // Whether a robot with `behavior` in `region` goes for a ball at `ball` (m, team frame):
-// the ball is in the region (widened by region_hysteresis when `chasing`), and for guard in the
-// half of the region nearer our goal; advance and keep_goal's positioning never chase, except
-// that keep_goal clears a ball in its region. Everyone a robot knows runs this same rule.
+// the ball is in the region (widened by region_margin() for a robot of `robot`'s size when
+// `chasing`), and for guard in the half of the region nearer our goal; advance and keep_goal's
+// positioning never chase, except that keep_goal clears a ball in its region. Everyone a robot
+// knows runs this same rule (teammates at this robot's size: a profile's robots are alike).
 bool wants_ball(ir::Behavior behavior, const ir::Region& region, const Eigen::Vector2d& ball,
-                const physics::FieldSpec& field, bool chasing, const BehaviorParams& params);
+                const physics::FieldSpec& field, const physics::RobotSpec& robot, bool chasing,
+                const BehaviorParams& params);
 
 // The non-interference rule (McMillen & Veloso §3.3: robots in overlapping regions keep out of
 // each other's way "using local information", without negotiating). A teammate contends for the
 // ball when it has it, reported Chase, Dribble or Shoot, or reported a role that wants_ball()
-// says goes for this ball; an unidentified teammate seen within contest_radius of the ball
+// says goes for this ball; an unidentified teammate seen within contest_distance() of the ball
 // contends too. Each robot's key is its time_to_reach() the ball (a seen robot's heading is
 // unknown: distance over speed), minus chase_margin for a robot already chasing (its last action
 // for itself, its reported action for a teammate), and minus infinity for one that has the
@@ -175,15 +197,21 @@ bool yields_to_teammate(const BehaviorInput& input, const BehaviorParams& params
 //  - ball unknown: Seek (turn on the spot for a full turn, then go to where the ball was last
 //    believed, turning as it goes); keep_goal and guard seek from their home position.
 //  - with the ball (has it and it is in front): dribble towards the centre of their goal at
-//    dribble speed, round an opponent in the way; within shoot_range, turn towards the open side
-//    of the mouth (away from an opponent seen in their goal area: the goalkeeper) and Shoot once
-//    the heading's line crosses the goal line within shoot_aim of the mouth and clear of that
-//    opponent. keep_goal clears the ball up the field instead.
+//    dribble speed, round an opponent in the way; within shoot_range(), turn towards an open
+//    line (a point within shoot_aim of the mouth whose line passes every seen opponent by a
+//    robot's radius and the ball's), or without one towards the side of the mouth away from
+//    their goalkeeper, and Shoot once the heading's line crosses the goal line within shoot_aim
+//    of the mouth and clear of every opponent. keep_goal clears the ball up the field instead,
+//    and so do defend, support and roam in our half with an opponent at the ball, when they face
+//    up the field with the way ahead clear.
 //  - ball wanted (wants_ball) and not yielding: Chase, approaching from behind the ball so that
 //    the robot ends up facing their goal (from beyond the field's lines if need be: a ball by a
 //    line is taken from between it and the wall).
-//  - otherwise a position in the region, never closer than `clearance` to the ball, facing it:
-//      keep_goal  on our goal line, tracking the ball's y within the goal mouth
+//  - otherwise a position in the region, never closer than clearance_distance() to the ball,
+//    facing it:
+//      keep_goal  half a goal mouth out from our goal on the line to the ball (within the
+//                 mouth's width); where a shot's path crosses its line when a ball rolls at the
+//                 goal
 //      defend     on the line from our goal to the ball, defend_fraction of the way out
 //      guard      just outside our goal area, between the ball and the goal
 //      support    support_behind behind the ball and support_beside to the side of the centre

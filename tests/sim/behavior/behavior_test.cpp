@@ -164,15 +164,41 @@ TEST(BehaviorTest, RegionsScaleWithTheField) {
 
 // --- Positioning objectives ----------------------------------------------------------------
 
-TEST(BehaviorTest, GoalkeeperStaysOnTheGoalLineTrackingTheBallsY) {
+// The goalkeeper stands between the ball and the centre of our goal, off its line by half a
+// mouth, so that it covers the mouth as the ball sees it; never wider than the mouth. (It used
+// to stand on the goal line at the ball's y, which left the far side of the mouth open to a
+// ball coming in at an angle: legged teams scored 17 goals a match past it.)
+TEST(BehaviorTest, GoalkeeperStandsBetweenTheBallAndTheGoal) {
   const ir::Region r = region(-1, -0.5, -0.7, 0.5);
   const physics::FieldSpec f;
-  const BehaviorDecision level = decide(input(ir::Behavior::KeepGoal, r, {-2.8, 0}, {0, 0.3}));
-  EXPECT_LT(level.target.x(), -f.length / 2 + 0.25);
-  EXPECT_NEAR(level.target.y(), 0.3, 1e-9);
-  const BehaviorDecision wide = decide(input(ir::Behavior::KeepGoal, r, {-2.8, 0}, {0, -1.8}));
+  const Vector2d goal(-f.length / 2, 0);
+  for (const Vector2d ball : {Vector2d(0, 0.3), Vector2d(-1.5, 0.8), Vector2d(-2.2, -0.6)}) {
+    const BehaviorDecision d = decide(input(ir::Behavior::KeepGoal, r, {-2.8, 0}, ball));
+    const Vector2d to_ball = ball - goal;
+    const Vector2d to_target = d.target - goal;
+    EXPECT_NEAR(to_ball.x() * to_target.y() - to_ball.y() * to_target.x(), 0, 1e-9)
+        << "off the line from the goal to " << ball.transpose();
+    EXPECT_GT(d.target.x(), goal.x());
+    EXPECT_LT(d.target.x(), -f.length / 2 + f.goal_area_depth);
+  }
+  const BehaviorDecision wide = decide(input(ir::Behavior::KeepGoal, r, {-2.8, 0}, {-2.5, -1.8}));
   EXPECT_LT(wide.target.y(), 0);
   EXPECT_GE(wide.target.y(), -f.goal_width / 2);  // never beside the goal mouth
+}
+
+// A straight shot at the far side of the mouth: the keeper goes where the ball will cross its
+// line, and a robot standing there (the ball rolled along its path) blocks it.
+TEST(BehaviorTest, GoalkeeperBlocksAStraightShot) {
+  const ir::Region r = region(-1, -0.5, -0.7, 0.5);
+  BehaviorInput in = input(ir::Behavior::KeepGoal, r, {-2.6, 0.2}, {-1.5, 0.5});
+  in.ball.velocity = Vector2d(-1.5, -0.9).normalized() * 2.5;  // at the far post, y = -0.16
+  const BehaviorDecision d = decide(in);
+  const Vector2d ball = in.ball.position;
+  const Vector2d v = in.ball.velocity;
+  const double on_path = ball.y() + v.y() * (d.target.x() - ball.x()) / v.x();
+  EXPECT_NEAR(d.target.y(), on_path, in.robot.radius / 2);
+  EXPECT_LT(d.target.y(), 0);  // across the mouth from where it stood
+  EXPECT_LT(d.command.velocity.y(), 0);
 }
 
 TEST(BehaviorTest, DefenderStandsBetweenTheBallAndOurGoal) {
@@ -309,7 +335,7 @@ TEST(NonInterferenceTest, OfTwoRobotsEquallyFarFromTheBallTheLowerNumberChases) 
   EXPECT_NE(two.action, ActionType::Chase);
   EXPECT_TRUE(two.yielded);
   // The one that backs off stays out of the chaser's way.
-  EXPECT_GE((two.target - ball).norm(), BehaviorParams{}.clearance - 1e-9);
+  EXPECT_GE((two.target - ball).norm(), clearance_distance(physics::RobotSpec{}, BehaviorParams{}) - 1e-9);
 }
 
 TEST(NonInterferenceTest, AClearlyCloserTeammateTakesTheBallWhateverItsNumber) {
@@ -454,6 +480,27 @@ TEST(WithBallTest, ShootsWhenInRangeAndAimedAtTheGoal) {
   EXPECT_LE(d.command.kick_speed, in.robot.kick_speed);
 }
 
+// The shot's range comes from the kick and the ball's rolling, not from the legged field: a
+// middle-size robot's 5 m/s kick of a football still has half its pace after 9.5 m, so with a
+// clear line from 6 m out it shoots (a range of 35 % of the field, 4.2 m, kept it dribbling
+// into the defence, and middle-size teams shot at 0.1 % of their time with the ball).
+TEST(WithBallTest, TheShotsRangeComesFromTheKickAndTheBall) {
+  const physics::Profile midsize = physics::midsize_profile();
+  BehaviorInput in = holding({0, 0.2}, 0.0);
+  in.field = midsize.field;
+  in.ball_spec = midsize.ball;
+  in.robot = midsize.robot;
+  in.ball.position = in.self.position + Vector2d(in.robot.radius + in.ball_spec.radius + 0.01, 0);
+  const double range = shoot_range(in.robot, in.ball_spec, in.field.length, {});
+  EXPECT_NEAR(range, 9.53, 0.01);
+  EXPECT_NEAR(shoot_range(physics::RobotSpec{}, physics::BallSpec{}, 6.0, {}), 2.38, 0.01);
+  in.self.position.x() = in.field.length / 2 - 6.0;
+  in.ball.position.x() += in.self.position.x();
+  const BehaviorDecision d = decide(in);
+  EXPECT_EQ(d.action, ActionType::Shoot);
+  EXPECT_TRUE(d.command.kick);
+}
+
 TEST(WithBallTest, DoesNotShootWideOfTheGoal) {
   const BehaviorDecision d = decide(holding({1.6, 0.1}, 1.2));  // in range, facing the touchline
   EXPECT_EQ(d.action, ActionType::Dribble);
@@ -478,7 +525,7 @@ TEST(WithBallTest, DribblesUpTheFieldThenShoots) {
       const Vector2d k = d.command.kick_direction;
       const double y_at_goal = p.y() + k.y() * (3.0 - p.x()) / k.x();
       EXPECT_LT(std::abs(y_at_goal), in.field.goal_width / 2);
-      EXPECT_LE((Vector2d(3, 0) - p).norm(), BehaviorParams{}.shoot_range * in.field.length + 1e-9);
+      EXPECT_LE((Vector2d(3, 0) - p).norm(), shoot_range(in.robot, in.ball_spec, in.field.length, BehaviorParams{}) + 1e-9);
       break;
     }
     in.self.position += d.command.velocity * dt;
@@ -535,6 +582,53 @@ TEST(WithBallTest, AimsPastTheGoalkeeper) {
   in.self.heading = std::atan2(-0.2, 1.4);
   in.ball.position = in.self.position + perception::direction(in.self.heading) * 0.2025;
   EXPECT_EQ(decide(in).action, ActionType::Shoot);
+}
+
+// A defender standing on the straight line to the goal: the striker turns to a line past it
+// (and past the keeper) and, facing that way, shoots. It used to aim only away from the keeper,
+// at a line the defender still blocked, and dribbled into the defence instead of shooting.
+TEST(WithBallTest, TurnsToAnOpenLinePastADefenderAndShoots) {
+  BehaviorInput in = holding({1.0, 0}, 0.0);
+  const std::vector<Vector2d> opponents{{2.0, 0.0}, {2.6, 0.0}};  // a defender, the keeper
+  in.opponents = opponents;
+  const BehaviorDecision first = decide(in);
+  EXPECT_EQ(first.action, ActionType::Dribble);  // straight ahead is blocked
+  const Vector2d self = in.self.position;
+  const Vector2d line = (first.target - self).normalized();
+  const double gap = in.robot.radius + in.ball_spec.radius;
+  for (const Vector2d& o : opponents) {
+    const Vector2d d = o - self;
+    EXPECT_GE(std::abs(d.x() * line.y() - d.y() * line.x()), gap) << o.transpose();
+  }
+  EXPECT_LE(std::abs(first.target.y()), in.field.goal_width / 2);
+  in.self.heading = std::atan2(line.y(), line.x());
+  in.ball.position = self + line * (in.robot.radius + in.ball_spec.radius + 0.01);
+  in.previous_action = first.action;
+  const BehaviorDecision turned = decide(in);
+  EXPECT_EQ(turned.action, ActionType::Shoot);
+  EXPECT_TRUE(turned.command.kick);
+}
+
+// A defender with the ball in our half and an opponent on it clears the ball up the field, as
+// the goalkeeper does, instead of dribbling at walking pace into the press; unpressed, or with
+// an opponent right in front, it dribbles.
+TEST(WithBallTest, APressedDefenderInOurHalfClearsTheBall) {
+  BehaviorInput in = holding({-1.5, 0.2}, 0.2);
+  in.behavior = ir::Behavior::Defend;
+  in.region = region(-1, -1, 0.1, 1);
+  EXPECT_EQ(decide(in).action, ActionType::Dribble);  // nobody near: it keeps the ball
+  const std::vector<Vector2d> press{in.ball.position + Vector2d(0.1, 0.35)};
+  in.opponents = press;
+  const BehaviorDecision d = decide(in);
+  EXPECT_EQ(d.action, ActionType::Shoot);
+  EXPECT_TRUE(d.command.kick);
+  EXPECT_GT(d.command.kick_direction.x(), 0.5);
+  const std::vector<Vector2d> blocked{in.ball.position + perception::direction(0.2) * 0.35};
+  in.opponents = blocked;
+  EXPECT_NE(decide(in).action, ActionType::Shoot);  // it would kick it into the opponent
+  in.opponents = press;
+  in.behavior = ir::Behavior::Dribble;  // Clockwork Orange's attacker keeps dribbling
+  EXPECT_EQ(decide(in).action, ActionType::Dribble);
 }
 
 TEST(BehaviorTest, ChasesABallOnTheTouchlineFromBeyondIt) {

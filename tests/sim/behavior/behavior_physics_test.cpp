@@ -1,0 +1,115 @@
+// The behaviours driving the simulated robot and ball: a robot at the ball, acting on the true
+// state (a perfect belief, so that only the behaviour and the physics are under test), has it,
+// dribbles it, shoots, and the shot ends in their goal; on every profile.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "sim/behavior/behavior.h"
+#include "sim/physics/physics_world.h"
+#include "sim/physics/profile.h"
+
+namespace huddle::sim::behavior {
+namespace {
+
+using Eigen::Vector2d;
+
+// m beyond contact within which the world model says a robot has the ball (its control_margin
+// default): the agent's has_ball, which the behaviour reads.
+constexpr double kControlMargin = 0.1075;
+
+struct Attempt {
+  bool scored = false;      // the ball went into their goal (team 1 conceded)
+  bool dribbled = false;    // some tick's action was Dribble
+  bool kicked = false;      // the physics saw a kick
+  double kicked_from = 0;   // m from their goal's centre when the first kick fired
+  std::vector<ActionType> actions;  // each change of action, in order
+};
+
+// A lone home attacker (team 0, attacking +x) at `self` facing `heading` with the ball just in
+// front of it, for at most `seconds` of play.
+Attempt attempt(const physics::Profile& profile, const Vector2d& self, double heading,
+                double seconds) {
+  physics::PhysicsWorld world(profile);
+  const RobotId id{kHome, 2};
+  world.add_robot(id, Pose{self, heading});
+  const double touch = profile.robot.radius + profile.ball.radius;
+  world.place_ball(self + perception::direction(heading) * (touch + 0.005));
+  const Vector2d goal(profile.field.length / 2, 0);
+
+  Attempt out;
+  ActionType previous = ActionType::Stand;
+  const int steps = static_cast<int>(seconds / profile.step_seconds);
+  for (int step = 0; step < steps && !out.scored; ++step) {
+    const physics::RobotState robot = world.robot_state(id);
+    const physics::BallState ball = world.ball_state();
+    BehaviorInput in;
+    in.number = id.number;
+    in.behavior = ir::Behavior::Attack;
+    in.region = {-1, -1, 1, 1};
+    in.field = profile.field;
+    in.ball_spec = profile.ball;
+    in.robot = profile.robot;
+    in.self = {robot.pose.position, robot.pose.heading};
+    in.ball.known = true;
+    in.ball.ever_known = true;
+    in.ball.position = ball.position;
+    in.ball.velocity = ball.velocity;
+    in.has_ball = (ball.position - robot.pose.position).norm() <= touch + kControlMargin;
+    in.previous_action = previous;
+    const BehaviorDecision d = decide(in);
+    if (out.actions.empty() || out.actions.back() != d.action) out.actions.push_back(d.action);
+    out.dribbled = out.dribbled || d.action == ActionType::Dribble;
+    previous = d.action;
+    world.set_command(id, d.command);  // the home team's frame is the world's
+    world.step();
+    for (const physics::PhysicsEvent& e : world.poll_events()) {
+      if (e.kind == physics::PhysicsEventKind::BallKicked && !out.kicked) {
+        out.kicked = true;
+        out.kicked_from = (world.robot_state(id).pose.position - goal).norm();
+      }
+      if (e.kind == physics::PhysicsEventKind::BallInGoal && e.goal_team == kAway) {
+        out.scored = true;
+      }
+    }
+  }
+  return out;
+}
+
+class AtTheBallTest : public testing::TestWithParam<std::string_view> {
+ protected:
+  const physics::Profile& profile() const { return *physics::find_profile(GetParam()); }
+};
+
+TEST_P(AtTheBallTest, DribblesUpTheFieldShootsAndScores) {
+  const physics::Profile& p = profile();
+  // From our half, off the centre line: too far to shoot, so it dribbles first.
+  const Attempt a = attempt(p, {-p.field.length / 4, p.field.width / 8}, 0.0, 60.0);
+  EXPECT_TRUE(a.dribbled);
+  EXPECT_TRUE(a.kicked);
+  EXPECT_TRUE(a.scored);
+  // Not dribbled into the net: the goal came from a shot taken within range.
+  EXPECT_GT(a.kicked_from, p.robot.radius + p.ball.radius + 0.1);
+  EXPECT_LE(a.kicked_from, shoot_range(p.robot, p.ball, p.field.length, {}) * 1.2 + 1e-9);
+}
+
+TEST_P(AtTheBallTest, ShootsFromAClearPositionAtLongRange) {
+  const physics::Profile& p = profile();
+  // Facing the goal, nothing in the way, at 90 % of the range: one kick, and it goes in.
+  const double range = shoot_range(p.robot, p.ball, p.field.length, {});
+  const Attempt a = attempt(p, {p.field.length / 2 - 0.9 * range, 0.1}, 0.0, 20.0);
+  ASSERT_FALSE(a.actions.empty());
+  EXPECT_EQ(a.actions.front(), ActionType::Shoot);
+  EXPECT_TRUE(a.kicked);
+  EXPECT_TRUE(a.scored);
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryProfile, AtTheBallTest, testing::ValuesIn(physics::profile_names()),
+                         [](const testing::TestParamInfo<std::string_view>& info) {
+                           return std::string(info.param);
+                         });
+
+}  // namespace
+}  // namespace huddle::sim::behavior
