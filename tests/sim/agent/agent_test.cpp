@@ -101,10 +101,11 @@ TEST(AgentTest, ARobotAtTheBallHasItDribblesAndShootsOnEveryProfile) {
       EXPECT_TRUE(agent.world_model().report().has_ball);
       return out;
     };
-    const AgentOutput midfield = tick_at({-1.0, -0.2});
-    EXPECT_EQ(midfield.action, ActionType::Dribble);
-    EXPECT_TRUE(midfield.command.dribble);
-    EXPECT_GT(midfield.command.velocity.x(), 0);
+    // In our own end, beyond the shot's range on every profile (legged 2.4 m, midsize 9.5 m).
+    const AgentOutput far = tick_at({-profile.field.length / 2 + 1.0, -0.2});
+    EXPECT_EQ(far.action, ActionType::Dribble);
+    EXPECT_TRUE(far.command.dribble);
+    EXPECT_GT(far.command.velocity.x(), 0);
     const AgentOutput near_goal = tick_at({profile.field.length / 2 - 1.0, 0.1});
     EXPECT_EQ(near_goal.action, ActionType::Shoot);
     EXPECT_TRUE(near_goal.command.kick);

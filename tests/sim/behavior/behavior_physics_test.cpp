@@ -107,8 +107,8 @@ TEST_P(AtTheBallTest, ShootsFromAClearPositionAtLongRange) {
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryProfile, AtTheBallTest, testing::ValuesIn(physics::profile_names()),
-                         [](const testing::TestParamInfo<std::string_view>& info) {
-                           return std::string(info.param);
+                         [](const testing::TestParamInfo<std::string_view>& param) {
+                           return std::string(param.param);
                          });
 
 }  // namespace

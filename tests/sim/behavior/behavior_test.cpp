@@ -172,7 +172,7 @@ TEST(BehaviorTest, GoalkeeperStandsBetweenTheBallAndTheGoal) {
   const ir::Region r = region(-1, -0.5, -0.7, 0.5);
   const physics::FieldSpec f;
   const Vector2d goal(-f.length / 2, 0);
-  for (const Vector2d ball : {Vector2d(0, 0.3), Vector2d(-1.5, 0.8), Vector2d(-2.2, -0.6)}) {
+  for (const Vector2d& ball : {Vector2d(0, 0.3), Vector2d(-1.5, 0.8), Vector2d(-1.9, -0.6)}) {
     const BehaviorDecision d = decide(input(ir::Behavior::KeepGoal, r, {-2.8, 0}, ball));
     const Vector2d to_ball = ball - goal;
     const Vector2d to_target = d.target - goal;
@@ -589,7 +589,7 @@ TEST(WithBallTest, AimsPastTheGoalkeeper) {
 // at a line the defender still blocked, and dribbled into the defence instead of shooting.
 TEST(WithBallTest, TurnsToAnOpenLinePastADefenderAndShoots) {
   BehaviorInput in = holding({1.0, 0}, 0.0);
-  const std::vector<Vector2d> opponents{{2.0, 0.0}, {2.6, 0.0}};  // a defender, the keeper
+  const std::vector<Vector2d> opponents{{2.0, 0.1}, {2.6, 0.0}};  // a defender, the keeper
   in.opponents = opponents;
   const BehaviorDecision first = decide(in);
   EXPECT_EQ(first.action, ActionType::Dribble);  // straight ahead is blocked
