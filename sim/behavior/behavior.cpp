@@ -30,6 +30,12 @@ double bearing(const Vector2d& from, const Vector2d& to) {
   return std::atan2(d.y(), d.x());
 }
 
+// How far `d` (an offset from a point) lies beside the line through that point along the unit
+// vector `line`.
+double beside_line(const Vector2d& d, const Vector2d& line) {
+  return std::abs(d.x() * line.y() - d.y() * line.x());
+}
+
 Vector2d unit_or(const Vector2d& v, const Vector2d& fallback) {
   const double n = v.norm();
   return n > 1e-9 ? Vector2d(v / n) : fallback;
@@ -341,8 +347,7 @@ bool clears_under_pressure(const BehaviorInput& in, const BehaviorParams& params
     if ((opponent - in.ball.position).norm() <= press) pressed = true;
     const Vector2d d = opponent - in.self.position;
     const double ahead = d.dot(facing);
-    const double beside = std::abs(d.x() * facing.y() - d.y() * facing.x());
-    if (ahead > 0 && ahead < lookahead && beside < gap) return false;
+    if (ahead > 0 && ahead < lookahead && beside_line(d, facing) < gap) return false;
   }
   return pressed;
 }
@@ -387,8 +392,7 @@ BehaviorDecision with_ball(const BehaviorInput& in, const BehaviorParams& params
     bool clear = true;
     for (const Vector2d& opponent : in.opponents) {
       const Vector2d d = opponent - self;
-      if (d.dot(line) > 0 && opponent.x() < goal.x() &&
-          std::abs(d.x() * line.y() - d.y() * line.x()) < keeper_gap) {
+      if (d.dot(line) > 0 && opponent.x() < goal.x() && beside_line(d, line) < keeper_gap) {
         clear = false;
       }
     }
@@ -407,8 +411,7 @@ BehaviorDecision with_ball(const BehaviorInput& in, const BehaviorParams& params
   for (const Vector2d& opponent : in.opponents) {
     const Vector2d d = opponent - self;
     const double ahead = d.dot(facing);
-    const double beside = std::abs(d.x() * facing.y() - d.y() * facing.x());
-    if (ahead > 0 && opponent.x() < goal.x() && beside < gap) on_target = false;
+    if (ahead > 0 && opponent.x() < goal.x() && beside_line(d, facing) < gap) on_target = false;
   }
   // keep_goal clears the ball (a kick up the field) rather than dribbling out of its area; so
   // does a pressed defender or supporter in our half (clears_under_pressure()).
