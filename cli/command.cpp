@@ -31,7 +31,7 @@ namespace huddle::cli {
   "  -Werror                   report every warning left as an error (then there is no IR)\n"
 
 std::span<const Command> commands() {
-  static const std::array<Command, 5> kCommands = {{
+  static const std::array<Command, 6> kCommands = {{
       {"check", "check playbooks and report their diagnostics",
        "usage: huddle check [--format=text|json] [-Wno-CODE]... [-Werror] FILE...\n"
        "\n"
@@ -156,6 +156,21 @@ std::span<const Command> commands() {
        "Exit status: 0 after the client's shutdown and exit, 1 when the client exits or\n"
        "closes the input without a shutdown, 2 on a usage error.\n",
        run_lsp},
+      {"fmt", "rewrite playbooks in their one canonical layout",
+       "usage: huddle fmt [--check] [FILE...]\n"
+       "\n"
+       "Rewrites each playbook in place in the canonical layout of docs/language.md (\"Layout\"):\n"
+       "one declaration or directive a line, ROLE clauses indented by 2, one space between\n"
+       "words and around operators, every comment kept where it was, at most one blank line in\n"
+       "a row. Only spaces and line breaks change: the IR stays byte for byte the same. With\n"
+       "no FILE, or FILE `-`, reads stdin and writes the result to stdout. A file with a syntax\n"
+       "error is left as it was and its errors are reported.\n"
+       "\n"
+       "  --check                   write nothing; list on stdout the files that would change\n"
+       "\n"
+       "Exit status: 0 when every file is formatted (with --check: none would change), 1 when\n"
+       "a file has a syntax error or, with --check, would change, 2 on a usage or I/O error.\n",
+       run_fmt},
   }};
   return kCommands;
 }

@@ -28,6 +28,7 @@ int run_compile(std::span<const std::string_view> args);
 int run_run(std::span<const std::string_view> args);
 int run_serve(std::span<const std::string_view> args);
 int run_lsp(std::span<const std::string_view> args);
+int run_fmt(std::span<const std::string_view> args);
 
 // Helpers for the commands.
 bool wants_help(std::span<const std::string_view> args);

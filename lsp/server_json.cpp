@@ -92,6 +92,10 @@ Json to_json(const std::optional<RenameTarget>& target) {
   return {{"range", to_json(target->range)}, {"placeholder", target->placeholder}};
 }
 
+Json to_json(const TextEdit& edit) {
+  return {{"range", to_json(edit.range)}, {"newText", edit.new_text}};
+}
+
 template <class T>
 Json to_json(const std::vector<T>& list) {
   Json out = Json::array();
@@ -119,6 +123,7 @@ Json capabilities(const std::string& prelude_uri) {
             {"completionProvider", {{"triggerCharacters", {"."}}}},
             {"documentSymbolProvider", true},
             {"renameProvider", {{"prepareProvider", true}}},
+            {"documentFormattingProvider", true},  // huddle fmt's layout
             {"experimental", {{"preludeUri", prelude_uri}}}}},
           {"serverInfo", {{"name", "huddle"}, {"version", "0.1.0"}}}};
 }
@@ -195,12 +200,10 @@ class Dispatch {
       if (const Failure* failure = std::get_if<Failure>(&edits)) {
         return error_reply(id, failure->code, failure->message);
       }
-      Json list = Json::array();
-      for (const TextEdit& edit : std::get<std::vector<TextEdit>>(edits)) {
-        list.push_back({{"range", to_json(edit.range)}, {"newText", edit.new_text}});
-      }
-      return result_reply(id, {{"changes", {{uri, std::move(list)}}}});
+      return result_reply(id,
+                          {{"changes", {{uri, to_json(std::get<std::vector<TextEdit>>(edits))}}}});
     }
+    if (method == "textDocument/formatting") return answer(id, ws.formatting(uri_of(params)));
     return error_reply(id, ErrorCode::MethodNotFound, "unknown method `" + method + "`");
   }
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <limits>
+#include <optional>
 #include <string_view>
 #include <tuple>
 
@@ -9,6 +11,7 @@
 #include "compiler/ir/names.h"
 #include "compiler/prelude.h"
 #include "compiler/sema/scope.h"
+#include "compiler/syntax/format.h"
 #include "compiler/syntax/parse.h"
 
 namespace huddle::lsp {
@@ -359,6 +362,26 @@ Answer<std::vector<TextEdit>> Workspace::rename(const std::string& uri, Position
     if (range.file == analysis.file) edits.push_back({to_lsp(analysis.sources, range), new_name});
   }
   return edits;
+}
+
+Answer<std::vector<TextEdit>> Workspace::formatting(const std::string& uri) {
+  if (is_prelude(uri)) return std::vector<TextEdit>{};  // read-only
+  const auto found = documents_.find(uri);
+  if (found == documents_.end()) {
+    return Failure{ErrorCode::InvalidParams, "`" + uri + "` is not an open document"};
+  }
+  diag::SourceManager sources;
+  const diag::FileId file = sources.add(uri, found->second.text);
+  diag::Diagnostics diagnostics;
+  std::optional<std::string> formatted = syntax::format(sources, file, diagnostics);
+  if (!formatted) {
+    return Failure{ErrorCode::RequestFailed, "not formatted: the playbook has syntax errors"};
+  }
+  if (*formatted == found->second.text) return std::vector<TextEdit>{};
+  // From the first position to past the last character: the whole text, whatever it holds.
+  const auto lines = static_cast<std::uint32_t>(sources.file(file).line_starts.size());
+  const diag::SourceRange whole{file, 1, 1, lines, std::numeric_limits<std::uint32_t>::max()};
+  return std::vector<TextEdit>{TextEdit{to_lsp(sources, whole), std::move(*formatted)}};
 }
 
 }  // namespace huddle::lsp

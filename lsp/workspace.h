@@ -109,6 +109,9 @@ class Workspace {
   // The edits of the one document that declares the name: a playbook's own names only.
   Answer<std::vector<TextEdit>> rename(const std::string& uri, Position position,
                                        const std::string& new_name);
+  // `huddle fmt`'s layout of the document: one edit over the whole text, or none when it is
+  // already formatted. A document with syntax errors is refused (its diagnostics say why).
+  Answer<std::vector<TextEdit>> formatting(const std::string& uri);
 
  private:
   struct Document {

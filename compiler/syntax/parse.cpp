@@ -625,14 +625,15 @@ std::size_t find_invalid_utf8(std::string_view text) {
   return std::string_view::npos;
 }
 
-std::vector<Token> tokenize(std::string_view text) {
+std::vector<Token> tokenize(std::string_view text, Comments comments) {
   std::vector<Token> out;
   if (text.size() > kMaxFileBytes || find_invalid_utf8(text) != std::string_view::npos) return out;
   try {
-    ScannedTokenSource source(text);
+    ScannedTokenSource source(text, comments == Comments::Keep);
     for (std::unique_ptr<antlr4::Token> token = source.nextToken();
          token->getType() != antlr4::Token::EOF; token = source.nextToken()) {
-      if (token->getChannel() != antlr4::Token::DEFAULT_CHANNEL) continue;  // UNEXPECTED_CHAR
+      const std::size_t type = token->getType();
+      if (type == PlaybookLexer::UNEXPECTED_CHAR) continue;
       Token& t = out.emplace_back();
       t.text = token->getText();
       // Not token_range: a token straight from the source has no index in a stream yet.
@@ -641,8 +642,8 @@ std::vector<Token> tokenize(std::string_view text) {
       const auto length =
           static_cast<std::uint32_t>(token->getStopIndex() - token->getStartIndex() + 1);
       t.range = SourceRange{0, line, column, line, column + length};
-      const std::size_t type = token->getType();
-      t.kind = type == PlaybookLexer::NAME     ? Token::Kind::Name
+      t.kind = type == PlaybookLexer::COMMENT  ? Token::Kind::Comment
+               : type == PlaybookLexer::NAME   ? Token::Kind::Name
                : type == PlaybookLexer::NUMBER ? Token::Kind::Number
                : std::isalpha(static_cast<unsigned char>(t.text.front())) != 0
                    ? Token::Kind::Keyword

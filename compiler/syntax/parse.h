@@ -34,15 +34,19 @@ struct Token {
     Name,
     Number,
     Symbol,   // an operator or punctuation: `->`, `=`, `!`, `.`, `(`…
+    Comment,  // `# …` or `// …` to the end of its line; only from tokenize(…, Comments::Keep)
   };
   Kind kind = Kind::Symbol;
   std::string text;
   diag::SourceRange range;  // in file 0; columns in code points, as every range
 };
 
-// The tokens of `text` in order, comments and unexpected characters left out. Empty when the
-// text is not valid UTF-8 or larger than kMaxFileBytes (the scanner reads neither).
-std::vector<Token> tokenize(std::string_view text);
+enum class Comments : std::uint8_t { Skip, Keep };
+
+// The tokens of `text` in order, unexpected characters left out, comments too unless `comments`
+// is Keep (the formatter's case). Empty when the text is not valid UTF-8 or larger than
+// kMaxFileBytes (the scanner reads neither).
+std::vector<Token> tokenize(std::string_view text, Comments comments = Comments::Skip);
 
 // The byte offset of the first invalid UTF-8 sequence in `text`, or npos when it is valid.
 std::size_t find_invalid_utf8(std::string_view text);

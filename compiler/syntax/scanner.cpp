@@ -54,7 +54,8 @@ std::size_t sequence_length(unsigned char lead) {
 
 class Scanner {
  public:
-  Scanner(std::string_view text, antlr4::TokenSource* source) : text_(text), source_(source) {}
+  Scanner(std::string_view text, antlr4::TokenSource* source, bool keep_comments)
+      : text_(text), source_(source), keep_comments_(keep_comments) {}
 
   std::size_t line() const { return line_; }
   std::size_t column() const { return column_; }
@@ -66,7 +67,7 @@ class Scanner {
       if (c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f') {
         advance(1);  // WHITESPACE : [ \t\r\n\f]+ -> skip
       } else if (c == '#' || (c == '/' && peek(1) == '/')) {
-        skip_comment();  // COMMENT : ('#' | '//') ~[\r\n]* -> skip
+        comment();  // COMMENT : ('#' | '//') ~[\r\n]* -> skip
       } else if (is_digit(c)) {
         number();
       } else if (Literals::is_name_start(c)) {
@@ -115,10 +116,15 @@ class Scanner {
     tokens_.push_back(std::move(token));
   }
 
-  void skip_comment() {
+  // Skipped for the parser; kept, off its channel, for the formatter.
+  void comment() {
     std::size_t end = at_;
     while (end < text_.size() && text_[end] != '\n' && text_[end] != '\r') ++end;
-    advance(end - at_);
+    if (keep_comments_) {
+      emit(PlaybookLexer::COMMENT, end - at_, antlr4::Token::HIDDEN_CHANNEL);
+    } else {
+      advance(end - at_);
+    }
   }
 
   // NUMBER : [0-9]+ ('.' [0-9]+)?
@@ -160,6 +166,7 @@ class Scanner {
 
   std::string_view text_;
   antlr4::TokenSource* source_;
+  bool keep_comments_;
   std::size_t at_ = 0;      // byte offset
   std::size_t index_ = 0;   // code point offset
   std::size_t line_ = 1;
@@ -169,8 +176,8 @@ class Scanner {
 
 }  // namespace
 
-ScannedTokenSource::ScannedTokenSource(std::string_view text) {
-  Scanner scanner(text, this);
+ScannedTokenSource::ScannedTokenSource(std::string_view text, bool keep_comments) {
+  Scanner scanner(text, this, keep_comments);
   tokens_ = scanner.run();
   line_ = scanner.line();
   column_ = scanner.column();

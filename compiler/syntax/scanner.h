@@ -20,11 +20,12 @@ namespace huddle::syntax {
 // The tokens of valid UTF-8 `text`, scanned at construction, handed to a token stream one by
 // one and then EOF. Positions follow ANTLR's conventions: lines from 1, columns and start/stop
 // indices in code points from 0. Skipped text yields no token; an unexpected character yields
-// an UNEXPECTED_CHAR token on the hidden channel. The tokens point back at this source (error
+// an UNEXPECTED_CHAR token on the hidden channel, and so does a comment when `keep_comments`
+// (the grammar skips them: the parser never asks for that). The tokens point back at this source (error
 // recovery asks a token for its source), so it must outlive them.
 class ScannedTokenSource : public antlr4::TokenSource {
  public:
-  explicit ScannedTokenSource(std::string_view text);
+  explicit ScannedTokenSource(std::string_view text, bool keep_comments = false);
 
   std::unique_ptr<antlr4::Token> nextToken() override;
   size_t getLine() const override { return line_; }

@@ -1,7 +1,7 @@
 // `huddle lsp` driven end to end by a real LSP client library (vscode-languageserver-protocol
 // over vscode-jsonrpc, what VS Code's own client is built on), against the real executable:
 // open a playbook with an error and see its diagnostic, fix it and see it go, hover, complete,
-// go to the prelude's definition, references, symbols, rename, and bad input that must get the
+// go to the prelude's definition, references, symbols, rename, formatting, and bad input that must get the
 // protocol's error replies without ending the server.
 //
 // Run: HUDDLE_BIN=path/to/huddle node --test lsp.test.mjs (from editors/tests), or
@@ -101,7 +101,7 @@ before(async () => {
     processId: process.pid, rootUri: pathToFileURL(root).href, capabilities: {},
   });
   assert.equal(init.capabilities.hoverProvider, true);
-  assert.equal(init.capabilities.documentFormattingProvider, undefined, 'no formatting yet');
+  assert.equal(init.capabilities.documentFormattingProvider, true);
   await connection.sendNotification(lsp.InitializedNotification.type, {});
 });
 
@@ -212,6 +212,36 @@ test('document symbols and rename of the playbook\'s own play', async () => {
   await expectError(connection.sendRequest(lsp.RenameRequest.type, {
     textDocument: { uri: URI }, position: { line: 6, character: 10 }, newName: 'Keeper',
   }), lsp.LSPErrorCodes.RequestFailed);  // Goalkeeper is the prelude's
+});
+
+test('formatting gives huddle fmt\'s layout as one edit, then none; a syntax error is refused', async () => {
+  const uri = pathToFileURL(path.join(root, 'plays/editor-fmt.play')).href;
+  const messy = '# é𝄞\nTEAM 2   DEFAULT Hold\n\n\n\nPLAY Hold\n  ROLES 1 Goalkeeper   # keeps goal\n' +
+                'ROLES 2 Goalkeeper Defender WEIGHT 2';
+  const formatted = '# é𝄞\nTEAM 2\nDEFAULT Hold\n\nPLAY Hold\nROLES 1 Goalkeeper  # keeps goal\n' +
+                    'ROLES 2 Goalkeeper Defender\nWEIGHT 2\n';
+  await connection.sendNotification(lsp.DidOpenTextDocumentNotification.type, {
+    textDocument: { uri, languageId: 'huddle-playbook', version: 1, text: messy },
+  });
+  const format = () => connection.sendRequest(lsp.DocumentFormattingRequest.type, {
+    textDocument: { uri }, options: { tabSize: 2, insertSpaces: true },
+  });
+  const edits = await format();
+  assert.equal(edits.length, 1);
+  // The whole text: from the start to past its last character (line 7, `… WEIGHT 2`).
+  assert.deepEqual(edits[0].range, { start: { line: 0, character: 0 }, end: { line: 7, character: 36 } });
+  assert.equal(edits[0].newText, formatted);
+
+  await connection.sendNotification(lsp.DidChangeTextDocumentNotification.type, {
+    textDocument: { uri, version: 2 }, contentChanges: [{ text: formatted }],
+  });
+  assert.deepEqual(await format(), [], 'already formatted: no edit');
+
+  await connection.sendNotification(lsp.DidChangeTextDocumentNotification.type, {
+    textDocument: { uri, version: 3 }, contentChanges: [{ text: 'PLAY Hold WEIGHT heavy\n' }],
+  });
+  await expectError(format(), lsp.LSPErrorCodes.RequestFailed);
+  await connection.sendNotification(lsp.DidCloseTextDocumentNotification.type, { textDocument: { uri } });
 });
 
 test('a name after non-ASCII text is found at its UTF-16 position', async () => {

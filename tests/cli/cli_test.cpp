@@ -339,12 +339,64 @@ TEST_F(CliTest, EverySubcommandHasHelp) {
   EXPECT_NE(top.out.find("check"), std::string::npos);
   EXPECT_NE(top.out.find("compile"), std::string::npos);
   EXPECT_NE(top.out.find("lsp"), std::string::npos);
-  for (const char* command : {"check", "compile", "lsp"}) {
+  EXPECT_NE(top.out.find("fmt"), std::string::npos);
+  for (const char* command : {"check", "compile", "lsp", "fmt"}) {
     const CommandResult help = huddle(std::string(command) + " --help");
     EXPECT_EQ(help.exit_code, 0) << command;
     EXPECT_NE(help.out.find(std::string("usage: huddle ") + command), std::string::npos);
     EXPECT_NE(help.out.find("Exit status"), std::string::npos) << command;
   }
+}
+
+const char* kMessy = "TEAM 1  DEFAULT Solo\nPLAY Solo   ROLES 1 Independent # alone\n";
+const char* kTidy = "TEAM 1\nDEFAULT Solo\n\nPLAY Solo\nROLES 1 Independent  # alone\n";
+
+TEST_F(CliTest, FmtRewritesInPlaceAndCheckThenPasses) {
+  const fs::path messy = write("messy.play", kMessy);
+  const fs::path tidy = write("tidy.play", kTidy);
+  const CommandResult check = huddle("fmt --check " + messy.string() + " " + tidy.string());
+  EXPECT_EQ(check.exit_code, 1);
+  EXPECT_EQ(check.out, messy.string() + "\n");  // only the file that would change
+  EXPECT_EQ(read_text(messy), kMessy);          // --check writes nothing
+
+  const CommandResult run = huddle("fmt " + messy.string() + " " + tidy.string());
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(read_text(messy), kTidy);
+  EXPECT_FALSE(fs::exists(messy.string() + ".tmp"));
+  const CommandResult again = huddle("fmt --check " + messy.string() + " " + tidy.string());
+  EXPECT_EQ(again.exit_code, 0);
+  EXPECT_EQ(again.out, "");
+}
+
+TEST_F(CliTest, FmtOfStdinWritesStdout) {
+  const fs::path messy = write("messy.play", kMessy);
+  const CommandResult run = huddle("fmt < " + messy.string());
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(run.out, kTidy);
+  EXPECT_EQ(huddle("fmt - < " + messy.string()).out, kTidy);
+}
+
+TEST_F(CliTest, FmtLeavesAFileWithASyntaxErrorAsItWas) {
+  const std::string bad = "PLAY Solo\n  WEIGHT   heavy\n";
+  const fs::path path = write("bad.play", bad);
+  const CommandResult run = huddle("fmt " + path.string());
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_NE(run.err.find("bad.play:2:12: error[PB103]"), std::string::npos) << run.err;
+  EXPECT_EQ(read_text(path), bad);
+  EXPECT_EQ(huddle("fmt --check " + path.string()).exit_code, 1);
+}
+
+TEST_F(CliTest, FmtUsageAndInputOutputErrorsExitTwo) {
+  EXPECT_EQ(huddle("fmt --wide plays/fig2_strong_defense.play").exit_code, 2);
+  const CommandResult missing = huddle("fmt --check " + (dir_ / "missing.play").string());
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("cannot read"), std::string::npos);
+}
+
+// What CI runs: the shipped playbooks are in the canonical layout.
+TEST_F(CliTest, FmtCheckOfTheShippedPlaybooksPasses) {
+  const CommandResult run = huddle("fmt --check plays/*.play");
+  EXPECT_EQ(run.exit_code, 0) << run.out << run.err;
 }
 
 }  // namespace
