@@ -58,12 +58,12 @@ struct Line {
   std::size_t comment_column = 0;  // where a trailing comment starts (set by the alignment)
 };
 
-Line line_of(std::size_t indent, std::string code, std::string comment, bool continues) {
+// A line to fill with code, or an own-line comment.
+Line line_of(std::size_t indent, std::string comment, bool continues) {
   Line line;
   line.indent = indent;
-  line.continues = continues;
-  line.code = std::move(code);
   line.comment = std::move(comment);
+  line.continues = continues;
   return line;
 }
 
@@ -155,7 +155,7 @@ class Layout {
   }
 
   void open_line(std::size_t indent, const Token& token, bool continues) {
-    current_ = line_of(indent, "", "", continues);
+    current_ = line_of(indent, "", continues);
     open_ = true;
     tokens_on_line_ = 0;
     append(token, "");
@@ -191,7 +191,7 @@ class Layout {
     if (set_apart) blank_line();
     for (const Pending& comment : pending_) {
       if (comment.blank_before) blank_line();
-      lines_.push_back(line_of(indent, "", comment.text, continues));
+      lines_.push_back(line_of(indent, comment.text, continues));
     }
     if (gap_before_token) blank_line();
     pending_.clear();
