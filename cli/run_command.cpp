@@ -109,6 +109,8 @@ void print_summary(const sim::match::MatchMetrics& m) {
       std::printf("    %-28s %8.1f s %5.1f %%\n", label(p.name).c_str(), p.seconds,
                   percent(p.seconds, m.played_seconds));
     }
+    std::printf("  field players on the same play: %.1f %% of the time of play\n",
+                100.0 * t.strategy_agreement);
     std::printf("  time per role (s of play on the field):\n");
     for (const auto& r : t.robots) {
       std::printf("    robot %d:", r.number);

@@ -140,6 +140,10 @@ MatchMetrics compute_metrics(const MatchLog& log, const MetricsOptions& options)
   };
   std::vector<ClockMark> clock;
   clock.reserve(log.states.size());
+  // Per team, s of play with a field player on the field, and of those, s in which all of them
+  // ran the same play.
+  std::array<double, 2> fielded_seconds = {0, 0};
+  std::array<double, 2> agreed_seconds = {0, 0};
 
   for (std::size_t i = 0; i < log.states.size(); ++i) {
     const LogState& s = log.states[i];
@@ -157,8 +161,23 @@ MatchMetrics compute_metrics(const MatchLog& log, const MetricsOptions& options)
     if (!playing) continue;
     metrics.played_seconds += dt;
     std::array<int, 2> field_players = {0, 0};
+    // Per team, the play of its first field player on the field, and whether all share it.
+    std::array<const std::string*, 2> first_play = {nullptr, nullptr};
+    std::array<bool, 2> agree = {true, true};
     for (const LogRobot& r : s.robots) {
-      if (r.active && field_player(r)) ++field_players[static_cast<std::size_t>(r.team)];
+      if (!r.active || !field_player(r)) continue;
+      const auto team = static_cast<std::size_t>(r.team);
+      ++field_players[team];
+      if (first_play[team] == nullptr) {
+        first_play[team] = &r.play;
+      } else if (*first_play[team] != r.play) {
+        agree[team] = false;
+      }
+    }
+    for (std::size_t team = 0; team < 2; ++team) {
+      if (field_players[team] == 0) continue;
+      fielded_seconds[team] += dt;
+      if (agree[team]) agreed_seconds[team] += dt;
     }
     for (const LogRobot& r : s.robots) {
       const int index = robot_index(r.team, r.number);
@@ -242,6 +261,7 @@ MatchMetrics compute_metrics(const MatchLog& log, const MetricsOptions& options)
     out.scheme = header.teams[t].scheme;
     out.goals = goals[t];
     out.time_per_play = plays[t].take();
+    out.strategy_agreement = fielded_seconds[t] > 0 ? agreed_seconds[t] / fielded_seconds[t] : 0;
     std::vector<double> pooled;
     for (int number = 1; number <= team_size; ++number) {
       const auto index = static_cast<std::size_t>(robot_index(team, number));

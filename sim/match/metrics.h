@@ -1,8 +1,9 @@
 // What a match log says about coordination (SPEC §2.3; Spaan et al. §5): time per play (their
-// Table 3), time per role per robot (Table 4), time per action type per role (Tables 5 and 6),
-// role changes and the mean ± standard deviation of the time between them, role switches per
-// minute, oscillations, time in fallback, leader changes, goals. Computed from the log alone
-// (read_match_log), so a log recorded yesterday, or by a server, gives the same tables.
+// Table 3), how much of it the field players agreed on the play, time per role per robot
+// (Table 4), time per action type per role (Tables 5 and 6), role changes and the mean ±
+// standard deviation of the time between them, role switches per minute, oscillations, time
+// in fallback, leader changes, goals. Computed from the log alone (read_match_log), so a log
+// recorded yesterday, or by a server, gives the same tables.
 //
 // Definitions (docs/log.md repeats them for readers of the log):
 //  - Times per play, role, action and fallback are sampled from the state records: each record
@@ -16,6 +17,11 @@
 //    contributes an equal share of the interval to the play it runs, so a team that agrees
 //    spends the whole interval in its play, and a team split 3-1 spends 3/4 and 1/4 of it. An
 //    interval with no field player on the field counts for no play.
+//  - Strategy agreement (the team holding one strategy, as Spaan et al.'s robots should): the
+//    share of the time of play with a field player of the team on the field in which all of its
+//    field players on the field run the same play, sampled like the time per play; 0 when no
+//    field player was ever on the field. Under the utility scheme each robot selects the play
+//    itself, so this is how often their possession beliefs led them to the same strategy.
 //  - Time per role: per robot, while it is on the field; "" is a robot on the field holding no
 //    role. Time per action type: per role, summed over the team's robots on the field in it.
 //  - A role change is a robot taking a role other than the last role it held (from the
@@ -91,6 +97,9 @@ struct TeamMetrics {
   int goals = 0;
   // Plays of the playbook in its order (every one), then any other play run.
   std::vector<NamedTime> time_per_play;
+  // 0..1: the share of the time of play with a field player on the field in which all the
+  // team's field players on the field ran the same play.
+  double strategy_agreement = 0;
   std::vector<RobotMetrics> robots;  // by number
   std::vector<RoleActions> time_per_action;  // roles as in RobotMetrics::time_per_role
   int role_changes = 0;

@@ -65,6 +65,7 @@ std::string metrics_json(const MatchMetrics& m) {
     team["scheme"] = t.scheme;
     team["goals"] = t.goals;
     team["time_per_play"] = times(t.time_per_play);
+    team["strategy_agreement"] = ms(t.strategy_agreement);
     Json robots = Json::array();
     for (const RobotMetrics& r : t.robots) {
       Json robot = Json::object();

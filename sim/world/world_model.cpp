@@ -36,7 +36,9 @@ WorldModel::WorldModel(const WorldModelConfig& config)
              config.ball_initial_velocity_stddev),
       own_(fused_),
       last_seen_(kNever),
-      last_evidence_(kNever) {
+      last_evidence_(kNever),
+      own_has_ball_since_(kNever),
+      own_opponent_since_(kNever) {
   if (config_.team_size < 1 || config_.number < 1 || config_.number > config_.team_size) {
     throw std::invalid_argument("robot " + std::to_string(config_.number) +
                                 " is not in a team of " + std::to_string(config_.team_size));
@@ -65,6 +67,9 @@ void WorldModel::advance(double now) {
       return now - track.last_seen > config_.robot_forget_after;
     });
   }
+  // Time alone changes evidence: the ball is lost, an opponent unseen too long, a teammate's
+  // report goes stale, a new value has held long enough.
+  update_possession();
 }
 
 double WorldModel::confidence(const RobotTrack& track) const {
@@ -77,6 +82,7 @@ void WorldModel::integrate(const perception::Observation& observation) {
   if (observation.ball) integrate_own_sighting(*observation.ball);
   integrate_robots(observation);
   update_control();
+  update_possession();
 }
 
 void WorldModel::update_control() {
@@ -166,8 +172,17 @@ void WorldModel::integrate(const TeammateReport& report, double received_at) {
   teammate.reported = true;
   teammate.pose = report.pose;
   teammate.reported_at = report.sent_at;
+  // A change cannot have happened after the report was made: a sender whose clock claims so is
+  // believed only up to its report's time.
   teammate.has_ball = report.has_ball;
+  teammate.has_ball_since = std::min(report.has_ball_since, report.sent_at);
+  teammate.opponent_has_ball = report.opponent_has_ball;
+  teammate.opponent_has_ball_since = std::min(report.opponent_has_ball_since, report.sent_at);
+  fuse_reported_ball(report, index);
+  update_possession();
+}
 
+void WorldModel::fuse_reported_ball(const TeammateReport& report, std::size_t index) {
   if (!report.ball_seen) return;
   const double sighting_at = report.sent_at - report.ball_age;
   if (sighting_at <= fused_sighting_at_[index]) return;  // nothing we have not fused already
@@ -194,7 +209,10 @@ TeammateReport WorldModel::report() const {
     r.ball_covariance = own_.position_covariance();
     r.ball_age = time_ - last_seen_;
   }
-  r.has_ball = self_has_ball();
+  r.has_ball = own_has_ball_;
+  r.has_ball_since = own_has_ball_since_;
+  r.opponent_has_ball = own_opponent_;
+  r.opponent_has_ball_since = own_opponent_since_;
   return r;
 }
 
@@ -233,21 +251,77 @@ double WorldModel::staleness(int number) const {
 
 bool WorldModel::self_has_ball() const { return self_control_ && ball_known(); }
 
-Possession WorldModel::possession() const {
-  bool ours = self_has_ball();
-  for (const TeammateBelief& t : teammates_) {
-    if (t.reported && t.has_ball && staleness(t.number) <= config_.teammate_timeout) ours = true;
-  }
-  bool theirs = false;
-  if (ball_known()) {
-    for (const RobotTrack& track : opponents_) {
-      if (track.controls_ball && time_ - track.last_seen <= config_.possession_memory) {
-        theirs = true;
-      }
+bool WorldModel::opponent_has_ball() const {
+  if (!ball_known()) return false;
+  return std::any_of(opponents_.begin(), opponents_.end(), [&](const RobotTrack& track) {
+    return track.controls_ball && time_ - track.last_seen <= config_.possession_memory;
+  });
+}
+
+namespace {
+
+// One side's evidence (ours: "I have the ball"; theirs: "I see an opponent have it") over the
+// robots of the team, and since when it has had its value. It is true while any robot says so,
+// so it has been true since the earliest start among those saying so now; false, since the
+// last of them stopped (or its word went stale).
+struct Side {
+  bool any = false;
+  double true_since = std::numeric_limits<double>::infinity();
+  double false_since = kNever;
+  void add(bool says, double since) {
+    if (says) {
+      any = true;
+      true_since = std::min(true_since, since);
+    } else {
+      false_since = std::max(false_since, since);
     }
   }
-  if (ours == theirs) return Possession::None;
-  return ours ? Possession::Ours : Possession::Theirs;
+  double since() const { return any ? true_since : false_since; }
+};
+
+}  // namespace
+
+WorldModel::TimedPossession WorldModel::timed_evidence() const {
+  Side ours;
+  Side theirs;
+  ours.add(own_has_ball_, own_has_ball_since_);
+  theirs.add(own_opponent_, own_opponent_since_);
+  for (const TeammateBelief& t : teammates_) {
+    if (!t.reported || t.number == config_.number) continue;
+    if (staleness(t.number) <= config_.teammate_timeout) {
+      ours.add(t.has_ball, t.has_ball_since);
+      theirs.add(t.opponent_has_ball, t.opponent_has_ball_since);
+    } else {
+      // A stale report says nothing now; what it said stopped counting when it went stale.
+      const double stale_at = t.reported_at + config_.teammate_timeout;
+      if (t.has_ball) ours.add(false, stale_at);
+      if (t.opponent_has_ball) theirs.add(false, stale_at);
+    }
+  }
+  TimedPossession evidence;
+  if (ours.any != theirs.any) evidence.value = ours.any ? Possession::Ours : Possession::Theirs;
+  // Each side has kept its value since its own time, so the pair since the later of the two.
+  evidence.since = std::max(ours.since(), theirs.since());
+  return evidence;
+}
+
+Possession WorldModel::possession_evidence() const { return timed_evidence().value; }
+
+void WorldModel::update_possession() {
+  const bool has_ball = self_has_ball();
+  if (has_ball != own_has_ball_) {
+    own_has_ball_ = has_ball;
+    own_has_ball_since_ = time_;
+  }
+  const bool opponent = opponent_has_ball();
+  if (opponent != own_opponent_) {
+    own_opponent_ = opponent;
+    own_opponent_since_ = time_;
+  }
+  const TimedPossession evidence = timed_evidence();
+  if (evidence.value != possession_ && time_ - evidence.since >= config_.possession_hold) {
+    possession_ = evidence.value;
+  }
 }
 
 double WorldModel::time_to_ball(const Pose& pose, double max_speed, double max_turn_rate) const {

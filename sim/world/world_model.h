@@ -33,7 +33,8 @@ inline constexpr std::size_t kMaxTracks = 8;
 enum class Possession : std::uint8_t { None = 0, Ours = 1, Theirs = 2 };
 
 // What a robot tells its teammates about itself and the ball. The coordination runtime embeds
-// it in its message payload; every field is the sender's own knowledge.
+// it in its message payload; every field is the sender's own knowledge (never what it heard, so
+// that nothing echoes back to its source as if it were new evidence).
 struct TeammateReport {
   int sender = 1;      // robot number
   double sent_at = 0;  // s, match time when the sender made the report
@@ -45,7 +46,13 @@ struct TeammateReport {
   Eigen::Vector2d ball_velocity = Eigen::Vector2d::Zero();  // m/s
   Eigen::Matrix2d ball_covariance = Eigen::Matrix2d::Identity();  // m², of ball_position
   double ball_age = 0;    // s, from the sender's last own sighting to sent_at
-  bool has_ball = false;  // the sender believes it controls the ball
+  // The sender's evidence for the team's possession belief (WorldModel::possession()), each
+  // with the match time it last changed, so that every receiver times the evidence from when it
+  // began, not from when the radio brought it: teammates who hear each other then agree.
+  bool has_ball = false;       // the sender believes it controls the ball
+  double has_ball_since = 0;   // s
+  bool opponent_has_ball = false;  // its own camera shows an opponent controlling the ball
+  double opponent_has_ball_since = 0;  // s
 };
 
 struct WorldModelConfig {
@@ -99,6 +106,16 @@ struct WorldModelConfig {
     return control_distance() + (release_margin > 0 ? release_margin : 0.0);
   }
   double possession_memory = 0.5;     // s: an opponent seen this recently can hold the ball
+  // s: the team's possession belief takes a new value only once the team's evidence for it has
+  // held this long (WorldModel::possession()). The evidence is distances at the edge of the
+  // control dead band, judged by robots with different noise, and a duel at the ball makes it
+  // flicker between Ours, None and Theirs; the team's strategy follows it (Spaan et al. §4.1).
+  // Judged by each robot alone and unheld, the Clockwork Orange field players ran the same
+  // strategy only half to two thirds of the time and changed role every 1-2 s, most changes
+  // undone within 2 s. 0.3 s is the radio's report period (0.1 s) plus its latency twice over:
+  // long enough for every teammate to have heard the evidence before the belief moves, short
+  // against the 2.5 s between role changes of the paper. 0: no hold.
+  double possession_hold = 0.3;
 };
 
 // Spaan et al.'s "time a robot expects it needs to reach the ball" (their F_m's first measure):
@@ -124,7 +141,11 @@ struct TeammateBelief {
   Pose pose;               // as last reported
   double reported_at = 0;  // s, when the last report was made (its sent_at)
   double heard_at = 0;     // s, when it reached us (own clock)
+  // Its possession evidence as last reported (TeammateReport).
   bool has_ball = false;
+  double has_ball_since = 0;  // s
+  bool opponent_has_ball = false;
+  double opponent_has_ball_since = 0;  // s
 };
 
 // A robot seen by the camera (teammate or opponent: the colour tells, the number rarely does).
@@ -182,11 +203,20 @@ class WorldModel {
   // robot's own pose estimate and has not since been farther than release_distance() (the
   // hysteresis is updated at each observation and accepted report).
   bool self_has_ball() const;
-  // Ours: this robot has the ball, or a teammate whose report is younger than teammate_timeout
-  // says it has. Theirs: the ball is known and an opponent seen within possession_memory
-  // controls it (came within control_distance(), not since beyond release_distance()). Both or
-  // neither: None (a contested ball is nobody's).
-  Possession possession() const;
+  // This robot's own evidence about an opponent: the ball is known and an opponent track seen
+  // within possession_memory controls it (came within control_distance(), not since beyond
+  // release_distance()). What report() tells the teammates as opponent_has_ball.
+  bool opponent_has_ball() const;
+  // The team's evidence now, fused from this robot's own evidence and each teammate's last
+  // report while it is younger than teammate_timeout (an older one is stale and counts for
+  // nothing). Ours: a robot of the team says it has the ball; Theirs: a robot of the team sees
+  // an opponent control it. Both or neither: None (a contested ball is nobody's).
+  Possession possession_evidence() const;
+  // The team's possession belief: possession_evidence() once it has held for possession_hold,
+  // timed from when the robots whose word makes it began to say so (their reports carry the
+  // time), so that teammates who hear each other change their belief at the same moment; until
+  // then the previous belief. Starts as None.
+  Possession possession() const { return possession_; }
   // time_to_reach() from `pose` to the believed ball.
   double time_to_ball(const Pose& pose, double max_speed, double max_turn_rate) const;
 
@@ -197,6 +227,18 @@ class WorldModel {
   // Moves this robot's and each opponent track's ball control through the dead band
   // (WorldModelConfig::release_distance()) after the ball, the pose or a track has changed.
   void update_control();
+  // Fuses the ball estimate of teammate `index`'s report, unless it is old news or contradicts
+  // the belief.
+  void fuse_reported_ball(const TeammateReport& report, std::size_t index);
+  // Brings the own evidence's change times and the team's possession belief up to now; called
+  // after everything that changes the evidence or the time.
+  void update_possession();
+  // The team's evidence and the match time since which it has been what it is.
+  struct TimedPossession {
+    Possession value = Possession::None;
+    double since = 0;  // s
+  };
+  TimedPossession timed_evidence() const;
 
   WorldModelConfig config_;
   double time_ = 0;
@@ -212,6 +254,12 @@ class WorldModel {
   std::vector<RobotTrack> opponents_;       // capacity kMaxTracks, reserved once
   std::vector<RobotTrack> seen_teammates_;  // capacity kMaxTracks, reserved once
   bool self_control_ = false;  // ball control as of the last update_control()
+  // This robot's own evidence as of the last update_possession(), and since when (s).
+  bool own_has_ball_ = false;
+  double own_has_ball_since_;
+  bool own_opponent_ = false;
+  double own_opponent_since_;
+  Possession possession_ = Possession::None;  // the team's belief
 };
 
 }  // namespace huddle::sim::world

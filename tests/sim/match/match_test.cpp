@@ -495,6 +495,22 @@ TEST(MatchForbidTest, ClockworkOrange2002NeverGoesFromDefendToIntercept) {
   EXPECT_GT(forbid_held, 0u) << "the FORBID never had to hold";
 }
 
+// Spaan et al.'s robots share their world model, so the team holds one strategy: the field
+// players of both Clockwork Orange teams, each selecting its play from its own belief, run the
+// same play nearly all the time (the target is 90 %; with possession judged by each
+// robot alone they agreed 53-65 % of it).
+TEST(MatchPossessionTest, ClockworkOrangeFieldPlayersAgreeOnTheStrategy) {
+  for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+    MatchConfig config =
+        short_config("clockwork_orange_2001.play", "clockwork_orange_2002.play", 20, "midsize");
+    config.seed = seed;
+    const MatchMetrics metrics = compute_metrics(read_log(play_to_log(std::move(config))));
+    for (const TeamMetrics& team : metrics.teams) {
+      EXPECT_GE(team.strategy_agreement, 0.9) << team.name << ", seed " << seed;
+    }
+  }
+}
+
 // --- every playbook plays ----------------------------------------------------------------------
 
 // Each file of plays/ against the next file (alphabetically, wrapping round) of the same TEAM:

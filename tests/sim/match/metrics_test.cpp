@@ -201,6 +201,14 @@ TEST_F(MetricsTest, TimePerPlaySplitsATeamThatDisagrees) {
   EXPECT_DOUBLE_EQ(seconds(metrics_.teams[1].time_per_play, "Q"), 0);
 }
 
+// Team 0 agrees 4 s (both P), disagrees 2 s (Q and P), then robot 2 is off for 2 s (one robot
+// on the field agrees with itself) and both run Q for the last second: 7 of 9 s.
+TEST_F(MetricsTest, StrategyAgreementIsTheShareOfPlayOnOnePlay) {
+  EXPECT_DOUBLE_EQ(metrics_.teams[0].strategy_agreement, 7.0 / 9.0);
+  EXPECT_DOUBLE_EQ(metrics_.teams[1].strategy_agreement, 1.0);
+  EXPECT_NE(metrics_json(metrics_).find("\"strategy_agreement\": 0.778"), std::string::npos);
+}
+
 TEST_F(MetricsTest, TimePerRolePerRobotCountsOnlyTheField) {
   const RobotMetrics& one = metrics_.teams[0].robots[0];
   const RobotMetrics& two = metrics_.teams[0].robots[1];
@@ -377,6 +385,12 @@ TEST(MetricsPapersTest, TimePerPlayLeavesTheFixedGoalkeeperOut) {
   EXPECT_DOUBLE_EQ(seconds(m.teams[1].time_per_play, "P"), 9);
   // The goalkeeper's own time per role is still its own.
   EXPECT_DOUBLE_EQ(seconds(m.teams[0].robots[0].time_per_role, "G"), 9);
+}
+
+// Nor is its play a disagreement: team 0's goalkeeper runs Q while its one field player runs P.
+TEST(MetricsPapersTest, StrategyAgreementLeavesTheFixedGoalkeeperOut) {
+  const MatchMetrics m = halves_metrics();
+  EXPECT_DOUBLE_EQ(m.teams[0].strategy_agreement, 1.0);
 }
 
 // The time between role changes runs on the play clock and never across the half.

@@ -248,29 +248,29 @@ TEST(WorldModelTest, TeammatesTurnStaleAndThenAreNoLongerHeardFrom) {
   EXPECT_DOUBLE_EQ(model.staleness(3), 1.45);
 }
 
-TEST(WorldModelTest, PossessionFollowsWhoIsAtTheBall) {
+TEST(WorldModelTest, PossessionEvidenceFollowsWhoIsAtTheBall) {
   const Pose self{{0, 0}, 0};
   const RobotSighting opponent_at_ball{1, 0, at({1.1, 0.0})};
   const RobotSighting opponent_far{1, 0, at({2.5, 1.5})};
 
   WorldModel model(robot(1));
-  EXPECT_EQ(model.possession(), Possession::None);  // nothing known yet
+  EXPECT_EQ(model.possession_evidence(), Possession::None);  // nothing known yet
 
   model.integrate(observation(0.0, self, Eigen::Vector2d(1.0, 0.0), {opponent_far}));
-  EXPECT_EQ(model.possession(), Possession::None);  // nobody within reach of it
+  EXPECT_EQ(model.possession_evidence(), Possession::None);  // nobody within reach of it
 
   model.integrate(observation(0.1, self, Eigen::Vector2d(1.0, 0.0), {opponent_at_ball}));
-  EXPECT_EQ(model.possession(), Possession::Theirs);
+  EXPECT_EQ(model.possession_evidence(), Possession::Theirs);
   model.integrate(observation(0.7, self, Eigen::Vector2d(1.0, 0.0)));
-  EXPECT_EQ(model.possession(), Possession::None);  // 0.6 s unseen > possession_memory
+  EXPECT_EQ(model.possession_evidence(), Possession::None);  // 0.6 s unseen > possession_memory
 
   model.integrate(observation(0.8, self, Eigen::Vector2d(0.2, 0.0)));
   EXPECT_TRUE(model.self_has_ball());
   EXPECT_TRUE(model.report().has_ball);
-  EXPECT_EQ(model.possession(), Possession::Ours);
+  EXPECT_EQ(model.possession_evidence(), Possession::Ours);
   const RobotSighting opponent_contesting{1, 0, at({0.4, 0.1})};
   model.integrate(observation(0.9, self, Eigen::Vector2d(0.2, 0.0), {opponent_contesting}));
-  EXPECT_EQ(model.possession(), Possession::None);  // a duel is nobody's ball
+  EXPECT_EQ(model.possession_evidence(), Possession::None);  // a duel is nobody's ball
 
   // A teammate that says it has the ball, far from us, makes it ours while its word is fresh.
   WorldModel other(robot(1));
@@ -278,14 +278,14 @@ TEST(WorldModelTest, PossessionFollowsWhoIsAtTheBall) {
   TeammateReport report = ball_report(4, 5.0, {-1.5, 1.0});
   report.has_ball = true;
   other.integrate(report, 5.2);
-  EXPECT_EQ(other.possession(), Possession::Ours);
+  EXPECT_EQ(other.possession_evidence(), Possession::Ours);
   other.advance(6.1);
-  EXPECT_EQ(other.possession(), Possession::None);
+  EXPECT_EQ(other.possession_evidence(), Possession::None);
 }
 
 // A noisy camera puts an opponent at the ball at a distance that hovers around
 // control_distance from frame to frame: the ball must stay theirs until it is clearly gone.
-TEST(WorldModelTest, PossessionHoldsWhileASeenDistanceOscillatesInsideTheDeadBand) {
+TEST(WorldModelTest, PossessionEvidenceHoldsWhileASeenDistanceOscillatesInsideTheDeadBand) {
   const Pose self{{0, 0}, 0};
   const Eigen::Vector2d ball(1.0, 0.0);
   // Seen distances of the opponent from the ball, frame after frame: gained at 0.25 m, then
@@ -297,13 +297,13 @@ TEST(WorldModelTest, PossessionHoldsWhileASeenDistanceOscillatesInsideTheDeadBan
     for (std::size_t k = 0; k < distances.size(); ++k) {
       const RobotSighting opponent{1, 0, at({ball.x() + distances[k], 0.0})};
       model.integrate(observation(static_cast<double>(k) * kFrame, self, ball, {opponent}));
-      seen.push_back(model.possession());
+      seen.push_back(model.possession_evidence());
     }
     // Then clearly away from it: released.
     const RobotSighting gone{1, 0, at({ball.x() + 0.7, 0.0})};
     model.integrate(
         observation(static_cast<double>(distances.size()) * kFrame, self, ball, {gone}));
-    seen.push_back(model.possession());
+    seen.push_back(model.possession_evidence());
     return seen;
   };
 
@@ -361,12 +361,114 @@ TEST(WorldModelTest, OwnControlHoldsThroughLocalisationNoiseInsideTheDeadBand) {
     model.integrate(observation(static_cast<double>(k) * kFrame, self, ball));
     EXPECT_TRUE(model.self_has_ball()) << "frame " << k << ", " << offsets[k] << " m off";
     EXPECT_TRUE(model.report().has_ball);
-    EXPECT_EQ(model.possession(), Possession::Ours);
+    EXPECT_EQ(model.possession_evidence(), Possession::Ours);
   }
   model.integrate(observation(static_cast<double>(offsets.size()) * kFrame,
                               Pose{{ball.x() - 0.7, 0.0}, 0}, ball));
   EXPECT_FALSE(model.self_has_ball());
+  EXPECT_EQ(model.possession_evidence(), Possession::None);
+}
+
+// --- the team's possession belief -------------------------------------------------------------
+
+// Robot 2 sees an opponent take the ball; robot 3, beside it, sees the ball but not the
+// opponent. Each hears the other's reports (10 Hz, 50 ms on the air). Their own views differ,
+// their teammates' reports are the same: they must believe the same possession at every frame,
+// and both come to believe the ball is theirs.
+TEST(WorldModelTest, TeammatesWithDifferentViewsAgreeOnPossession) {
+  const Eigen::Vector2d ball(1.0, 0.0);
+  const RobotSighting opponent_at_ball{1, 0, at({1.15, 0.0})};
+  WorldModel two(robot(2));
+  WorldModel three(robot(3));
+  struct InFlight {
+    TeammateReport report;
+    double arrives;
+    WorldModel* to;
+  };
+  std::vector<InFlight> air;
+  double next_report = 0;
+  int theirs_frames = 0;
+  for (int frame = 0; frame <= 60; ++frame) {
+    const double t = frame * kFrame;
+    const bool taken = t >= 0.5;  // the opponent reaches the ball
+    two.integrate(observation(t, Pose{{0.0, 0.2}, 0}, ball,
+                              taken ? std::vector<RobotSighting>{opponent_at_ball}
+                                    : std::vector<RobotSighting>{}));
+    three.integrate(observation(t, Pose{{0.0, -0.2}, 0}, ball));
+    std::erase_if(air, [&](const InFlight& m) {
+      if (m.arrives > t) return false;
+      m.to->integrate(m.report, t);
+      return true;
+    });
+    if (t >= next_report - 1e-9) {
+      air.push_back({two.report(), t + 0.05, &three});
+      air.push_back({three.report(), t + 0.05, &two});
+      next_report += 0.1;
+    }
+    EXPECT_EQ(two.possession(), three.possession()) << "at " << t << " s";
+    theirs_frames += three.possession() == Possession::Theirs;
+  }
+  EXPECT_EQ(two.possession(), Possession::Theirs);
+  EXPECT_GT(theirs_frames, 20) << "robot 3 never took robot 2's word for it";
+}
+
+// One frame with a bad pose estimate puts this robot 0.8 m from the ball it dribbles (beyond
+// release_distance), the next frame it is at the ball again: its own control drops for a frame,
+// the team's belief does not.
+TEST(WorldModelTest, PossessionDoesNotFlipOnOneNoisyFrame) {
+  const Eigen::Vector2d ball(1.0, 0.0);
+  WorldModel model(robot(2));
+  std::vector<Possession> seen;
+  for (int frame = 0; frame < 40; ++frame) {
+    const double offset = frame == 25 ? 0.8 : 0.2;
+    model.integrate(observation(frame * kFrame, Pose{{ball.x() - offset, 0.0}, 0}, ball));
+    if (frame == 25) EXPECT_FALSE(model.self_has_ball());
+    seen.push_back(model.possession());
+  }
+  // Ours once the control has held for possession_hold (0.3 s, 9 frames), and from then on.
+  for (std::size_t k = 10; k < seen.size(); ++k) {
+    EXPECT_EQ(seen[k], Possession::Ours) << "frame " << k;
+  }
+  EXPECT_EQ(seen.front(), Possession::None) << "a belief that moved before the evidence held";
+}
+
+// A teammate's word goes stale when its reports stop (lost, or it crashed): the belief it made
+// lasts until the report is older than teammate_timeout, then goes after possession_hold.
+TEST(WorldModelTest, PossessionFromATeammateFadesWhenItsReportsStop) {
+  WorldModel model(robot(1));
+  const Pose self{{-2.0, 0.0}, 0};
+  TeammateReport report = ball_report(4, 5.0, {1.5, 1.0});
+  report.has_ball = true;
+  report.has_ball_since = 4.0;  // it has had the ball for a second already
+  model.integrate(observation(5.0, self, std::nullopt));
+  model.integrate(report, 5.05);
+  EXPECT_EQ(model.possession(), Possession::Ours) << "the evidence has held since 4.0 s";
+  model.advance(5.9);
+  EXPECT_EQ(model.possession(), Possession::Ours);
+  model.advance(6.1);  // the report is 1.1 s old: stale since 6.0 s
+  EXPECT_EQ(model.possession_evidence(), Possession::None);
+  EXPECT_EQ(model.possession(), Possession::Ours);
+  model.advance(6.31);
   EXPECT_EQ(model.possession(), Possession::None);
+}
+
+// This robot's report carries its own evidence and since when, never what it heard.
+TEST(WorldModelTest, ReportsCarryOwnPossessionEvidenceAndItsStart) {
+  const Eigen::Vector2d ball(1.0, 0.0);
+  WorldModel model(robot(2));
+  model.integrate(observation(1.0, Pose{{0.0, 0.0}, 0}, ball,
+                              {RobotSighting{1, 0, at({1.1, 0.0})}}));
+  model.integrate(observation(1.5, Pose{{0.0, 0.0}, 0}, ball,
+                              {RobotSighting{1, 0, at({1.1, 0.0})}}));
+  TeammateReport heard = ball_report(3, 1.5, ball);
+  heard.has_ball = true;
+  heard.has_ball_since = 1.2;
+  model.integrate(heard, 1.5);
+  const TeammateReport mine = model.report();
+  EXPECT_TRUE(mine.opponent_has_ball);
+  EXPECT_DOUBLE_EQ(mine.opponent_has_ball_since, 1.0);
+  EXPECT_FALSE(mine.has_ball) << "a teammate's control is not this robot's to report";
+  EXPECT_EQ(model.possession_evidence(), Possession::None) << "a duel is nobody's ball";
 }
 
 TEST(WorldModelTest, SeenRobotsAreTrackedDecayAndAreForgotten) {
