@@ -51,11 +51,15 @@ TEST(ConditionsTest, FewerAndMorePlayersExcludeEachOther) {
 }
 
 TEST(ConditionsTest, PossessionValuesExcludeEachOther) {
-  EXPECT_EQ(contradictions("possessionOurs possessionTheirs"),
-            std::vector{clash("`possessionOurs` and `possessionTheirs` exclude each other")});
-  EXPECT_EQ(contradictions("!possessionOurs !possessionTheirs !possessionNone"),
-            std::vector{clash("`!possessionOurs`, `!possessionTheirs` and `!possessionNone` "
-                              "exclude each other")});
+  const std::string raw =
+      "PREDICATE mine = possession == ours\nPREDICATE yours = possession == theirs\n"
+      "PREDICATE loose = possession == none\n";
+  EXPECT_EQ(contradictions("mine yours", raw),
+            std::vector{clash("`mine` and `yours` exclude each other")});
+  EXPECT_EQ(contradictions("!mine !yours !loose", raw),
+            std::vector{clash("`!mine`, `!yours` and `!loose` exclude each other")});
+  // The prelude's are held (HOLD): the analysis does not look into a held predicate.
+  EXPECT_TRUE(contradictions("possessionOurs possessionTheirs").empty());
 }
 
 TEST(ConditionsTest, PredicateAndItsNegationExcludeEachOther) {

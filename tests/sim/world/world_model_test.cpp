@@ -422,7 +422,9 @@ TEST(WorldModelTest, PossessionDoesNotFlipOnOneNoisyFrame) {
   for (int frame = 0; frame < 40; ++frame) {
     const double offset = frame == 25 ? 0.8 : 0.2;
     model.integrate(observation(frame * kFrame, Pose{{ball.x() - offset, 0.0}, 0}, ball));
-    if (frame == 25) EXPECT_FALSE(model.self_has_ball());
+    if (frame == 25) {
+      EXPECT_FALSE(model.self_has_ball());
+    }
     seen.push_back(model.possession());
   }
   // Ours once the control has held for possession_hold (0.3 s, 9 frames), and from then on.
