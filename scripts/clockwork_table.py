@@ -136,8 +136,8 @@ def percent(part, whole):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--seeds", default="1-10", help="a seed or a range, e.g. 1-10")
-    parser.add_argument("--home", default=os.path.join(ROOT, HOME), help="the 2001 team's playbook")
-    parser.add_argument("--away", default=os.path.join(ROOT, AWAY), help="the 2002 team's playbook")
+    parser.add_argument("--home", default=os.path.join(ROOT, HOME), help="the 2001 playbook")
+    parser.add_argument("--away", default=os.path.join(ROOT, AWAY), help="the 2002 playbook")
     parser.add_argument("builds", nargs="+", metavar="LABEL=HUDDLE")
     args = parser.parse_args()
     seeds = seeds_of(args.seeds)
@@ -149,8 +149,8 @@ def main():
                                                   os.path.abspath(args.home),
                                                   os.path.abspath(args.away), scratch)))
 
-    print(f"{os.path.relpath(args.home, ROOT)} (home) against {os.path.relpath(args.away, ROOT)} (away), midsize, "
-          f"seeds {args.seeds}")
+    home, away = (os.path.relpath(path, ROOT) for path in (args.home, args.away))
+    print(f"{home} (home) against {away} (away), midsize, seeds {args.seeds}")
     names = ("2001", "2002")
     rows = [("agreement", lambda t: percent(t["agreed"], t["fielded"])),
             ("between role changes", lambda t: "{1:.2f} +- {2:.2f} s (n {0})".format(
