@@ -7,6 +7,7 @@
 #include "compiler/ir/features.h"
 #include "compiler/ir/names.h"
 #include "compiler/sema/types.h"
+#include "compiler/syntax/keywords.h"
 #include "compiler/syntax/parse.h"
 #include "lsp/symbols.h"
 
@@ -18,13 +19,10 @@ using Within = CompletionContext::Within;
 using syntax::Token;
 
 // The keywords that start a declaration, and what each declaration may go on with.
-constexpr std::array<std::string_view, 10> kDeclarations = {
-    "PLAY", "PREDICATE", "ROLE", "TEAM", "DEFAULT", "COMM_TIMEOUT", "FORBID", "FIXED",
-    "COORDINATION", "LEADER"};
-constexpr std::array<std::string_view, 4> kPlayDirectives = {"APPLICABLE", "ROLES", "ORDER",
-                                                             "WEIGHT"};
-constexpr std::array<std::string_view, 3> kRoleClauses = {"BEHAVIOR", "REGION", "UTILITY"};
-constexpr std::array<std::string_view, 2> kPredicateOptions = {"HYSTERESIS", "HOLD"};
+constexpr const auto& kDeclarations = syntax::kDeclarationKeywords;
+constexpr const auto& kPlayDirectives = syntax::kPlayDirectiveKeywords;
+constexpr const auto& kRoleClauses = syntax::kRoleClauseKeywords;
+constexpr const auto& kPredicateOptions = syntax::kOptionKeywords;
 
 bool is_declaration(std::string_view word) {
   return std::find(kDeclarations.begin(), kDeclarations.end(), word) != kDeclarations.end();

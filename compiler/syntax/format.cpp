@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "compiler/syntax/keywords.h"
 #include "compiler/syntax/parse.h"
 
 namespace huddle::syntax {
@@ -25,18 +26,12 @@ enum class Starts : std::uint8_t { No, Declaration, PlayDirective, RoleClause };
 
 Starts starts_line(const Token& token) {
   if (token.kind != Token::Kind::Keyword) return Starts::No;
-  static constexpr std::array<std::string_view, 9> kDeclarations = {
-      "PLAY", "TEAM", "DEFAULT", "COMM_TIMEOUT", "FORBID", "FIXED", "COORDINATION", "PREDICATE",
-      "ROLE"};
-  static constexpr std::array<std::string_view, 4> kDirectives = {"APPLICABLE", "ROLES", "ORDER",
-                                                                  "WEIGHT"};
-  static constexpr std::array<std::string_view, 3> kClauses = {"BEHAVIOR", "REGION", "UTILITY"};
   const auto in = [&](const auto& words) {
     return std::find(words.begin(), words.end(), token.text) != words.end();
   };
-  if (in(kDeclarations)) return Starts::Declaration;
-  if (in(kDirectives)) return Starts::PlayDirective;
-  if (in(kClauses)) return Starts::RoleClause;
+  if (in(kDeclarationKeywords)) return Starts::Declaration;
+  if (in(kPlayDirectiveKeywords)) return Starts::PlayDirective;
+  if (in(kRoleClauseKeywords)) return Starts::RoleClause;
   return Starts::No;  // HYSTERESIS, HOLD and the expression words stay on their line
 }
 

@@ -4,11 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "PlaybookLexer.h"
+#include "compiler/syntax/keywords.h"
 #include "compiler/syntax/parse.h"
 #include "sim/common/random.h"
 
@@ -95,6 +98,30 @@ TEST(ScannerTest, MatchesTheGeneratedLexerOnRandomText) {
     for (std::uint64_t i = 0; i < length; ++i) text += pieces[random.below(pieces.size())];
     expect_same_tokens(text, "round " + std::to_string(round));
   }
+}
+
+// The keyword lists the formatter and the language server lay out and complete by
+// (keywords.h) are the grammar's upper-case keywords, each in one list exactly.
+TEST(KeywordsTest, TheListsHoldEveryUpperCaseKeywordOfTheGrammarOnce) {
+  antlr4::ANTLRInputStream nothing("");
+  gen::PlaybookLexer lexer(&nothing);
+  const antlr4::dfa::Vocabulary& vocabulary = lexer.getVocabulary();
+  std::multiset<std::string> listed;
+  for (std::string_view k : kDeclarationKeywords) listed.emplace(k);
+  for (std::string_view k : kPlayDirectiveKeywords) listed.emplace(k);
+  for (std::string_view k : kRoleClauseKeywords) listed.emplace(k);
+  for (std::string_view k : kOptionKeywords) listed.emplace(k);
+  std::multiset<std::string> grammar;
+  for (std::size_t type = 1; type <= vocabulary.getMaxTokenType(); ++type) {
+    const std::string literal = vocabulary.getLiteralName(type);
+    if (literal.size() < 3) continue;
+    const std::string text = literal.substr(1, literal.size() - 2);
+    const auto upper = [](char c) { return (c >= 'A' && c <= 'Z') || c == '_'; };
+    if (std::all_of(text.begin(), text.end(), upper)) {
+      grammar.insert(text);
+    }
+  }
+  EXPECT_EQ(listed, grammar);
 }
 
 }  // namespace
