@@ -109,12 +109,10 @@ struct WorldModelConfig {
   // s: the team's possession belief takes a new value only once the team's evidence for it has
   // held this long (WorldModel::possession()). The evidence is distances at the edge of the
   // control dead band, judged by robots with different noise, and a duel at the ball makes it
-  // flicker between Ours, None and Theirs; the team's strategy follows it (Spaan et al. §4.1).
-  // Judged by each robot alone and unheld, the Clockwork Orange field players ran the same
-  // strategy only half to two thirds of the time and changed role every 1-2 s, most changes
-  // undone within 2 s. 0.3 s is the radio's report period (0.1 s) plus its latency twice over:
-  // long enough for every teammate to have heard the evidence before the belief moves, short
-  // against the 2.5 s between role changes of the paper. 0: no hold.
+  // flicker between Ours, None and Theirs; the team's strategy follows it (Spaan et al. §4.1),
+  // so unheld the field players disagree and flip roles. 0.3 s is the radio's report period
+  // plus its latency twice over: every teammate has heard the evidence before the belief moves,
+  // and it is short against the paper's time between role changes. 0: no hold.
   double possession_hold = 0.3;
 };
 

@@ -11,7 +11,7 @@ namespace huddle::lsp {
 namespace {
 
 constexpr const char* kUri = "file:///p.play";
-constexpr const char* kPrelude = "file:///tmp/prelude.play";
+constexpr const char* kPrelude = "untitled:prelude.play";  // a name only: nothing is read
 
 template <class T>
 const T& ok(const Answer<T>& answer) {
