@@ -61,6 +61,7 @@ def play(binary, home, away, profile, seed, cache):
         path = pathlib.Path(cache) / (re.sub(r"[^A-Za-z0-9_.-]", "_", name) + ".json")
         if path.exists():
             return json.loads(path.read_text())
+        path.parent.mkdir(parents=True, exist_ok=True)
     command = [binary, "run", "--home", home, "--away", away, "--profile", profile, "--seed",
                str(seed), "--json"]
     result = subprocess.run(command, capture_output=True, text=True, check=True)

@@ -141,6 +141,34 @@ bool controls_ball(const BehaviorInput& in) {
          off_heading <= in.robot.kick_half_angle;
 }
 
+// Whether a field player's centre at `p` would be in our goal area: the area widened by the
+// robot's radius, out of which outside_goal_area() moves every field player's target.
+bool in_keepers_zone(const Vector2d& p, const BehaviorInput& in) {
+  const physics::FieldSpec& f = in.field;
+  return p.x() < -f.length / 2 + f.goal_area_depth + in.robot.radius &&
+         std::abs(p.y()) < f.goal_area_width / 2 + in.robot.radius;
+}
+
+// Whether the ball is the goalkeeper's alone: so deep in or near our goal area that a field
+// player cannot even stand level with it.
+bool keepers_ball(const BehaviorInput& in) { return in_keepers_zone(in.ball.position, in); }
+
+// The unit vector a robot taking the ball pushes it along: towards the centre of their goal. A
+// field player that would have to line up inside the keeper's zone for that (the ball near the
+// area's edge) pushes it along the edge instead, out towards the touchline beside a ball in
+// front of the area and up the field beside the area: else the goal-area rule would keep moving
+// its target back to where it stands, level with the ball, and it would stand there for good.
+Vector2d upfield(const BehaviorInput& in) {
+  const Vector2d ball = in.ball.position;
+  const Vector2d forward = unit_or(their_goal(in.field) - ball, Vector2d::UnitX());
+  if (in.behavior == ir::Behavior::KeepGoal ||
+      !in_keepers_zone(ball - forward * (contact(in) + staging(in)), in)) {
+    return forward;
+  }
+  const bool in_front = ball.x() >= -in.field.length / 2 + in.field.goal_area_depth;
+  return in_front ? Vector2d(0, ball.y() < 0 ? -1.0 : 1.0) : Vector2d::UnitX();
+}
+
 BehaviorDecision hold_or_move(const BehaviorInput& in, const BehaviorParams& params,
                               const Vector2d& target) {
   BehaviorDecision out;
@@ -256,7 +284,7 @@ BehaviorDecision chase(const BehaviorInput& in) {
   out.action = ActionType::Chase;
   const Vector2d ball = in.ball.position;
   const Vector2d self = in.self.position;
-  const Vector2d forward = unit_or(their_goal(in.field) - ball, Vector2d::UnitX());
+  const Vector2d forward = upfield(in);
   const Vector2d across(-forward.y(), forward.x());
   const Vector2d offset = self - ball;
   const double along = offset.dot(forward);  // < 0: behind the ball
@@ -327,6 +355,112 @@ std::optional<Vector2d> their_keeper(const BehaviorInput& in) {
   return keeper;
 }
 
+// m a ball rolls while it slows from `v0` to `v1` m/s: dv/dt = -a - k v (rolling deceleration
+// a, damping k), so it covers (v0 - v1) / k - (a / k) t in t = ln((v0 + a/k) / (v1 + a/k)) / k;
+// without damping (v0² - v1²) / (2a); with neither it would roll on for ever.
+double roll_distance(double v0, double v1, const physics::BallSpec& ball) {
+  const double a = std::max(0.0, ball.rolling_deceleration);
+  const double k = std::max(0.0, ball.linear_damping);
+  if (k > 1e-9) {
+    const double t = std::log((v0 + a / k) / (v1 + a / k)) / k;
+    return (v0 - v1) / k - a / k * t;
+  }
+  if (a > 0) return (v0 * v0 - v1 * v1) / (2 * a);
+  return kInfinity;
+}
+
+// Whether a ball sent from `from` along the unit vector `line` for `length` m passes every seen
+// opponent ahead of it by `gap` (centre to centre, beside the line).
+bool line_clear(const BehaviorInput& in, const Vector2d& from, const Vector2d& line,
+                double length, double gap) {
+  for (const Vector2d& opponent : in.opponents) {
+    const Vector2d d = opponent - from;
+    const double ahead = d.dot(line);
+    if (ahead > 0 && ahead < length + gap && beside_line(d, line) < gap) return false;
+  }
+  return true;
+}
+
+// Whether an opponent contests the ball in front of the robot: within duel_distance() of the
+// ball and on the far side of the robot's centre (one behind it does not stop a dribble).
+bool in_duel(const BehaviorInput& in, const BehaviorParams& params, const Vector2d& facing) {
+  const double reach = duel_distance(in.robot, in.ball_spec, params);
+  for (const Vector2d& opponent : in.opponents) {
+    if ((opponent - in.ball.position).norm() <= reach &&
+        (opponent - in.self.position).dot(facing) > 0) {
+      return true;
+    }
+  }
+  return false;
+}
+
+struct Kick {
+  Vector2d direction = Vector2d::UnitX();  // unit, team frame
+  double speed = 0;                        // m/s
+  Vector2d target = Vector2d::Zero();      // where it is meant to go
+};
+
+// The kick out of a duel (see decide() in behavior.h): every direction is within
+// side_kick_angle of the line from the robot through the ball and passes every seen opponent by
+// a robot's radius and the ball's. In order: a shot at the goal mouth's window when in range,
+// the one nearest that line; a pass to the reported teammate (not the goalkeeper) furthest up
+// the field, beyond clearance_distance() and within range, rolling on a robot's diameter past
+// it; a poke of poke_roll, of the directions at quarter steps of the angle, the one that gains
+// most ground up the field and none backwards.
+std::optional<Kick> duel_kick(const BehaviorInput& in, const BehaviorParams& params,
+                              double window, double range) {
+  const Vector2d ball = in.ball.position;
+  const Vector2d line = unit_or(ball - in.self.position, perception::direction(in.self.heading));
+  const double gap = in.robot.radius + in.ball_spec.radius;
+  const double min_cos = std::cos(params.side_kick_angle);
+  const auto kickable = [&](const Vector2d& direction) { return direction.dot(line) >= min_cos; };
+  const Vector2d goal = their_goal(in.field);
+
+  std::optional<Kick> best;
+  if ((goal - ball).norm() <= range) {
+    constexpr int kAimPoints = 9;
+    for (int i = 0; i < kAimPoints; ++i) {
+      const Vector2d point(goal.x(), window * (2.0 * i / (kAimPoints - 1) - 1));
+      const Vector2d direction = unit_or(point - ball, Vector2d::UnitX());
+      if (!kickable(direction) || !line_clear(in, ball, direction, (point - ball).norm(), gap)) {
+        continue;
+      }
+      if (!best || direction.dot(line) > best->direction.dot(line)) {
+        best = Kick{direction, in.robot.kick_speed, point};
+      }
+    }
+    if (best) return best;
+  }
+
+  const double clearance = clearance_distance(in.robot, params);
+  const double diameter = 2 * in.robot.radius;
+  for (const TeammateInfo& mate : in.teammates) {
+    if (!mate.reported || mate.behavior == ir::Behavior::KeepGoal) continue;
+    const double distance = (mate.position - ball).norm();
+    if (distance < clearance || distance > range) continue;
+    const Vector2d direction = unit_or(mate.position - ball, line);
+    if (!kickable(direction) || !line_clear(in, ball, direction, distance, gap)) continue;
+    if (!best || mate.position.x() > best->target.x()) {
+      best = Kick{direction, kick_speed_for_roll(in.robot, in.ball_spec, distance + diameter),
+                  mate.position};
+    }
+  }
+  if (best) return best;
+
+  const double roll = params.poke_roll * diameter;
+  constexpr int kSteps = 4;  // each side of the line
+  for (int i = -kSteps; i <= kSteps; ++i) {
+    const Vector2d direction =
+        perception::direction(std::atan2(line.y(), line.x()) + params.side_kick_angle * i / kSteps);
+    if (direction.x() < 0 || !line_clear(in, ball, direction, roll, gap)) continue;
+    if (!best || direction.x() > best->direction.x()) {
+      best = Kick{direction, kick_speed_for_roll(in.robot, in.ball_spec, roll),
+                  ball + direction * roll};
+    }
+  }
+  return best;
+}
+
 // Whether a robot with the ball in our half, an opponent at the ball, kicks it up the field
 // instead of dribbling: at dribble speed it would be caught with the ball in front of our goal,
 // while a kick sends the ball past the press to where the forwards wait. The play-based roles
@@ -350,6 +484,21 @@ bool clears_under_pressure(const BehaviorInput& in, const BehaviorParams& params
     if (ahead > 0 && ahead < lookahead && beside_line(d, facing) < gap) return false;
   }
   return pressed;
+}
+
+// Shoot: the kick, the robot holding its heading and creeping forward, so that a ball a little
+// out of reach comes into it and the kick fires.
+BehaviorDecision kick(const BehaviorInput& in, const Kick& k) {
+  BehaviorDecision out;
+  out.action = ActionType::Shoot;
+  out.command.dribble = true;
+  out.command.kick = true;
+  out.command.kick_direction = k.direction;
+  out.command.kick_speed = k.speed;
+  out.command.heading = wrap_angle(in.self.heading);
+  out.command.velocity = perception::direction(in.self.heading) * (in.robot.dribble_speed / 2);
+  out.target = k.target;
+  return out;
 }
 
 BehaviorDecision with_ball(const BehaviorInput& in, const BehaviorParams& params) {
@@ -418,15 +567,12 @@ BehaviorDecision with_ball(const BehaviorInput& in, const BehaviorParams& params
   const bool clear = (in.behavior == ir::Behavior::KeepGoal && facing.x() > 0.2) ||
                      clears_under_pressure(in, params, facing);
   if ((in_range && on_target) || clear) {
-    out.action = ActionType::Shoot;
-    out.command.kick = true;
-    out.command.kick_direction = facing;
-    out.command.kick_speed = in.robot.kick_speed;
-    out.command.heading = wrap_angle(in.self.heading);
-    // Creeping forward, so that a ball a little out of reach comes into it and the kick fires.
-    out.command.velocity = facing * (in.robot.dribble_speed / 2);
-    out.target = Vector2d(goal.x(), crossing);
-    return out;
+    return kick(in, Kick{facing, in.robot.kick_speed, Vector2d(goal.x(), crossing)});
+  }
+  if (in.behavior != ir::Behavior::KeepGoal && in_duel(in, params, facing)) {
+    if (const std::optional<Kick> out_of_duel = duel_kick(in, params, window, range)) {
+      return kick(in, *out_of_duel);
+    }
   }
   out.action = ActionType::Dribble;
   // With an open line in range, straight at it (turning on the spot with the ball); otherwise
@@ -525,21 +671,27 @@ double clearance_distance(const physics::RobotSpec& robot, const BehaviorParams&
 
 double shoot_range(const physics::RobotSpec& robot, const physics::BallSpec& ball,
                    double field_length, const BehaviorParams& params) {
-  // The ball slows by dv/dt = -a - k v (rolling deceleration a, damping k). From v0 to v1 it
-  // rolls (v0 - v1) / k - (a / k) t, with t = ln((v0 + a/k) / (v1 + a/k)) / k; without damping
-  // (v0² - v1²) / (2a); with neither it would roll on for ever.
   const double v0 = std::max(0.0, robot.kick_speed);
   const double v1 = v0 * (1 - std::clamp(params.shot_pace_lost, 0.0, 1.0));
-  const double a = std::max(0.0, ball.rolling_deceleration);
-  const double k = std::max(0.0, ball.linear_damping);
-  double distance = kInfinity;
-  if (k > 1e-9) {
-    const double t = std::log((v0 + a / k) / (v1 + a / k)) / k;
-    distance = (v0 - v1) / k - a / k * t;
-  } else if (a > 0) {
-    distance = (v0 * v0 - v1 * v1) / (2 * a);
+  return std::min(roll_distance(v0, v1, ball), field_length);
+}
+
+double duel_distance(const physics::RobotSpec& robot, const physics::BallSpec& ball,
+                     const BehaviorParams& params) {
+  return robot.radius + ball.radius + params.duel_reach * robot.radius;
+}
+
+double kick_speed_for_roll(const physics::RobotSpec& robot, const physics::BallSpec& ball,
+                           double distance) {
+  // The roll grows with the kick's speed: bisect, a fixed number of halvings (deterministic).
+  double low = 0;
+  double high = std::max(0.0, robot.kick_speed);
+  if (roll_distance(high, 0, ball) <= distance) return high;
+  for (int i = 0; i < 40; ++i) {
+    const double mid = (low + high) / 2;
+    (roll_distance(mid, 0, ball) < distance ? low : high) = mid;
   }
-  return std::min(distance, field_length);
+  return high;
 }
 
 Box region_box(const ir::Region& region, const physics::FieldSpec& field) {
@@ -564,6 +716,8 @@ bool wants_ball(ir::Behavior behavior, const ir::Region& region, const Vector2d&
 
 bool yields_to_teammate(const BehaviorInput& in, const BehaviorParams& params) {
   if (in.has_ball || !in.ball.known) return false;
+  // The field players leave the goalkeeper its own ball (decide()).
+  if (in.behavior == ir::Behavior::KeepGoal && keepers_ball(in)) return false;
   const Vector2d ball = in.ball.position;
   const double own_key = time_to_reach(in.self, ball, in.robot) -
                          (goes_for_ball(in.previous_action) ? params.chase_margin : 0.0);
@@ -596,22 +750,22 @@ BehaviorDecision decide(const BehaviorInput& in, const BehaviorParams& params) {
   const bool chasing = goes_for_ball(in.previous_action);
   const bool in_region =
       region.contains(in.ball.position, chasing ? region_margin(in.robot, params) : 0.0);
-  if (controls_ball(in)) {
+  // A ball that only the goalkeeper can take (keepers_ball()) is left to it, when there is one.
+  bool leave_to_keeper = false;
+  if (in.behavior != ir::Behavior::KeepGoal && keepers_ball(in)) {
+    for (const TeammateInfo& mate : in.teammates) {
+      if (mate.reported && mate.behavior == ir::Behavior::KeepGoal) leave_to_keeper = true;
+    }
+  }
+  if (controls_ball(in) && !leave_to_keeper) {
     BehaviorDecision out = with_ball(in, params);
     out.ball_in_region = in_region;
     return out;
   }
-  bool wanted =
-      wants_ball(in.behavior, in.region, in.ball.position, in.field, in.robot, chasing, params);
-  // Only the goalkeeper goes into our goal area after the ball when there is one.
-  if (wanted && in.behavior != ir::Behavior::KeepGoal &&
-      in_our_goal_area(in.ball.position, in.field)) {
-    for (const TeammateInfo& mate : in.teammates) {
-      if (mate.reported && mate.behavior == ir::Behavior::KeepGoal) wanted = false;
-    }
-  }
+  const bool wanted = !leave_to_keeper && wants_ball(in.behavior, in.region, in.ball.position,
+                                                     in.field, in.robot, chasing, params);
   // A robot that has the ball but not in front of it goes round to take it, whoever else wants it.
-  if (in.has_ball || (wanted && !yields_to_teammate(in, params))) {
+  if ((in.has_ball && !leave_to_keeper) || (wanted && !yields_to_teammate(in, params))) {
     BehaviorDecision out = chase(in);
     out.ball_in_region = in_region;
     return out_of_goal_area(out, in);

@@ -109,6 +109,18 @@ struct BehaviorParams {
   double support_beside = 0.6;
   // m ahead of the ball where attack and advance wait.
   double attack_ahead = 1.0;
+  // Robot radii beyond touching the ball within which an opponent in front of a robot with the
+  // ball contests it: the two are in a duel, and dribbling on only pushes the ball into the
+  // opponent (legged 0.34 m, midsize 0.61 m centre to ball).
+  double duel_reach = 1.0;
+  // rad off the line from the robot through the ball that a kick out of a duel may go: a swipe
+  // of the kicker to the side (the physics takes any kick that sends the ball away from the
+  // robot, up to 90 degrees off that line).
+  double side_kick_angle = 1.4;
+  // Robot diameters a kick into open space out of a duel rolls: past the opponent and far enough
+  // that the kicker, already facing that way, reaches the ball first (legged 0.9 m, midsize
+  // 1.5 m).
+  double poke_roll = 3.0;
 };
 
 // The figures of BehaviorParams in metres for a robot of `robot`'s size and the profile's ball.
@@ -124,6 +136,12 @@ double clearance_distance(const physics::RobotSpec& robot, const BehaviorParams&
 // its linear damping, before its speed is down by that fraction; at most `field_length`.
 double shoot_range(const physics::RobotSpec& robot, const physics::BallSpec& ball,
                    double field_length, const BehaviorParams& params);
+// m, ball centre to an opponent's centre, within which an opponent contests the ball (duel_reach).
+double duel_distance(const physics::RobotSpec& robot, const physics::BallSpec& ball,
+                     const BehaviorParams& params);
+// m/s: the kick, at most robot.kick_speed, after which the ball rolls `distance` m and stops.
+double kick_speed_for_roll(const physics::RobotSpec& robot, const physics::BallSpec& ball,
+                           double distance);
 
 // A teammate as this robot knows it: from its last report (heard within the communication
 // timeout), or from a camera sighting of a robot in our colour that matches no report.
@@ -191,11 +209,16 @@ bool wants_ball(ir::Behavior behavior, const ir::Region& region, const Eigen::Ve
 // ball. This robot yields when a reported contender has a smaller (key, number) — a strict total
 // order, so among robots with the same view exactly one keeps chasing — or a seen one has a key
 // smaller by chase_margin (without a number there is no tie-break, so a near tie goes to both).
+// A goalkeeper never yields a ball in our goal area, or one at its edge that a field player
+// could get behind only from inside the area: field players leave that ball to it (decide()).
 bool yields_to_teammate(const BehaviorInput& input, const BehaviorParams& params);
 
 // The behaviour for this tick. Outline (details in behavior.cpp):
 //  - ball unknown: Seek (turn on the spot for a full turn, then go to where the ball was last
 //    believed, turning as it goes); keep_goal and guard seek from their home position.
+//  - a field player with a goalkeeper among its teammates leaves it a ball in our goal area or
+//    at its edge, where the point it would line up at behind the ball is inside the area: it
+//    neither takes nor chases it, even one it has.
 //  - with the ball (has it and it is in front): dribble towards the centre of their goal at
 //    dribble speed, round an opponent in the way; within shoot_range(), turn towards an open
 //    line (a point within shoot_aim of the mouth whose line passes every seen opponent by a
@@ -203,7 +226,11 @@ bool yields_to_teammate(const BehaviorInput& input, const BehaviorParams& params
 //    their goalkeeper, and Shoot once the heading's line crosses the goal line within shoot_aim
 //    of the mouth and clear of every opponent. keep_goal clears the ball up the field instead,
 //    and so do defend, support and roam in our half with an opponent at the ball, when they face
-//    up the field with the way ahead clear.
+//    up the field with the way ahead clear. In a duel (an opponent in front within
+//    duel_distance() of the ball) a field player kicks the ball past it within side_kick_angle:
+//    a shot along an open line when in range, else a pass to the most advanced teammate with an
+//    open line, else a poke of poke_roll into open space that does not go back towards our goal;
+//    with none of them open it dribbles on.
 //  - ball wanted (wants_ball) and not yielding: Chase, approaching from behind the ball so that
 //    the robot ends up facing their goal (from beyond the field's lines if need be: a ball by a
 //    line is taken from between it and the wall).

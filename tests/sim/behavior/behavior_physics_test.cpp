@@ -3,6 +3,7 @@
 // dribbles it, shoots, and the shot ends in their goal; on every profile.
 #include <gtest/gtest.h>
 
+#include <numbers>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -104,6 +105,91 @@ TEST_P(AtTheBallTest, ShootsFromAClearPositionAtLongRange) {
   EXPECT_EQ(a.actions.front(), ActionType::Shoot);
   EXPECT_TRUE(a.kicked);
   EXPECT_TRUE(a.scored);
+}
+
+// The world seen from the away team's frame: its goal at negative x, half a turn round.
+Pose away_frame(const Pose& world_pose) {
+  return {-world_pose.position, perception::wrap_angle(world_pose.heading + std::numbers::pi)};
+}
+
+// Our attacker (home, attacking +x) and their dribbling attacker (away) meet head on at the
+// ball on the centre line, each deciding on the true state in its own frame. Returns the time,
+// s, that both robots were at the ball at once (within duel_distance()), and whether either of
+// them kicked it.
+struct Duel {
+  double total_together = 0;
+  bool kicked = false;
+};
+Duel duel(const physics::Profile& profile, double seconds) {
+  physics::PhysicsWorld world(profile);
+  const RobotId ours{kHome, 2};
+  const RobotId theirs{kAway, 2};
+  const double touch = profile.robot.radius + profile.ball.radius;
+  world.add_robot(ours, Pose{{-touch - 0.005, 0.02}, 0.0});
+  world.add_robot(theirs, Pose{{touch + 0.005, 0.0}, std::numbers::pi});
+  world.place_ball({0, 0});
+  const double reach = duel_distance(profile.robot, profile.ball, {});
+
+  Duel out;
+  ActionType previous[2] = {ActionType::Stand, ActionType::Stand};
+  const int steps = static_cast<int>(seconds / profile.step_seconds);
+  for (int step = 0; step < steps; ++step) {
+    const physics::BallState ball = world.ball_state();
+    const physics::RobotState robot[2] = {world.robot_state(ours), world.robot_state(theirs)};
+    for (int side = 0; side < 2; ++side) {
+      const bool away = side == 1;
+      const auto frame = [&](const Pose& p) { return away ? away_frame(p) : p; };
+      const Pose self = frame(robot[side].pose);
+      const Pose other = frame(robot[1 - side].pose);
+      const Vector2d ball_here = away ? Vector2d(-ball.position) : ball.position;
+      BehaviorInput in;
+      in.number = 2;
+      in.behavior = away ? ir::Behavior::Dribble : ir::Behavior::Attack;
+      in.region = {-1, -1, 1, 1};
+      in.field = profile.field;
+      in.ball_spec = profile.ball;
+      in.robot = profile.robot;
+      in.self = self;
+      in.ball.known = true;
+      in.ball.ever_known = true;
+      in.ball.position = ball_here;
+      in.ball.velocity = away ? Vector2d(-ball.velocity) : ball.velocity;
+      in.has_ball = (ball_here - self.position).norm() <= touch + kControlMargin;
+      const std::vector<Vector2d> opponents{other.position};
+      in.opponents = opponents;
+      in.previous_action = previous[side];
+      BehaviorDecision d = decide(in);
+      previous[side] = d.action;
+      if (away) {
+        d.command.velocity = -d.command.velocity;
+        d.command.kick_direction = -d.command.kick_direction;
+        if (d.command.heading) {
+          *d.command.heading = perception::wrap_angle(*d.command.heading + std::numbers::pi);
+        }
+      }
+      world.set_command(side == 0 ? ours : theirs, d.command);
+    }
+    world.step();
+    for (const physics::PhysicsEvent& e : world.poll_events()) {
+      if (e.kind == physics::PhysicsEventKind::BallKicked) out.kicked = true;
+    }
+    const physics::BallState after = world.ball_state();
+    const bool both_at_ball =
+        (world.robot_state(ours).pose.position - after.position).norm() <= reach &&
+        (world.robot_state(theirs).pose.position - after.position).norm() <= reach;
+    if (both_at_ball) out.total_together += profile.step_seconds;
+  }
+  return out;
+}
+
+// Two robots dribbling into each other push the ball between them for as long as the match
+// lasts (the 0-0 draws of every legged match); in a duel the robot with the ball kicks it past
+// the opponent instead, so that the two are seldom both at the ball.
+TEST_P(AtTheBallTest, ADuelAtTheBallIsBrokenByAKickPastTheOpponent) {
+  const Duel d = duel(profile(), 30.0);
+  EXPECT_TRUE(d.kicked);
+  // Before kicks out of duels, 7.5 s (legged) and 4.4 s (midsize) of the 30 s.
+  EXPECT_LT(d.total_together, 3.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryProfile, AtTheBallTest, testing::ValuesIn(physics::profile_names()),

@@ -275,6 +275,56 @@ TEST(BehaviorTest, FieldPlayersKeepOutOfOurGoalAreaWhenThereIsAGoalkeeper) {
   EXPECT_FALSE(in_goal_area(d.target, f)) << d.target.transpose();
 }
 
+// A ball near our goal area's edge, with a goalkeeper and a defender beside it.
+struct EdgeOfTheArea {
+  TeammateInfo keeper;
+  TeammateInfo defender;
+  EdgeOfTheArea() {
+    keeper.number = 1;
+    keeper.reported = true;
+    keeper.position = {-2.8, -0.2};
+    keeper.heading = 0;
+    keeper.behavior = ir::Behavior::KeepGoal;
+    keeper.region = region(-1, -0.5, -0.7, 0.5);
+    defender.number = 2;
+    defender.reported = true;
+    defender.position = {-2.2, -0.04};
+    defender.heading = -kPi / 2;
+    defender.action = ActionType::Move;
+    defender.behavior = ir::Behavior::Defend;
+    defender.region = region(-1, -1, 0.1, 1);
+  }
+  BehaviorDecision decide_as(const TeammateInfo& self, const TeammateInfo& mate,
+                             const Vector2d& ball) const {
+    BehaviorInput in = input(*self.behavior, self.region, self.position, ball);
+    in.number = self.number;
+    const std::vector<TeammateInfo> mates{mate};
+    in.teammates = mates;
+    return decide(in);
+  }
+};
+
+// A ball 0.16 m beyond the area's front edge (x = -2.35) can be taken from behind only from
+// inside the area. The defender beside it used to chase it to a point that the goal-area rule
+// moved back onto the defender itself: it stood still, for minutes of a match (the referee
+// drops a stalled ball where it lies). Now it takes the ball along the edge.
+TEST(BehaviorTest, ABallBesideOurGoalAreaIsTakenAlongItsEdge) {
+  const EdgeOfTheArea area;
+  const BehaviorDecision d = area.decide_as(area.defender, area.keeper, {-2.19, -0.41});
+  EXPECT_EQ(d.action, ActionType::Chase);
+  EXPECT_GT((d.target - area.defender.position).norm(), 0.1) << d.target.transpose();
+  EXPECT_LT(d.command.velocity.y(), 0);  // onto the ball, to push it out towards the touchline
+}
+
+// Closer to the edge than a robot's radius, a field player cannot even stand level with the
+// ball: it leaves it to the goalkeeper, which goes for it whatever the defender's region says.
+TEST(BehaviorTest, ABallAtTheEdgeOfOurGoalAreaIsTheGoalkeepers) {
+  const EdgeOfTheArea area;
+  const Vector2d ball(-2.25, -0.41);
+  EXPECT_NE(area.decide_as(area.defender, area.keeper, ball).action, ActionType::Chase);
+  EXPECT_EQ(area.decide_as(area.keeper, area.defender, ball).action, ActionType::Chase);
+}
+
 // --- Non-interference ------------------------------------------------------------------------
 
 // What robot `self` of `robots` believes when every robot's view is the same: its own pose, the
