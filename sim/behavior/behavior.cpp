@@ -369,18 +369,6 @@ double roll_distance(double v0, double v1, const physics::BallSpec& ball) {
   return kInfinity;
 }
 
-// Whether a ball sent from `from` along the unit vector `line` for `length` m passes every seen
-// opponent ahead of it by `gap` (centre to centre, beside the line).
-bool line_clear(const BehaviorInput& in, const Vector2d& from, const Vector2d& line,
-                double length, double gap) {
-  for (const Vector2d& opponent : in.opponents) {
-    const Vector2d d = opponent - from;
-    const double ahead = d.dot(line);
-    if (ahead > 0 && ahead < length + gap && beside_line(d, line) < gap) return false;
-  }
-  return true;
-}
-
 // Whether an opponent contests the ball in front of the robot: within duel_distance() of the
 // ball and on the far side of the robot's centre (one behind it does not stop a dribble).
 bool in_duel(const BehaviorInput& in, const BehaviorParams& params, const Vector2d& facing) {
@@ -400,20 +388,43 @@ struct Kick {
   Vector2d target = Vector2d::Zero();      // where it is meant to go
 };
 
+// rad off the robot's heading within which a kick fires wherever in the kick cone the ball is:
+// the physics takes a kick that sends the ball away from the robot (under 90 degrees off the
+// line from it to the ball), and that line is within kick_half_angle of the heading.
+double side_kick_angle(const physics::RobotSpec& robot) {
+  return std::max(0.0, std::numbers::pi / 2 - robot.kick_half_angle);
+}
+
 // The kick out of a duel (see decide() in behavior.h): every direction is within
-// side_kick_angle of the line from the robot through the ball and passes every seen opponent by
-// a robot's radius and the ball's. In order: a shot at the goal mouth's window when in range,
-// the one nearest that line; a pass to the reported teammate (not the goalkeeper) furthest up
-// the field, beyond clearance_distance() and within range, rolling on a robot's diameter past
-// it; a poke of poke_roll, of the directions at quarter steps of the angle, the one that gains
-// most ground up the field and none backwards.
+// side_kick_angle() of the robot's heading (the line to the ball is only believed, and a kick
+// the physics refuses would leave the robots pushing) and passes every seen opponent by a
+// robot's radius and the ball's, but for an opponent at the ball, which it may graze (its
+// centre beside the line by a robot's radius): there is no other way past an opponent standing
+// on the ball. In order: a shot at the goal mouth's window when in range, the one nearest the
+// heading; a pass to the reported teammate (not the goalkeeper) furthest up the field, beyond
+// clearance_distance() and within range, that would stop a robot's radius past it (so it comes
+// slowly enough to be trapped); a poke at twice the trap speed (the opponent's dribbler cannot
+// hold it), of the directions at quarter steps of the angle, the one that gains most ground up
+// the field and none backwards.
 std::optional<Kick> duel_kick(const BehaviorInput& in, const BehaviorParams& params,
                               double window, double range) {
   const Vector2d ball = in.ball.position;
-  const Vector2d line = unit_or(ball - in.self.position, perception::direction(in.self.heading));
+  const Vector2d heading = perception::direction(in.self.heading);
+  const double side_kick = side_kick_angle(in.robot);
+  const auto kickable = [&](const Vector2d& direction) {
+    return direction.dot(heading) >= std::cos(side_kick);
+  };
   const double gap = in.robot.radius + in.ball_spec.radius;
-  const double min_cos = std::cos(params.side_kick_angle);
-  const auto kickable = [&](const Vector2d& direction) { return direction.dot(line) >= min_cos; };
+  const double at_ball = duel_distance(in.robot, in.ball_spec, params);
+  const auto open = [&](const Vector2d& direction, double length) {
+    for (const Vector2d& opponent : in.opponents) {
+      const Vector2d d = opponent - ball;
+      const double ahead = d.dot(direction);
+      const double clear = d.norm() <= at_ball ? in.robot.radius : gap;
+      if (ahead > 0 && ahead < length + gap && beside_line(d, direction) < clear) return false;
+    }
+    return true;
+  };
   const Vector2d goal = their_goal(in.field);
 
   std::optional<Kick> best;
@@ -422,10 +433,8 @@ std::optional<Kick> duel_kick(const BehaviorInput& in, const BehaviorParams& par
     for (int i = 0; i < kAimPoints; ++i) {
       const Vector2d point(goal.x(), window * (2.0 * i / (kAimPoints - 1) - 1));
       const Vector2d direction = unit_or(point - ball, Vector2d::UnitX());
-      if (!kickable(direction) || !line_clear(in, ball, direction, (point - ball).norm(), gap)) {
-        continue;
-      }
-      if (!best || direction.dot(line) > best->direction.dot(line)) {
+      if (!kickable(direction) || !open(direction, (point - ball).norm())) continue;
+      if (!best || direction.dot(heading) > best->direction.dot(heading)) {
         best = Kick{direction, in.robot.kick_speed, point};
       }
     }
@@ -433,29 +442,27 @@ std::optional<Kick> duel_kick(const BehaviorInput& in, const BehaviorParams& par
   }
 
   const double clearance = clearance_distance(in.robot, params);
-  const double diameter = 2 * in.robot.radius;
   for (const TeammateInfo& mate : in.teammates) {
     if (!mate.reported || mate.behavior == ir::Behavior::KeepGoal) continue;
     const double distance = (mate.position - ball).norm();
     if (distance < clearance || distance > range) continue;
-    const Vector2d direction = unit_or(mate.position - ball, line);
-    if (!kickable(direction) || !line_clear(in, ball, direction, distance, gap)) continue;
+    const Vector2d direction = unit_or(mate.position - ball, heading);
+    if (!kickable(direction) || !open(direction, distance)) continue;
     if (!best || mate.position.x() > best->target.x()) {
-      best = Kick{direction, kick_speed_for_roll(in.robot, in.ball_spec, distance + diameter),
-                  mate.position};
+      const double speed = kick_speed_for_roll(in.robot, in.ball_spec, distance + in.robot.radius);
+      best = Kick{direction, speed, mate.position};
     }
   }
   if (best) return best;
 
-  const double roll = params.poke_roll * diameter;
-  constexpr int kSteps = 4;  // each side of the line
+  const double speed = std::min(in.robot.kick_speed, 2 * in.robot.trap_speed);
+  const double roll = roll_distance(speed, 0, in.ball_spec);
+  constexpr int kSteps = 4;  // each side of the heading
   for (int i = -kSteps; i <= kSteps; ++i) {
-    const Vector2d direction =
-        perception::direction(std::atan2(line.y(), line.x()) + params.side_kick_angle * i / kSteps);
-    if (direction.x() < 0 || !line_clear(in, ball, direction, roll, gap)) continue;
+    const Vector2d direction = perception::direction(in.self.heading + side_kick * i / kSteps);
+    if (direction.x() < 0 || !open(direction, roll)) continue;
     if (!best || direction.x() > best->direction.x()) {
-      best = Kick{direction, kick_speed_for_roll(in.robot, in.ball_spec, roll),
-                  ball + direction * roll};
+      best = Kick{direction, speed, ball + direction * roll};
     }
   }
   return best;

@@ -113,14 +113,6 @@ struct BehaviorParams {
   // ball contests it: the two are in a duel, and dribbling on only pushes the ball into the
   // opponent (legged 0.34 m, midsize 0.61 m centre to ball).
   double duel_reach = 1.0;
-  // rad off the line from the robot through the ball that a kick out of a duel may go: a swipe
-  // of the kicker to the side (the physics takes any kick that sends the ball away from the
-  // robot, up to 90 degrees off that line).
-  double side_kick_angle = 1.4;
-  // Robot diameters a kick into open space out of a duel rolls: past the opponent and far enough
-  // that the kicker, already facing that way, reaches the ball first (legged 0.9 m, midsize
-  // 1.5 m).
-  double poke_roll = 3.0;
 };
 
 // The figures of BehaviorParams in metres for a robot of `robot`'s size and the profile's ball.
@@ -227,10 +219,11 @@ bool yields_to_teammate(const BehaviorInput& input, const BehaviorParams& params
 //    of the mouth and clear of every opponent. keep_goal clears the ball up the field instead,
 //    and so do defend, support and roam in our half with an opponent at the ball, when they face
 //    up the field with the way ahead clear. In a duel (an opponent in front within
-//    duel_distance() of the ball) a field player kicks the ball past it within side_kick_angle:
-//    a shot along an open line when in range, else a pass to the most advanced teammate with an
-//    open line, else a poke of poke_roll into open space that does not go back towards our goal;
-//    with none of them open it dribbles on.
+//    duel_distance() of the ball) a field player kicks the ball past it, as far off its heading
+//    as a kick still fires (90 degrees less the kick's half angle): a shot along an open line
+//    when in range, else a pass to the most advanced teammate with an open line, else a poke
+//    into open space, too fast for the opponent to trap, that does not go back towards our
+//    goal; with none of them open it dribbles on.
 //  - ball wanted (wants_ball) and not yielding: Chase, approaching from behind the ball so that
 //    the robot ends up facing their goal (from beyond the field's lines if need be: a ball by a
 //    line is taken from between it and the wall).

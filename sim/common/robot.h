@@ -52,12 +52,14 @@ struct MotionCommand {
   std::optional<double> heading;                       // rad: turn towards it (at max turn rate)
   // A kick: armed until it fires or the command is replaced. It fires at the first step at which
   // the ball is within kick_reach of the robot's surface, inside kick_half_angle of its heading,
-  // and `kick_direction` points away from the robot (it cannot kick the ball through itself).
+  // and `kick_direction` points away from the robot (it cannot kick the ball through itself), and
+  // not within kick_recovery of the robot's last kick.
   bool kick = false;
   Eigen::Vector2d kick_direction = Eigen::Vector2d::UnitX();  // world frame, any length > 0
   double kick_speed = 0;  // m/s given to the ball, clamped to RobotSpec::kick_speed
   // Dribble: while the ball is within dribble_distance in front, it is held just in front of the
-  // robot, and the robot is limited to dribble_speed. When several robots could kick or hold the
+  // robot, and the robot is limited to dribble_speed; a robot not yet holding it takes hold only
+  // of a ball coming at it no faster than trap_speed. When several robots could kick or hold the
   // ball in one step, only the nearest does (exact ties alternate between steps); the others'
   // kicks stay armed.
   bool dribble = false;

@@ -69,6 +69,7 @@ struct Robot {
   MotionCommand command;
   bool active = false;
   bool dribbling = false;
+  std::int64_t kicked_at_step = -1;  // the step of its last kick (-1: none yet)
 };
 
 }  // namespace
@@ -195,11 +196,19 @@ struct PhysicsWorld::Impl final : b2ContactListener {
         distance > 0 && to_ball.dot(facing) >= distance * std::cos(spec.kick_half_angle);
     if (!in_front) return kNoAction;
     const MotionCommand& cmd = r.command;
-    if (cmd.kick && gap <= spec.kick_reach && cmd.kick_direction.norm() > 0 &&
+    const bool recovered = r.kicked_at_step < 0 || static_cast<double>(steps - r.kicked_at_step) *
+                                                         profile.step_seconds >=
+                                                     spec.kick_recovery;
+    if (cmd.kick && recovered && gap <= spec.kick_reach && cmd.kick_direction.norm() > 0 &&
         cmd.kick_direction.dot(to_ball) > 0) {
       return kKick;
     }
-    if (cmd.dribble && gap <= spec.dribble_distance) return kHold;
+    // A robot already holding the ball keeps it; one taking hold needs it to come slowly enough.
+    if (cmd.dribble && gap <= spec.dribble_distance) {
+      const Eigen::Vector2d relative =
+          from_b2(ball->GetLinearVelocity()) - from_b2(r.body->GetLinearVelocity());
+      if (r.dribbling || relative.norm() <= spec.trap_speed) return kHold;
+    }
     return kNoAction;
   }
 
@@ -241,6 +250,7 @@ struct PhysicsWorld::Impl final : b2ContactListener {
       ball_velocity = cmd.kick_direction * (speed / cmd.kick_direction.norm());
       ball_driven = true;
       cmd.kick = false;
+      r.kicked_at_step = steps;
       PhysicsEvent e;
       e.kind = PhysicsEventKind::BallKicked;
       e.robot = r.id;

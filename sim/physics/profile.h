@@ -76,6 +76,10 @@ struct RobotSpec {
   double kick_speed = 2.5;
   // m, gap between robot and ball surfaces within which a kick or dribble reaches the ball.
   double kick_reach = 0.05;
+  // s after a kick before the robot can kick again: a kick is a motion (an AIBO's head or chest
+  // kick takes about half a second; a solenoid recharges). Without it two robots at the ball
+  // kicked it back and forth at every step and it went nowhere.
+  double kick_recovery = 0.5;
   // rad, half-angle of the cone in front of the robot (about its heading) where the ball must be
   // to be kicked or dribbled. 0.6 rad (about 35 degrees): the ball between the front legs.
   double kick_half_angle = 0.6;
@@ -84,6 +88,10 @@ struct RobotSpec {
   // m/s, the robot's top speed while it dribbles the ball (an AIBO walks slowly with the ball
   // under its chin).
   double dribble_speed = 0.2;
+  // m/s, the fastest a ball may come at the robot (relative to it) for the dribbler to take hold
+  // of it: a quarter of the kick. A ball kicked past at more bounces off or rolls by; without
+  // this limit every kick past an opponent at the ball was caught by its dribbler.
+  double trap_speed = 0.625;
 };
 
 struct CameraSpec {

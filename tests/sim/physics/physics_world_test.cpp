@@ -136,6 +136,28 @@ TEST(PhysicsWorldTest, KickSpeedIsLimitedByTheRobot) {
   EXPECT_GT(world.ball_state().velocity.norm(), 0.9 * p.robot.kick_speed);
 }
 
+// A kick is a motion: the robot cannot kick again until kick_recovery has passed. Two robots at
+// the ball used to kick it back and forth at every step, and it went nowhere.
+TEST(PhysicsWorldTest, ARobotKicksAgainOnlyAfterItsKickRecovery) {
+  const Profile p = legged_profile();
+  PhysicsWorld world(p);
+  const Pose kicker{Vector2d(-2.0, 0.0), 0.0};
+  world.add_robot({kHome, 1}, kicker);
+  MotionCommand kick;
+  kick.kick = true;
+  kick.kick_direction = Vector2d(1.0, 0.0);
+  kick.kick_speed = p.robot.kick_speed;
+  const auto kicks_within = [&](int steps) {
+    world.place_ball(ball_in_front(p, kicker, 0.0));
+    world.set_command({kHome, 1}, kick);
+    return of_kind(run(world, steps), PhysicsEventKind::BallKicked).size();
+  };
+  EXPECT_EQ(kicks_within(1), 1u);
+  const int recovery_steps = static_cast<int>(p.robot.kick_recovery / p.step_seconds);
+  EXPECT_EQ(kicks_within(recovery_steps / 2), 0u);  // the ball back in front, the kick armed
+  EXPECT_EQ(kicks_within(recovery_steps), 1u);      // it fires once the robot has recovered
+}
+
 TEST(PhysicsWorldTest, RobotNeverExceedsItsMaxSpeedAccelerationOrTurnRate) {
   for (const Profile& p : {legged_profile(), midsize_profile()}) {
     SCOPED_TRACE(p.name);
@@ -304,6 +326,27 @@ TEST(PhysicsWorldTest, DribbleKeepsTheBallJustInFrontAtDribbleSpeed) {
   world.set_command({kHome, 2}, c);
   run(world, 100);
   EXPECT_FALSE(world.robot_state({kHome, 2}).dribbling);
+}
+
+// A dribbler takes hold of a ball that comes at it slowly, not of one kicked past it: every kick
+// out of a duel used to be caught by the opponent's dribbler at once, and the two robots pushed
+// the ball between them for minutes.
+TEST(PhysicsWorldTest, ADribblerTrapsASlowBallButNotAFastOne) {
+  const Profile p = legged_profile();
+  for (const double speed : {0.5 * p.robot.trap_speed, 2.0 * p.robot.trap_speed}) {
+    PhysicsWorld world(p);
+    const Pose robot{Vector2d(0.0, 0.0), 0.0};
+    world.add_robot({kHome, 2}, robot);
+    // The ball rolls across the robot's front, through the band where the dribbler reaches it.
+    const double lane = p.robot.radius + p.ball.radius + 0.5 * p.robot.dribble_distance;
+    world.place_ball(Vector2d(lane, -0.12), Vector2d(0.0, speed));
+    MotionCommand c;
+    c.dribble = true;
+    world.set_command({kHome, 2}, c);
+    run(world, 200);
+    EXPECT_EQ(world.robot_state({kHome, 2}).dribbling, speed < p.robot.trap_speed)
+        << "ball at " << speed << " m/s";
+  }
 }
 
 TEST(PhysicsWorldTest, InactiveRobotLeavesTheFieldAndTheBallPassesThrough) {
