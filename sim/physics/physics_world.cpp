@@ -196,9 +196,8 @@ struct PhysicsWorld::Impl final : b2ContactListener {
         distance > 0 && to_ball.dot(facing) >= distance * std::cos(spec.kick_half_angle);
     if (!in_front) return kNoAction;
     const MotionCommand& cmd = r.command;
-    const bool recovered = r.kicked_at_step < 0 || static_cast<double>(steps - r.kicked_at_step) *
-                                                         profile.step_seconds >=
-                                                     spec.kick_recovery;
+    const double since_kick = static_cast<double>(steps - r.kicked_at_step) * profile.step_seconds;
+    const bool recovered = r.kicked_at_step < 0 || since_kick >= spec.kick_recovery;
     if (cmd.kick && recovered && gap <= spec.kick_reach && cmd.kick_direction.norm() > 0 &&
         cmd.kick_direction.dot(to_ball) > 0) {
       return kKick;
