@@ -1,0 +1,1 @@
+huddle_add_test(sim_random_test SOURCES random_test.cpp LIBS huddle_sim_common)
