@@ -7,7 +7,10 @@
 // match. It changes whenever the simulation does on purpose (physics, referee, perception,
 // network, world model, coordination, behaviours, the log format): regenerate it then, and
 // commit the new file with the change:
-//   UPDATE_GOLDEN=1 <build>/tests/sim/match/sim_match_test --gtest_filter='MatchDeterminismTest.*'
+//   UPDATE_DETERMINISM_HASH=1 <build>/tests/sim/match/sim_match_test
+//       --gtest_filter='MatchDeterminismTest.*'
+// A variable of its own, not the IR goldens' UPDATE_GOLDEN: re-blessing the IR must never
+// re-bless a changed match along with it.
 #include "sim/match/match.h"
 
 #include <gtest/gtest.h>
@@ -114,7 +117,7 @@ TEST(MatchDeterminismTest, TheAgentsThreadPlaysTheSameMatch) {
 
 TEST(MatchDeterminismTest, LogMatchesTheGoldenHash) {
   const std::string hash = fnv1a64_hex(golden_log());
-  if (std::getenv("UPDATE_GOLDEN") != nullptr) {
+  if (std::getenv("UPDATE_DETERMINISM_HASH") != nullptr) {
     std::ofstream(kGoldenPath) << hash << "\n";
     GTEST_SKIP() << "wrote " << kGoldenPath << ": " << hash;
   }
@@ -122,9 +125,9 @@ TEST(MatchDeterminismTest, LogMatchesTheGoldenHash) {
   std::string golden;
   in >> golden;
   ASSERT_FALSE(golden.empty()) << "no golden hash at " << kGoldenPath
-                               << "; run with UPDATE_GOLDEN=1 to record one";
+                               << "; run with UPDATE_DETERMINISM_HASH=1 to record one";
   EXPECT_EQ(hash, golden) << "the match log changed; if the simulation changed on purpose, "
-                             "regenerate with UPDATE_GOLDEN=1 (see this file's header)";
+                             "regenerate with UPDATE_DETERMINISM_HASH=1 (see this file's header)";
 }
 
 // The match benchmark's baseline (bench/match_bench.cpp): a bare Box2D world replaying what a

@@ -5,7 +5,8 @@
 // The golden hash changes whenever the physics does (a profile figure, a body's material, the
 // controller, Box2D's version). After an intended change, regenerate it and commit the new file
 // with the change:
-//   UPDATE_GOLDEN=1 <build>/tests/sim/physics/sim_physics_test --gtest_filter='DeterminismTest.*'
+//   UPDATE_DETERMINISM_HASH=1 <build>/tests/sim/physics/sim_physics_test
+//       --gtest_filter='DeterminismTest.*'
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -138,18 +139,19 @@ TEST(DeterminismTest, ScriptedMatchMatchesTheGoldenHash) {
 
   std::ostringstream hex;
   hex << "0x" << std::hex << hash;
-  if (std::getenv("UPDATE_GOLDEN") != nullptr) {
+  if (std::getenv("UPDATE_DETERMINISM_HASH") != nullptr) {
     std::ofstream out(kGoldenPath);
     out << "# FNV-1a-64 of every state double over " << kGoldenSteps
         << " scripted legged steps (tests/sim/physics/determinism_test.cpp).\n"
-        << "# Regenerate after an intended physics change: UPDATE_GOLDEN=1 sim_physics_test "
-           "--gtest_filter='DeterminismTest.*'\n"
+        << "# Regenerate after an intended physics change: UPDATE_DETERMINISM_HASH=1 "
+           "sim_physics_test --gtest_filter='DeterminismTest.*'\n"
         << hex.str() << "\n";
     ASSERT_TRUE(out.good()) << "cannot write " << kGoldenPath;
     return;
   }
   std::ifstream in(kGoldenPath);
-  ASSERT_TRUE(in.good()) << "missing " << kGoldenPath << "; run with UPDATE_GOLDEN=1 to create it";
+  ASSERT_TRUE(in.good()) << "missing " << kGoldenPath
+                         << "; run with UPDATE_DETERMINISM_HASH=1 to create it";
   std::string line;
   std::string golden;
   while (std::getline(in, line)) {
