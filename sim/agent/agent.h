@@ -1,9 +1,10 @@
-// One robot as an independent agent (SPEC §2.2): observation + messages in, command + messages
-// out. It holds only its own belief (a world::WorldModel), its PredicateEvaluator, its
-// coordinator (sim/coord) and what it last heard from each teammate. It never sees the true
-// world, the referee's internals or another agent's memory: tick() takes exactly the robot's
-// Observation, the envelopes its radio received and the game controller's information, and a
-// test checks both the signature and the includes of this folder.
+// One robot as an independent agent (ARCHITECTURE.md: agents know only what they perceive and
+// hear): observation + messages in, command + messages out. It holds only its own belief (a
+// world::WorldModel), its PredicateEvaluator, its coordinator (sim/coord) and what it last heard
+// from each teammate. It never sees the true world, the referee's internals or another agent's
+// memory: tick() takes exactly the robot's Observation, the envelopes its radio received and the
+// game controller's information, and a test checks both the signature and the includes of this
+// folder.
 //
 // Frames. World (field) coordinates: the home team (team 0) defends negative x, the away team
 // (team 1) positive x, for the whole match. The IR's features say "our goal at negative x", so

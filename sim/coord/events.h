@@ -1,5 +1,5 @@
 // What a coordinator reports happened to its agent in one step: the match log's play changes
-// with their reason, role changes, leader changes and fallbacks to the default play (SPEC §2.3).
+// with their reason, role changes, leader changes and fallbacks to the default play (docs/log.md).
 // Plain values; the names are for logs and are never built per step.
 #pragma once
 

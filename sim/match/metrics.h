@@ -1,4 +1,4 @@
-// What a match log says about coordination (SPEC §2.3; Spaan et al. §5): time per play (their
+// What a match log says about coordination (docs/log.md; Spaan et al. §5): time per play (their
 // Table 3), how much of it the field players agreed on the play, time per role per robot
 // (Table 4), time per action type per role (Tables 5 and 6), role changes and the mean ±
 // standard deviation of the time between them, role switches per minute, oscillations, time

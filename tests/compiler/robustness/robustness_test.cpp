@@ -1,5 +1,6 @@
-// The compiler against hostile input. SPEC §1.5: it never crashes, hangs or reads outside the
-// files it was given, whatever the input. Every input here is held to what a coach would notice:
+// The compiler against hostile input. ARCHITECTURE.md's first invariant: it never crashes, hangs or
+// reads outside the files it was given, whatever the input. Every input here is held to what a
+// coach would notice:
 //   - the process survives (a crash takes the whole test binary down: loud, never silent);
 //   - the file gets IR or at least one error, never neither, and never IR despite an error;
 //   - every diagnostic names a line the file has, or is about the whole file;

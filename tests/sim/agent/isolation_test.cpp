@@ -1,7 +1,7 @@
-// The isolation invariant (SPEC §2.2): an agent knows only its own noisy, limited perception and
-// the messages it received. Structurally: its API takes nothing else, and its code reaches no
-// true state, referee or physics world. Behaviourally: what it cannot see and was not told
-// changes nothing it does, and agents share no mutable state.
+// The isolation invariant (ARCHITECTURE.md: agents know only what they perceive and hear): an agent
+// knows only its own noisy, limited perception and the messages it received. Structurally: its API
+// takes nothing else, and its code reaches no true state, referee or physics world. Behaviourally:
+// what it cannot see and was not told changes nothing it does, and agents share no mutable state.
 #include <gtest/gtest.h>
 
 #include <filesystem>

@@ -505,8 +505,8 @@ TEST(WorldModelTest, TimeToBallAddsTurningToTravel) {
   EXPECT_LT(model.time_to_ball({{1.5, 0}, 0}, 0.5, 2.0), model.time_to_ball(facing, 0.5, 2.0));
 }
 
-// SPEC §2.2: no agent reads the true world state. The world model's sources never include the
-// true view or the camera that reads it; only observations and reports come in.
+// No agent reads the true world state (ARCHITECTURE.md). The world model's sources never include
+// the true view or the camera that reads it; only observations and reports come in.
 TEST(WorldModelTest, NeverIncludesTheTrueWorld) {
   const std::filesystem::path folder = std::filesystem::path(HUDDLE_SOURCE_DIR) / "sim" / "world";
   int scanned = 0;
