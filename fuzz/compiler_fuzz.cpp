@@ -1,8 +1,9 @@
 // libFuzzer target: any bytes through the whole compiler and both diagnostic emitters, which quote
-// the user's bytes back. ARCHITECTURE.md's first invariant: the compiler never crashes, hangs or reads
-// outside the files it was given, whatever the input. Besides the sanitizers' findings, the checks
-// below abort on what a coach would notice: IR for a file with errors, a file rejected without an
-// error, a diagnostic pointing at a line the file does not have. Run it with scripts/fuzz.sh.
+// the user's bytes back. ARCHITECTURE.md's first invariant: the compiler never crashes, hangs or
+// reads outside the files it was given, whatever the input. Besides the sanitizers' findings, the
+// checks below abort on what a coach would notice: IR for a file with errors, a file rejected
+// without an error, a diagnostic pointing at a line the file does not have. Run it with
+// scripts/fuzz.sh.
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
