@@ -65,9 +65,10 @@ Vector2d inside_walls(const Vector2d& p, const physics::FieldSpec& field, double
   return p.cwiseMax(-half).cwiseMin(half);
 }
 
-bool in_our_goal_area(const Vector2d& p, const physics::FieldSpec& field) {
-  return p.x() < -field.length / 2 + field.goal_area_depth &&
-         std::abs(p.y()) < field.goal_area_width / 2;
+// Whether `p` is in our goal area widened by `margin` at its front and sides.
+bool in_our_goal_area(const Vector2d& p, const physics::FieldSpec& field, double margin = 0) {
+  return p.x() < -field.length / 2 + field.goal_area_depth + margin &&
+         std::abs(p.y()) < field.goal_area_width / 2 + margin;
 }
 
 // A field player's position moved out of our goal area, where only the goalkeeper may stand (the
@@ -141,23 +142,25 @@ bool controls_ball(const BehaviorInput& in) {
          off_heading <= in.robot.kick_half_angle;
 }
 
+// The points across their goal mouth's shooting window (half-width `window`) that a shot may
+// aim at: kAimPoints of them, evenly from one side to the other.
+constexpr int kAimPoints = 9;
+double aim_point_y(double window, int i) { return window * (2.0 * i / (kAimPoints - 1) - 1); }
+
 // Whether a field player's centre at `p` would be in our goal area: the area widened by the
 // robot's radius, out of which outside_goal_area() moves every field player's target.
 bool in_keepers_zone(const Vector2d& p, const BehaviorInput& in) {
-  const physics::FieldSpec& f = in.field;
-  return p.x() < -f.length / 2 + f.goal_area_depth + in.robot.radius &&
-         std::abs(p.y()) < f.goal_area_width / 2 + in.robot.radius;
+  return in_our_goal_area(p, in.field, in.robot.radius);
 }
 
 // Whether the ball is the goalkeeper's alone: so deep in or near our goal area that a field
 // player cannot even stand level with it.
 bool keepers_ball(const BehaviorInput& in) { return in_keepers_zone(in.ball.position, in); }
 
-// The unit vector a robot taking the ball pushes it along: towards the centre of their goal. A
-// field player that would have to line up inside the keeper's zone for that (the ball near the
-// area's edge) pushes it along the edge instead, out towards the touchline beside a ball in
-// front of the area and up the field beside the area: else the goal-area rule would keep moving
-// its target back to where it stands, level with the ball, and it would stand there for good.
+// The unit vector a robot taking the ball pushes it along: towards the centre of their goal; for
+// a field player that would have to line up inside the keeper's zone for that, along the area's
+// edge (out to the touchline in front of it, up the field beside it), since the goal-area rule
+// would keep moving its target back level with the ball.
 Vector2d upfield(const BehaviorInput& in) {
   const Vector2d ball = in.ball.position;
   const Vector2d forward = unit_or(their_goal(in.field) - ball, Vector2d::UnitX());
@@ -414,7 +417,7 @@ std::optional<Kick> duel_kick(const BehaviorInput& in, const BehaviorParams& par
   const auto kickable = [&](const Vector2d& direction) {
     return direction.dot(heading) >= std::cos(side_kick);
   };
-  const double gap = in.robot.radius + in.ball_spec.radius;
+  const double gap = contact(in);
   const double at_ball = duel_distance(in.robot, in.ball_spec, params);
   const auto open = [&](const Vector2d& direction, double length) {
     for (const Vector2d& opponent : in.opponents) {
@@ -429,9 +432,8 @@ std::optional<Kick> duel_kick(const BehaviorInput& in, const BehaviorParams& par
 
   std::optional<Kick> best;
   if ((goal - ball).norm() <= range) {
-    constexpr int kAimPoints = 9;
     for (int i = 0; i < kAimPoints; ++i) {
-      const Vector2d point(goal.x(), window * (2.0 * i / (kAimPoints - 1) - 1));
+      const Vector2d point(goal.x(), aim_point_y(window, i));
       const Vector2d direction = unit_or(point - ball, Vector2d::UnitX());
       if (!kickable(direction) || !open(direction, (point - ball).norm())) continue;
       if (!best || direction.dot(heading) > best->direction.dot(heading)) {
@@ -455,7 +457,7 @@ std::optional<Kick> duel_kick(const BehaviorInput& in, const BehaviorParams& par
   }
   if (best) return best;
 
-  const double speed = std::min(in.robot.kick_speed, 2 * in.robot.trap_speed);
+  const double speed = std::min(in.robot.kick_speed, 2 * in.robot.trap_speed());
   const double roll = roll_distance(speed, 0, in.ball_spec);
   constexpr int kSteps = 4;  // each side of the heading
   for (int i = -kSteps; i <= kSteps; ++i) {
@@ -540,10 +542,9 @@ BehaviorDecision with_ball(const BehaviorInput& in, const BehaviorParams& params
   // opponent (keeper, defenders) by a robot's radius and the ball's, the one nearest the current
   // heading's crossing, so that the robot turns least and does not swing from side to side. With
   // one in range the robot turns to it and shoots; without, it keeps the keeper's open side.
-  constexpr int kAimPoints = 9;
   bool open = false;
   for (int i = 0; i < kAimPoints; ++i) {
-    const double y = window * (2.0 * i / (kAimPoints - 1) - 1);
+    const double y = aim_point_y(window, i);
     const Vector2d line = unit_or(Vector2d(goal.x(), y) - self, Vector2d::UnitX());
     bool clear = true;
     for (const Vector2d& opponent : in.opponents) {
@@ -584,8 +585,8 @@ BehaviorDecision with_ball(const BehaviorInput& in, const BehaviorParams& params
   out.action = ActionType::Dribble;
   // With an open line in range, straight at it (turning on the spot with the ball); otherwise
   // on towards the goal, round an opponent in the way.
-  const Vector2d aim = in_range && open ? Vector2d(goal.x(), aim_y)
-                                        : dribble_aim(in, in_range ? Vector2d(goal.x(), aim_y) : goal);
+  const Vector2d window_aim(goal.x(), aim_y);
+  const Vector2d aim = in_range && open ? window_aim : dribble_aim(in, in_range ? window_aim : goal);
   out.target = aim;
   const double heading = bearing(self, aim);
   out.command.heading = wrap_angle(heading);

@@ -59,7 +59,7 @@ struct MotionCommand {
   double kick_speed = 0;  // m/s given to the ball, clamped to RobotSpec::kick_speed
   // Dribble: while the ball is within dribble_distance in front, it is held just in front of the
   // robot, and the robot is limited to dribble_speed; a robot not yet holding it takes hold only
-  // of a ball coming at it no faster than trap_speed. When several robots could kick or hold the
+  // of a ball coming at it no faster than trap_speed(). When several robots could kick or hold the
   // ball in one step, only the nearest does (exact ties alternate between steps); the others'
   // kicks stay armed.
   bool dribble = false;

@@ -206,7 +206,7 @@ struct PhysicsWorld::Impl final : b2ContactListener {
     if (cmd.dribble && gap <= spec.dribble_distance) {
       const Eigen::Vector2d relative =
           from_b2(ball->GetLinearVelocity()) - from_b2(r.body->GetLinearVelocity());
-      if (r.dribbling || relative.norm() <= spec.trap_speed) return kHold;
+      if (r.dribbling || relative.norm() <= spec.trap_speed()) return kHold;
     }
     return kNoAction;
   }

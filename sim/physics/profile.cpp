@@ -44,7 +44,6 @@ Profile midsize_profile() {
   p.robot.kick_half_angle = 0.5;
   p.robot.dribble_distance = 0.06;
   p.robot.dribble_speed = 1.0;
-  p.robot.trap_speed = 1.25;  // a quarter of the kick, as on the legged field
 
   // The goalkeeper "has hardware adapted for its specific task" (Spaan et al. §3): it covers the
   // mouth quickly (faster, harder acceleration and turning) but clears rather than shoots, and is
@@ -57,7 +56,6 @@ Profile midsize_profile() {
   p.goalkeeper.kick_speed = 3.0;
   p.goalkeeper.kick_half_angle = 0.8;
   p.goalkeeper.dribble_speed = 0.5;
-  p.goalkeeper.trap_speed = 0.75;
   p.fixed_goalkeeper = true;
   p.goalkeeper_number = 1;
 

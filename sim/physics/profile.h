@@ -77,8 +77,7 @@ struct RobotSpec {
   // m, gap between robot and ball surfaces within which a kick or dribble reaches the ball.
   double kick_reach = 0.05;
   // s after a kick before the robot can kick again: a kick is a motion (an AIBO's head or chest
-  // kick takes about half a second; a solenoid recharges). Without it two robots at the ball
-  // kicked it back and forth at every step and it went nowhere.
+  // kick takes about half a second; a solenoid recharges).
   double kick_recovery = 0.5;
   // rad, half-angle of the cone in front of the robot (about its heading) where the ball must be
   // to be kicked or dribbled. 0.6 rad (about 35 degrees): the ball between the front legs.
@@ -89,9 +88,8 @@ struct RobotSpec {
   // under its chin).
   double dribble_speed = 0.2;
   // m/s, the fastest a ball may come at the robot (relative to it) for the dribbler to take hold
-  // of it: a quarter of the kick. A ball kicked past at more bounces off or rolls by; without
-  // this limit every kick past an opponent at the ball was caught by its dribbler.
-  double trap_speed = 0.625;
+  // of it: a quarter of the kick; a ball kicked past at more bounces off or rolls by.
+  double trap_speed() const { return kick_speed / 4; }
 };
 
 struct CameraSpec {

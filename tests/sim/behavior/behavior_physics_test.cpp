@@ -188,8 +188,7 @@ Duel duel(const physics::Profile& profile, double seconds) {
 TEST_P(AtTheBallTest, ADuelAtTheBallIsBrokenByAKickPastTheOpponent) {
   const Duel d = duel(profile(), 30.0);
   EXPECT_TRUE(d.kicked);
-  // Before kicks out of duels, 7.5 s (legged) and 4.4 s (midsize) of the 30 s.
-  EXPECT_LT(d.total_together, 3.0);
+  EXPECT_LT(d.total_together, 3.0);  // under a tenth of the time
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryProfile, AtTheBallTest, testing::ValuesIn(physics::profile_names()),

@@ -319,16 +319,21 @@ TEST(MatchFaultTest, ACrashedLeaderIsReplacedByTheNextRobot) {
   EXPECT_EQ(metrics.teams[0].leader_changes, 1);
 }
 
-TEST(MatchFaultTest, APartitionsTwoLeadersAreReportedAndMergedWhenItHeals) {
-  // Robots 3 and 4 of team 0 hear each other but not robots 1 and 2 from 5 s to 8 s: each side
-  // elects its lowest-numbered robot, and robot 3 gives way to robot 1 once it hears it again.
-  MatchConfig config = short_config("cmpack_legged.play", "greedy_baseline.play", 10);
+// Home robots 3 and 4 hear each other but not robots 1 and 2 from 5 s to 8 s.
+void cut_off_robots_3_and_4(MatchConfig& config) {
   referee::NetworkOutage partition;
   partition.team = 0;
   partition.start = 5.0;
   partition.end = 8.0;
   partition.robots = {3, 4};
   config.faults.network_outages.push_back(partition);
+}
+
+TEST(MatchFaultTest, APartitionsTwoLeadersAreReportedAndMergedWhenItHeals) {
+  // Robots 3 and 4 of team 0 hear each other but not robots 1 and 2 from 5 s to 8 s: each side
+  // elects its lowest-numbered robot, and robot 3 gives way to robot 1 once it hears it again.
+  MatchConfig config = short_config("cmpack_legged.play", "greedy_baseline.play", 10);
+  cut_off_robots_3_and_4(config);
   const MatchLog log = read_log(play_to_log(std::move(config), 9.5));
 
   const auto splits = events_of(log, "leaders_split");
@@ -393,12 +398,7 @@ TEST(MatchFaultTest, APartitionUnderAFixedLeaderSendsTheSideCutOffToTheDefaultPl
   // robot 1 from 5 s to 8 s, fall back, and follow it again when the partition heals.
   MatchConfig config = short_config("cmpack_legged.play", "greedy_baseline.play", 10);
   config.teams[0].playbook = compile_play("cmpack_legged.play", "LEADER 1");
-  referee::NetworkOutage partition;
-  partition.team = 0;
-  partition.start = 5.0;
-  partition.end = 8.0;
-  partition.robots = {3, 4};
-  config.faults.network_outages.push_back(partition);
+  cut_off_robots_3_and_4(config);
   const MatchLog log = read_log(play_to_log(std::move(config), 9.5));
 
   EXPECT_TRUE(events_of(log, "leaders_split").empty());

@@ -333,7 +333,7 @@ TEST(PhysicsWorldTest, DribbleKeepsTheBallJustInFrontAtDribbleSpeed) {
 // the ball between them for minutes.
 TEST(PhysicsWorldTest, ADribblerTrapsASlowBallButNotAFastOne) {
   const Profile p = legged_profile();
-  for (const double speed : {0.5 * p.robot.trap_speed, 2.0 * p.robot.trap_speed}) {
+  for (const double speed : {0.5 * p.robot.trap_speed(), 2.0 * p.robot.trap_speed()}) {
     PhysicsWorld world(p);
     const Pose robot{Vector2d(0.0, 0.0), 0.0};
     world.add_robot({kHome, 2}, robot);
@@ -344,7 +344,7 @@ TEST(PhysicsWorldTest, ADribblerTrapsASlowBallButNotAFastOne) {
     c.dribble = true;
     world.set_command({kHome, 2}, c);
     run(world, 200);
-    EXPECT_EQ(world.robot_state({kHome, 2}).dribbling, speed < p.robot.trap_speed)
+    EXPECT_EQ(world.robot_state({kHome, 2}).dribbling, speed < p.robot.trap_speed())
         << "ball at " << speed << " m/s";
   }
 }
