@@ -1,16 +1,19 @@
 #!/usr/bin/env bash
 # Installs what Huddle needs on a Debian 12 machine, and only what is missing.
-# Usage: scripts/install-deps.sh [--browser] [--fuzz]
+# Usage: scripts/install-deps.sh [--browser] [--fuzz] [--format]
 #   --browser  adds Chromium, Node and the npm test tools (the viewer's and the editor's tests)
 #   --fuzz     adds clang 14 and its runtime (the libFuzzer targets)
+#   --format   adds clang-format 14 (scripts/format.sh)
 set -euo pipefail
 
 want_browser=0
 want_fuzz=0
+want_format=0
 for arg in "$@"; do
   case "$arg" in
     --browser) want_browser=1 ;;
     --fuzz) want_fuzz=1 ;;
+    --format) want_format=1 ;;
     *) echo "install-deps.sh: unknown option $arg" >&2; exit 2 ;;
   esac
 done
@@ -26,6 +29,7 @@ if [ "$want_browser" = 1 ]; then
   command -v npm >/dev/null || packages+=(npm)
 fi
 [ "$want_fuzz" = 1 ] && packages+=(clang-14 libclang-rt-14-dev)
+[ "$want_format" = 1 ] && packages+=(clang-format-14)
 
 missing=()
 for p in "${packages[@]}"; do
