@@ -47,6 +47,38 @@ export class History {
   }
 }
 
+/**
+ * The samples the window that ends at `now` shows: from the last one at or before the window's
+ * start, so the first segment reaches the left edge, to the last at or before `now`.
+ */
+export function visibleSamples(samples, now) {
+  const t0 = now - WINDOW_S;
+  let first = 0;
+  while (first + 1 < samples.length && samples[first + 1].time <= t0) first++;
+  let end = samples.length;
+  while (end > 0 && samples[end - 1].time > now) end--;
+  return samples.slice(first, end);
+}
+
+/**
+ * The segments a lane draws: runs of equal `value(sample)` over the visible samples `vis`, each
+ * {v, start, stop} from a sample's time to the next one's (the last to `now`). Nothing is drawn
+ * over a gap of more than MAX_GAP_S between two samples.
+ */
+export function runsOf(vis, now, value) {
+  const out = [];
+  for (let i = 0; i < vis.length; i++) {
+    const v = value(vis[i]);
+    const start = vis[i].time;
+    const stop = i + 1 < vis.length ? vis[i + 1].time : now;
+    if (stop - start > MAX_GAP_S && i + 1 < vis.length) continue;
+    const prev = out[out.length - 1];
+    if (prev && prev.v === v && Math.abs(prev.stop - start) < 1e-9) prev.stop = stop;
+    else out.push({ v, start, stop });
+  }
+  return out;
+}
+
 const LABEL_W = 118; // CSS px for the lane names at the left
 const BAND_H = 18;
 const LANE_H = 15;
@@ -92,29 +124,9 @@ export class TimelineView {
     const plotW = cssW - LABEL_W - 6;
     const tx = (t) => LABEL_W + ((t - t0) / WINDOW_S) * plotW;
 
-    // Visible samples: from the last one before the window's start, so the first segment
-    // reaches the left edge, to the last at or before `now`.
-    let first = 0;
-    while (first + 1 < samples.length && samples[first + 1].time <= t0) first++;
-    let end = samples.length;
-    while (end > 0 && samples[end - 1].time > now) end--;
-    const vis = samples.slice(first, end);
+    const vis = visibleSamples(samples, now);
     const seen = { play: new Set(), role: new Set() }; // for the legend
-
-    // Runs of equal values of `value(s)`, each drawn from its start to the next sample's time.
-    const runs = (value) => {
-      const out = [];
-      for (let i = 0; i < vis.length; i++) {
-        const v = value(vis[i]);
-        const start = vis[i].time;
-        const stop = i + 1 < vis.length ? vis[i + 1].time : now;
-        if (stop - start > MAX_GAP_S && i + 1 < vis.length) continue;
-        const prev = out[out.length - 1];
-        if (prev && prev.v === v && Math.abs(prev.stop - start) < 1e-9) prev.stop = stop;
-        else out.push({ v, start, stop });
-      }
-      return out;
-    };
+    const runs = (value) => runsOf(vis, now, value);
     const segment = (y, h, run, colour, label) => {
       const x0 = Math.max(LABEL_W, tx(run.start));
       const x1 = Math.min(LABEL_W + plotW, tx(run.stop));

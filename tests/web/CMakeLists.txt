@@ -1,17 +1,35 @@
-# The viewer's browser tests (web/tests/): a real `huddle serve` and the page in Debian's
-# Chromium, driven by playwright-core under node's own test runner. One CTest test for the whole
-# session, since its steps share one server and one page.
-#
-# When Node, Chromium or the npm packages are missing the test is still registered, and fails
-# saying how to install them: a suite that skips the viewer silently would pass on a machine
-# where the viewer was never tested.
+# The viewer's tests (web/tests/), under node's own test runner. When Node, Chromium or the npm
+# packages are missing the tests are still registered, and fail saying how to install them: a
+# suite that skips the viewer silently would pass on a machine where the viewer was never tested.
+find_program(HUDDLE_NODE node)
+set(web_tests ${PROJECT_SOURCE_DIR}/web/tests)
+
+# Unit tests of the modules that need no page (web/tests/unit/): one CTest test per file, named
+# after the module it tests. Node alone runs them: no server, no browser, no npm package.
+file(GLOB web_unit_tests CONFIGURE_DEPENDS ${web_tests}/unit/*.test.mjs)
+if(HUDDLE_NODE)
+  foreach(file ${web_unit_tests})
+    get_filename_component(module ${file} NAME_WE)
+    add_test(NAME WebUnitTest.${module} COMMAND ${HUDDLE_NODE} --test ${file}
+             WORKING_DIRECTORY ${web_tests})
+    set_tests_properties(WebUnitTest.${module} PROPERTIES TIMEOUT 60 LABELS web)
+  endforeach()
+else()
+  add_test(NAME WebUnitTest
+           COMMAND ${CMAKE_COMMAND}
+                   "-DWHY=the viewer's unit tests need node: run scripts/install-deps.sh --browser"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/fail.cmake)
+  set_tests_properties(WebUnitTest PROPERTIES LABELS web)
+endif()
+
+# The browser tests: a real `huddle serve` and the page in Debian's Chromium, driven by
+# playwright-core. One CTest test for the whole session, since its steps share one server and
+# one page.
 if(NOT TARGET huddle)
   return()
 endif()
 
-find_program(HUDDLE_NODE node)
 set(HUDDLE_CHROMIUM /usr/bin/chromium)
-set(web_tests ${PROJECT_SOURCE_DIR}/web/tests)
 set(artifacts ${PROJECT_BINARY_DIR}/web-test-artifacts)
 
 if(HUDDLE_NODE AND EXISTS ${HUDDLE_CHROMIUM})

@@ -1,0 +1,115 @@
+// What the viewer's views share (web/model.js): a replayed log record as the frame every view
+// draws, who has the ball, where a role's region lies on the field, the clock, the colours.
+
+import assert from 'node:assert/strict';
+import test from 'node:test';
+
+import {
+  clock, colourFor, fromLogState, possessionOf, profileLook, regionOf, registerNames,
+} from '../../model.js';
+
+const legged = profileLook('legged');
+
+/** A log state record (docs/log.md) with robots as [team, number, leader, play, extra]. */
+function logState(robots) {
+  return {
+    type: 'state', t: 12.5, phase: 'playing', half: 2, half_left: 300, game_left: 300,
+    score: [1, 0], ball: [0.5, -0.25],
+    robots: robots.map(([team, number, leader, play, extra = {}]) => ({
+      team, number, leader, play, role: 'R', action: 'position', active: true,
+      pose: [number, -number, 0.5], belief: [number, -number], ...extra,
+    })),
+  };
+}
+
+test('a log record becomes the frame a live server sends', () => {
+  const f = fromLogState(logState([[0, 1, 1, 'Attack'], [1, 1, 1, 'Defend']]));
+  assert.equal(f.type, 'state');
+  assert.equal(f.time, 12.5);
+  assert.equal(f.half, 2);
+  assert.equal(f.half_time_left, 300);
+  assert.deepEqual(f.score, [1, 0]);
+  assert.deepEqual(f.ball, { x: 0.5, y: -0.25 });
+  assert.deepEqual(f.robots[0], {
+    team: 0, number: 1, x: 1, y: -1, heading: 0.5, active: true, role: 'R', play: 'Attack',
+    action: 'position', fallback: false, leader: true, believed: { x: 1, y: -1 },
+    believed_ball: null,
+  });
+});
+
+test('the leader is the lowest-numbered active robot leading itself; the play is its', () => {
+  const f = fromLogState(logState([
+    [0, 1, 1, 'Old', { active: false }], // crashed: no longer leads
+    [0, 2, 2, 'Attack'],
+    [0, 3, 3, 'Split'], // a second leader (a partition): the lower number is the team's
+    [0, 4, 2, 'Defend', { fallback: true }],
+    [1, 1, 0, 'Utility'], // nobody leads (the utility scheme): the first active robot's play
+    [1, 2, 0, 'Other'],
+  ]));
+  assert.deepEqual(f.robots.map((r) => r.leader), [true, true, true, false, false, false],
+    'each robot that leads itself, and no follower, is drawn as a leader');
+  assert.equal(f.teams[0].leader, 2);
+  assert.equal(f.teams[0].play, 'Attack');
+  assert.deepEqual(f.teams[0].fallback, [4]);
+  assert.equal(f.teams[1].leader, null);
+  assert.equal(f.teams[1].play, 'Utility');
+  assert.equal(f.teams[1].network, null);
+});
+
+test('the ball is the nearest robot\'s within reach, nobody\'s when both teams are close', () => {
+  const reach = legged.robotRadius + legged.ballRadius + 0.1;
+  const at = (team, number, x, active = true) => ({ team, number, x, y: 0, active });
+  const ball = { x: 0, y: 0 };
+  assert.deepEqual(possessionOf({ ball, robots: [at(0, 1, reach - 0.01), at(0, 2, 0.2)] }, legged),
+    { team: 0, number: 2 });
+  assert.equal(possessionOf({ ball, robots: [at(0, 1, reach + 0.01)] }, legged), null);
+  assert.equal(possessionOf({ ball, robots: [at(0, 1, 0.2), at(1, 3, -0.25)] }, legged), null);
+  assert.deepEqual(possessionOf({ ball, robots: [at(0, 1, 0.2), at(1, 3, -0.2, false)] }, legged),
+    { team: 0, number: 1 }, 'a robot off the field does not contest the ball');
+  assert.equal(possessionOf({ ball: null, robots: [at(0, 1, 0)] }, legged), null);
+});
+
+test('a role\'s region is drawn in world metres, turned half a circle for the away team', () => {
+  const match = {
+    teams: [0, 1].map((team) => ({
+      team, roles: ['Goalkeeper'], regions: [{ x0: -1, y0: -0.5, x1: -0.7, y1: 0.5 }],
+    })),
+  };
+  const field = { length: 6, width: 4 };
+  const home = regionOf(match, 0, 'Goalkeeper', field);
+  const away = regionOf(match, 1, 'Goalkeeper', field);
+  for (const [r, x0, x1] of [[home, -3, -2.1], [away, 2.1, 3]]) {
+    assert.ok(Math.abs(r.x0 - x0) < 1e-9 && Math.abs(r.x1 - x1) < 1e-9, JSON.stringify(r));
+    assert.deepEqual([r.y0, r.y1], [-1, 1]);
+  }
+  assert.equal(regionOf(match, 0, 'Striker', field), null);
+  assert.equal(regionOf({ teams: [{ team: 0, roles: ['Goalkeeper'] }] }, 0, 'Goalkeeper', field),
+    null, 'a replayed log without regions draws none');
+});
+
+test('the clock counts whole seconds up, so 00:01 shows until the last second is gone', () => {
+  assert.equal(clock(600), '10:00');
+  assert.equal(clock(61.2), '01:02');
+  assert.equal(clock(0.3), '00:01');
+  assert.equal(clock(0), '00:00');
+  assert.equal(clock(-4), '00:00');
+  assert.equal(clock(undefined), '--:--');
+  assert.equal(clock(NaN), '--:--');
+});
+
+test('a profile looks as drawn, with the field the server gives', () => {
+  const mid = profileLook('midsize', { length: 18, width: 12 });
+  assert.deepEqual(mid.field, { length: 18, width: 12, goal_width: 2.0 });
+  assert.equal(mid.robotRadius, 0.25);
+  assert.equal(profileLook('unknown').robotRadius, legged.robotRadius);
+});
+
+test('a name keeps its colour, and a playbook\'s names get theirs in playbook order', () => {
+  registerNames({ teams: [{ roles: ['UnitRoleA', 'UnitRoleB'], plays: ['UnitPlayA'] }] });
+  const a = colourFor('role', 'UnitRoleA');
+  const b = colourFor('role', 'UnitRoleB');
+  assert.notEqual(a, b);
+  assert.equal(colourFor('role', 'UnitRoleA'), a);
+  assert.notEqual(colourFor('play', 'UnitPlayA'), a, 'the first play and the first role differ');
+  assert.match(a, /^#[0-9a-f]{6}$/);
+});
