@@ -3,15 +3,30 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# huddle_add_test(NAME SOURCES file… LIBS target…): one GoogleTest executable, its tests
-# registered with CTest one by one, run from the repository root so tests can read plays/.
+# huddle_add_test(NAME SOURCES file… LIBS target… [TSAN test…]): one GoogleTest executable, its
+# tests registered with CTest one by one, run from the repository root so tests can read plays/.
+# TSAN names (Suite.Test, or GoogleTest patterns) the tests that run our own threads against each
+# other, the match's agents' thread and the server's I/O lanes; they get the CTest label `tsan`,
+# and scripts/test.sh runs them in the tsan preset (`ctest --preset tsan -L tsan`).
+# `cmake --build --preset tsan --target huddle_tsan_tests` builds only the executables they need.
+add_custom_target(huddle_tsan_tests)
 function(huddle_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;TSAN" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} huddle_warnings GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE HUDDLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              HUDDLE_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  if(ARG_TSAN)
+    # Discovered twice, so that each test is registered once: the named ones, then the others.
+    list(JOIN ARG_TSAN ":" filter)
+    add_dependencies(huddle_tsan_tests ${name})
+    gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                         TEST_FILTER "${filter}" PROPERTIES LABELS tsan)
+    gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                         TEST_FILTER "*-${filter}")
+  else()
+    gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 file(GLOB_RECURSE test_lists RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS */CMakeLists.txt)

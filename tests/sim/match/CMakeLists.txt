@@ -1,7 +1,10 @@
 huddle_add_test(sim_match_test
   SOURCES match_log_test.cpp metrics_test.cpp match_test.cpp run_command_test.cpp
           run_command_json_test.cpp
-  LIBS huddle_match huddle_compiler nlohmann_json::nlohmann_json)
+  LIBS huddle_match huddle_compiler nlohmann_json::nlohmann_json
+  # The agents deciding on their own thread while physics steps, in-process and in `huddle run`.
+  TSAN MatchDeterminismTest.TheAgentsThreadPlaysTheSameMatch
+       RunCommandTest.PlaysTheDefaultMatchAndWritesItsLog)
 # The command-line tests run the built executable.
 if(TARGET huddle)
   add_dependencies(sim_match_test huddle)
