@@ -1,15 +1,16 @@
 #!/usr/bin/env bash
 # Builds the `fuzz` preset (clang++-14, libFuzzer, ASan, UBSan) and runs one fuzz target for a
-# bounded time. SPEC §1.5: the compiler never crashes or hangs, whatever the input; nor does the
-# server, whatever a client sends.
+# bounded time. ARCHITECTURE.md's invariants: the compiler never crashes, hangs or throws on user
+# input, and no client can take the server down, whatever it sends.
 #
 # Usage: scripts/fuzz.sh [TARGET] [SECONDS]   (HUDDLE_JOBS sets the build jobs, default 2)
 #   TARGET   compiler_fuzz (default)  any bytes as a playbook, through the whole compiler
 #            protocol_fuzz            any bytes as a WebSocket text frame: parse_command + answer
 #            http_fuzz                any bytes as an HTTP request: Beast's parser + the routes
 #            all                      each of them in turn, SECONDS each
-#   SECONDS  default 60. CI (scripts/test.sh) runs each target for 20 s: a smoke test
-#            that the targets build and the corpus still passes. Real searching takes longer:
+#   SECONDS  default 60. CI (scripts/test.sh) runs each target for 60 s (HUDDLE_FUZZ_SECONDS
+#            sets another time): a smoke test that the targets build and the corpora still
+#            pass, and a minute of search each. Real searching takes longer:
 #            an hour per target after a change to the parser, the protocol or the routes
 #            (scripts/fuzz.sh protocol_fuzz 3600), overnight before a release. The working corpus
 #            is kept between runs, so short runs add up.

@@ -1,20 +1,39 @@
 #!/usr/bin/env bash
-# The README's second command: installs what is missing (Chromium and the npm test tools too, for
-# the viewer's browser tests; clang 14 for the fuzz targets), builds the fuzz preset and runs each
-# fuzz target for HUDDLE_FUZZ_SECONDS (default 20; 0 skips the fuzzing: a smoke test that the
-# targets build and their corpora still pass; longer runs: scripts/fuzz.sh's header), then builds
-# the dev preset (warnings are errors) and runs every test. The suite runs last, so that its
-# summary closes the output.
+# The README's second command, and what CI runs (.ci/run). It installs what is missing (Chromium
+# and the npm test tools too, for the viewer's browser tests; clang 14 for the fuzz targets), then:
+# 1. with HUDDLE_FORMAT_CHECK=1, checks the C++ layout against .clang-format (scripts/format.sh);
+# 2. builds the fuzz preset and runs each fuzz target for HUDDLE_FUZZ_SECONDS (default 60 each;
+#    0 skips the fuzzing; longer runs: scripts/fuzz.sh's header);
+# 3. builds the tsan preset's test executables of our own threads and runs the tests labelled
+#    `tsan` (the match's agents' thread, the server's I/O lanes: huddle_add_test's TSAN filters in
+#    tests/) under ThreadSanitizer; HUDDLE_TSAN=0 skips this;
+# 4. builds the dev preset (warnings are errors) and runs every test. The suite runs last, so that
+#    its summary closes the output.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-fuzz_seconds="${HUDDLE_FUZZ_SECONDS:-20}"
+jobs="$(nproc)"
+fuzz_seconds="${HUDDLE_FUZZ_SECONDS:-60}"
+format_check="${HUDDLE_FORMAT_CHECK:-0}"
+tsan="${HUDDLE_TSAN:-1}"
+
+deps=(--browser)
+[ "$fuzz_seconds" -gt 0 ] && deps+=(--fuzz)
+[ "$format_check" = 1 ] && deps+=(--format)
+scripts/install-deps.sh "${deps[@]}"
+
+if [ "$format_check" = 1 ]; then
+  scripts/format.sh --check
+fi
 if [ "$fuzz_seconds" -gt 0 ]; then
-  scripts/install-deps.sh --browser --fuzz
-  HUDDLE_JOBS="$(nproc)" scripts/fuzz.sh all "$fuzz_seconds"
-else
-  scripts/install-deps.sh --browser
+  HUDDLE_JOBS="$jobs" scripts/fuzz.sh all "$fuzz_seconds"
+fi
+if [ "$tsan" = 1 ]; then
+  cmake --preset tsan >/dev/null
+  cmake --build --preset tsan -j "$jobs" --target huddle_tsan_tests
+  # --no-tests=error: a filter that no longer names any test fails instead of passing.
+  ctest --preset tsan -L tsan -j "$jobs" --no-tests=error
 fi
 cmake --preset dev >/dev/null
-cmake --build --preset dev -j "$(nproc)"
-ctest --preset dev -j "$(nproc)"
+cmake --build --preset dev -j "$jobs"
+ctest --preset dev -j "$jobs"
