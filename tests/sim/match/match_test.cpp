@@ -553,6 +553,31 @@ TEST(MatchForbidTest, ClockworkOrange2002NeverGoesFromDefendToIntercept) {
   EXPECT_GT(forbid_held, 0u) << "the FORBID never had to hold";
 }
 
+// Under FORBID Defend -> Intercept the 2002 team leaves Defend only by winning the ball, so its
+// ActiveDefend robots must go for a loose ball in the opponents' half: with a region ending a
+// fifth of the way into it they waited there while the 2001 team collected every ball cleared
+// into its half.
+TEST(MatchForbidTest, ClockworkOrange2002DefendersGoForTheBallInTheOpponentsHalf) {
+  MatchConfig config =
+      short_config("clockwork_orange_2001.play", "clockwork_orange_2002.play", 60, "midsize");
+  config.seed = 1;
+  // Half way into the 2001 team's half: well past the old region's edge and its margin.
+  const double deep = match_profile(config)->field.length / 4;
+  const MatchLog log = read_log(play_to_log(std::move(config), 60.0));
+  int deep_chases = 0;
+  for (const LogState& state : log.states) {
+    for (const LogRobot& robot : state.robots) {
+      // The away team defends +x: the 2001 team's half is x < 0.
+      if (robot.team == 1 && robot.role == "ActiveDefend" && robot.action == "chase" &&
+          state.ball.x < -deep) {
+        ++deep_chases;
+      }
+    }
+  }
+  // More than a second of it (state records come ten times a second), not a stray frame.
+  EXPECT_GT(deep_chases, 10) << "no ActiveDefend robot went for a ball in the other half";
+}
+
 // Spaan et al.'s robots share their world model, so the team holds one strategy: the field
 // players of both Clockwork Orange teams, each selecting its play from its own belief, run the
 // same play nearly all the time (the target is 90 %; with possession judged by each
