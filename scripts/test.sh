@@ -31,8 +31,14 @@ fi
 if [ "$tsan" = 1 ]; then
   cmake --preset tsan >/dev/null
   cmake --build --preset tsan -j "$jobs" --target huddle_tsan_tests
+  # GCC 12's ThreadSanitizer cannot map its shadow memory on a kernel that randomises more than
+  # 28 bits of mmap addresses: there the tests run with address randomisation off.
+  no_aslr=()
+  if [ "$(cat /proc/sys/vm/mmap_rnd_bits 2>/dev/null || echo 28)" -gt 28 ]; then
+    no_aslr=(setarch "$(uname -m)" -R)
+  fi
   # --no-tests=error: a filter that no longer names any test fails instead of passing.
-  ctest --preset tsan -L tsan -j "$jobs" --no-tests=error
+  "${no_aslr[@]}" ctest --preset tsan -L tsan -j "$jobs" --no-tests=error
 fi
 cmake --preset dev >/dev/null
 cmake --build --preset dev -j "$jobs"
