@@ -76,10 +76,6 @@ std::optional<double> parse_seconds(std::string_view text) {
   return s;
 }
 
-// The kickoff formations serve teams of 1..6 (referee.h); a number beyond the match's TEAM is
-// caught by match_config_problems, which knows the playbooks.
-constexpr int kMaxRobotNumber = 6;
-
 }  // namespace
 
 std::optional<std::string> add_fault(std::string_view word, std::string_view value,
@@ -114,15 +110,18 @@ std::optional<std::string> add_fault(std::string_view word, std::string_view val
     return std::nullopt;
   }
   // penalise and crash: TEAM:NUMBER@SECONDS, a penalty with an optional +SECONDS off.
+  // NUMBER up to the largest team a match fields (referee.h); one beyond the match's TEAM is
+  // caught by match_config_problems, which knows the playbooks.
   const bool crash = word == "crash";
-  const char* form = crash
-                         ? "TEAM:NUMBER@SECONDS, TEAM home or away, NUMBER 1 to 6 (e.g. away:3@120)"
-                         : "TEAM:NUMBER@SECONDS[+SECONDS], TEAM home or away, NUMBER 1 to 6 "
-                           "(e.g. home:2@60+30)";
+  const std::string numbers =
+      "TEAM home or away, NUMBER 1 to " + std::to_string(sim::referee::kMaxTeamSize);
+  const std::string form =
+      crash ? "TEAM:NUMBER@SECONDS, " + numbers + " (e.g. away:3@120)"
+            : "TEAM:NUMBER@SECONDS[+SECONDS], " + numbers + " (e.g. home:2@60+30)";
   const std::size_t colon = value.find(':');
   if (colon == value.npos || at == value.npos || colon > at || !team) return form;
   const auto number = parse_whole<int>(value.substr(colon + 1, at - colon - 1));
-  if (!number || *number < 1 || *number > kMaxRobotNumber) return form;
+  if (!number || *number < 1 || *number > sim::referee::kMaxTeamSize) return form;
   std::string_view time = value.substr(at + 1);
   // Unless given, a scripted penalty lasts as long as the referee's own.
   double duration = sim::referee::default_referee_config().penalty_seconds;

@@ -162,10 +162,14 @@ enum class Scheme : std::uint8_t {
   Greedy,        // the baseline: attacker/defender/supporter recomputed continuously
 };
 
+// The largest TEAM the language allows and the IR describes: a human football team's eleven,
+// well above both leagues' four. A match fields fewer (referee::kMaxTeamSize, the formations).
+inline constexpr int kMaxTeamSize = 11;
+
 struct Playbook {
   int ir_version = kIrVersion;
   std::string source;                // file name the playbook was compiled from (no folders)
-  int team_size = 4;                 // TEAM: robots per team, 1..11
+  int team_size = 4;                 // TEAM: robots per team, 1..kMaxTeamSize
   std::int32_t default_play = 0;     // index into plays
   double comm_timeout = 1.0;         // s, COMM_TIMEOUT
   // LEADER (play-based scheme): 0 for `lowest`, the election with takeover; n for `LEADER n`,

@@ -29,9 +29,6 @@ struct IrError {
 // every node of a huge file wrong, and nobody reads the ten-thousandth error.
 inline constexpr std::size_t kMaxIrErrors = 100;
 
-// The largest team the IR describes (TEAM 1..11).
-inline constexpr int kMaxTeamSize = 11;
-
 // Appends an error unless `errors` already holds kMaxIrErrors; the one after those says that the
 // report stops there. Every producer of IrErrors (the JSON reader, validate) appends through it.
 void add_ir_error(std::vector<IrError>& errors, std::string pointer, std::string message);

@@ -96,9 +96,10 @@ void check_team(SemanticModel& model, diag::Diagnostics& diagnostics) {
   if (team == nullptr) return;
   settings.team_size_known = false;
   if (!expect_whole(team->size, diagnostics)) return;
-  if (team->size.value < 1 || team->size.value > kMaxTeamSize) {
-    diagnostics.report(DiagKind::SettingOutOfRange, team->size.range,
-                       {"TEAM", "between 1 and " + std::to_string(kMaxTeamSize), team->size.text});
+  if (team->size.value < 1 || team->size.value > ir::kMaxTeamSize) {
+    diagnostics.report(
+        DiagKind::SettingOutOfRange, team->size.range,
+        {"TEAM", "between 1 and " + std::to_string(ir::kMaxTeamSize), team->size.text});
     return;
   }
   settings.team_size = static_cast<int>(team->size.value);
@@ -160,7 +161,7 @@ void check_leader(SemanticModel& model, diag::Diagnostics& diagnostics) {
   }
   const ast::Number& robot = *leader->robot;
   if (!expect_whole(robot, diagnostics)) return;
-  const double robots = settings.team_size_known ? settings.team_size : kMaxTeamSize;
+  const double robots = settings.team_size_known ? settings.team_size : ir::kMaxTeamSize;
   if (robot.value < 1 || robot.value > robots) {
     if (settings.team_size_known) {
       diagnostics.report(DiagKind::LeaderRobotOutOfRange, robot.range,
@@ -193,7 +194,7 @@ void check_default(SemanticModel& model, diag::Diagnostics& diagnostics) {
 // fixedDecl : FIXED NUMBER NAME
 void check_fixed(SemanticModel& model, diag::Diagnostics& diagnostics) {
   Settings& settings = model.settings;
-  std::array<const ast::Fixed*, kMaxTeamSize + 1> first_by_robot{};
+  std::array<const ast::Fixed*, ir::kMaxTeamSize + 1> first_by_robot{};
   int fixed_robots = 0;
   const ast::Fixed* last_valid = nullptr;
   for (const ast::Fixed& fixed : model.playbook->fixeds) {
@@ -201,7 +202,7 @@ void check_fixed(SemanticModel& model, diag::Diagnostics& diagnostics) {
     if (role < 0) report_unknown(model, DiagKind::UnknownRole, fixed.role, diagnostics);
     if (!expect_whole(fixed.robot, diagnostics)) continue;
     const double robot = fixed.robot.value;
-    const double robots = settings.team_size_known ? settings.team_size : kMaxTeamSize;
+    const double robots = settings.team_size_known ? settings.team_size : ir::kMaxTeamSize;
     if (robot < 1 || robot > robots) {
       if (settings.team_size_known) {
         diagnostics.report(DiagKind::FixedRobotOutOfRange, fixed.robot.range,
@@ -383,7 +384,7 @@ void check_roles_directive(const SemanticModel& model, const ast::Play& play,
                        {roles.count.text, std::to_string(settings.assignable), play.name.text});
     return;
   }
-  if (k < 1 || k > kMaxTeamSize) return;  // the team's size is unknown: nothing more to say
+  if (k < 1 || k > ir::kMaxTeamSize) return;  // the team's size is unknown: nothing more to say
   const ast::RolesDirective*& first = info.roles_by_count[static_cast<std::size_t>(k)];
   if (first != nullptr) {
     report_repeat(diagnostics, DiagKind::RolesGivenTwice, roles.range, first->range,

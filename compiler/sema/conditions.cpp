@@ -366,12 +366,13 @@ class ConditionChecker {
         break;
       case Feature::OurActive:
         raise_low(t, 0, false, -1);
-        lower_high(t, model_.settings.team_size_known ? model_.settings.team_size : kMaxTeamSize,
+        lower_high(t,
+                   model_.settings.team_size_known ? model_.settings.team_size : ir::kMaxTeamSize,
                    false, -1);
         break;
       case Feature::TheirActive:
         raise_low(t, 0, false, -1);
-        lower_high(t, kMaxTeamSize, false, -1);
+        lower_high(t, ir::kMaxTeamSize, false, -1);
         break;
       case Feature::OurScore:
       case Feature::TheirScore:

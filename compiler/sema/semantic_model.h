@@ -16,9 +16,6 @@
 
 namespace huddle::sema {
 
-// The most robots a team can have (TEAM 1..11), hence the most ROLES directives a play needs.
-inline constexpr int kMaxTeamSize = 11;
-
 // An expression's type. `Error` marks a node whose error has been reported already: every
 // check that meets it stays silent, so that one mistake gives one diagnostic.
 enum class Type : std::uint8_t { Number, Boolean, Possession, Point, Error };
@@ -78,8 +75,9 @@ struct RoleInfo {
 
 struct PlayInfo {
   double weight = 1;  // WEIGHT, or the default 1
-  // ROLES k for k = 1..kMaxTeamSize: the first directive of each count, nullptr when absent.
-  std::array<const ast::RolesDirective*, kMaxTeamSize + 1> roles_by_count{};
+  // ROLES k for k = 1..ir::kMaxTeamSize (the largest TEAM, hence the most ROLES a play needs):
+  // the first directive of each count, nullptr when absent.
+  std::array<const ast::RolesDirective*, ir::kMaxTeamSize + 1> roles_by_count{};
   const ast::OrderDirective* order = nullptr;  // the first ORDER, nullptr when absent
 };
 

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <span>
 
-#include "compiler/ir/validate.h"
+#include "compiler/ir/ir.h"
 
 namespace huddle::sim::coord {
 

@@ -11,8 +11,8 @@ namespace huddle::sim::match {
 
 namespace {
 
-// The referee's kickoff formations serve teams of 1..6 (referee.h).
-constexpr int kMaxTeamSize = 6;
+// Every team a match can field is one a playbook can describe.
+static_assert(referee::kMaxTeamSize <= ir::kMaxTeamSize);
 
 const char* side(int team) { return team == 0 ? "home" : "away"; }
 
@@ -73,9 +73,10 @@ std::vector<std::string> match_config_problems(const MatchConfig& config) {
                        std::to_string(sizes[0]) + ", away TEAM " + std::to_string(sizes[1]) +
                        "): both teams must field the same number of robots");
   }
-  if (size > kMaxTeamSize) {
+  if (size > referee::kMaxTeamSize) {
     problems.push_back("TEAM " + std::to_string(size) + ": a match serves teams of 1 to " +
-                       std::to_string(kMaxTeamSize) + " (the referee's kickoff formations)");
+                       std::to_string(referee::kMaxTeamSize) +
+                       " (the referee's kickoff formations)");
   }
 
   if (config.half_seconds && !positive_finite(*config.half_seconds)) {

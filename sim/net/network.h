@@ -20,15 +20,16 @@
 #include <utility>
 #include <vector>
 
+#include "compiler/ir/ir.h"
 #include "sim/common/random.h"
 #include "sim/common/robot.h"
 
 namespace huddle::sim::net {
 
 inline constexpr int kTeams = 2;
-// Robots per team the network can address (numbers 1..kMaxRobotsPerTeam); a human football
-// team's size, comfortably above both leagues' four.
-inline constexpr int kMaxRobotsPerTeam = 11;
+// Robots per team the network can address (numbers 1..kMaxRobotsPerTeam): any team a playbook
+// can describe. It also lays out the links' random streams, so a match depends on it.
+inline constexpr int kMaxRobotsPerTeam = ir::kMaxTeamSize;
 
 using sim::RobotId;
 

@@ -29,12 +29,11 @@ struct Slot {
   double fy = 0;
   bool kicker = false;
 };
-constexpr int kMaxFormationSize = 6;
 constexpr Slot kKeeper{-0.92, 0.0, false};
 constexpr Slot kKicker{0.0, 0.0, true};
 
 // Index: team size - 1, then number - 1.
-constexpr Slot kKicking[kMaxFormationSize][kMaxFormationSize] = {
+constexpr Slot kKicking[kMaxTeamSize][kMaxTeamSize] = {
     {kKicker},
     {kKeeper, kKicker},
     {kKeeper, kKicker, {-0.45, 0.45}},
@@ -42,7 +41,7 @@ constexpr Slot kKicking[kMaxFormationSize][kMaxFormationSize] = {
     {kKeeper, kKicker, {-0.55, 0.5}, {-0.55, -0.5}, {-0.25, -0.6}},
     {kKeeper, kKicker, {-0.6, 0.5}, {-0.6, -0.5}, {-0.25, 0.6}, {-0.25, -0.6}},
 };
-constexpr Slot kDefending[kMaxFormationSize][kMaxFormationSize] = {
+constexpr Slot kDefending[kMaxTeamSize][kMaxTeamSize] = {
     {{-0.35, 0.0}},
     {kKeeper, {-0.35, 0.0}},
     {kKeeper, {-0.35, 0.0}, {-0.6, 0.4}},
@@ -97,9 +96,8 @@ void check_config(const RefereeConfig& c, const Profile& p) {
   if (c.first_kickoff_team != kHome && c.first_kickoff_team != kAway) {
     throw std::invalid_argument("referee config: first_kickoff_team must be 0 or 1");
   }
-  if (p.team_size < 1 || p.team_size > kMaxFormationSize) {
-    throw std::invalid_argument("referee: team size must be 1.." +
-                                std::to_string(kMaxFormationSize));
+  if (p.team_size < 1 || p.team_size > kMaxTeamSize) {
+    throw std::invalid_argument("referee: team size must be 1.." + std::to_string(kMaxTeamSize));
   }
   if (!(p.half_seconds > 0)) throw std::invalid_argument("referee: half_seconds must be > 0");
 }
@@ -202,9 +200,9 @@ int active_robots(const GameState& state, int team) {
 
 Pose kickoff_pose(const Profile& profile, RobotId id, int kickoff_team) {
   const int n = profile.team_size;
-  if (n < 1 || n > kMaxFormationSize) {
+  if (n < 1 || n > kMaxTeamSize) {
     throw std::invalid_argument("kickoff formations exist for teams of 1.." +
-                                std::to_string(kMaxFormationSize));
+                                std::to_string(kMaxTeamSize));
   }
   if (id.number < 1 || id.number > n || (id.team != kHome && id.team != kAway)) {
     throw std::invalid_argument("no robot (" + std::to_string(id.team) + ", " +

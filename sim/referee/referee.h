@@ -203,17 +203,22 @@ struct RequestResult {
   std::string reason;  // empty when accepted
 };
 
-// Where robot `id` stands for a kickoff by `kickoff_team`: a small table per team size (1..6) in
-// field-relative coordinates, scaled to the profile's field. Number 1 keeps goal; the kicking
-// team's number 2 (number 1 in a team of one) stands just behind the ball; the other team stays
-// outside keep_away_radius. The away team's table is the home team's turned half a circle.
+// The largest team a match can field: the kickoff formations (kickoff_pose) have a table for
+// each size up to six. Smaller than the language's largest TEAM, ir::kMaxTeamSize.
+inline constexpr int kMaxTeamSize = 6;
+
+// Where robot `id` stands for a kickoff by `kickoff_team`: a small table per team size
+// (1..kMaxTeamSize) in field-relative coordinates, scaled to the profile's field. Number 1 keeps
+// goal; the kicking team's number 2 (number 1 in a team of one) stands just behind the ball; the
+// other team stays outside keep_away_radius. The away team's table is the home team's turned half
+// a circle.
 Pose kickoff_pose(const Profile& profile, RobotId id, int kickoff_team);
 
 class Referee {
  public:
   // Adds both teams' robots to `world` (which must have none; std::invalid_argument otherwise, or
-  // for a team size outside 1..6, or a bad configuration) and sets up the first kickoff. The
-  // world must outlive the referee.
+  // for a team size outside 1..kMaxTeamSize, or a bad configuration) and sets up the first
+  // kickoff. The world must outlive the referee.
   Referee(PhysicsWorld& world, const RefereeConfig& config = {}, FaultScript faults = {});
   Referee(const Referee&) = delete;
   Referee& operator=(const Referee&) = delete;

@@ -564,7 +564,7 @@ TEST(RefereeTest, NoRandomRemovalsByDefault) {
 
 TEST(RefereeTest, KickoffFormationsFitEveryTeamSize) {
   for (physics::Profile p : {physics::legged_profile(), physics::midsize_profile()}) {
-    for (int n = 1; n <= 6; ++n) {
+    for (int n = 1; n <= kMaxTeamSize; ++n) {
       p.team_size = n;
       for (int kicking : {kHome, kAway}) {
         std::vector<Pose> poses;
@@ -587,7 +587,7 @@ TEST(RefereeTest, KickoffFormationsFitEveryTeamSize) {
         }
       }
     }
-    p.team_size = 7;
+    p.team_size = kMaxTeamSize + 1;
     EXPECT_THROW(kickoff_pose(p, {kHome, 1}, kHome), std::invalid_argument);
   }
 }
