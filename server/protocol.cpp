@@ -201,15 +201,52 @@ std::string phase_name(sim::referee::GamePhase phase) {
   return std::string(sim::referee::to_string(phase));
 }
 
+namespace {
+
+// A profile's figures as a viewer draws to scale with them (docs/protocol.md): the field, the
+// robots' and the ball's radius (m), and the robots' camera.
+void add_figures(json& out, const sim::physics::Profile& profile,
+                 const sim::perception::CameraModel& camera) {
+  const sim::physics::FieldSpec& f = profile.field;
+  out["field"] = {{"length", f.length},
+                  {"width", f.width},
+                  {"goal_width", f.goal_width},
+                  {"goal_depth", f.goal_depth},
+                  {"margin", f.margin},
+                  {"goal_area_depth", f.goal_area_depth},
+                  {"goal_area_width", f.goal_area_width},
+                  {"centre_circle_radius", f.centre_circle_radius}};
+  out["robot_radius"] = profile.robot.radius;
+  out["ball_radius"] = profile.ball.radius;
+  out["camera"] = {{"field_of_view", camera.field_of_view},
+                   {"range", camera.range},
+                   {"frame_rate", camera.frame_rate}};
+}
+
+// hello's `profiles`: every built-in profile's figures by name, made once.
+const json& profiles_json() {
+  static const json profiles = [] {
+    json out = json::object();
+    for (std::string_view name : sim::physics::profile_names()) {
+      json figures;
+      add_figures(figures, *sim::physics::find_profile(name), sim::match::profile_camera(name));
+      out[std::string(name)] = std::move(figures);
+    }
+    return out;
+  }();
+  return profiles;
+}
+
+}  // namespace
+
 std::string match_info_json(const sim::match::Match& match, double state_rate) {
   const sim::physics::Profile& profile = match.profile();
   const sim::match::MatchConfig& config = match.config();
   json info;
   info["profile"] = profile.name;
   info["seed"] = config.seed;
-  info["field"] = {{"length", profile.field.length},
-                   {"width", profile.field.width},
-                   {"goal_width", profile.field.goal_width}};
+  add_figures(info, profile,
+              config.camera ? *config.camera : sim::match::profile_camera(config.profile));
   info["half_seconds"] = profile.half_seconds;
   info["team_size"] = profile.team_size;
   info["step_seconds"] = profile.step_seconds;
@@ -277,6 +314,7 @@ std::string hello(const Role& role, double state_rate, std::string_view match_in
   message["team"] = role.coach() ? json(role.team) : json(nullptr);
   message["state_rate"] = number_json(state_rate);
   message["match"] = json::parse(match_info);
+  message["profiles"] = profiles_json();
   message["allowed"] = json(std::vector<std::string>(allowed.begin(), allowed.end()));
   return serialise(message);
 }

@@ -29,7 +29,10 @@ const tables = new TablesView($('tables'), $('tables-scope'));
 const coach = new CoachPanel(conn);
 const replay = new Replay();
 
-const live = { match: null, look: profileLook('legged', null), frame: null, history: new History(), stats: new Stats() };
+// `profiles`: hello's figures of every profile, for drawing a replayed log of any of them.
+const live = {
+  match: null, look: null, profiles: null, frame: null, history: new History(), stats: new Stats(),
+};
 const rep = { look: null, match: null, samples: [], stats: new Stats(), statsIndex: -1, frame: null };
 let mode = 'live';
 let drawPending = false;
@@ -40,7 +43,7 @@ field.setLook(live.look);
 function setLiveMatch(match) {
   live.match = match;
   registerNames(match);
-  live.look = profileLook(match.profile, match.field);
+  live.look = profileLook(match.profile, match); // the match object carries its figures
   coach.setMatch(match);
   if (mode === 'live') showLiveMatch();
 }
@@ -84,6 +87,9 @@ conn.addEventListener('message', (e) => {
   const msg = e.detail;
   switch (msg.type) {
     case 'hello':
+      live.profiles = msg.profiles || null;
+      if (msg.match) setLiveMatch(msg.match);
+      break;
     case 'match': // a coach changed weights or the playbook: new plays, roles and regions
       if (msg.match) setLiveMatch(msg.match);
       break;
@@ -106,10 +112,8 @@ conn.start();
 
 replay.addEventListener('loaded', (e) => {
   const { header, name, match } = e.detail;
-  // The log header has no field size; the profile's own figures give it (model.js PROFILES),
-  // or the live match's when it is the same profile.
-  const sameProfile = live.match && live.match.profile === header.profile;
-  rep.look = profileLook(header.profile, sameProfile ? live.match.field : null);
+  // The log header names its profile but has no figures: hello's `profiles` give them.
+  rep.look = profileLook(header.profile, live.profiles && live.profiles[header.profile]);
   rep.match = match; // replay.js matchFromHeader: the header's teams, their regions included
   registerNames(rep.match);
   rep.samples = replay.frames.map((f) => sample(f, rep.look));
@@ -184,7 +188,14 @@ function showSelected(r, frame) {
     el('dt', { text: 'true ball' }), el('dd', { class: 'mono', text: p(frame.ball) }),
     el('dt', { text: 'believes ball' }), el('dd', { class: 'mono', text: `${p(r.believed_ball)} ${err(r.believed_ball, frame.ball)}` }),
     el('dt', { text: 'camera' }),
-    el('dd', { text: `${(look.cameraFov * 180 / Math.PI).toFixed(1)}° wide, ${look.cameraRange} m (${look.name})` })));
+    el('dd', { id: 'selected-camera', text: cameraText(look) })));
+}
+
+/** The camera's figures as the selected-robot panel shows them ("56.7° wide, 3.5 m (legged)"). */
+function cameraText(look) {
+  if (!look) return 'unknown';
+  const degrees = (look.cameraFov * 180 / Math.PI).toFixed(1);
+  return `${degrees}° wide, ${look.cameraRange} m (${look.name})`;
 }
 
 // One line per event; the field names follow docs/log.md (the protocol's `kind` and `time`, or

@@ -1,33 +1,28 @@
-// What the viewer's modules share: the league profiles' looks, colours for teams, roles and plays,
-// the one frame shape every view draws, and ball possession as the viewer derives it.
+// What the viewer's modules share: a profile's look (from the server's figures), colours for
+// teams, roles and plays, the one frame shape every view draws, and ball possession as the viewer
+// derives it.
 //
 // The frame shape is the protocol's `state` message (docs/protocol.md). Replay turns each log
 // state record (docs/log.md) into the same shape with fromLogState(), so the field, the
 // scoreboard, the timeline and the tables never care whether a frame is live or replayed.
 
-// What a profile looks like, beyond the field size that `hello.match.field` gives: the figures of
-// sim/physics/profile.cpp (robot and ball radius, goal depth, goal area, centre circle, the
-// camera's horizontal field of view and range, the margin around the lines). The protocol does
-// not carry these, and they only change how things are drawn.
-export const PROFILES = {
-  legged: {
-    field: { length: 6.0, width: 4.0, goal_width: 0.8 },
-    goalDepth: 0.25, margin: 0.3, goalAreaDepth: 0.65, goalAreaWidth: 1.3, centreCircle: 0.18,
-    robotRadius: 0.15, ballRadius: 0.0425,
-    cameraFov: 56.9 * Math.PI / 180, cameraRange: 3.5,
-  },
-  midsize: {
-    field: { length: 12.0, width: 8.0, goal_width: 2.0 },
-    goalDepth: 0.5, margin: 1.0, goalAreaDepth: 0.75, goalAreaWidth: 3.5, centreCircle: 1.0,
-    robotRadius: 0.25, ballRadius: 0.11,
-    cameraFov: 90 * Math.PI / 180, cameraRange: 6.0,
-  },
-};
-
-/** The look of `profile`, with the field size from the server when it gave one. */
-export function profileLook(profile, field) {
-  const base = PROFILES[profile] || PROFILES.legged;
-  return { ...base, name: profile, field: { ...base.field, ...(field || {}) } };
+/**
+ * What a profile looks like, in the names the views draw with: the figures the server sends
+ * (docs/protocol.md: the match object's own, and hello's `profiles` for every profile a replayed
+ * log may name), never a copy kept here. Null when `figures` gives none (a server too old to send
+ * them, or a profile it does not know): the field is then not drawn.
+ */
+export function profileLook(name, figures) {
+  if (!figures || !figures.field || !figures.camera) return null;
+  const f = figures.field;
+  return {
+    name,
+    field: { length: f.length, width: f.width, goal_width: f.goal_width },
+    goalDepth: f.goal_depth, margin: f.margin, goalAreaDepth: f.goal_area_depth,
+    goalAreaWidth: f.goal_area_width, centreCircle: f.centre_circle_radius,
+    robotRadius: figures.robot_radius, ballRadius: figures.ball_radius,
+    cameraFov: figures.camera.field_of_view, cameraRange: figures.camera.range,
+  };
 }
 
 export const TEAM_NAMES = ['home', 'away'];
@@ -136,7 +131,7 @@ export function fromLogState(rec) {
  * @returns {{team: number, number: number} | null}
  */
 export function possessionOf(frame, look) {
-  if (!frame || !frame.ball) return null;
+  if (!frame || !frame.ball || !look) return null;
   const reach = look.robotRadius + look.ballRadius + 0.1;
   let best = null;
   const teams = new Set();

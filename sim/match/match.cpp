@@ -182,8 +182,8 @@ struct Match::Impl {
     }
     state_interval =
         std::max<std::int64_t>(1, std::llround(1.0 / (config.state_rate * profile.step_seconds)));
-    // A camera faster than the physics step (or a profile without a frame rate) sees every tick.
-    const double frame_step = profile.camera.frame_rate * profile.step_seconds;
+    // A camera faster than the physics step sees every tick.
+    const double frame_step = camera.frame_rate * profile.step_seconds;
     ticks_per_frame =
         std::isfinite(frame_step) && frame_step > 0 && frame_step < 1 ? 1.0 / frame_step : 1.0;
     state.robots.resize(robots);

@@ -2,7 +2,7 @@
 // robot, stepped together in a fixed order, with the match log written as it goes.
 //
 // The tick (Profile::step_seconds, 10 ms), at match time `now`. Physics steps every tick, but the
-// robots see and decide only at their camera's frames (Profile::camera.frame_rate: legged 30 Hz,
+// robots see and decide only at their camera's frames (CameraModel::frame_rate: legged 30 Hz,
 // middle-size 25 Hz), as a real robot does (an AIBO decides once per camera frame): frame k is
 // taken at tick floor(k x step_rate / frame_rate) (legged: ticks 0, 3, 6, 10, 13, 16, 20, ...,
 // exactly 30 frames a second with gaps of 3 or 4 ticks; middle-size: every 4th tick). A camera

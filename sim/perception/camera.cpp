@@ -67,6 +67,7 @@ CameraModel midsize_camera() {
   model.miss_probability = 0.05;
   model.self_position_noise = 0.08;
   model.self_heading_noise = 0.03;
+  model.frame_rate = 25.0;
   return model;
 }
 
@@ -89,6 +90,9 @@ void check_model(const CameraModel& model, Report&& report) {
   non_negative(model.self_heading_noise, "self heading noise");
   if (!(model.miss_probability >= 0 && model.miss_probability <= 1)) {
     report("", "miss probability must be in [0, 1]");
+  }
+  if (!(std::isfinite(model.frame_rate) && model.frame_rate > 0)) {
+    report("", "frame rate must be a finite number of images per second > 0");
   }
 }
 

@@ -30,11 +30,14 @@ struct CameraModel {
   // observation around the true pose.
   double self_position_noise = 0.1;  // m, stddev per axis
   double self_heading_noise = 0.05;  // rad, stddev
+  // Hz, images a second, > 0: a robot sees and decides once per image (sim/match/match.h). The
+  // ERS-7's camera delivers 30.
+  double frame_rate = 30.0;
 };
 
 // The four-legged league (McMillen–Veloso): a narrow (< 60°), short, noisy camera.
 CameraModel legged_camera();
-// The middle-size league (Spaan et al.): a wider, longer, steadier camera.
+// The middle-size league (Spaan et al.): a wider, longer, steadier camera, at 25 images a second.
 CameraModel midsize_camera();
 
 // What is wrong with a model, one line per problem; empty when it is usable. observe() throws

@@ -59,14 +59,6 @@ Profile midsize_profile() {
   p.fixed_goalkeeper = true;
   p.goalkeeper_number = 1;
 
-  // A wide-angle lens, about 90 degrees, seeing across half the field; robots of the time fused
-  // it with odometry, so position noise per metre is smaller than an AIBO's.
-  p.camera.horizontal_fov = 1.571;
-  p.camera.range = 6.0;
-  p.camera.position_noise = 0.04;
-  p.camera.bearing_noise = 0.02;
-  p.camera.frame_rate = 25.0;
-
   // "two teams of four autonomous real world agents" (Spaan et al. §4): a goalkeeper and three
   // field players. Same halves and step as the four-legged profile.
   p.team_size = 4;

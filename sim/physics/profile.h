@@ -1,4 +1,5 @@
-// League profiles: the field, the ball, the robots and their cameras, as plain data. Every field
+// League profiles: the field, the ball and the robots, as plain data (the robots' cameras are
+// perception's: sim/perception/camera.h, legged_camera() and midsize_camera()). Every field
 // comment gives the unit; the default member values are the `legged` profile's figures (the
 // four-legged league of McMillen and Veloso), so `Profile{}` is a usable world, like Box2D's
 // b2DefaultWorldDef(). Each figure's reason is given where it is set (here for `legged`, in
@@ -92,22 +93,6 @@ struct RobotSpec {
   double trap_speed() const { return kick_speed / 4; }
 };
 
-struct CameraSpec {
-  // rad, horizontal field of view. The ERS-7's camera: 56.9 degrees ("a very narrow field of
-  // view (under 60 degrees)", McMillen–Veloso).
-  double horizontal_fov = 0.993;
-  // m, farthest distance at which the ball and robots are seen. A low-resolution (208 x 160)
-  // camera loses an 8.5 cm ball at about 3.5 m.
-  double range = 3.5;
-  // m, standard deviation of a seen object's distance at 1 m; perception scales it with distance
-  // (the apparent size it is estimated from shrinks as 1/d).
-  double position_noise = 0.05;
-  // rad, standard deviation of a seen object's bearing (a few pixels of a narrow lens).
-  double bearing_noise = 0.03;
-  // Hz, frames per second: the ERS-7 camera delivers 30.
-  double frame_rate = 30.0;
-};
-
 struct Profile {
   std::string name = "legged";
   FieldSpec field;
@@ -120,7 +105,6 @@ struct Profile {
   RobotSpec goalkeeper;
   bool fixed_goalkeeper = false;
   int goalkeeper_number = 1;
-  CameraSpec camera;
   // Robots per team: "two teams of four Sony AIBO robots".
   int team_size = 4;
   // s of play per half: "two game halves of ten minutes each".
@@ -135,8 +119,9 @@ struct Profile {
 
 // The four-legged league (McMillen–Veloso): the figures above.
 Profile legged_profile();
-// The middle-size league (Spaan–Vlassis–Groen): larger field, fast robots, a wide camera and a
-// goalkeeper robot with its own hardware. Figures and reasons in profile.cpp.
+// The middle-size league (Spaan–Vlassis–Groen): larger field, fast robots and a goalkeeper robot
+// with its own hardware (their wide camera is perception's midsize_camera()). Figures and reasons
+// in profile.cpp.
 Profile midsize_profile();
 
 // The built-in profile of that name, or nullptr. The pointer stays valid for the program's life.

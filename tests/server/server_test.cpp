@@ -4,7 +4,9 @@
 #include <set>
 #include <thread>
 
+#include "sim/match/match_config.h"
 #include "sim/match/match_log.h"
+#include "sim/physics/profile.h"
 #include "tests/server/server_fixture.h"
 
 namespace huddle::server {
@@ -233,6 +235,34 @@ TEST_F(ServerTest, AValidUploadTakesEffectOnResume) {
     if (robot["team"] != 0 || !robot["play"].is_string()) continue;
     const std::string play = robot["play"];
     EXPECT_TRUE(play.ends_with("Two")) << play;
+  }
+}
+
+// The viewer draws to scale from the figures hello carries, not from a copy of its own: the
+// simulator's figures of the match's profile and camera, and of every profile a log may name.
+TEST_F(ServerTest, HelloCarriesTheFiguresOfTheMatchAndOfEveryProfile) {
+  start();
+  Client viewer(port());
+  const json hello = viewer.next_of("hello");
+  for (const std::string_view name : sim::physics::profile_names()) {
+    SCOPED_TRACE(name);
+    const sim::physics::Profile& p = *sim::physics::find_profile(name);
+    const sim::perception::CameraModel camera = sim::match::profile_camera(name);
+    const json& figures = hello["profiles"][std::string(name)];
+    EXPECT_EQ(figures["field"]["length"], p.field.length);
+    EXPECT_EQ(figures["field"]["width"], p.field.width);
+    EXPECT_EQ(figures["field"]["margin"], p.field.margin);
+    EXPECT_EQ(figures["field"]["goal_area_width"], p.field.goal_area_width);
+    EXPECT_EQ(figures["field"]["centre_circle_radius"], p.field.centre_circle_radius);
+    EXPECT_EQ(figures["robot_radius"], p.robot.radius);
+    EXPECT_EQ(figures["ball_radius"], p.ball.radius);
+    EXPECT_EQ(figures["camera"]["field_of_view"], camera.field_of_view);
+    EXPECT_EQ(figures["camera"]["range"], camera.range);
+    EXPECT_EQ(figures["camera"]["frame_rate"], camera.frame_rate);
+  }
+  const json& match = hello["match"];
+  for (const char* key : {"field", "robot_radius", "ball_radius", "camera"}) {
+    EXPECT_EQ(match[key], hello["profiles"]["legged"][key]) << key;
   }
 }
 

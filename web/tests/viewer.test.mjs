@@ -45,7 +45,7 @@ const homePlay = () => page.getAttribute('.team-card[data-team="0"] .team-play',
 async function selectRobot(team, number) {
   const name = `${team === 0 ? 'home' : 'away'} #${number}`;
   const field = await page.evaluate(async () => (await (await fetch('/api/match')).json()).field);
-  const margin = 0.3; // the legged profile's margin around the lines (model.js)
+  const margin = field.margin; // around the lines: the canvas shows it beyond the field
   for (let attempt = 0; attempt < 5; attempt++) {
     await page.locator('#field').scrollIntoViewIfNeeded(); // a slider below may have scrolled it away
     const box = await page.locator('#field').boundingBox();
@@ -100,6 +100,12 @@ test('the field renders every robot and the ball', { timeout: STEP_TIMEOUT }, as
   assert.ok(r.x0 < r.x1 && r.y0 < r.y1 && r.x0 >= -field.length / 2 && r.x1 <= field.length / 2 &&
     r.y0 >= -field.width / 2 && r.y1 <= field.width / 2, `a region on the field: ${JSON.stringify(r)}`);
   assert.match(await page.textContent('#selected-region'), /^REGION /);
+  // The camera's figures are the match's as the server sends them (docs/protocol.md), not a copy.
+  const camera = await page.evaluate(async () => (await (await fetch('/api/match')).json()).camera);
+  assert.ok(camera && camera.field_of_view > 0 && camera.range > 0,
+    `the match's camera: ${JSON.stringify(camera)}`);
+  assert.equal(await page.textContent('#selected-camera'),
+    `${(camera.field_of_view * 180 / Math.PI).toFixed(1)}° wide, ${camera.range} m (legged)`);
   await page.screenshot({ path: screenshotPath('01-live'), fullPage: true });
 });
 

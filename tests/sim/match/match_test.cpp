@@ -198,7 +198,7 @@ TEST(MatchDecisionRateTest, AgentsDecideOncePerCameraFrame) {
     MatchConfig config =
         short_config("cmpack_legged.play", "clockwork_orange_2001.play", 5, profile);
     Match match(std::move(config));
-    ASSERT_DOUBLE_EQ(match.profile().camera.frame_rate, frame_rate);
+    ASSERT_DOUBLE_EQ(profile_camera(profile).frame_rate, frame_rate);
     const double steps_per_frame = 1.0 / (frame_rate * match.profile().step_seconds);
     std::vector<std::int64_t> decided_at;  // ticks at which robot 1/2 of the home team decided
     double last_decision = -1;

@@ -236,6 +236,18 @@ TEST(CameraTest, SameStreamGivesTheSameObservation) {
   EXPECT_NE(first.self.position, other.self.position);
 }
 
+// The leagues' cameras as the papers describe them: the AIBO's narrow (< 60 degrees) lens at 30
+// images a second; the middle-size league's wider one, seeing farther, at 25.
+TEST(CameraTest, LeaguesCamerasAreThePapers) {
+  const CameraModel legged = legged_camera();
+  const CameraModel midsize = midsize_camera();
+  EXPECT_LT(legged.field_of_view, 60.0 * std::numbers::pi / 180.0);
+  EXPECT_GT(midsize.field_of_view, legged.field_of_view);
+  EXPECT_GT(midsize.range, legged.range);
+  EXPECT_EQ(legged.frame_rate, 30.0);
+  EXPECT_EQ(midsize.frame_rate, 25.0);
+}
+
 TEST(CameraTest, RejectsAnUnknownRobotOrAnUnusableModel) {
   const TrueWorldView view = lone_robot({{0, 0}, 0});
   Random noise = Random::stream(9, "test.perception");
@@ -243,7 +255,8 @@ TEST(CameraTest, RejectsAnUnknownRobotOrAnUnusableModel) {
   CameraModel broken = legged_camera();
   broken.miss_probability = 2;
   broken.range = -1;
-  EXPECT_EQ(camera_model_problems(broken).size(), 2u);
+  broken.frame_rate = 0;
+  EXPECT_EQ(camera_model_problems(broken).size(), 3u);
   EXPECT_THROW(observe(view, {0, 1}, broken, noise), std::invalid_argument);
 }
 

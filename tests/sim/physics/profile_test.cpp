@@ -2,8 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <numbers>
-
 namespace huddle::sim::physics {
 namespace {
 
@@ -30,7 +28,6 @@ TEST(ProfileTest, LeggedIsTheFourLeggedLeagueOfThePaper) {
   EXPECT_EQ(p.team_size, 4);
   EXPECT_EQ(p.half_seconds, 600.0);
   EXPECT_EQ(p.step_seconds, 0.01);
-  EXPECT_LT(p.camera.horizontal_fov, 60.0 * std::numbers::pi / 180.0);
   EXPECT_GE(p.robot.max_speed, 0.3);
   EXPECT_LE(p.robot.max_speed, 0.4);
   EXPECT_FALSE(p.fixed_goalkeeper);
@@ -43,7 +40,6 @@ TEST(ProfileTest, MidsizeIsLargerFasterWiderAndHasItsOwnGoalkeeper) {
   EXPECT_GT(mid.field.length, legged.field.length);
   EXPECT_GT(mid.field.width, legged.field.width);
   EXPECT_GE(mid.robot.max_speed, 1.5);
-  EXPECT_GT(mid.camera.horizontal_fov, legged.camera.horizontal_fov);
   ASSERT_TRUE(mid.fixed_goalkeeper);
   const RobotSpec& keeper = robot_spec(mid, mid.goalkeeper_number);
   const RobotSpec& field_player = robot_spec(mid, 2);
