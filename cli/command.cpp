@@ -24,6 +24,23 @@ namespace huddle::cli {
   "  --faults FILE             the faults of FILE, one a line in the words above without\n" \
   "                            their --: `crash away:3@120`; `#` starts a comment\n"
 
+// The flags that shape a match, which `run` and `serve` read alike (MatchFlags, cli/flags.h):
+// one text for both usages. The defaults are sim::match::MatchOptions', the profile's, the
+// referee's and sim/net's.
+#define HUDDLE_MATCH_FLAGS_HELP                                                             \
+  "  --home FILE, --away FILE  the playbooks (default: the example playbooks\n"             \
+  "                            plays/cmpack_legged.play against\n"                          \
+  "                            plays/clockwork_orange_2001.play, from huddle's share\n"     \
+  "                            folder or source tree); both must field the same TEAM\n"     \
+  "  --profile NAME            legged (default: 6 m x 4 m, slow robots) or midsize\n"       \
+  "  --seed N                  the match seed (default 1): the same seed, playbooks and\n"  \
+  "                            flags give the same match and the same log, byte for byte\n" \
+  "  --half-seconds S          seconds of play per half (default: the profile's 600)\n"     \
+  "  --halftime-seconds S      length of the halftime break (default 60)\n"                 \
+  "  --latency S, --jitter S   both radios' one-way delay and its uniform jitter\n"         \
+  "                            (default 0.05 and 0.01)\n"                                   \
+  "  --loss F                  fraction of radio messages lost, 0 to 1 (default 0)\n"
+
 // The warning flags of every command that compiles (compiler/diag/warning_policy.h).
 #define HUDDLE_WARNING_FLAGS_HELP                                                           \
   "  -Wno-CODE                 do not report warning CODE (e.g. -Wno-PB503); a comment\n"  \
@@ -67,18 +84,7 @@ std::span<const Command> commands() {
        "the mean +- std of the time between them, oscillations, time in fallback and leader\n"
        "changes, all computed from the match's log (docs/log.md).\n"
        "\n"
-       "  --home FILE, --away FILE  the playbooks (default: the example playbooks\n"
-       "                            plays/cmpack_legged.play against\n"
-       "                            plays/clockwork_orange_2001.play, from huddle's share\n"
-       "                            folder or source tree); both must field the same TEAM\n"
-       "  --profile NAME            legged (default: 6 m x 4 m, slow robots) or midsize\n"
-       "  --seed N                  the match seed (default 1): the same seed, playbooks and\n"
-       "                            flags give the same match and the same log, byte for byte\n"
-       "  --half-seconds S          seconds of play per half (default: the profile's 600)\n"
-       "  --halftime-seconds S      length of the halftime break (default 60)\n"
-       "  --latency S, --jitter S   both radios' one-way delay and its uniform jitter\n"
-       "                            (default 0.05 and 0.01)\n"
-       "  --loss F                  fraction of messages lost, 0 to 1 (default 0)\n"
+       HUDDLE_MATCH_FLAGS_HELP
        "  --log FILE                also write the match log (JSON Lines) to FILE\n"
        "  --json                    print the metrics as one JSON document instead\n"
        HUDDLE_WARNING_FLAGS_HELP
@@ -103,19 +109,11 @@ std::span<const Command> commands() {
        "change weights or upload a new playbook. After full time the final state stays on.\n"
        "SIGINT, SIGTERM or SIGHUP stops the server, with the match log complete.\n"
        "\n"
-       "  --home FILE, --away FILE  the playbooks (default: the example playbooks\n"
-       "                            plays/cmpack_legged.play against\n"
-       "                            plays/clockwork_orange_2001.play); both the same TEAM\n"
+       HUDDLE_MATCH_FLAGS_HELP
        "  --port N                  the TCP port (default 8080; 0: any free port)\n"
        "  --bind ADDR               the address to listen on (default 127.0.0.1)\n"
        "  --speed X                 match seconds per second of wall time (default 1)\n"
-       "  --seed N                  the match seed (default 1)\n"
-       "  --profile NAME            legged (default) or midsize\n"
-       "  --latency S, --jitter S   both radios' one-way delay and its jitter\n"
-       "  --loss F                  fraction of radio messages lost, 0 to 1\n"
        "  --rate HZ                 state frames per second to viewers, 1 to 60 (default 20)\n"
-       "  --half-seconds S          seconds of play per half (default: the profile's 600)\n"
-       "  --halftime-seconds S      length of the halftime break (default 60)\n"
        "  --log-dir DIR             where match logs go (default ./logs)\n"
        "  --web-root DIR            the viewer's files (default: $HUDDLE_WEB_ROOT, else\n"
        "                            share/huddle/web beside the installed huddle, else the\n"
@@ -177,6 +175,7 @@ std::span<const Command> commands() {
 }
 
 #undef HUDDLE_FAULT_FLAGS_HELP
+#undef HUDDLE_MATCH_FLAGS_HELP
 #undef HUDDLE_WARNING_FLAGS_HELP
 
 bool wants_help(std::span<const std::string_view> args) {

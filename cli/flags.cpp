@@ -83,7 +83,7 @@ std::optional<std::string> add_fault(std::string_view word, std::string_view val
   if (word == "penalty-rate" || word == "crash-rate") {
     const auto rate = parse_number(value);
     if (!rate || *rate < 0) return "a rate per robot per minute of play >= 0";
-    (word == "penalty-rate" ? match.penalty_rate : match.crash_rate) = *rate;
+    (word == "penalty-rate" ? match.options.penalty_rate : match.options.crash_rate) = *rate;
     return std::nullopt;
   }
   const std::size_t at = value.find('@');
@@ -98,7 +98,7 @@ std::optional<std::string> add_fault(std::string_view word, std::string_view val
     if (word == "crash-leader") {
       const auto t = parse_seconds(time);
       if (!t) return form;
-      match.faults.leader_crashes.push_back({*team, *t});
+      match.options.faults.leader_crashes.push_back({*team, *t});
       return std::nullopt;
     }
     const std::size_t dash = time.find('-');
@@ -106,7 +106,7 @@ std::optional<std::string> add_fault(std::string_view word, std::string_view val
     const auto from = parse_seconds(time.substr(0, dash));
     const auto to = parse_seconds(time.substr(dash + 1));
     if (!from || !to || *to <= *from) return form;
-    match.faults.network_outages.push_back({*team, *from, *to, {}});  // the whole radio
+    match.options.faults.network_outages.push_back({*team, *from, *to, {}});  // the whole radio
     return std::nullopt;
   }
   // penalise and crash: TEAM:NUMBER@SECONDS, a penalty with an optional +SECONDS off.
@@ -139,7 +139,7 @@ std::optional<std::string> add_fault(std::string_view word, std::string_view val
   fault.at = *t;
   fault.duration = crash ? 0 : duration;
   fault.for_good = crash;
-  match.faults.robot_faults.push_back(fault);
+  match.options.faults.robot_faults.push_back(fault);
   return std::nullopt;
 }
 
@@ -247,23 +247,23 @@ MatchFlagResult read_match_flag(std::string_view command, const FlagArgument& ar
     match.away = text;
   } else if (flag == "--profile") {
     if (sim::physics::find_profile(text) == nullptr) return bad("legged or midsize");
-    match.profile = text;
+    match.options.profile = text;
   } else if (flag == "--seed") {
     const auto seed = parse_whole<std::uint64_t>(text);
     if (!seed) return bad("a whole number >= 0");
-    match.seed = *seed;
+    match.options.seed = *seed;
   } else if (flag == "--half-seconds") {
-    return seconds(match.half_seconds, false);
+    return seconds(match.options.half_seconds, false);
   } else if (flag == "--halftime-seconds") {
-    return seconds(match.halftime_seconds, true);
+    return seconds(match.options.halftime_seconds, true);
   } else if (flag == "--latency") {
-    return seconds(match.latency, true);
+    return seconds(match.options.latency, true);
   } else if (flag == "--jitter") {
-    return seconds(match.jitter, true);
+    return seconds(match.options.jitter, true);
   } else if (flag == "--loss") {
     const auto f = parse_number(text);
     if (!f || *f < 0 || *f > 1) return bad("a fraction from 0 to 1");
-    match.loss = *f;
+    match.options.loss = *f;
   }
   return MatchFlagResult::Read;
 }

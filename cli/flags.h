@@ -11,7 +11,7 @@
 #include <string_view>
 
 #include "compiler/diag/warning_policy.h"
-#include "sim/referee/referee.h"
+#include "sim/match/match_config.h"
 
 namespace huddle::cli {
 
@@ -52,20 +52,11 @@ struct MatchFlags {
   // league's CMPack-style playbook against Clockwork Orange's 2001 plays (both TEAM 4).
   std::string home;
   std::string away;
-  std::string profile = "legged";          // --profile: a name find_profile knows
-  std::uint64_t seed = 1;                  // --seed
-  std::optional<double> half_seconds;      // --half-seconds: s of play per half, > 0
-  std::optional<double> halftime_seconds;  // --halftime-seconds: s of the break, >= 0
-  std::optional<double> latency;           // --latency: s, both radios' one-way delay, >= 0
-  std::optional<double> jitter;            // --jitter: s, >= 0
-  std::optional<double> loss;              // --loss: fraction of messages lost, 0..1
-  // The faults the referee scripts (referee.h), from --penalise, --crash, --crash-leader,
-  // --radio-out and the lines of --faults files, in the order given. Times: s of match time.
-  sim::referee::FaultScript faults;
-  std::optional<double> penalty_rate;  // --penalty-rate: per robot per minute of play, >= 0
-  std::optional<double> crash_rate;    // --crash-rate: per robot per minute of play, >= 0
-  diag::WarningPolicy warnings;        // -Wno-CODE, -Werror: how both playbooks are compiled
-  // Unset optionals leave the profile's, the referee's and sim/net's defaults.
+  // --profile, --seed, --half-seconds, --halftime-seconds, --latency, --jitter, --loss; the
+  // fault flags (--penalise, --crash, --crash-leader, --radio-out, --penalty-rate, --crash-rate)
+  // and the lines of --faults files: the defaults and units are MatchOptions'.
+  sim::match::MatchOptions options;
+  diag::WarningPolicy warnings;  // -Wno-CODE, -Werror: how both playbooks are compiled
 };
 
 // Adds one fault, in the words of the fault flags without their `--` (`crash`, `home:2@120`),

@@ -175,27 +175,12 @@ int run_run(std::span<const std::string_view> args) {
   auto away = compile_playbook(flags.away, flags.warnings, exit);
   if (!home || !away) return exit;
 
-  sim::match::MatchConfig config = sim::match::default_match_config(flags.profile);
+  sim::match::MatchConfig config = sim::match::match_config(flags.options);
   config.teams[0].playbook = std::move(home);
   config.teams[1].playbook = std::move(away);
-  config.seed = flags.seed;
-  config.half_seconds = flags.half_seconds;
   // As fast as the machine allows: with a second core the agents decide while physics steps.
   config.agents_thread = std::thread::hardware_concurrency() > 1;
-  if (flags.halftime_seconds) config.referee.halftime_seconds = *flags.halftime_seconds;
-  if (flags.penalty_rate) config.referee.random_penalty_rate = *flags.penalty_rate;
-  if (flags.crash_rate) config.referee.random_crash_rate = *flags.crash_rate;
-  config.faults = flags.faults;
-  for (auto& network : config.network) {
-    if (flags.latency) network.latency = *flags.latency;
-    if (flags.jitter) network.jitter = *flags.jitter;
-    if (flags.loss) network.loss = *flags.loss;
-  }
-  if (const auto problems = sim::match::match_config_problems(config); !problems.empty()) {
-    std::string message = "the match cannot be played:";
-    for (const std::string& problem : problems) message += "\n  " + problem;
-    return usage_error(kName, message);
-  }
+  if (const auto why = sim::match::unplayable(config)) return usage_error(kName, *why);
 
   sim::match::StringLogSink log;
   try {

@@ -95,11 +95,16 @@ std::optional<server::ServeOptions> parse(std::span<const std::string_view> args
       o.bind = text;
     } else if (flag == "--speed") {
       const auto x = parse_number(text);
-      if (!x || *x <= 0 || *x > 1000) return bad("a factor > 0 and <= 1000");
+      if (!x || *x <= 0 || *x > server::kMaxSpeed) {
+        return bad(
+            ("a factor > 0 and <= " + std::to_string(static_cast<int>(server::kMaxSpeed))).c_str());
+      }
       o.speed = *x;
     } else if (flag == "--rate") {
       const auto hz = parse_number(text);
-      if (!hz || *hz < 1 || *hz > 60) return bad("a rate of 1 to 60 Hz");
+      if (!hz || *hz < server::kMinRate || *hz > server::kMaxRate) {
+        return bad(("a rate of " + server::rate_bounds()).c_str());
+      }
       o.rate = *hz;
     } else if (flag == "--log-dir") {
       if (text.empty()) return bad("a folder");
@@ -139,17 +144,8 @@ std::optional<server::ServeOptions> parse(std::span<const std::string_view> args
   }
   o.home = match.home;
   o.away = match.away;
+  o.match = match.options;
   o.warnings = match.warnings;
-  o.profile = match.profile;
-  o.seed = match.seed;
-  o.half_seconds = match.half_seconds;
-  o.halftime_seconds = match.halftime_seconds;
-  o.latency = match.latency;
-  o.jitter = match.jitter;
-  o.loss = match.loss;
-  o.faults = match.faults;
-  o.penalty_rate = match.penalty_rate;
-  o.crash_rate = match.crash_rate;
   const std::optional<std::string> home = read_token("home", home_token);
   if (!home) return std::nullopt;
   const std::optional<std::string> away = read_token("away", away_token);
@@ -178,7 +174,19 @@ int run_serve(std::span<const std::string_view> args) {
   }
   const std::optional<server::ServeOptions> options = parse(args);
   if (!options) return kExitUsage;
-  return server::serve(*options);
+  try {
+    return server::serve(*options);
+  } catch (const server::ServeError& e) {
+    const std::string_view message = e.what();
+    if (e.exit_code() == kExitInvalid) {  // a playbook's diagnostics, as `huddle check` prints them
+      std::fprintf(stderr, "%s%s", e.what(), message.ends_with('\n') ? "" : "\n");
+    } else if (e.usage()) {
+      usage_error(kName, message);
+    } else {
+      std::fprintf(stderr, "huddle %s: %s\n", kName.data(), e.what());
+    }
+    return e.exit_code();
+  }
 }
 
 }  // namespace huddle::cli

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "server/coach.h"
+#include "server/serve.h"
 
 namespace huddle::server {
 
@@ -50,8 +51,8 @@ double unix_seconds() {
 MatchRunner::MatchRunner(std::unique_ptr<sim::match::Match> match, Hub& hub, RunnerOptions options)
     : match_(std::move(match)), hub_(hub), options_(std::move(options)) {
   if (!(options_.speed > 0)) throw std::invalid_argument("the speed must be > 0");
-  if (!(options_.rate >= 1 && options_.rate <= 60)) {
-    throw std::invalid_argument("the state rate must be 1..60 Hz");
+  if (!(options_.rate >= kMinRate && options_.rate <= kMaxRate)) {
+    throw std::invalid_argument("the state rate must be " + rate_bounds());
   }
   // Published before the first client can connect: the description, what each role may do, a
   // first state frame.

@@ -36,7 +36,7 @@ namespace huddle::server {
 
 struct RunnerOptions {
   double speed = 1.0;  // match seconds per wall second, > 0
-  double rate = 20.0;  // state frames per wall second, 1..60
+  double rate = 20.0;  // state frames per wall second, kMinRate..kMaxRate (serve.h)
   // Called on the runner thread about once a second and after the end record (flush the log).
   std::function<void()> flush;
   diag::WarningPolicy warnings;  // how coaches' uploads are compiled (the playbooks' policy)

@@ -49,6 +49,7 @@ struct Playbook {
 };
 
 Playbook load_playbook(const std::string& path, const diag::WarningPolicy& warnings) {
+  if (path.empty()) throw ServeError(2, "both playbooks, home and away, must be given", true);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ServeError(2, "cannot read " + path);
   std::ostringstream text;
@@ -134,6 +135,11 @@ std::unique_ptr<net::ssl::context> tls_context(const std::string& cert, const st
 
 }  // namespace
 
+std::string rate_bounds() {
+  return std::to_string(static_cast<int>(kMinRate)) + " to " +
+         std::to_string(static_cast<int>(kMaxRate)) + " Hz";
+}
+
 std::string token_problem(std::string_view token) {
   if (token.empty()) return "a token cannot be empty";
   bool hex = true;
@@ -163,68 +169,58 @@ struct Server::Impl {
   explicit Impl(const ServeOptions& options)
       : tokens(options.home_token, options.away_token),
         limits(options.max_per_address, options.max_viewers) {
-    if (!(options.speed > 0) || !std::isfinite(options.speed)) {
-      throw ServeError(2, "the speed must be a number > 0");
+    if (!(options.speed > 0 && options.speed <= kMaxSpeed)) {
+      throw ServeError(
+          2, "the speed must be a number > 0 and <= " + std::to_string(static_cast<int>(kMaxSpeed)),
+          true);
     }
     if (!(options.idle_timeout_seconds > 0 && options.idle_timeout_seconds <= 86400)) {
-      throw ServeError(2, "the idle timeout must be > 0 and at most a day");
+      throw ServeError(2, "the idle timeout must be > 0 and at most a day", true);
     }
-    if (!(options.rate >= 1 && options.rate <= 60)) {
-      throw ServeError(2, "the state rate must be 1..60 Hz");
+    if (!(options.rate >= kMinRate && options.rate <= kMaxRate)) {
+      throw ServeError(2, "the state rate must be " + rate_bounds(), true);
     }
     for (const auto& [team, token] :
          {std::pair{"home", &options.home_token}, std::pair{"away", &options.away_token}}) {
       if (token->empty()) continue;
       if (std::string problem = token_problem(*token); !problem.empty()) {
-        throw ServeError(2, std::string("the ") + team + " coach token: " + problem);
+        throw ServeError(2, std::string("the ") + team + " coach token: " + problem, true);
       }
     }
     if (options.home_token == options.away_token && !options.home_token.empty()) {
-      throw ServeError(2, "the two teams' tokens must differ");
+      throw ServeError(2, "the two teams' tokens must differ", true);
     }
     if (options.tls_cert.empty() != options.tls_key.empty()) {
-      throw ServeError(2, "TLS needs both a certificate and its private key");
+      throw ServeError(2, "TLS needs both a certificate and its private key", true);
     }
     if (!options.tls_cert.empty()) tls = tls_context(options.tls_cert, options.tls_key);
     Playbook home = load_playbook(options.home, options.warnings);
     Playbook away = load_playbook(options.away, options.warnings);
+    // The match is checked as `huddle run` checks it, before anything is written.
+    sim::match::MatchConfig config = sim::match::match_config(options.match);
+    config.teams[0].playbook = home.ir;
+    config.teams[1].playbook = away.ir;
+    if (const auto why = sim::match::unplayable(config)) throw ServeError(2, *why, true);
 
     std::error_code ec;
     web_root = fs::weakly_canonical(resolve_web_root(options), ec);
     if (ec || !fs::is_directory(web_root)) {
-      throw ServeError(2, "the web root " + resolve_web_root(options) + " is not a folder");
+      throw ServeError(2, "the web root " + resolve_web_root(options) + " is not a folder", true);
     }
     if (!fs::is_regular_file(web_root / "index.html", ec)) {
-      throw ServeError(2, "the web root " + resolve_web_root(options) +
-                              " has no index.html: it must be the viewer's folder (web/ of "
-                              "the sources, share/huddle/web where huddle is installed)");
+      throw ServeError(2,
+                       "the web root " + resolve_web_root(options) +
+                           " has no index.html: it must be the viewer's folder (web/ of "
+                           "the sources, share/huddle/web where huddle is installed)",
+                       true);
     }
     log_dir = options.log_dir;
     fs::create_directories(log_dir, ec);
     if (ec)
       throw ServeError(2, "cannot create the log folder " + options.log_dir + ": " + ec.message());
-    log = std::make_unique<LogFile>(new_log_path(log_dir, options.seed).string());
+    log = std::make_unique<LogFile>(new_log_path(log_dir, options.match.seed).string());
     if (!log->ok()) throw ServeError(2, "cannot write the log " + log->path());
 
-    sim::match::MatchConfig config = sim::match::default_match_config(options.profile);
-    config.teams[0].playbook = home.ir;
-    config.teams[1].playbook = away.ir;
-    config.seed = options.seed;
-    config.half_seconds = options.half_seconds;
-    if (options.halftime_seconds) config.referee.halftime_seconds = *options.halftime_seconds;
-    if (options.penalty_rate) config.referee.random_penalty_rate = *options.penalty_rate;
-    if (options.crash_rate) config.referee.random_crash_rate = *options.crash_rate;
-    config.faults = options.faults;
-    for (auto& network : config.network) {
-      if (options.latency) network.latency = *options.latency;
-      if (options.jitter) network.jitter = *options.jitter;
-      if (options.loss) network.loss = *options.loss;
-    }
-    if (const auto problems = sim::match::match_config_problems(config); !problems.empty()) {
-      std::string message = "the match cannot be played:";
-      for (const std::string& p : problems) message += "\n  " + p;
-      throw ServeError(2, message);
-    }
     std::unique_ptr<sim::match::Match> match;
     try {
       match = std::make_unique<sim::match::Match>(std::move(config), log.get());
@@ -258,7 +254,7 @@ struct Server::Impl {
 
     boost::system::error_code address_ec;
     const auto address = net::ip::make_address(options.bind, address_ec);
-    if (address_ec) throw ServeError(2, "`" + options.bind + "` is not an IP address");
+    if (address_ec) throw ServeError(2, "`" + options.bind + "` is not an IP address", true);
     // Four lanes a core. On loopback a send also runs the viewer's half of TCP, and a lane
     // that the kernel holds up there, or that the match's tick preempts, holds back only its
     // share of the sweep. Measured with bench/load_bench --floor at 1000 viewers on two cores:
@@ -364,13 +360,7 @@ int serve(const ServeOptions& options) {
   raise_descriptor_limit();
   net::io_context signals_io;
   net::signal_set signals(signals_io, SIGINT, SIGTERM, SIGHUP);
-  std::unique_ptr<Server> server;
-  try {
-    server = std::make_unique<Server>(options);
-  } catch (const ServeError& e) {
-    std::fprintf(stderr, "%s%s", e.what(), std::string_view(e.what()).ends_with('\n') ? "" : "\n");
-    return e.exit_code();
-  }
+  const auto server = std::make_unique<Server>(options);  // throws ServeError: the caller reports
   std::printf("coach token home: %s\ncoach token away: %s\n", server->token(0).c_str(),
               server->token(1).c_str());
   server->start();

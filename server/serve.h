@@ -20,30 +20,30 @@
 #include <vector>
 
 #include "compiler/diag/warning_policy.h"
-#include "sim/referee/referee.h"
+#include "sim/match/match_config.h"
 
 namespace huddle::server {
 
+// The bounds of ServeOptions' speed and rate, checked by the server and by `huddle serve`'s flags.
+inline constexpr double kMaxSpeed = 1000;  // match seconds per wall second
+inline constexpr double kMinRate = 1;      // state frames per wall second
+inline constexpr double kMaxRate = 60;
+// "1 to 60 Hz": the rate's bounds in the words of every message that names them.
+std::string rate_bounds();
+
 struct ServeOptions {
-  // Both TEAM 4 and the legged league's: the CMPack-style playbook against Clockwork Orange's
-  // 2001 plays, relative to the working directory (the repository root).
-  std::string home = "plays/cmpack_legged.play";
-  std::string away = "plays/clockwork_orange_2001.play";
-  std::uint16_t port = 8080;  // 0: any free port (Server::port() tells which)
+  // The playbooks' files (required; `huddle serve` gives the example playbooks when --home or
+  // --away is missing: cli/flags.h).
+  std::string home;
+  std::string away;
+  // The rest of the match (profile, seed, halves, radios, faults): the options `huddle run`
+  // takes, with its defaults.
+  sim::match::MatchOptions match;
+  diag::WarningPolicy warnings;  // both playbooks' and every upload's (-Wno-, -Werror)
+  std::uint16_t port = 8080;     // 0: any free port (Server::port() tells which)
   std::string bind = "127.0.0.1";
-  double speed = 1.0;  // match seconds per second, > 0
-  std::uint64_t seed = 1;
-  std::string profile = "legged";
-  std::optional<double> latency;  // both radios; unset: the defaults of sim/net
-  std::optional<double> jitter;
-  std::optional<double> loss;
-  std::optional<double> half_seconds;      // unset: the profile's
-  std::optional<double> halftime_seconds;  // the break between the halves; unset: the referee's
-  sim::referee::FaultScript faults;        // scripted penalties, crashes, radio outages
-  diag::WarningPolicy warnings;            // both playbooks' and every upload's (-Wno-, -Werror)
-  std::optional<double> penalty_rate;      // per robot per minute of play; unset: the referee's
-  std::optional<double> crash_rate;        // likewise
-  double rate = 20;                        // state frames per second, 1..60
+  double speed = 1.0;                      // match seconds per second, > 0 and <= kMaxSpeed
+  double rate = 20;                        // state frames per second, kMinRate..kMaxRate
   std::string log_dir = "logs";            // created when missing
   std::string web_root;                    // empty: $HUDDLE_WEB_ROOT, else the source tree's web/
   // Empty: random. A given token must carry at least 128 bits (token_problem()).
@@ -70,15 +70,19 @@ struct ServeOptions {
 std::string token_problem(std::string_view token);
 
 // Why a server could not start: exit code 1 for a playbook with errors (the message is its
-// diagnostics, as `huddle check` prints them), 2 for anything else.
+// diagnostics, as `huddle check` prints them), 2 for anything else. `usage`: the options
+// themselves are wrong (a bad value, a match that cannot be played), not the machine (a file
+// that cannot be read, a port taken), so `huddle serve` points at its --help as for a bad flag.
 class ServeError : public std::runtime_error {
  public:
-  ServeError(int exit_code, const std::string& message)
-      : std::runtime_error(message), exit_code_(exit_code) {}
+  ServeError(int exit_code, const std::string& message, bool usage = false)
+      : std::runtime_error(message), exit_code_(exit_code), usage_(usage) {}
   int exit_code() const { return exit_code_; }
+  bool usage() const { return usage_; }
 
  private:
   int exit_code_;
+  bool usage_;
 };
 
 // The web root that `options` resolves to: --web-root, else $HUDDLE_WEB_ROOT, else the
@@ -116,8 +120,9 @@ class Server {
 
 // Runs a server until SIGINT, SIGTERM or SIGHUP; raises the soft descriptor limit to the hard one
 // first (a thousand viewers need more than the common default of 1024); prints each team's coach
-// token and `Huddle serving http://ADDR:PORT/` on stdout. Returns the exit code (0, or
-// ServeError's).
+// token and `Huddle serving http://ADDR:PORT/` on stdout. Throws ServeError, before printing
+// anything, when the server cannot start; the caller reports it (`huddle serve` as its other
+// errors). Returns 0 after a clean stop.
 int serve(const ServeOptions& options);
 
 }  // namespace huddle::server

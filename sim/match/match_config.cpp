@@ -32,6 +32,22 @@ MatchConfig default_match_config(std::string_view profile) {
   return config;
 }
 
+MatchConfig match_config(const MatchOptions& options) {
+  MatchConfig config = default_match_config(options.profile);
+  config.seed = options.seed;
+  config.half_seconds = options.half_seconds;
+  if (options.halftime_seconds) config.referee.halftime_seconds = *options.halftime_seconds;
+  if (options.penalty_rate) config.referee.random_penalty_rate = *options.penalty_rate;
+  if (options.crash_rate) config.referee.random_crash_rate = *options.crash_rate;
+  config.faults = options.faults;
+  for (net::NetworkConfig& network : config.network) {
+    if (options.latency) network.latency = *options.latency;
+    if (options.jitter) network.jitter = *options.jitter;
+    if (options.loss) network.loss = *options.loss;
+  }
+  return config;
+}
+
 perception::CameraModel profile_camera(std::string_view profile) {
   return profile == "midsize" ? perception::midsize_camera() : perception::legged_camera();
 }
@@ -138,6 +154,14 @@ std::vector<std::string> match_config_problems(const MatchConfig& config) {
     }
   }
   return problems;
+}
+
+std::optional<std::string> unplayable(const MatchConfig& config) {
+  const std::vector<std::string> problems = match_config_problems(config);
+  if (problems.empty()) return std::nullopt;
+  std::string message = "the match cannot be played:";
+  for (const std::string& problem : problems) message += "\n  " + problem;
+  return message;
 }
 
 }  // namespace huddle::sim::match

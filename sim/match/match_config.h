@@ -63,12 +63,37 @@ struct MatchConfig {
 // Every field at its default for `profile` (the camera left to the profile).
 MatchConfig default_match_config(std::string_view profile = "legged");
 
+// What a user chooses about a match beside its playbooks: the options `huddle run` and `huddle
+// serve` both take (cli/flags.h reads and checks them from the command line), with the defaults
+// of both. Unset optionals leave the profile's, the referee's and sim/net's defaults.
+struct MatchOptions {
+  std::string profile = "legged";          // a name find_profile knows
+  std::uint64_t seed = 1;                  // MatchConfig::seed
+  std::optional<double> half_seconds;      // s of play per half, > 0
+  std::optional<double> halftime_seconds;  // s of the break between the halves, >= 0
+  std::optional<double> latency;           // s, both radios' one-way delay, >= 0
+  std::optional<double> jitter;            // s, both radios' uniform jitter, >= 0
+  std::optional<double> loss;              // fraction of both radios' messages lost, 0..1
+  // Scripted penalties, crashes, leader crashes and radio outages (referee.h), in the order
+  // given; times in s of match time.
+  referee::FaultScript faults;
+  std::optional<double> penalty_rate;  // random penalties per robot per minute of play, >= 0
+  std::optional<double> crash_rate;    // random crashes per robot per minute of play, >= 0
+};
+
+// default_match_config(options.profile) with `options` over it; the playbooks are the caller's.
+MatchConfig match_config(const MatchOptions& options);
+
 // The camera a profile's robots carry: midsize_camera() for "midsize", legged_camera() otherwise.
 perception::CameraModel profile_camera(std::string_view profile);
 
 // What is wrong with a configuration, one readable line per problem; empty when the match can
 // be played. Match's constructor throws std::invalid_argument listing these.
 std::vector<std::string> match_config_problems(const MatchConfig& config);
+
+// The problems as the one message `huddle run` and `huddle serve` refuse a configuration with,
+// "the match cannot be played:" and an indented line each; nullopt when it can be played.
+std::optional<std::string> unplayable(const MatchConfig& config);
 
 // The configuration as one compact JSON object, keys in a fixed order, for the log's header
 // (docs/log.md): everything but the playbooks themselves, which the header names and hashes.

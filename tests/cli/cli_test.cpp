@@ -276,6 +276,36 @@ TEST_F(CliTest, RunAndServeRejectBadMatchFlagsAlike) {
   }
 }
 
+// Beyond each flag's own check, `run` and `serve` make the match from the same options and check
+// it alike (sim/match/match_config.h): a robot the playbooks do not field, or playbooks of two
+// sizes, is the same usage error from both, and serve refuses it before it writes a log.
+TEST_F(CliTest, RunAndServeRefuseAnUnplayableMatchAlike) {
+  const struct {
+    std::string args;
+    std::string message;
+  } cases[] = {
+      {"--crash home:5@10",
+       "the match cannot be played:\n  fault script: no robot 5 in the home team (TEAM 4)"},
+      {"--away plays/ball_advancement_dsi.play",
+       "the match cannot be played:\n  the playbooks field teams of different sizes (home TEAM "
+       "4, away TEAM 3): both teams must field the same number of robots"},
+  };
+  const fs::path logs = dir_ / "logs";
+  for (const std::string command : {"run", "serve"}) {
+    for (const auto& c : cases) {
+      std::string args = command + " " + c.args;
+      if (command == "serve") args += " --port 0 --log-dir " + logs.string();
+      const CommandResult run = huddle(args, "timeout 60 ");
+      EXPECT_EQ(run.exit_code, 2) << args;
+      EXPECT_EQ(run.err, "huddle " + command + ": " + c.message + "\n(see `huddle " + command +
+                             " --help`)\n")
+          << args;
+      EXPECT_EQ(run.out, "") << args;
+    }
+  }
+  EXPECT_FALSE(fs::exists(logs)) << "serve began a log of a match it refused";
+}
+
 // The fault flags and fault files (cli/flags.h) are match flags too: a bad fault is the same
 // usage error from both, naming the flag, or the file and line, and what it needs.
 TEST_F(CliTest, RunAndServeRejectBadFaultsAlike) {

@@ -288,8 +288,8 @@ TEST_F(ServerTest, HelloGivesEveryRoleItsRegionAsThePlaybookWroteIt) {
 // (20 s of match time at 4x): time for a coach's commands, then the second half by itself.
 void reach_halftime_quickly(ServeOptions& o) {
   o.speed = 4;
-  o.half_seconds = 2;
-  o.halftime_seconds = 20;
+  o.match.half_seconds = 2;
+  o.match.halftime_seconds = 20;
 }
 
 bool in_halftime(const json& m) { return m["type"] == "allowed" && m["phase"] == "half_time"; }
