@@ -55,11 +55,8 @@ using Clock = std::chrono::steady_clock;
 
 std::shared_ptr<const ir::Playbook> compile_play(const std::string& name) {
   const std::filesystem::path path = std::filesystem::path(HUDDLE_SOURCE_DIR) / "plays" / name;
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
   diag::SourceManager sources;
-  compiler::CompileOutput output = compiler::compile_text(sources, name, text.str());
+  compiler::CompileOutput output = compiler::compile_file(sources, path.string()).output;
   if (!output.playbook) {
     std::fprintf(stderr, "match_bench: %s does not compile\n", path.c_str());
     std::exit(2);

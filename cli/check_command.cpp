@@ -38,16 +38,14 @@ int run_check(std::span<const std::string_view> args) {
   std::vector<diag::SilencedWarning> silenced;
   bool io_error = false;
   for (const std::string& path : paths) {
-    std::string error;
-    std::optional<std::string> text = read_file(path, error);
-    if (!text) {
-      std::fprintf(stderr, "huddle check: cannot read %s: %s\n", path.c_str(), error.c_str());
+    const compiler::FileCompileOutput compiled = compiler::compile_file(sources, path, warnings);
+    if (compiled.read_error) {
+      std::fprintf(stderr, "huddle check: %s\n", compiled.read_error->c_str());
       io_error = true;
       continue;
     }
-    const diag::FileId file = sources.add(path, std::move(*text));
-    compiler::CompileOutput output = compiler::compile(sources, file, warnings);
-    files.push_back(file);
+    const compiler::CompileOutput& output = compiled.output;
+    files.push_back(compiled.file);
     const auto& list = output.diagnostics.all();
     all.insert(all.end(), list.begin(), list.end());
     silenced.insert(silenced.end(), output.silenced.begin(), output.silenced.end());

@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
-#include <sstream>
 
 namespace huddle::cli {
 
@@ -190,21 +189,6 @@ int usage_error(std::string_view command, std::string_view message) {
                static_cast<int>(command.size()), command.data(), static_cast<int>(message.size()),
                message.data(), static_cast<int>(command.size()), command.data());
   return kExitUsage;
-}
-
-std::optional<std::string> read_file(const std::string& path, std::string& error) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    error = std::strerror(errno);
-    return std::nullopt;
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) {
-    error = "read failed";
-    return std::nullopt;
-  }
-  return std::move(text).str();
 }
 
 bool write_file_atomically(const std::string& path, std::string_view text, std::string& error) {

@@ -34,8 +34,6 @@ int run_fmt(std::span<const std::string_view> args);
 bool wants_help(std::span<const std::string_view> args);
 // Prints `huddle NAME: message` and a pointer to --help on stderr; returns kExitUsage.
 int usage_error(std::string_view command, std::string_view message);
-// The whole file, or nullopt with `error` set to a readable reason.
-std::optional<std::string> read_file(const std::string& path, std::string& error);
 // Writes through a temporary file and a rename, so that a failed write never leaves half a
 // file where a good one was.
 bool write_file_atomically(const std::string& path, std::string_view text, std::string& error);

@@ -39,15 +39,14 @@ int run_compile(std::span<const std::string_view> args) {
   }
   if (path.empty()) return usage_error("compile", "no playbook given");
 
-  std::string error;
-  std::optional<std::string> text = read_file(path, error);
-  if (!text) {
-    std::fprintf(stderr, "huddle compile: cannot read %s: %s\n", path.c_str(), error.c_str());
+  diag::SourceManager sources;
+  compiler::FileCompileOutput compiled = compiler::compile_file(sources, path, warnings);
+  if (compiled.read_error) {
+    std::fprintf(stderr, "huddle compile: %s\n", compiled.read_error->c_str());
     return kExitUsage;
   }
-  diag::SourceManager sources;
-  const diag::FileId file = sources.add(path, std::move(*text));
-  compiler::CompileOutput output = compiler::compile(sources, file, warnings);
+  const diag::FileId file = compiled.file;
+  compiler::CompileOutput& output = compiled.output;
   // Diagnostics go to stderr in both formats: stdout carries the IR.
   const bool has_errors = print_diagnostics(output.diagnostics.all(), sources, {file}, format,
                                             stderr, warnings, output.silenced);
@@ -58,6 +57,7 @@ int run_compile(std::span<const std::string_view> args) {
     std::fwrite(ir_text.data(), 1, ir_text.size(), stdout);
     return kExitOk;
   }
+  std::string error;
   if (!write_file_atomically(out_path, ir_text, error)) {
     std::fprintf(stderr, "huddle compile: cannot write %s: %s\n", out_path.c_str(), error.c_str());
     return kExitUsage;

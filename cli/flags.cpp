@@ -7,6 +7,7 @@
 
 #include "cli/command.h"
 #include "cli/install_paths.h"
+#include "compiler/diag/source.h"
 #include "sim/physics/profile.h"
 
 namespace huddle::cli {
@@ -230,7 +231,7 @@ MatchFlagResult read_match_flag(std::string_view command, const FlagArgument& ar
   };
   if (flag == "--faults") {
     std::string error;
-    const std::optional<std::string> file = read_file(text, error);
+    const std::optional<std::string> file = diag::read_file(text, error);
     if (!file) {
       usage_error(command, "cannot read the fault file " + text + ": " + error);
       return MatchFlagResult::Bad;

@@ -47,7 +47,7 @@ int run_fmt(std::span<const std::string_view> args) {
   for (const std::string& path : paths) {
     const bool from_stdin = path == kStdin;
     std::string error;
-    std::optional<std::string> text = from_stdin ? read_stdin() : read_file(path, error);
+    std::optional<std::string> text = from_stdin ? read_stdin() : diag::read_file(path, error);
     if (!text) {
       std::fprintf(stderr, "huddle fmt: cannot read %s: %s\n", path.c_str(), error.c_str());
       io_error = true;

@@ -71,19 +71,17 @@ std::optional<Options> parse(std::span<const std::string_view> args) {
 std::shared_ptr<const ir::Playbook> compile_playbook(const std::string& path,
                                                      const diag::WarningPolicy& warnings,
                                                      int& exit) {
-  std::string error;
-  std::optional<std::string> text = read_file(path, error);
-  if (!text) {
-    std::fprintf(stderr, "huddle run: cannot read %s: %s\n", path.c_str(), error.c_str());
+  diag::SourceManager sources;
+  compiler::FileCompileOutput compiled = compiler::compile_file(sources, path, warnings);
+  if (compiled.read_error) {
+    std::fprintf(stderr, "huddle run: %s\n", compiled.read_error->c_str());
     exit = std::max(exit, kExitUsage);
     return nullptr;
   }
-  diag::SourceManager sources;
-  const diag::FileId file = sources.add(path, std::move(*text));
-  compiler::CompileOutput output = compiler::compile(sources, file, warnings);
+  compiler::CompileOutput& output = compiled.output;
   if (!output.playbook) {
-    print_diagnostics(output.diagnostics.all(), sources, {file}, OutputFormat::Text, stderr,
-                      warnings, output.silenced);
+    print_diagnostics(output.diagnostics.all(), sources, {compiled.file}, OutputFormat::Text,
+                      stderr, warnings, output.silenced);
     exit = std::max(exit, kExitInvalid);
     return nullptr;
   }

@@ -10,6 +10,7 @@
 #include "cli/command.h"
 #include "cli/flags.h"
 #include "cli/install_paths.h"
+#include "compiler/diag/source.h"
 #include "server/serve.h"
 
 namespace huddle::cli {
@@ -35,7 +36,7 @@ std::optional<std::string> read_token(const char* team, const TokenSource& sourc
   if (source.value) return source.value;
   if (source.file) {
     std::string error;
-    const std::optional<std::string> text = read_file(*source.file, error);
+    const std::optional<std::string> text = diag::read_file(*source.file, error);
     if (!text) {
       usage_error(kName, "cannot read the " + std::string(team) + " token file " + *source.file +
                              ": " + error);

@@ -48,6 +48,20 @@ CompileOutput compile_text(diag::SourceManager& sources, std::string path, std::
   return compile(sources, file, warnings);
 }
 
+FileCompileOutput compile_file(diag::SourceManager& sources, const std::string& path,
+                               const diag::WarningPolicy& warnings) {
+  FileCompileOutput out;
+  std::string error;
+  std::optional<std::string> text = diag::read_file(path, error);
+  if (!text) {
+    out.read_error = "cannot read " + path + ": " + error;
+    return out;
+  }
+  out.file = sources.add(path, std::move(*text));
+  out.output = compile(sources, out.file, warnings);
+  return out;
+}
+
 std::unique_ptr<const Analysis> analyze_text(std::string path, std::string text,
                                              const diag::WarningPolicy& warnings) {
   auto out = std::make_unique<Analysis>();

@@ -31,6 +31,20 @@ CompileOutput compile(diag::SourceManager& sources, diag::FileId file,
 CompileOutput compile_text(diag::SourceManager& sources, std::string path, std::string text,
                            const diag::WarningPolicy& warnings = {});
 
+// What compile_file made of a playbook file.
+struct FileCompileOutput {
+  // "cannot read PATH: REASON" when the file could not be read; then nothing was added to the
+  // sources and `output` is empty (no IR, no diagnostics).
+  std::optional<std::string> read_error;
+  diag::FileId file = 0;  // the file in the sources, when it was read
+  CompileOutput output;
+};
+
+// Reads the file at `path` whole (diag::read_file) and compiles it under that path, as
+// `compile_text` does. Never throws: an unreadable file is `read_error`.
+FileCompileOutput compile_file(diag::SourceManager& sources, const std::string& path,
+                               const diag::WarningPolicy& warnings = {});
+
 // The front end's whole result for one file, kept for the tools that ask about names and
 // positions (the language server): the same phases and diagnostics as `compile`, without
 // lowering. The model points into the ASTs, so an Analysis stays where it was made.

@@ -50,13 +50,10 @@ struct Playbook {
 
 Playbook load_playbook(const std::string& path, const diag::WarningPolicy& warnings) {
   if (path.empty()) throw ServeError(2, "both playbooks, home and away, must be given", true);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ServeError(2, "cannot read " + path);
-  std::ostringstream text;
-  text << in.rdbuf();
   diag::SourceManager sources;
-  const diag::FileId file = sources.add(path, text.str());
-  compiler::CompileOutput output = compiler::compile(sources, file, warnings);
+  compiler::FileCompileOutput compiled = compiler::compile_file(sources, path, warnings);
+  if (compiled.read_error) throw ServeError(2, *compiled.read_error);
+  compiler::CompileOutput& output = compiled.output;
   if (!output.playbook) {
     std::string diagnostics;
     for (const diag::Diagnostic& d : output.diagnostics.all()) {
@@ -64,7 +61,8 @@ Playbook load_playbook(const std::string& path, const diag::WarningPolicy& warni
     }
     throw ServeError(1, diagnostics);
   }
-  return {std::make_shared<const ir::Playbook>(std::move(*output.playbook)), text.str()};
+  return {std::make_shared<const ir::Playbook>(std::move(*output.playbook)),
+          sources.file(compiled.file).text};
 }
 
 // logs/match-YYYYMMDD-HHMMSS-seedN.jsonl, made unique with a counter.

@@ -1,5 +1,10 @@
 #include "compiler/diag/source.h"
 
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
 namespace huddle::diag {
 
 SourceRange join(const SourceRange& first, const SourceRange& last) {
@@ -25,6 +30,21 @@ std::string_view SourceManager::line_text(FileId id, std::uint32_t line) const {
   std::size_t end = line < file.line_starts.size() ? file.line_starts[line] - 1 : text.size();
   if (end > start && text[end - 1] == '\r') --end;
   return text.substr(start, end - start);
+}
+
+std::optional<std::string> read_file(const std::string& path, std::string& error) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    error = std::strerror(errno);
+    return std::nullopt;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) {
+    error = "read failed";
+    return std::nullopt;
+  }
+  return std::move(text).str();
 }
 
 }  // namespace huddle::diag

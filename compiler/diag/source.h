@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -33,6 +34,10 @@ struct SourceFile {
   std::string text;  // exact bytes
   std::vector<std::size_t> line_starts;  // byte offset of each line, so quoting one is O(1)
 };
+
+// The whole file at `path`, byte for byte; nullopt with `error` set to a readable reason ("No such
+// file or directory") when it cannot be read.
+std::optional<std::string> read_file(const std::string& path, std::string& error);
 
 // Owns the text of every file a compilation reads, so that diagnostics can quote lines.
 class SourceManager {

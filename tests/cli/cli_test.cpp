@@ -416,6 +416,22 @@ TEST_F(CliTest, FmtLeavesAFileWithASyntaxErrorAsItWas) {
   EXPECT_EQ(huddle("fmt --check " + path.string()).exit_code, 1);
 }
 
+// Every command that compiles a playbook reads it through compiler::compile_file: a file that
+// cannot be read is the same I/O error from each, with the reason, and exit 2.
+TEST_F(CliTest, EveryCommandReportsAnUnreadablePlaybookAlike) {
+  const std::string missing = (dir_ / "missing.play").string();
+  for (const std::string& args :
+       {"check " + missing, "compile " + missing, "run --home " + missing,
+        "serve --port 0 --log-dir " + (dir_ / "logs").string() + " --home " + missing}) {
+    const CommandResult run = huddle(args, "timeout 60 ");
+    EXPECT_EQ(run.exit_code, 2) << args;
+    const std::string command = args.substr(0, args.find(' '));
+    EXPECT_EQ(run.err.substr(0, run.err.find('\n') + 1),
+              "huddle " + command + ": cannot read " + missing + ": No such file or directory\n")
+        << args;
+  }
+}
+
 TEST_F(CliTest, FmtUsageAndInputOutputErrorsExitTwo) {
   EXPECT_EQ(huddle("fmt --wide plays/fig2_strong_defense.play").exit_code, 2);
   const CommandResult missing = huddle("fmt --check " + (dir_ / "missing.play").string());

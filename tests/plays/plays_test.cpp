@@ -27,10 +27,9 @@ std::vector<fs::path> playbooks() {
 }
 
 compiler::CompileOutput compile_file(const fs::path& path, diag::SourceManager& sources) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return compiler::compile(sources, sources.add(path.filename().string(), text.str()));
+  compiler::FileCompileOutput compiled = compiler::compile_file(sources, path.string());
+  EXPECT_FALSE(compiled.read_error) << compiled.read_error.value_or("");
+  return std::move(compiled.output);
 }
 
 class PlaysTest : public testing::TestWithParam<fs::path> {};

@@ -27,10 +27,11 @@ inline std::shared_ptr<const ir::Playbook> compile(const std::string& text,
 }
 
 inline std::shared_ptr<const ir::Playbook> play_file(const std::string& name) {
-  std::ifstream in(std::string(HUDDLE_SOURCE_DIR) + "/plays/" + name, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return compile(text.str(), name);
+  const std::string path = std::string(HUDDLE_SOURCE_DIR) + "/plays/" + name;
+  diag::SourceManager sources;
+  compiler::FileCompileOutput compiled = compiler::compile_file(sources, path);
+  if (!compiled.output.playbook) throw std::runtime_error(path + " does not compile");
+  return std::make_shared<const ir::Playbook>(std::move(*compiled.output.playbook));
 }
 
 inline std::int32_t play_index(const ir::Playbook& playbook, const std::string& name) {

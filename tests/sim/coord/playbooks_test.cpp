@@ -25,14 +25,10 @@ using testing::TeamHarness;
 fs::path plays_dir() { return fs::path(HUDDLE_SOURCE_DIR) / "plays"; }
 
 ir::Playbook compile_playbook(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
   diag::SourceManager sources;
-  compiler::CompileOutput output =
-      compiler::compile(sources, sources.add(path.filename().string(), text.str()));
-  if (!output.playbook) throw std::runtime_error(path.string() + " does not compile");
-  return *output.playbook;
+  compiler::FileCompileOutput compiled = compiler::compile_file(sources, path.string());
+  if (!compiled.output.playbook) throw std::runtime_error(path.string() + " does not compile");
+  return *compiled.output.playbook;
 }
 
 std::vector<fs::path> playbooks() {

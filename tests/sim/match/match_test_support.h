@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -25,11 +26,14 @@ namespace huddle::sim::match::testing_support {
 inline std::shared_ptr<const ir::Playbook> compile_play(const std::string& name,
                                                         const std::string& extra = "") {
   const std::filesystem::path path = std::filesystem::path(HUDDLE_SOURCE_DIR) / "plays" / name;
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf() << "\n" << extra << "\n";
+  std::string error;
+  const std::optional<std::string> text = diag::read_file(path.string(), error);
+  EXPECT_TRUE(text.has_value()) << "cannot read " << path << ": " << error;
+  if (!text) return nullptr;
+  // Not compile_file: `extra` is compiled as part of the file.
   diag::SourceManager sources;
-  compiler::CompileOutput output = compiler::compile_text(sources, name, text.str());
+  compiler::CompileOutput output =
+      compiler::compile_text(sources, name, *text + "\n" + extra + "\n");
   EXPECT_TRUE(output.playbook.has_value()) << name << " does not compile";
   if (!output.playbook) return nullptr;
   return std::make_shared<const ir::Playbook>(std::move(*output.playbook));
