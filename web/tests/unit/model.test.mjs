@@ -8,7 +8,9 @@ import {
   clock, colourFor, fromLogState, possessionOf, profileLook, regionOf, registerNames,
 } from '../../model.js';
 
-const legged = profileLook('legged');
+import { LEGGED, MIDSIZE } from './figures.mjs';
+
+const legged = profileLook('legged', LEGGED);
 
 /** A log state record (docs/log.md) with robots as [team, number, leader, play, extra]. */
 function logState(robots) {
@@ -97,11 +99,18 @@ test('the clock counts whole seconds up, so 00:01 shows until the last second is
   assert.equal(clock(NaN), '--:--');
 });
 
-test('a profile looks as drawn, with the field the server gives', () => {
-  const mid = profileLook('midsize', { length: 18, width: 12 });
-  assert.deepEqual(mid.field, { length: 18, width: 12, goal_width: 2.0 });
+test('a profile looks as the server\'s figures give it, and is not drawn without them', () => {
+  const mid = profileLook('midsize', MIDSIZE);
+  assert.equal(mid.name, 'midsize');
+  assert.deepEqual(mid.field, { length: 12, width: 8, goal_width: 2.0 });
   assert.equal(mid.robotRadius, 0.25);
-  assert.equal(profileLook('unknown').robotRadius, legged.robotRadius);
+  assert.equal(mid.ballRadius, 0.11);
+  assert.equal(mid.goalAreaDepth, 0.75);
+  assert.equal(mid.centreCircle, 1.0);
+  assert.equal(mid.cameraFov, Math.PI / 2);
+  assert.equal(mid.cameraRange, 6.0);
+  assert.equal(profileLook('unknown'), null, 'a profile the server sent no figures for');
+  assert.equal(profileLook('legged', { field: LEGGED.field }), null, 'figures without a camera');
 });
 
 test('a name keeps its colour, and a playbook\'s names get theirs in playbook order', () => {

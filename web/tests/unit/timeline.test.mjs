@@ -6,8 +6,9 @@ import test from 'node:test';
 
 import { profileLook } from '../../model.js';
 import { History, WINDOW_S, runsOf, sample, visibleSamples } from '../../timeline.js';
+import { LEGGED } from './figures.mjs';
 
-const look = profileLook('legged');
+const look = profileLook('legged', LEGGED);
 
 /** A sample at `time` with robot 0:1 in `role` (null: no role; 'off': off the field). */
 const at = (time, role) => sample({
