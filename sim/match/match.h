@@ -51,6 +51,10 @@
 // The coach's calls between ticks (request_timeout, resume, force_play, set_weights,
 // replace_playbook) act at once and are logged as `coach` events at the current match time.
 //
+// Where each part lives: the tick order, the leaders' bookkeeping, the state records and the
+// coach's calls here (match.cpp); steps 4a-4f and the hand-off to the agents' thread in
+// AgentPipeline (agent_pipeline.h); the events' kinds and fields in match_events.h.
+//
 // Deterministic: the same configuration (seed included) and playbooks give the same ticks, the
 // same events and a byte-identical log. Nothing reads a clock; every container is iterated in a
 // fixed order.
