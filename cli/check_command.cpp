@@ -20,7 +20,8 @@ int run_check(std::span<const std::string_view> args) {
   for (std::string_view arg : args) {
     if (arg.starts_with("--format=")) {
       auto parsed = parse_format(arg.substr(9));
-      if (!parsed) return usage_error("check", "unknown format `" + std::string(arg.substr(9)) + "`");
+      if (!parsed)
+        return usage_error("check", "unknown format `" + std::string(arg.substr(9)) + "`");
       format = *parsed;
     } else if (diag::is_warning_flag(arg)) {
       if (auto error = diag::add_warning_flag(arg, warnings)) return usage_error("check", *error);
@@ -50,7 +51,8 @@ int run_check(std::span<const std::string_view> args) {
     all.insert(all.end(), list.begin(), list.end());
     silenced.insert(silenced.end(), output.silenced.begin(), output.silenced.end());
   }
-  const bool has_errors = print_diagnostics(all, sources, files, format, stdout, warnings, silenced);
+  const bool has_errors =
+      print_diagnostics(all, sources, files, format, stdout, warnings, silenced);
   if (io_error) return kExitUsage;
   return has_errors ? kExitInvalid : kExitOk;
 }

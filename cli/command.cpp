@@ -8,6 +8,8 @@
 
 namespace huddle::cli {
 
+// The help texts keep their layout: they are pieced together from string macros.
+// clang-format off
 // The fault flags of `run` and `serve` (MatchFlags, cli/flags.h): one text for both usages.
 #define HUDDLE_FAULT_FLAGS_HELP                                                             \
   "\n"                                                                                      \
@@ -172,6 +174,7 @@ std::span<const Command> commands() {
   }};
   return kCommands;
 }
+// clang-format on
 
 #undef HUDDLE_FAULT_FLAGS_HELP
 #undef HUDDLE_MATCH_FLAGS_HELP

@@ -25,7 +25,8 @@ int run_compile(std::span<const std::string_view> args) {
       out_path = std::string(args[++i]);
     } else if (arg.starts_with("--format=")) {
       auto parsed = parse_format(arg.substr(9));
-      if (!parsed) return usage_error("compile", "unknown format `" + std::string(arg.substr(9)) + "`");
+      if (!parsed)
+        return usage_error("compile", "unknown format `" + std::string(arg.substr(9)) + "`");
       format = *parsed;
     } else if (diag::is_warning_flag(arg)) {
       if (auto error = diag::add_warning_flag(arg, warnings)) return usage_error("compile", *error);

@@ -14,8 +14,7 @@ std::optional<OutputFormat> parse_format(std::string_view name) {
 
 bool print_diagnostics(const std::vector<diag::Diagnostic>& diagnostics,
                        const diag::SourceManager& sources, const std::vector<diag::FileId>& files,
-                       OutputFormat format, std::FILE* json_out,
-                       const diag::WarningPolicy& policy,
+                       OutputFormat format, std::FILE* json_out, const diag::WarningPolicy& policy,
                        const std::vector<diag::SilencedWarning>& silenced) {
   std::size_t errors = 0;
   std::size_t warnings = 0;
@@ -33,8 +32,8 @@ bool print_diagnostics(const std::vector<diag::Diagnostic>& diagnostics,
     std::fwrite(text.data(), 1, text.size(), stderr);
   }
   if (errors + warnings + silenced.size() > 0) {
-    std::fprintf(stderr, "%zu error%s and %zu warning%s", errors, errors == 1 ? "" : "s",
-                 warnings, warnings == 1 ? "" : "s");
+    std::fprintf(stderr, "%zu error%s and %zu warning%s", errors, errors == 1 ? "" : "s", warnings,
+                 warnings == 1 ? "" : "s");
     if (!silenced.empty()) {
       std::fprintf(stderr, " (%zu more silenced)", silenced.size());
     }

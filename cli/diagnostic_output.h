@@ -24,5 +24,4 @@ bool print_diagnostics(const std::vector<diag::Diagnostic>& diagnostics,
                        const diag::WarningPolicy& policy = {},
                        const std::vector<diag::SilencedWarning>& silenced = {});
 
-
 }  // namespace huddle::cli

@@ -14,9 +14,10 @@ void print_help() {
     std::printf("  %-10.*s %.*s\n", static_cast<int>(command.name.size()), command.name.data(),
                 static_cast<int>(command.summary.size()), command.summary.data());
   }
-  std::printf("\n`huddle COMMAND --help` tells more about one command (and `man huddle-COMMAND`\n"
-              "where huddle is installed). `huddle --version` prints the version, and\n"
-              "`huddle --man-pages DIR` writes the man pages to DIR.\n");
+  std::printf(
+      "\n`huddle COMMAND --help` tells more about one command (and `man huddle-COMMAND`\n"
+      "where huddle is installed). `huddle --version` prints the version, and\n"
+      "`huddle --man-pages DIR` writes the man pages to DIR.\n");
 }
 
 }  // namespace

@@ -46,8 +46,9 @@ std::string main_man_page() {
   std::string page = header("HUDDLE");
   page += ".SH NAME\nhuddle \\- playbooks, simulated matches and a live server for robot teams\n";
   page += ".SH SYNOPSIS\n.B huddle\n.I COMMAND\n[\\fIARGS\\fR]\n";
-  page += ".SH DESCRIPTION\nOne executable, one command per task. "
-          "\\fBhuddle COMMAND \\-\\-help\\fR tells more about one, as does its page.\n";
+  page +=
+      ".SH DESCRIPTION\nOne executable, one command per task. "
+      "\\fBhuddle COMMAND \\-\\-help\\fR tells more about one, as does its page.\n";
   page += ".SH COMMANDS\n";
   for (const Command& command : commands()) {
     page += ".TP\n.B " + roff_escape(command.name) + "\n" + roff_escape(command.summary) +

@@ -16,8 +16,8 @@
 namespace huddle::compiler {
 
 struct CompileOutput {
-  std::optional<ir::Playbook> playbook;  // present iff there is no error
-  diag::Diagnostics diagnostics;         // sorted by position (file, line, column)
+  std::optional<ir::Playbook> playbook;         // present iff there is no error
+  diag::Diagnostics diagnostics;                // sorted by position (file, line, column)
   std::vector<diag::SilencedWarning> silenced;  // the warnings `warnings` kept quiet
 };
 

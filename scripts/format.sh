@@ -6,7 +6,7 @@
 # Usage: scripts/format.sh [--check]
 #   (none)   rewrites the files whose layout differs, in place
 #   --check  changes nothing: lists the files whose layout differs and exits 1 if there are any
-#            (scripts/test.sh runs this when HUDDLE_FORMAT_CHECK=1)
+#            (scripts/test.sh runs this first, unless HUDDLE_FORMAT_CHECK=0)
 # Text that clang-format would make worse (help texts pieced together from string macros) sits
 # between `// clang-format off` and `// clang-format on`.
 set -euo pipefail

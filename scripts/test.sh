@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The README's second command, and what CI runs (.ci/run). It installs what is missing (Chromium
 # and the npm test tools too, for the viewer's browser tests; clang 14 for the fuzz targets), then:
-# 1. with HUDDLE_FORMAT_CHECK=1, checks the C++ layout against .clang-format (scripts/format.sh);
+# 1. checks the C++ layout against .clang-format (scripts/format.sh; HUDDLE_FORMAT_CHECK=0: not);
 # 2. builds the fuzz preset and runs each fuzz target for HUDDLE_FUZZ_SECONDS (default 60 each;
 #    0 skips the fuzzing; longer runs: scripts/fuzz.sh's header);
 # 3. builds the tsan preset's test executables of our own threads and runs the tests labelled
@@ -14,7 +14,7 @@ cd "$(dirname "$0")/.."
 
 jobs="$(nproc)"
 fuzz_seconds="${HUDDLE_FUZZ_SECONDS:-60}"
-format_check="${HUDDLE_FORMAT_CHECK:-0}"
+format_check="${HUDDLE_FORMAT_CHECK:-1}"
 tsan="${HUDDLE_TSAN:-1}"
 
 deps=(--browser)

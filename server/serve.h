@@ -42,10 +42,10 @@ struct ServeOptions {
   diag::WarningPolicy warnings;  // both playbooks' and every upload's (-Wno-, -Werror)
   std::uint16_t port = 8080;     // 0: any free port (Server::port() tells which)
   std::string bind = "127.0.0.1";
-  double speed = 1.0;                      // match seconds per second, > 0 and <= kMaxSpeed
-  double rate = 20;                        // state frames per second, kMinRate..kMaxRate
-  std::string log_dir = "logs";            // created when missing
-  std::string web_root;                    // empty: $HUDDLE_WEB_ROOT, else the source tree's web/
+  double speed = 1.0;            // match seconds per second, > 0 and <= kMaxSpeed
+  double rate = 20;              // state frames per second, kMinRate..kMaxRate
+  std::string log_dir = "logs";  // created when missing
+  std::string web_root;          // empty: $HUDDLE_WEB_ROOT, else the source tree's web/
   // Empty: random. A given token must carry at least 128 bits (token_problem()).
   std::string home_token;
   std::string away_token;

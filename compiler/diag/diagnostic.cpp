@@ -65,9 +65,12 @@ const KindInfo& info(DiagKind kind) { return kKinds[static_cast<std::size_t>(kin
 
 std::string_view severity_name(Severity severity) {
   switch (severity) {
-    case Severity::Error: return "error";
-    case Severity::Warning: return "warning";
-    case Severity::Note: return "note";
+    case Severity::Error:
+      return "error";
+    case Severity::Warning:
+      return "warning";
+    case Severity::Note:
+      return "note";
   }
   return "error";
 }
@@ -76,8 +79,8 @@ std::string format_message(std::string_view format, std::span<const std::string>
   std::string out;
   out.reserve(format.size() + 16);
   for (std::size_t i = 0; i < format.size(); ++i) {
-    if (format[i] == '{' && i + 2 < format.size() && format[i + 2] == '}' &&
-        format[i + 1] >= '0' && format[i + 1] <= '9') {
+    if (format[i] == '{' && i + 2 < format.size() && format[i + 2] == '}' && format[i + 1] >= '0' &&
+        format[i + 1] <= '9') {
       const auto index = static_cast<std::size_t>(format[i + 1] - '0');
       if (index < args.size()) out += args[index];
       i += 2;
@@ -112,14 +115,15 @@ void Diagnostics::add_note(Diagnostic& to, DiagKind kind, SourceRange range,
 }
 
 std::size_t Diagnostics::error_count() const {
-  return static_cast<std::size_t>(std::count_if(
-      list_.begin(), list_.end(), [](const Diagnostic& d) { return d.severity == Severity::Error; }));
+  return static_cast<std::size_t>(
+      std::count_if(list_.begin(), list_.end(),
+                    [](const Diagnostic& d) { return d.severity == Severity::Error; }));
 }
 
 std::size_t Diagnostics::warning_count() const {
-  return static_cast<std::size_t>(std::count_if(list_.begin(), list_.end(), [](const Diagnostic& d) {
-    return d.severity == Severity::Warning;
-  }));
+  return static_cast<std::size_t>(
+      std::count_if(list_.begin(), list_.end(),
+                    [](const Diagnostic& d) { return d.severity == Severity::Warning; }));
 }
 
 void Diagnostics::append(const Diagnostics& other) {

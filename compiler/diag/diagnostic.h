@@ -44,18 +44,20 @@ struct Diagnostic {
   Severity severity = Severity::Error;
   std::string code;
   std::string message;
-  SourceRange range;  // may be invalid for a diagnostic about a whole file
+  SourceRange range;              // may be invalid for a diagnostic about a whole file
   std::vector<Diagnostic> notes;  // related places: "first declared here"
   bool promoted = false;          // a warning made an error by -Werror (warning_policy.h)
 };
 
-Diagnostic make_diagnostic(DiagKind kind, SourceRange range, std::initializer_list<std::string> args);
+Diagnostic make_diagnostic(DiagKind kind, SourceRange range,
+                           std::initializer_list<std::string> args);
 
 // The collecting emitter: phases append to it, the driver renders it afterwards.
 class Diagnostics {
  public:
   // Appends a diagnostic and returns it so that notes can be attached.
-  Diagnostic& report(DiagKind kind, SourceRange range, std::initializer_list<std::string> args = {});
+  Diagnostic& report(DiagKind kind, SourceRange range,
+                     std::initializer_list<std::string> args = {});
   // Attaches a note to the diagnostic `report` returned.
   static void add_note(Diagnostic& to, DiagKind kind, SourceRange range,
                        std::initializer_list<std::string> args = {});

@@ -8,12 +8,14 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 Json span_json(const SourceRange& range, const SourceManager& sources) {
+  // clang-format off
   return Json{{"file", sources.file(range.file).path},
               {"line_start", range.line},
               {"column_start", range.column},
               {"line_end", range.end_line},
               {"column_end", range.end_column},
               {"is_primary", true}};
+  // clang-format on
 }
 
 Json diagnostic_json(const Diagnostic& d, const SourceManager& sources) {
@@ -51,8 +53,8 @@ std::string render_json(const std::vector<Diagnostic>& diagnostics, const Source
   out["diagnostics"] = std::move(list);
   out["errors"] = errors;
   out["warnings"] = warnings;
-  out["warning_policy"] = Json{{"disabled", policy.disabled},
-                               {"warnings_as_errors", policy.as_errors}};
+  out["warning_policy"] =
+      Json{{"disabled", policy.disabled}, {"warnings_as_errors", policy.as_errors}};
   Json quiet = Json::array();
   for (const SilencedWarning& s : silenced) {
     Json entry = diagnostic_json(s.warning, sources);

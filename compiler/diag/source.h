@@ -30,8 +30,8 @@ struct SourceRange {
 SourceRange join(const SourceRange& first, const SourceRange& last);
 
 struct SourceFile {
-  std::string path;  // as given by the user, used in every message
-  std::string text;  // exact bytes
+  std::string path;                      // as given by the user, used in every message
+  std::string text;                      // exact bytes
   std::vector<std::size_t> line_starts;  // byte offset of each line, so quoting one is O(1)
 };
 

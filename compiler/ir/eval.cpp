@@ -123,8 +123,8 @@ void run_tape(const Node* nodes, std::size_t count, const TeamFeatures& team,
         out = read_feature(node.feature, team, robot);
         break;
       case Op::Predicate:
-        out = Point{predicate_values != nullptr ? truth(predicate_values[node.index] != 0) : 0.0,
-                    0};
+        out =
+            Point{predicate_values != nullptr ? truth(predicate_values[node.index] != 0) : 0.0, 0};
         break;
       case Op::Not:
         out = Point{truth(values[node.a].x == 0), 0};
@@ -158,10 +158,10 @@ void run_tape(const Node* nodes, std::size_t count, const TeamFeatures& team,
       case Op::Ge: {
         const double a = values[node.a].x;
         const double b = values[node.b].x;
-        out = Point{truth(node.band > 0
-                              ? compare_with_band(node.op, a, b, node.band, slots[node.slot])
-                              : compare(node.op, a, b)),
-                    0};
+        out = Point{
+            truth(node.band > 0 ? compare_with_band(node.op, a, b, node.band, slots[node.slot])
+                                : compare(node.op, a, b)),
+            0};
         break;
       }
       case Op::Eq:
@@ -205,7 +205,8 @@ void run_tape(const Node* nodes, std::size_t count, const TeamFeatures& team,
         const Point& b = values[node.b];
         const double dx = a.x - b.x;
         const double dy = a.y - b.y;
-        out = Point{std::sqrt(dx * dx + dy * dy), 0};  // sqrt is correctly rounded: the same everywhere
+        // sqrt is correctly rounded: the same everywhere.
+        out = Point{std::sqrt(dx * dx + dy * dy), 0};
         break;
       }
     }
@@ -230,34 +231,52 @@ enum : std::uint32_t {
 
 std::uint32_t team_fields_read(Feature feature) {
   switch (feature) {
-    case Feature::Half: return kHalf;
-    case Feature::TimeLeft: return kTimeLeft;
-    case Feature::HalfTimeLeft: return kHalfTimeLeft;
-    case Feature::OurScore: return kOurScore;
-    case Feature::TheirScore: return kTheirScore;
-    case Feature::GoalDiff: return kOurScore | kTheirScore;
-    case Feature::OurActive: return kOurActive;
-    case Feature::TheirActive: return kTheirActive;
-    case Feature::Possession: return kPossession;
-    case Feature::BallX: return kBallX;
-    case Feature::BallY: return kBallY;
-    case Feature::FieldLength: return kFieldLength;
-    case Feature::FieldWidth: return kFieldWidth;
-    case Feature::Ball: return kBallX | kBallY;
+    case Feature::Half:
+      return kHalf;
+    case Feature::TimeLeft:
+      return kTimeLeft;
+    case Feature::HalfTimeLeft:
+      return kHalfTimeLeft;
+    case Feature::OurScore:
+      return kOurScore;
+    case Feature::TheirScore:
+      return kTheirScore;
+    case Feature::GoalDiff:
+      return kOurScore | kTheirScore;
+    case Feature::OurActive:
+      return kOurActive;
+    case Feature::TheirActive:
+      return kTheirActive;
+    case Feature::Possession:
+      return kPossession;
+    case Feature::BallX:
+      return kBallX;
+    case Feature::BallY:
+      return kBallY;
+    case Feature::FieldLength:
+      return kFieldLength;
+    case Feature::FieldWidth:
+      return kFieldWidth;
+    case Feature::Ball:
+      return kBallX | kBallY;
     case Feature::OurGoal:
-    case Feature::TheirGoal: return kFieldLength;
+    case Feature::TheirGoal:
+      return kFieldLength;
     case Feature::SelfX:
     case Feature::SelfY:
     case Feature::SelfNumber:
     case Feature::SelfHasBall:
     case Feature::SelfHoldsRole:
     case Feature::TimeToBall:
-    case Feature::Self: return 0;
+    case Feature::Self:
+      return 0;
   }
   return ~0U;
 }
 
-bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+bool same_bits(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
 
 // The fields that differ between two feature sets (bit for bit: an unchanged NaN is unchanged).
 std::uint32_t changed_fields(const TeamFeatures& now, const TeamFeatures& last) {

@@ -52,6 +52,8 @@ enum class Feature : std::uint8_t {
 // Possession values, as Constant nodes of type Possession store them.
 enum class PossessionValue : std::uint8_t { None = 0, Ours = 1, Theirs = 2 };
 
+// The operators keep their groups.
+// clang-format off
 enum class Op : std::uint8_t {
   Constant,   // `constant` (a boolean is 0 or 1, a possession a PossessionValue)
   Feature,    // `feature`
@@ -70,19 +72,20 @@ enum class Op : std::uint8_t {
   MakePoint,  // point(a, b)
   Distance,   // Euclidean distance between points a and b, m
 };
+// clang-format on
 
 // A hysteretic comparison (`band` > 0) remembers its last result in state slot `slot`: once
 // true, `a < b` stays true until a >= b + band/2; once false, it becomes true only when
 // a < b - band/2 (mirrored for >, >=). The first evaluation uses the plain comparison.
 struct Node {
   Op op = Op::Constant;
-  ValueType type = ValueType::Number;  // type of this node's value
-  double constant = 0;                 // Constant
-  Feature feature = Feature::Half;     // Feature
-  std::int32_t index = -1;             // Predicate: index into Playbook::predicates
-  std::int32_t a = -1, b = -1, c = -1; // operands: indices of earlier nodes
-  double band = 0;                     // Lt/Le/Gt/Ge: hysteresis band, in the operands' unit
-  std::int32_t slot = -1;              // Lt/Le/Gt/Ge with band > 0: index into the state slots
+  ValueType type = ValueType::Number;   // type of this node's value
+  double constant = 0;                  // Constant
+  Feature feature = Feature::Half;      // Feature
+  std::int32_t index = -1;              // Predicate: index into Playbook::predicates
+  std::int32_t a = -1, b = -1, c = -1;  // operands: indices of earlier nodes
+  double band = 0;                      // Lt/Le/Gt/Ge: hysteresis band, in the operands' unit
+  std::int32_t slot = -1;               // Lt/Le/Gt/Ge with band > 0: index into the state slots
 };
 
 struct Expr {
@@ -168,17 +171,17 @@ inline constexpr int kMaxTeamSize = 11;
 
 struct Playbook {
   int ir_version = kIrVersion;
-  std::string source;                // file name the playbook was compiled from (no folders)
-  int team_size = 4;                 // TEAM: robots per team, 1..kMaxTeamSize
-  std::int32_t default_play = 0;     // index into plays
-  double comm_timeout = 1.0;         // s, COMM_TIMEOUT
+  std::string source;             // file name the playbook was compiled from (no folders)
+  int team_size = 4;              // TEAM: robots per team, 1..kMaxTeamSize
+  std::int32_t default_play = 0;  // index into plays
+  double comm_timeout = 1.0;      // s, COMM_TIMEOUT
   // LEADER (play-based scheme): 0 for `lowest`, the election with takeover; n for `LEADER n`,
   // robot n always leads and nobody takes over (McMillen & Veloso's literal scheme).
   std::int32_t fixed_leader = 0;
-  Scheme scheme = Scheme::PlayBased; // COORDINATION
-  double greedy_hysteresis = 0;      // s of time-to-ball advantage a greedy switch needs
-  std::vector<Fixed> fixed;          // sorted by robot
-  std::vector<Forbid> forbidden;     // sorted by (from, to)
+  Scheme scheme = Scheme::PlayBased;  // COORDINATION
+  double greedy_hysteresis = 0;       // s of time-to-ball advantage a greedy switch needs
+  std::vector<Fixed> fixed;           // sorted by robot
+  std::vector<Forbid> forbidden;      // sorted by (from, to)
   // Every predicate and role of the prelude and the playbook (a playbook's declaration replaces
   // the prelude's of the same name), prelude first, then in source order; predicates in an order
   // where each refers only to earlier ones.

@@ -53,7 +53,8 @@ class Lowerer {
         out.forbidden.end());
 
     out.predicates.reserve(model_.predicate_order.size());
-    for (const std::int32_t slot : model_.predicate_order) out.predicates.push_back(predicate(slot));
+    for (const std::int32_t slot : model_.predicate_order)
+      out.predicates.push_back(predicate(slot));
     out.roles.reserve(model_.scope.roles.size());
     for (std::size_t slot = 0; slot < model_.scope.roles.size(); ++slot) {
       out.roles.push_back(role(slot));
@@ -83,10 +84,17 @@ class Lowerer {
       if (arity > 2) node.c = pending[first + 2];
       pending.resize(first);
       switch (x.op) {
-        case Op::Constant: node.constant = x.constant; break;
-        case Op::Feature: node.feature = x.feature; break;
-        case Op::Predicate: node.index = ir_predicate_[static_cast<std::size_t>(x.predicate)]; break;
-        default: break;
+        case Op::Constant:
+          node.constant = x.constant;
+          break;
+        case Op::Feature:
+          node.feature = x.feature;
+          break;
+        case Op::Predicate:
+          node.index = ir_predicate_[static_cast<std::size_t>(x.predicate)];
+          break;
+        default:
+          break;
       }
       if (band > 0 && is_ordering(x.op) && x.continuous != nullptr) {
         node.band = band;
@@ -153,7 +161,8 @@ class Lowerer {
       conjunction.reserve(line.literals.size());
       for (const ast::Literal& literal : line.literals) {
         const std::int32_t predicate = model_.scope.find_predicate(literal.predicate.text);
-        conjunction.push_back({ir_predicate_[static_cast<std::size_t>(predicate)], literal.negated});
+        conjunction.push_back(
+            {ir_predicate_[static_cast<std::size_t>(predicate)], literal.negated});
       }
       out.applicable.push_back(std::move(conjunction));
     }

@@ -294,7 +294,8 @@ void check_predicate(SemanticModel& model, const ast::Predicate& predicate, std:
     if (hold.value >= 0) {
       info.hold = hold.value;
     } else {
-      diagnostics.report(DiagKind::SettingOutOfRange, hold.range, {"HOLD", "at least 0", hold.text});
+      diagnostics.report(DiagKind::SettingOutOfRange, hold.range,
+                         {"HOLD", "at least 0", hold.text});
     }
   }
 }

@@ -36,12 +36,18 @@ enum class Relation : std::uint8_t { Lt, Le, Gt, Ge, Eq, Ne };
 
 Relation negate(Relation r) {
   switch (r) {
-    case Relation::Lt: return Relation::Ge;
-    case Relation::Le: return Relation::Gt;
-    case Relation::Gt: return Relation::Le;
-    case Relation::Ge: return Relation::Lt;
-    case Relation::Eq: return Relation::Ne;
-    case Relation::Ne: return Relation::Eq;
+    case Relation::Lt:
+      return Relation::Ge;
+    case Relation::Le:
+      return Relation::Gt;
+    case Relation::Gt:
+      return Relation::Le;
+    case Relation::Ge:
+      return Relation::Lt;
+    case Relation::Eq:
+      return Relation::Ne;
+    case Relation::Ne:
+      return Relation::Eq;
   }
   return r;
 }
@@ -49,23 +55,35 @@ Relation negate(Relation r) {
 // The relation with its sides swapped: a < b is b > a.
 Relation mirror(Relation r) {
   switch (r) {
-    case Relation::Lt: return Relation::Gt;
-    case Relation::Le: return Relation::Ge;
-    case Relation::Gt: return Relation::Lt;
-    case Relation::Ge: return Relation::Le;
-    default: return r;
+    case Relation::Lt:
+      return Relation::Gt;
+    case Relation::Le:
+      return Relation::Ge;
+    case Relation::Gt:
+      return Relation::Lt;
+    case Relation::Ge:
+      return Relation::Le;
+    default:
+      return r;
   }
 }
 
 std::optional<Relation> relation_of(Op op) {
   switch (op) {
-    case Op::Lt: return Relation::Lt;
-    case Op::Le: return Relation::Le;
-    case Op::Gt: return Relation::Gt;
-    case Op::Ge: return Relation::Ge;
-    case Op::Eq: return Relation::Eq;
-    case Op::Ne: return Relation::Ne;
-    default: return std::nullopt;
+    case Op::Lt:
+      return Relation::Lt;
+    case Op::Le:
+      return Relation::Le;
+    case Op::Gt:
+      return Relation::Gt;
+    case Op::Ge:
+      return Relation::Ge;
+    case Op::Eq:
+      return Relation::Eq;
+    case Op::Ne:
+      return Relation::Ne;
+    default:
+      return std::nullopt;
   }
 }
 
@@ -77,12 +95,16 @@ bool whole_feature(Feature f) {
     case Feature::GoalDiff:
     case Feature::OurActive:
     case Feature::TheirActive:
-    case Feature::SelfNumber: return true;
-    default: return false;
+    case Feature::SelfNumber:
+      return true;
+    default:
+      return false;
   }
 }
 
-bool whole_term(const Term& t) { return whole_feature(t.a) && (!t.difference || whole_feature(t.b)); }
+bool whole_term(const Term& t) {
+  return whole_feature(t.a) && (!t.difference || whole_feature(t.b));
+}
 
 enum class AtomKind : std::uint8_t {
   Compare,     // term relation value
@@ -272,7 +294,9 @@ class ConditionChecker {
             stack.emplace_back(&e->args[0], neg);
           }
           break;
-        case Op::Predicate: reference(x->predicate, !neg, origin, out); break;
+        case Op::Predicate:
+          reference(x->predicate, !neg, origin, out);
+          break;
         default:
           if (x->type == Type::Boolean) comparison_atom(*e, *x, neg, band, origin, out);
           break;
@@ -377,8 +401,11 @@ class ConditionChecker {
       case Feature::OurScore:
       case Feature::TheirScore:
       case Feature::TimeLeft:
-      case Feature::HalfTimeLeft: raise_low(t, 0, false, -1); break;
-      default: break;
+      case Feature::HalfTimeLeft:
+        raise_low(t, 0, false, -1);
+        break;
+      default:
+        break;
     }
     return t;
   }
@@ -392,7 +419,8 @@ class ConditionChecker {
       const Atom& atom = atoms[i].atom;
       const int index = static_cast<int>(i);
       switch (atom.kind) {
-        case AtomKind::Never: return {index};
+        case AtomKind::Never:
+          return {index};
         case AtomKind::Truth:
           for (std::size_t j = 0; j < i; ++j) {
             const Atom& other = atoms[j].atom;
@@ -422,15 +450,25 @@ class ConditionChecker {
           }
           TermState& t = *found;
           switch (atom.relation) {
-            case Relation::Lt: lower_high(t, atom.value, true, index); break;
-            case Relation::Le: lower_high(t, atom.value, false, index); break;
-            case Relation::Gt: raise_low(t, atom.value, true, index); break;
-            case Relation::Ge: raise_low(t, atom.value, false, index); break;
+            case Relation::Lt:
+              lower_high(t, atom.value, true, index);
+              break;
+            case Relation::Le:
+              lower_high(t, atom.value, false, index);
+              break;
+            case Relation::Gt:
+              raise_low(t, atom.value, true, index);
+              break;
+            case Relation::Ge:
+              raise_low(t, atom.value, false, index);
+              break;
             case Relation::Eq:
               raise_low(t, atom.value, false, index);
               lower_high(t, atom.value, false, index);
               break;
-            case Relation::Ne: t.holes.emplace_back(atom.value, index); break;
+            case Relation::Ne:
+              t.holes.emplace_back(atom.value, index);
+              break;
           }
           break;
         }
@@ -535,8 +573,7 @@ class ConditionChecker {
         diagnostics_.report(diag::DiagKind::ContradictoryConjunction, line.range, {names});
     for (const std::int32_t p : predicates) {
       const ast::Name& name = model_.scope.predicates[static_cast<std::size_t>(p)]->name;
-      diag::Diagnostics::add_note(d, diag::DiagKind::ConflictingCondition, name.range,
-                                  {name.text});
+      diag::Diagnostics::add_note(d, diag::DiagKind::ConflictingCondition, name.range, {name.text});
     }
   }
 

@@ -80,8 +80,7 @@ void order_predicates(SemanticModel& model, diag::Diagnostics& diagnostics) {
             model.predicates[static_cast<std::size_t>(*it)].in_cycle = true;
             if (position_key(model, *it) < position_key(model, reported)) reported = *it;
           }
-          const ast::Name& name =
-              model.scope.predicates[static_cast<std::size_t>(reported)]->name;
+          const ast::Name& name = model.scope.predicates[static_cast<std::size_t>(reported)]->name;
           diagnostics.report(diag::DiagKind::PredicateCycle, name.range, {name.text});
         }
       }

@@ -13,22 +13,32 @@ std::int32_t find_in(const std::unordered_map<std::string_view, std::int32_t>& i
 
 std::string_view describe(Type type) {
   switch (type) {
-    case Type::Number: return "a number";
-    case Type::Boolean: return "a boolean";
-    case Type::Possession: return "a possession";
-    case Type::Point: return "a point";
-    case Type::Error: break;
+    case Type::Number:
+      return "a number";
+    case Type::Boolean:
+      return "a boolean";
+    case Type::Possession:
+      return "a possession";
+    case Type::Point:
+      return "a point";
+    case Type::Error:
+      break;
   }
   return "an invalid expression";
 }
 
 ir::ValueType value_type(Type type) {
   switch (type) {
-    case Type::Number: return ir::ValueType::Number;
-    case Type::Boolean: return ir::ValueType::Boolean;
-    case Type::Possession: return ir::ValueType::Possession;
-    case Type::Point: return ir::ValueType::Point;
-    case Type::Error: break;
+    case Type::Number:
+      return ir::ValueType::Number;
+    case Type::Boolean:
+      return ir::ValueType::Boolean;
+    case Type::Possession:
+      return ir::ValueType::Possession;
+    case Type::Point:
+      return ir::ValueType::Point;
+    case Type::Error:
+      break;
   }
   return ir::ValueType::Number;
 }

@@ -36,8 +36,8 @@ struct ExprInfo {
   // nodes: the first continuous feature their value depends on, not counting what reaches them
   // through a comparison or a logical operator. nullptr when none.
   const ir::FeatureInfo* continuous = nullptr;
-  bool folded = false;     // the node is a number computed from literals only…
-  double folded_value = 0; // …with this value (division by zero gives 0, as in the IR)
+  bool folded = false;      // the node is a number computed from literals only…
+  double folded_value = 0;  // …with this value (division by zero gives 0, as in the IR)
 };
 
 // Every declaration in effect: the prelude's, each replaced in place by the playbook's
@@ -83,16 +83,16 @@ struct PlayInfo {
 
 // The playbook-level settings with their defaults applied.
 struct Settings {
-  int team_size = 4;            // TEAM
-  bool team_size_known = true;  // false after an invalid TEAM: checks that need it stay silent
-  int assignable = 4;           // TEAM minus the FIXED robots: what ROLES and ORDER serve
-  bool assignable_known = true; // false when team_size is unknown or every robot is FIXED
-  double comm_timeout = 1.0;    // s
-  int fixed_leader = 0;         // LEADER n: robot n; 0 for `LEADER lowest`, the election
+  int team_size = 4;             // TEAM
+  bool team_size_known = true;   // false after an invalid TEAM: checks that need it stay silent
+  int assignable = 4;            // TEAM minus the FIXED robots: what ROLES and ORDER serve
+  bool assignable_known = true;  // false when team_size is unknown or every robot is FIXED
+  double comm_timeout = 1.0;     // s
+  int fixed_leader = 0;          // LEADER n: robot n; 0 for `LEADER lowest`, the election
   ir::Scheme scheme = ir::Scheme::PlayBased;
-  double greedy_hysteresis = 0;  // s
-  std::int32_t default_play = -1;  // index into Scope::plays; -1 when there is none
-  bool default_implicit = false;   // no DEFAULT: the first play is the default
+  double greedy_hysteresis = 0;     // s
+  std::int32_t default_play = -1;   // index into Scope::plays; -1 when there is none
+  bool default_implicit = false;    // no DEFAULT: the first play is the default
   std::vector<ir::Fixed> fixed;     // the valid FIXED lines, role = index into Scope::roles
   std::vector<ir::Forbid> forbids;  // the valid FORBID lines, as written (duplicates kept)
 };

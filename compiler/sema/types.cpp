@@ -110,12 +110,23 @@ class ExprChecker {
         info.op = Op::Constant;
         info.constant = e.boolean ? 1 : 0;
         break;
-      case ast::Expr::Kind::Name: info = name(e); break;
-      case ast::Expr::Kind::Member: info = member(e); break;
-      case ast::Expr::Kind::Call: info = call(e); break;
-      case ast::Expr::Kind::Unary: info = unary(e); break;
-      case ast::Expr::Kind::Binary: info = binary(e); break;
-      case ast::Expr::Kind::Error: break;  // reported by the parser
+      case ast::Expr::Kind::Name:
+        info = name(e);
+        break;
+      case ast::Expr::Kind::Member:
+        info = member(e);
+        break;
+      case ast::Expr::Kind::Call:
+        info = call(e);
+        break;
+      case ast::Expr::Kind::Unary:
+        info = unary(e);
+        break;
+      case ast::Expr::Kind::Binary:
+        info = binary(e);
+        break;
+      case ast::Expr::Kind::Error:
+        break;  // reported by the parser
     }
     model_.exprs.insert_or_assign(&e, info);
   }
@@ -208,9 +219,8 @@ class ExprChecker {
     for (std::size_t i = 0; i < e.args.size(); ++i) {
       const Type expected = function->parameters[i];
       if (expected == Any) continue;
-      ok &= expect(e.args[i], operand(e, i).type, expected, [&] {
-        return "argument " + std::to_string(i + 1) + " of `" + e.name + "`";
-      });
+      ok &= expect(e.args[i], operand(e, i).type, expected,
+                   [&] { return "argument " + std::to_string(i + 1) + " of `" + e.name + "`"; });
     }
     if (function->op == Op::If) {
       const Type then_type = operand(e, 1).type;
@@ -219,7 +229,8 @@ class ExprChecker {
         info.type = else_type;
       } else {
         info.type = then_type;
-        ok &= expect(e.args[2], else_type, then_type, [] { return std::string("argument 3 of `if`"); });
+        ok &= expect(e.args[2], else_type, then_type,
+                     [] { return std::string("argument 3 of `if`"); });
       }
     }
     for (std::size_t i = 0; i < e.args.size() && info.continuous == nullptr; ++i) {
@@ -233,11 +244,24 @@ class ExprChecker {
       const double b = e.args.size() > 1 ? operand(e, 1).folded_value : 0;
       const double c = e.args.size() > 2 ? operand(e, 2).folded_value : 0;
       switch (function->op) {
-        case Op::Abs: info.folded = true; info.folded_value = std::fabs(a); break;
-        case Op::Min: info.folded = true; info.folded_value = std::min(a, b); break;
-        case Op::Max: info.folded = true; info.folded_value = std::max(a, b); break;
-        case Op::Clamp: info.folded = true; info.folded_value = std::max(b, std::min(a, c)); break;
-        default: break;
+        case Op::Abs:
+          info.folded = true;
+          info.folded_value = std::fabs(a);
+          break;
+        case Op::Min:
+          info.folded = true;
+          info.folded_value = std::min(a, b);
+          break;
+        case Op::Max:
+          info.folded = true;
+          info.folded_value = std::max(a, b);
+          break;
+        case Op::Clamp:
+          info.folded = true;
+          info.folded_value = std::max(b, std::min(a, c));
+          break;
+        default:
+          break;
       }
     }
     return info;
@@ -278,14 +302,13 @@ class ExprChecker {
     if (binary->operands == Any) {
       // == and != compare two numbers, booleans or possessions.
       if (left.type == Type::Point) {
-        diagnostics_.report(DiagKind::TypeMismatch, e.args[0].range,
-                            {"left operand of `" + e.op + "`",
-                             "a number, a boolean or a possession", "a point"});
+        diagnostics_.report(
+            DiagKind::TypeMismatch, e.args[0].range,
+            {"left operand of `" + e.op + "`", "a number, a boolean or a possession", "a point"});
         ok = false;
       } else if (left.type != Type::Error) {
-        ok = expect(e.args[1], right.type, left.type, [&] {
-          return "right operand of `" + e.op + "`";
-        });
+        ok = expect(e.args[1], right.type, left.type,
+                    [&] { return "right operand of `" + e.op + "`"; });
       }
     } else {
       ok &= expect(e.args[0], left.type, binary->operands,
@@ -300,10 +323,18 @@ class ExprChecker {
       const double b = right.folded_value;
       info.folded = true;
       switch (binary->op) {
-        case Op::Add: info.folded_value = a + b; break;
-        case Op::Sub: info.folded_value = a - b; break;
-        case Op::Mul: info.folded_value = a * b; break;
-        default: info.folded_value = divide(a, b); break;
+        case Op::Add:
+          info.folded_value = a + b;
+          break;
+        case Op::Sub:
+          info.folded_value = a - b;
+          break;
+        case Op::Mul:
+          info.folded_value = a * b;
+          break;
+        default:
+          info.folded_value = divide(a, b);
+          break;
       }
     }
     return info;

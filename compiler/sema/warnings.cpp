@@ -17,8 +17,7 @@ bool is_ordering(Op op) { return op == Op::Lt || op == Op::Le || op == Op::Gt ||
 bool is_comparison(Op op) { return is_ordering(op) || op == Op::Eq || op == Op::Ne; }
 
 // predicateDecl : PREDICATE NAME ASSIGN expr predicateOption*  (PB503, PB505)
-void check_stability(const SemanticModel& model, std::size_t slot,
-                     diag::Diagnostics& diagnostics) {
+void check_stability(const SemanticModel& model, std::size_t slot, diag::Diagnostics& diagnostics) {
   const ast::Predicate& predicate = *model.scope.predicates[slot];
   const PredicateInfo& info = model.predicates[slot];
   const bool damped = info.has_hysteresis || info.has_hold;
@@ -57,9 +56,9 @@ void check_selectable(const SemanticModel& model, diag::Diagnostics& diagnostics
     if (static_cast<std::int32_t>(i) == default_index) continue;
     if (model.plays[i].weight > default_weight) continue;
     const ast::Play& play = *model.scope.plays[i];
-    diag::Diagnostic& d =
-        diagnostics.report(DiagKind::UnselectablePlay, play.name.range,
-                           {play.name.text, weight_text(play), default_text, default_play.name.text});
+    diag::Diagnostic& d = diagnostics.report(
+        DiagKind::UnselectablePlay, play.name.range,
+        {play.name.text, weight_text(play), default_text, default_play.name.text});
     diag::Diagnostics::add_note(d, DiagKind::DefaultPlayHere, default_play.name.range,
                                 {default_play.name.text});
   }
@@ -73,9 +72,10 @@ void check_way_out(const SemanticModel& model, diag::Diagnostics& diagnostics) {
   const auto key = [](const ir::Forbid& f) { return std::pair(f.from, f.to); };
   std::sort(forbids.begin(), forbids.end(),
             [&](const ir::Forbid& a, const ir::Forbid& b) { return key(a) < key(b); });
-  forbids.erase(std::unique(forbids.begin(), forbids.end(),
-                            [&](const ir::Forbid& a, const ir::Forbid& b) { return key(a) == key(b); }),
-                forbids.end());
+  forbids.erase(
+      std::unique(forbids.begin(), forbids.end(),
+                  [&](const ir::Forbid& a, const ir::Forbid& b) { return key(a) == key(b); }),
+      forbids.end());
   // Sorted, distinct and never from a play to itself: a run of plays - 1 pairs from one play
   // forbids it every other play.
   for (std::size_t begin = 0; begin < forbids.size();) {

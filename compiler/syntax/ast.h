@@ -35,19 +35,20 @@ struct Expr {
     Member,  // name.member: `ball.x`, `self.y`
     Call,    // name(args…): `distance(self, ball)`
     Unary,   // op args[0]: `not`, `-`
-    Binary,  // args[0] op args[1]: `and`, `or`, `<`, `<=`, `>`, `>=`, `==`, `!=`, `+`, `-`, `*`, `/`
+    Binary,  // args[0] op args[1]: `and`, `or`, `<`, `<=`, `>`, `>=`, `==`, `!=`, `+`, `-`, `*`,
+             // `/`
     Error,   // a part that failed to parse (already reported): sema gives it an error type
              // that suppresses further diagnostics about it
   };
   Kind kind = Kind::Number;
-  double number = 0;      // Number
-  bool boolean = false;   // Bool
-  std::string name;       // Name, Member (the object), Call (the function)
-  std::string member;     // Member
-  std::string op;         // Unary, Binary: the operator as written
-  SourceRange name_range; // Name, Member, Call: the range of `name` (of `member` for Member)
-  std::vector<Expr> args; // Unary, Binary: operands; Call: arguments
-  SourceRange range;      // the whole expression
+  double number = 0;       // Number
+  bool boolean = false;    // Bool
+  std::string name;        // Name, Member (the object), Call (the function)
+  std::string member;      // Member
+  std::string op;          // Unary, Binary: the operator as written
+  SourceRange name_range;  // Name, Member, Call: the range of `name` (of `member` for Member)
+  std::vector<Expr> args;  // Unary, Binary: operands; Call: arguments
+  SourceRange range;       // the whole expression
 };
 
 // literal: `p` or `!p` in an APPLICABLE line.
@@ -99,7 +100,7 @@ struct Predicate {
   Expr expr;
   std::vector<Number> hysteresis;  // duplicates kept for diagnostics
   std::vector<Number> hold;
-  SourceRange hysteresis_range;    // of the first HYSTERESIS option, when present
+  SourceRange hysteresis_range;  // of the first HYSTERESIS option, when present
   SourceRange hold_range;
   SourceRange range;
 };
@@ -122,6 +123,8 @@ struct Role {
 };
 
 // A playbook-level setting with one value; kept as written, duplicates included.
+// One line each, with the syntax beside it.
+// clang-format off
 struct TeamSetting { Number size; SourceRange range; };             // TEAM n
 struct DefaultSetting { Name play; SourceRange range; };            // DEFAULT play
 struct CommTimeoutSetting { Number seconds; SourceRange range; };   // COMM_TIMEOUT s
@@ -137,6 +140,7 @@ struct CoordinationSetting {                                        // COORDINAT
 };
 struct Forbid { Name from, to; SourceRange range; };                // FORBID a -> b
 struct Fixed { Number robot; Name role; SourceRange range; };       // FIXED robot role
+// clang-format on
 
 // One source file's declarations, each list in source order.
 struct Playbook {

@@ -15,10 +15,10 @@ namespace huddle::syntax {
 namespace {
 
 // The layout's figures (docs/language.md, "Layout").
-constexpr std::size_t kMaxWidth = 100;         // columns a line may take before it wraps
-constexpr std::size_t kClauseIndent = 2;       // a ROLE's clauses
+constexpr std::size_t kMaxWidth = 100;          // columns a line may take before it wraps
+constexpr std::size_t kClauseIndent = 2;        // a ROLE's clauses
 constexpr std::size_t kContinuationIndent = 4;  // a wrapped line, beyond its statement's indent
-constexpr std::size_t kCommentGap = 2;         // spaces before the trailing comments of a run
+constexpr std::size_t kCommentGap = 2;          // spaces before the trailing comments of a run
 
 // What a token does to the line it is on: every declaration and directive starts a line of
 // its own (the grammar delimits them by their keyword, so this is always safe).
@@ -47,9 +47,9 @@ std::string_view trim_end(std::string_view text) {
 
 struct Line {
   std::size_t indent = 0;
-  std::string code;     // empty on a blank line and on an own-line comment
-  std::string comment;  // the own-line comment, or the code's trailing one
-  bool continues = false;  // goes on with the statement of the line before
+  std::string code;                // empty on a blank line and on an own-line comment
+  std::string comment;             // the own-line comment, or the code's trailing one
+  bool continues = false;          // goes on with the statement of the line before
   std::size_t comment_column = 0;  // where a trailing comment starts (set by the alignment)
 };
 
@@ -83,8 +83,8 @@ class Layout {
       const std::size_t indent = starts == Starts::RoleClause ? kClauseIndent : 0;
       bool set_apart = false;
       if (starts == Starts::Declaration) {
-        set_apart = !last_declaration_.empty() &&
-                    (is_block(token.text) || is_block(last_declaration_));
+        set_apart =
+            !last_declaration_.empty() && (is_block(token.text) || is_block(last_declaration_));
         last_declaration_ = token.text;
       }
       flush_comments(indent, gap, set_apart, false);
@@ -181,8 +181,7 @@ class Layout {
 
   // The own-line comments waiting for the line that follows them, at that line's indent, with
   // the blank lines the input had among them (and one before them if `set_apart`).
-  void flush_comments(std::size_t indent, bool gap_before_token, bool set_apart,
-                      bool continues) {
+  void flush_comments(std::size_t indent, bool gap_before_token, bool set_apart, bool continues) {
     if (set_apart) blank_line();
     for (const Pending& comment : pending_) {
       if (comment.blank_before) blank_line();
@@ -243,9 +242,9 @@ class Layout {
   bool open_ = false;  // current_ holds a line of code not yet closed
   std::size_t tokens_on_line_ = 0;
   std::size_t statement_indent_ = 0;  // of the line that started the current statement
-  std::string statement_;            // its keyword
-  std::string last_declaration_;     // the keyword of the last declaration
-  std::string previous_;             // the last code token's text, and its kind
+  std::string statement_;             // its keyword
+  std::string last_declaration_;      // the keyword of the last declaration
+  std::string previous_;              // the last code token's text, and its kind
   Token::Kind previous_kind_ = Token::Kind::Symbol;
   bool previous_unary_minus_ = false;
   std::uint32_t last_line_ = 0;  // the input line of the last token, comments included

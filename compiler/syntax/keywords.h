@@ -10,8 +10,8 @@
 namespace huddle::syntax {
 
 inline constexpr std::array<std::string_view, 10> kDeclarationKeywords = {
-    "PLAY", "PREDICATE", "ROLE", "TEAM", "DEFAULT", "COMM_TIMEOUT", "FORBID", "FIXED",
-    "COORDINATION", "LEADER"};
+    "PLAY",         "PREDICATE", "ROLE",  "TEAM",         "DEFAULT",
+    "COMM_TIMEOUT", "FORBID",    "FIXED", "COORDINATION", "LEADER"};
 inline constexpr std::array<std::string_view, 4> kPlayDirectiveKeywords = {"APPLICABLE", "ROLES",
                                                                            "ORDER", "WEIGHT"};
 inline constexpr std::array<std::string_view, 3> kRoleClauseKeywords = {"BEHAVIOR", "REGION",

@@ -3,8 +3,8 @@
 #include "compiler/syntax/parse.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <string>
 
@@ -99,9 +99,9 @@ class SyntaxErrorCollector : public antlr4::BaseErrorListener {
                    std::exception_ptr /*error*/) override {
     SourceRange range = token_range(file_, offending);
     if (!range.valid()) {
-      range = SourceRange{file_, static_cast<std::uint32_t>(line),
-                          static_cast<std::uint32_t>(position + 1), static_cast<std::uint32_t>(line),
-                          static_cast<std::uint32_t>(position + 2)};
+      range = SourceRange{
+          file_, static_cast<std::uint32_t>(line), static_cast<std::uint32_t>(position + 1),
+          static_cast<std::uint32_t>(line), static_cast<std::uint32_t>(position + 2)};
     }
     // Recovery can report twice at one place; once is enough.
     if (range.line == last_line_ && range.column == last_column_) return;
@@ -169,12 +169,22 @@ bool check_tokens(antlr4::CommonTokenStream& tokens, diag::FileId file,
       case PlaybookLexer::UNEXPECTED_CHAR:
         if (!collector.report_unexpected(token)) return false;
         continue;
-      case PlaybookLexer::LPAREN: ++parens; prefix_run = 0; break;
-      case PlaybookLexer::RPAREN: parens = std::max(0, parens - 1); prefix_run = 0; break;
+      case PlaybookLexer::LPAREN:
+        ++parens;
+        prefix_run = 0;
+        break;
+      case PlaybookLexer::RPAREN:
+        parens = std::max(0, parens - 1);
+        prefix_run = 0;
+        break;
       case PlaybookLexer::NOT:
       case PlaybookLexer::MINUS:
-      case PlaybookLexer::BANG: ++prefix_run; break;
-      default: prefix_run = 0; break;
+      case PlaybookLexer::BANG:
+        ++prefix_run;
+        break;
+      default:
+        prefix_run = 0;
+        break;
     }
     if (parens + prefix_run > kMaxNesting) {
       diagnostics.report(DiagKind::NestingTooDeep, token_range(file, token),
@@ -290,7 +300,8 @@ class AstBuilder {
       // coordinationDecl : COORDINATION NAME (HYSTERESIS NUMBER)?
       if (auto scheme = name(coordination->NAME())) {
         ast::CoordinationSetting setting{*scheme, std::nullopt, range(coordination)};
-        if (coordination->HYSTERESIS() != nullptr) setting.hysteresis = number(coordination->NUMBER());
+        if (coordination->HYSTERESIS() != nullptr)
+          setting.hysteresis = number(coordination->NUMBER());
         book.coordinations.push_back(std::move(setting));
       }
     } else if (auto* predicate = ctx->predicateDecl()) {
@@ -489,8 +500,8 @@ class AstBuilder {
 
   // additive : multiplicative (addOp multiplicative)*
   ast::Expr additive(PlaybookParser::AdditiveContext* ctx) {
-    return fold<PlaybookParser::MultiplicativeContext>(ctx,
-                                                       [this](auto* c) { return multiplicative(c); });
+    return fold<PlaybookParser::MultiplicativeContext>(
+        ctx, [this](auto* c) { return multiplicative(c); });
   }
 
   // multiplicative : unary (mulOp unary)*
@@ -671,8 +682,7 @@ ast::Playbook parse(const diag::SourceManager& sources, diag::FileId file,
   }
   // The scanner (like ANTLR's input stream) reads only valid UTF-8; say where it is not.
   if (const std::size_t bad = find_invalid_utf8(text); bad != std::string_view::npos) {
-    diagnostics.report(DiagKind::InvalidUtf8, offset_range(text, file, bad),
-                       {std::to_string(bad)});
+    diagnostics.report(DiagKind::InvalidUtf8, offset_range(text, file, bad), {std::to_string(bad)});
     return empty;
   }
 

@@ -16,8 +16,8 @@ namespace huddle::syntax {
 // 4 MiB: twice the 10 000-play benchmark playbook, far beyond any real one; parse trees of
 // pathological inputs grow to hundreds of bytes per input byte, so the cap bounds memory too.
 inline constexpr std::size_t kMaxFileBytes = 4u << 20;
-inline constexpr int kMaxNesting = 128;     // parentheses and prefix operators, nested
-inline constexpr int kMaxExprDepth = 256;   // operators in one expression's deepest path
+inline constexpr int kMaxNesting = 128;    // parentheses and prefix operators, nested
+inline constexpr int kMaxExprDepth = 256;  // operators in one expression's deepest path
 inline constexpr int kMaxSyntaxErrors = 100;
 
 // Parses one file of `sources`. Never throws and never stops at the first error: every syntax

@@ -101,7 +101,8 @@ class Scanner {
     at_ += bytes;
   }
 
-  void emit(std::size_t type, std::size_t bytes, std::size_t channel = antlr4::Token::DEFAULT_CHANNEL) {
+  void emit(std::size_t type, std::size_t bytes,
+            std::size_t channel = antlr4::Token::DEFAULT_CHANNEL) {
     const std::size_t start = index_;
     const std::size_t line = line_;
     const std::size_t column = column_;
@@ -167,8 +168,8 @@ class Scanner {
   std::string_view text_;
   antlr4::TokenSource* source_;
   bool keep_comments_;
-  std::size_t at_ = 0;      // byte offset
-  std::size_t index_ = 0;   // code point offset
+  std::size_t at_ = 0;     // byte offset
+  std::size_t index_ = 0;  // code point offset
   std::size_t line_ = 1;
   std::size_t column_ = 0;  // code points since the line's start
   std::vector<std::unique_ptr<antlr4::Token>> tokens_;

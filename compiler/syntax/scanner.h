@@ -21,8 +21,8 @@ namespace huddle::syntax {
 // one and then EOF. Positions follow ANTLR's conventions: lines from 1, columns and start/stop
 // indices in code points from 0. Skipped text yields no token; an unexpected character yields
 // an UNEXPECTED_CHAR token on the hidden channel, and so does a comment when `keep_comments`
-// (the grammar skips them: the parser never asks for that). The tokens point back at this source (error
-// recovery asks a token for its source), so it must outlive them.
+// (the grammar skips them: the parser never asks for that). The tokens point back at this source
+// (error recovery asks a token for its source), so it must outlive them.
 class ScannedTokenSource : public antlr4::TokenSource {
  public:
   explicit ScannedTokenSource(std::string_view text, bool keep_comments = false);
@@ -37,11 +37,10 @@ class ScannedTokenSource : public antlr4::TokenSource {
  private:
   std::vector<std::unique_ptr<antlr4::Token>> tokens_;
   std::size_t next_ = 0;
-  std::size_t line_ = 1;     // where the text ends: the EOF token's position
+  std::size_t line_ = 1;  // where the text ends: the EOF token's position
   std::size_t column_ = 0;
   std::size_t end_index_ = 0;
-  antlr4::TokenFactory<antlr4::CommonToken>* factory_ =
-      antlr4::CommonTokenFactory::DEFAULT.get();
+  antlr4::TokenFactory<antlr4::CommonToken>* factory_ = antlr4::CommonTokenFactory::DEFAULT.get();
 };
 
 }  // namespace huddle::syntax

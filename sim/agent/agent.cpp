@@ -394,8 +394,8 @@ AgentOutput Agent::tick(double now, const perception::Observation& observation,
     in.ball.ever_known = a.ball_ever_known;
     in.ball.lost_for =
         ball.known ? 0.0 : now - (a.ball_ever_known ? a.ball_known_at : a.first_tick);
-    in.has_ball = ball.known && (in.ball.position - self.position).norm() <=
-                                    a.world.config().control_distance();
+    in.has_ball = ball.known &&
+                  (in.ball.position - self.position).norm() <= a.world.config().control_distance();
     in.teammates = a.mates_info;
     in.opponents = a.opponents;
     in.previous_action = a.previous_action;

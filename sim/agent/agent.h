@@ -80,7 +80,7 @@ class RoleUtilities {
 
 // The radio payload: what one robot tells its teammates. Team frame.
 struct TeamMessage {
-  world::TeammateReport report;  // own pose, own-camera ball estimate, possession evidence
+  world::TeammateReport report;           // own pose, own-camera ball estimate, possession evidence
   std::int32_t role = -1;                 // role index in the team's playbook, -1: none
   ActionType action = ActionType::Stand;  // what it did at the tick it sent this
   // s, its own estimate of its time to reach the ball (ir::RobotFeatures::time_to_ball), to

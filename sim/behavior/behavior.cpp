@@ -409,8 +409,8 @@ double side_kick_angle(const physics::RobotSpec& robot) {
 // slowly enough to be trapped); a poke at twice the trap speed (the opponent's dribbler cannot
 // hold it), of the directions at quarter steps of the angle, the one that gains most ground up
 // the field and none backwards.
-std::optional<Kick> duel_kick(const BehaviorInput& in, const BehaviorParams& params,
-                              double window, double range) {
+std::optional<Kick> duel_kick(const BehaviorInput& in, const BehaviorParams& params, double window,
+                              double range) {
   const Vector2d ball = in.ball.position;
   const Vector2d heading = perception::direction(in.self.heading);
   const double side_kick = side_kick_angle(in.robot);
@@ -586,7 +586,8 @@ BehaviorDecision with_ball(const BehaviorInput& in, const BehaviorParams& params
   // With an open line in range, straight at it (turning on the spot with the ball); otherwise
   // on towards the goal, round an opponent in the way.
   const Vector2d window_aim(goal.x(), aim_y);
-  const Vector2d aim = in_range && open ? window_aim : dribble_aim(in, in_range ? window_aim : goal);
+  const Vector2d aim =
+      in_range && open ? window_aim : dribble_aim(in, in_range ? window_aim : goal);
   out.target = aim;
   const double heading = bearing(self, aim);
   out.command.heading = wrap_angle(heading);

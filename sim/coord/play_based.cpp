@@ -138,7 +138,8 @@ void PlayBasedCoordinator::follow(bool connected, const CoordinationInput& input
   set_fallback(false, Reason::Recovered, known_->play);
   set_leader(known_->leader, reason);
   set_play(known_->play, reason);
-  set_role(own_role_in(*known_, input.team, evaluator), team_changed ? Reason::TeamChanged : reason);
+  set_role(own_role_in(*known_, input.team, evaluator),
+           team_changed ? Reason::TeamChanged : reason);
 }
 
 void PlayBasedCoordinator::take_broadcasts(std::span<const PlayBroadcast> broadcasts, int elected) {

@@ -74,8 +74,8 @@ std::vector<std::string> match_config_problems(const MatchConfig& config) {
     const std::vector<ir::IrError> errors = ir::validate(*setup.playbook);
     if (!errors.empty()) {
       problems.push_back(std::string("the ") + side(team) + " team's playbook `" +
-                         setup.playbook->source + "` is not a valid IR: " +
-                         errors.front().to_string());
+                         setup.playbook->source +
+                         "` is not a valid IR: " + errors.front().to_string());
       continue;
     }
     sizes[static_cast<std::size_t>(team)] = setup.playbook->team_size;
@@ -105,15 +105,14 @@ std::vector<std::string> match_config_problems(const MatchConfig& config) {
   }
   if (size >= 1 && size <= net::kMaxRobotsPerTeam) {
     for (int team = 0; team < 2; ++team) {
-      for (const std::string& problem :
-           net::network_config_problems(config.network[static_cast<std::size_t>(team)],
-                                        {size, size})) {
+      for (const std::string& problem : net::network_config_problems(
+               config.network[static_cast<std::size_t>(team)], {size, size})) {
         problems.push_back(std::string("the ") + side(team) + " team's network: " + problem);
       }
     }
   }
-  const perception::CameraModel camera = config.camera ? *config.camera
-                                                       : profile_camera(config.profile);
+  const perception::CameraModel camera =
+      config.camera ? *config.camera : profile_camera(config.profile);
   for (const std::string& problem : perception::camera_model_problems(camera)) {
     problems.push_back("camera: " + problem);
   }

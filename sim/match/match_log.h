@@ -44,25 +44,25 @@ struct LogPoint {
 struct LogRobot {
   int team = 0;
   int number = 1;
-  bool active = true;  // on the field (not penalised, not crashed)
-  LogPose pose;        // the true pose
-  LogPose belief;      // the agent's own pose estimate
+  bool active = true;                   // on the field (not penalised, not crashed)
+  LogPose pose;                         // the true pose
+  LogPose belief;                       // the agent's own pose estimate
   std::optional<LogPoint> ball_belief;  // the agent's fused ball estimate, when it knows one
-  std::string play;    // the play the agent runs ("" when none)
-  std::string role;    // its role ("" when none)
-  std::string action;  // the behaviour layer's action type of this tick ("" when none)
+  std::string play;                     // the play the agent runs ("" when none)
+  std::string role;                     // its role ("" when none)
+  std::string action;     // the behaviour layer's action type of this tick ("" when none)
   bool fallback = false;  // running the default play for want of a broadcast
   int leader = -1;        // the robot whose assignment it follows; -1: none
 };
 
 struct LogState {
-  double time = 0;            // s, match time
-  std::string phase;          // referee::to_string(GamePhase)
+  double time = 0;    // s, match time
+  std::string phase;  // referee::to_string(GamePhase)
   int half = 1;
   double half_time_left = 0;  // s of play left in the half
   double game_time_left = 0;  // s of play left in the game
   std::array<int, 2> score = {0, 0};
-  LogPoint ball;              // the true ball
+  LogPoint ball;                 // the true ball
   std::vector<LogRobot> robots;  // (team, number) order
 };
 
@@ -91,7 +91,7 @@ struct LogEvent {
   std::int64_t integer(std::string_view key, std::int64_t otherwise = -1) const;
   double number(std::string_view key, double otherwise = 0) const;
   std::string_view text(std::string_view key) const;  // "" when missing
-  bool flag(std::string_view key) const;               // false when missing
+  bool flag(std::string_view key) const;              // false when missing
 };
 
 // A role's REGION as the IR has it: field-relative, in the team's own frame (-1..1 each way,
@@ -121,9 +121,9 @@ struct LogHeader {
   std::uint64_t seed = 0;
   std::string profile;
   int team_size = 0;
-  double half_seconds = 0;   // s of play per half
-  double step_seconds = 0;   // s, the tick
-  double state_rate = 0;     // Hz, state records per second of match time
+  double half_seconds = 0;  // s of play per half
+  double step_seconds = 0;  // s, the tick
+  double state_rate = 0;    // Hz, state records per second of match time
   std::array<LogTeam, 2> teams;
   // The header's "configuration" object as compact JSON (written: as given to the writer; read
   // back: re-serialised, keys in the order written).

@@ -111,7 +111,7 @@ MatchMetrics compute_metrics(const MatchLog& log, const MetricsOptions& options)
   // --- sampled tables ------------------------------------------------------------------------
   std::array<TimeTable, 2> plays = {TimeTable(header.teams[0].plays),
                                     TimeTable(header.teams[1].plays)};
-  std::vector<TimeTable> roles;      // per robot: team * team_size + number - 1
+  std::vector<TimeTable> roles;  // per robot: team * team_size + number - 1
   std::vector<double> off(static_cast<std::size_t>(2 * team_size), 0.0);
   std::vector<double> fallback(static_cast<std::size_t>(2 * team_size), 0.0);
   for (int team = 0; team < 2; ++team) {

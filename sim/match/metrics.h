@@ -47,8 +47,8 @@
 
 #include <array>
 #include <cstdint>
-#include <string_view>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sim/match/match_log.h"
@@ -86,7 +86,7 @@ struct RobotMetrics {
 
 struct RoleActions {
   std::string role;
-  double seconds = 0;               // s of play any robot of the team spent in the role
+  double seconds = 0;              // s of play any robot of the team spent in the role
   std::vector<NamedTime> actions;  // action types in behavior's order, then any others
 };
 
@@ -100,15 +100,15 @@ struct TeamMetrics {
   // 0..1: the share of the time of play with a field player on the field in which all the
   // team's field players on the field ran the same play.
   double strategy_agreement = 0;
-  std::vector<RobotMetrics> robots;  // by number
+  std::vector<RobotMetrics> robots;          // by number
   std::vector<RoleActions> time_per_action;  // roles as in RobotMetrics::time_per_role
   int role_changes = 0;
   Summary between_role_changes;  // pooled over the robots
   double role_switches_per_minute = 0;
   int oscillations = 0;
   double oscillation_share = 0;  // oscillations / between_role_changes.count; 0 when no interval
-  double fallback_seconds = 0;  // robot-seconds of play in fallback, summed over the robots
-  int fallback_entries = 0;     // fallback_entered events
+  double fallback_seconds = 0;   // robot-seconds of play in fallback, summed over the robots
+  int fallback_entries = 0;      // fallback_entered events
   int leader_changes = 0;
   int play_changes = 0;  // play_change events of the team's robots (each robot's own count)
   LogNetwork network;    // the team's radio over the match (the end record's; zero without one)

@@ -15,9 +15,7 @@ using Json = nlohmann::ordered_json;
 // would only suggest a precision the samples do not have.
 double ms(double seconds) { return std::round(seconds * 1000.0) / 1000.0; }
 
-std::string label(const std::string& name) {
-  return name.empty() ? std::string(kNoneName) : name;
-}
+std::string label(const std::string& name) { return name.empty() ? std::string(kNoneName) : name; }
 
 Json times(const std::vector<NamedTime>& table) {
   Json j = Json::object();

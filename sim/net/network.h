@@ -39,8 +39,8 @@ using sim::RobotId;
 // lost, so each side still hears itself (and may elect a leader of its own).
 struct Outage {
   int team = 0;
-  double start = 0;  // s, match time, inclusive
-  double end = 0;    // s, exclusive
+  double start = 0;         // s, match time, inclusive
+  double end = 0;           // s, exclusive
   std::vector<int> robots;  // robot numbers of one side; empty: the whole radio
 };
 

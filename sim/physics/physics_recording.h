@@ -31,12 +31,12 @@ namespace huddle::sim::physics {
 
 struct PhysicsRecording {
   enum class OpKind : std::uint8_t {
-    AddRobot,    // body: the robot's dense index; x, y, a: where it was made (m, m, rad)
-    Velocity,    // body; x, y: linear velocity (m/s); a: angular velocity (rad/s)
-    Transform,   // body; x, y, a: position and angle set (m, m, rad)
-    Enable,      // body: a robot back on the field
-    Disable,     // body: a robot taken off
-    Steps,       // steps: how many Box2D steps, one Profile::step_seconds each
+    AddRobot,   // body: the robot's dense index; x, y, a: where it was made (m, m, rad)
+    Velocity,   // body; x, y: linear velocity (m/s); a: angular velocity (rad/s)
+    Transform,  // body; x, y, a: position and angle set (m, m, rad)
+    Enable,     // body: a robot back on the field
+    Disable,    // body: a robot taken off
+    Steps,      // steps: how many Box2D steps, one Profile::step_seconds each
   };
   // The body an op applies to: a robot's dense index (team * team_size + number - 1) or kBall.
   static constexpr std::uint8_t kBall = 0xff;
@@ -51,7 +51,7 @@ struct PhysicsRecording {
 
   // What the world held after one step.
   struct Check {
-    std::uint64_t state_hash = 0;     // FNV-1a 64 over the bits of every body's state
+    std::uint64_t state_hash = 0;  // FNV-1a 64 over the bits of every body's state
     std::uint32_t touching_contacts = 0;
   };
 

@@ -448,8 +448,8 @@ struct PhysicsWorld::Impl final : b2ContactListener {
   double event_time = 0;
   // The ball is wholly over a line and that was reported; no new crossing until it is back in.
   bool ball_over_line = false;
-  PhysicsRecording* recording = nullptr;  // not owned; null: not recording
-  std::vector<Shadow> shadow;             // recording: the robots' (dense), then the ball's
+  PhysicsRecording* recording = nullptr;    // not owned; null: not recording
+  std::vector<Shadow> shadow;               // recording: the robots' (dense), then the ball's
   std::vector<const b2Body*> check_bodies;  // recording: scratch for the check's hash
 };
 

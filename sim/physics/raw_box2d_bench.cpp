@@ -102,9 +102,9 @@ struct ReplayWorld {
       switch (op.kind) {
         case K::AddRobot: {
           const int number = op.body % profile.team_size + 1;
-          robots.at(op.body) = internal::make_robot(
-              world, robot_spec(profile, number), b2Vec2(op.x, op.y), op.a,
-              internal::fixture_tag(internal::FixtureKind::Robot, op.body));
+          robots.at(op.body) =
+              internal::make_robot(world, robot_spec(profile, number), b2Vec2(op.x, op.y), op.a,
+                                   internal::fixture_tag(internal::FixtureKind::Robot, op.body));
           break;
         }
         case K::Velocity: {
@@ -146,8 +146,7 @@ double raw_box2d_steps_per_second(const Profile& profile, int robots_per_team, i
   return steps_per_second(steps, [&](int step) { w.step(profile, step); });
 }
 
-std::uint64_t raw_box2d_touching_contacts(const Profile& profile, int robots_per_team,
-                                          int steps) {
+std::uint64_t raw_box2d_touching_contacts(const Profile& profile, int robots_per_team, int steps) {
   ScriptedWorld w(profile, robots_per_team);
   std::uint64_t contacts = 0;
   for (int i = 0; i < steps; ++i) {

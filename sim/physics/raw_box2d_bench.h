@@ -38,9 +38,9 @@ double replayed_box2d_steps_per_second(const PhysicsRecording& recording);
 
 // The replay above, untimed, checked after every step against what the recorded world held.
 struct ReplayComparison {
-  std::int64_t steps = 0;            // replayed
-  std::int64_t mismatched_steps = 0;  // steps whose body states or contact count differ
-  std::int64_t first_mismatch = -1;   // 0-based step, -1: none
+  std::int64_t steps = 0;               // replayed
+  std::int64_t mismatched_steps = 0;    // steps whose body states or contact count differ
+  std::int64_t first_mismatch = -1;     // 0-based step, -1: none
   std::uint64_t recorded_contacts = 0;  // touching contacts summed over the steps
   std::uint64_t replayed_contacts = 0;
 };

@@ -456,8 +456,7 @@ struct Referee::Impl {
       std::size_t keeper = last;  // none
       for (std::size_t i = first; i < last; ++i) {
         RobotRecord& r = records[i];
-        const bool inside =
-            r.active() && in_own_goal_area(team, world.robot_position(r.id));
+        const bool inside = r.active() && in_own_goal_area(team, world.robot_position(r.id));
         r.area_steps = inside ? r.area_steps + 1 : 0;
         if (profile.fixed_goalkeeper) {
           if (r.id.number == profile.goalkeeper_number) keeper = i;

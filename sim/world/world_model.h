@@ -45,13 +45,13 @@ struct TeammateReport {
   Eigen::Vector2d ball_position = Eigen::Vector2d::Zero();  // m, own-camera estimate at sent_at
   Eigen::Vector2d ball_velocity = Eigen::Vector2d::Zero();  // m/s
   Eigen::Matrix2d ball_covariance = Eigen::Matrix2d::Identity();  // m², of ball_position
-  double ball_age = 0;    // s, from the sender's last own sighting to sent_at
+  double ball_age = 0;  // s, from the sender's last own sighting to sent_at
   // The sender's evidence for the team's possession belief (WorldModel::possession()), each
   // with the match time it last changed, so that every receiver times the evidence from when it
   // began, not from when the radio brought it: teammates who hear each other then agree.
-  bool has_ball = false;       // the sender believes it controls the ball
-  double has_ball_since = 0;   // s
-  bool opponent_has_ball = false;  // its own camera shows an opponent controlling the ball
+  bool has_ball = false;               // the sender believes it controls the ball
+  double has_ball_since = 0;           // s
+  bool opponent_has_ball = false;      // its own camera shows an opponent controlling the ball
   double opponent_has_ball_since = 0;  // s
 };
 
@@ -105,7 +105,7 @@ struct WorldModelConfig {
   double release_distance() const {
     return control_distance() + (release_margin > 0 ? release_margin : 0.0);
   }
-  double possession_memory = 0.5;     // s: an opponent seen this recently can hold the ball
+  double possession_memory = 0.5;  // s: an opponent seen this recently can hold the ball
   // s: the team's possession belief takes a new value only once the team's evidence for it has
   // held this long (WorldModel::possession()). The evidence is distances at the edge of the
   // control dead band, judged by robots with different noise, and a duel at the ball makes it
@@ -251,7 +251,7 @@ class WorldModel {
   std::vector<double> fused_sighting_at_;
   std::vector<RobotTrack> opponents_;       // capacity kMaxTracks, reserved once
   std::vector<RobotTrack> seen_teammates_;  // capacity kMaxTracks, reserved once
-  bool self_control_ = false;  // ball control as of the last update_control()
+  bool self_control_ = false;               // ball control as of the last update_control()
   // This robot's own evidence as of the last update_possession(), and since when (s).
   bool own_has_ball_ = false;
   double own_has_ball_since_;

@@ -182,14 +182,16 @@ TEST_F(CliTest, WarningsCanBeTurnedOffByCodeAndBecomeErrorsWithWerror) {
   const CommandResult off = huddle("check -Wno-PB503 " + file.string());
   EXPECT_EQ(off.exit_code, 0);
   EXPECT_EQ(off.err.find("warning[PB503]"), std::string::npos) << off.err;
-  EXPECT_NE(off.err.find("0 errors and 0 warnings (2 more silenced)"), std::string::npos) << off.err;
+  EXPECT_NE(off.err.find("0 errors and 0 warnings (2 more silenced)"), std::string::npos)
+      << off.err;
 
   // -Werror: the warnings are errors, so there is no IR and nothing is written.
   const fs::path out = write("kept.ir.json", "the good one\n");
   const CommandResult strict = huddle("compile -Werror " + file.string() + " -o " + out.string());
   EXPECT_EQ(strict.exit_code, 1);
   EXPECT_NE(strict.err.find(":3:21: error[PB503]: comparison on continuous feature `ball.x`"),
-            std::string::npos) << strict.err;
+            std::string::npos)
+      << strict.err;
   EXPECT_NE(strict.err.find("it can oscillate [-Werror]"), std::string::npos) << strict.err;
   EXPECT_EQ(read_text(out), "the good one\n");
   // Both together: what is turned off is not made an error.
@@ -199,16 +201,16 @@ TEST_F(CliTest, WarningsCanBeTurnedOffByCodeAndBecomeErrorsWithWerror) {
   const CommandResult error_code = huddle("check -Wno-PB202 " + file.string());
   EXPECT_EQ(error_code.exit_code, 2);
   EXPECT_NE(error_code.err.find("`PB202` is an error, and only warnings can be silenced"),
-            std::string::npos) << error_code.err;
+            std::string::npos)
+      << error_code.err;
   EXPECT_EQ(huddle("check -Wno-PB999 " + file.string()).exit_code, 2);
   EXPECT_EQ(huddle("check -Wno- " + file.string()).exit_code, 2);
   const CommandResult run = huddle("run -Werror --home " + file.string() + " --away " +
                                    file.string() + " --half-seconds 1");
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.err.find("error[PB503]"), std::string::npos) << run.err;
-  const CommandResult serve =
-      huddle("serve --port 0 -Werror --home " + file.string() + " --away " + file.string(),
-             "timeout 20 ");
+  const CommandResult serve = huddle(
+      "serve --port 0 -Werror --home " + file.string() + " --away " + file.string(), "timeout 20 ");
   EXPECT_EQ(serve.exit_code, 1) << "serve does not start on a playbook that -Werror refuses";
 }
 

@@ -7,8 +7,9 @@
 //   # CHECK@prelude: note[PB903]: is declared      (a note pointing into the prelude)
 //
 // The text after the code is a substring of the message. Notes count like any diagnostic;
-// notes that point into the prelude are checked only where a CHECK@prelude line asks for them. Files under testdata/valid/ also have their
-// expected IR beside them (NAME.ir.json); UPDATE_GOLDEN=1 rewrites those.
+// notes that point into the prelude are checked only where a CHECK@prelude line asks for them.
+// Files under testdata/valid/ also have their expected IR beside them (NAME.ir.json);
+// UPDATE_GOLDEN=1 rewrites those.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -56,7 +57,8 @@ std::string trim(std::string s) {
 }
 
 std::vector<Expectation> read_expectations(const std::string& text) {
-  static const std::regex kCheck(R"(#\s*CHECK(?:@(\d+|prelude))?:\s*(error|warning|note)\[(PB\d+)\]:?)");
+  static const std::regex kCheck(
+      R"(#\s*CHECK(?:@(\d+|prelude))?:\s*(error|warning|note)\[(PB\d+)\]:?)");
   std::vector<Expectation> out;
   std::istringstream lines(text);
   std::string line;
@@ -100,8 +102,8 @@ struct Actual {
 
 // Every diagnostic of the test file and every note, flattened; a note elsewhere than the test
 // file is in the prelude.
-std::vector<Actual> flatten(const diag::Diagnostics& diagnostics, const diag::SourceManager& sources,
-                            diag::FileId file) {
+std::vector<Actual> flatten(const diag::Diagnostics& diagnostics,
+                            const diag::SourceManager& sources, diag::FileId file) {
   std::vector<Actual> out;
   auto add = [&](const diag::Diagnostic& d) {
     std::uint32_t line = 0;
@@ -120,7 +122,8 @@ std::vector<fs::path> testdata_files() {
   std::vector<fs::path> files;
   if (!fs::exists(kTestdata)) return files;
   for (const auto& entry : fs::recursive_directory_iterator(kTestdata)) {
-    if (entry.is_regular_file() && entry.path().extension() == ".play") files.push_back(entry.path());
+    if (entry.is_regular_file() && entry.path().extension() == ".play")
+      files.push_back(entry.path());
   }
   std::sort(files.begin(), files.end());
   return files;
@@ -169,8 +172,8 @@ TEST_P(GoldenTest, DiagnosticsAndIrMatchExpectations) {
     return;
   }
   ASSERT_TRUE(fs::exists(golden)) << golden << " is missing; run with UPDATE_GOLDEN=1";
-  EXPECT_EQ(ir_text, read_text(golden)) << "IR differs from " << golden
-                                        << " (UPDATE_GOLDEN=1 regenerates it)";
+  EXPECT_EQ(ir_text, read_text(golden))
+      << "IR differs from " << golden << " (UPDATE_GOLDEN=1 regenerates it)";
 }
 
 std::string test_name(const testing::TestParamInfo<fs::path>& info) {
@@ -197,9 +200,15 @@ TEST(DiagnosticKindsTest, CodesHaveTheirSeverityRange) {
     ASSERT_EQ(kind.code.size(), 5u) << kind.name;
     const char group = kind.code[2];
     switch (kind.severity) {
-      case diag::Severity::Warning: EXPECT_EQ(group, '5') << kind.name; break;
-      case diag::Severity::Note: EXPECT_EQ(group, '9') << kind.name; break;
-      case diag::Severity::Error: EXPECT_TRUE(group >= '1' && group <= '4') << kind.name; break;
+      case diag::Severity::Warning:
+        EXPECT_EQ(group, '5') << kind.name;
+        break;
+      case diag::Severity::Note:
+        EXPECT_EQ(group, '9') << kind.name;
+        break;
+      case diag::Severity::Error:
+        EXPECT_TRUE(group >= '1' && group <= '4') << kind.name;
+        break;
     }
   }
 }

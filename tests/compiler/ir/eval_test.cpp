@@ -372,7 +372,9 @@ TEST(PredicateEvaluatorTest, RepeatedFeaturesGiveTheSameValues) {
   double now = 0;
   const std::pair<double, bool> steps[] = {{0.05, true},   // first: the plain comparison
                                            {-0.05, true},  // inside the band: stays
-                                           {-0.15, false}, {0.05, false}, {0.15, true}};
+                                           {-0.15, false},
+                                           {0.05, false},
+                                           {0.15, true}};
   for (const auto& [x, expected] : steps) {
     for (int repeat = 0; repeat < 3; ++repeat) {
       predicates.update(ball_at(x), now += 0.01);

@@ -56,7 +56,8 @@ TEST(CompileTest, Fig2CompilesVerbatimWithOnlyTheImplicitDefaultNote) {
   for (const std::int32_t role : play.roles_for_count[3]) {
     four.push_back(ir.roles[static_cast<std::size_t>(role)].name);
   }
-  EXPECT_EQ(four, (std::vector<std::string>{"Goalkeeper", "Defender", "Midfielder", "Independent"}));
+  EXPECT_EQ(four,
+            (std::vector<std::string>{"Goalkeeper", "Defender", "Midfielder", "Independent"}));
 }
 
 TEST(CompileTest, ExamplePlaybooksCompileWithoutErrorsOrWarnings) {
@@ -77,8 +78,8 @@ TEST(CompileTest, ReportsEveryErrorInPositionOrderAndNoIr) {
       "ROLES 1 Golie\n"          // PB202
       "APPLICABLE firstHalff\n"  // PB201
       "PLAY B\n"
-      "ROLES 2 Defender\n"       // PB301
-      "DEFAULT C\n");            // PB204
+      "ROLES 2 Defender\n"  // PB301
+      "DEFAULT C\n");       // PB204
   EXPECT_FALSE(c.output.playbook);
   std::vector<std::string> codes;
   std::uint32_t last_line = 0;
@@ -93,9 +94,10 @@ TEST(CompileTest, ReportsEveryErrorInPositionOrderAndNoIr) {
 }
 
 TEST(CompileTest, WarningsAloneStillGiveIr) {
-  const Compiled c = compile("PREDICATE ballAhead = ball.x > 0\n"
-                             "DEFAULT Solo\nTEAM 1 PLAY Solo ROLES 1 Independent\n"
-                             "PLAY Ahead APPLICABLE ballAhead ROLES 1 Striker WEIGHT 2\n");
+  const Compiled c = compile(
+      "PREDICATE ballAhead = ball.x > 0\n"
+      "DEFAULT Solo\nTEAM 1 PLAY Solo ROLES 1 Independent\n"
+      "PLAY Ahead APPLICABLE ballAhead ROLES 1 Striker WEIGHT 2\n");
   ASSERT_EQ(c.with_code("PB503").size(), 1u) << c.dump();
   EXPECT_TRUE(c.output.playbook);
 }

@@ -19,7 +19,8 @@ Compiled compile_line(const std::string& line, const std::string& declarations =
   return compile(declarations +
                  "\nTEAM 1\nDEFAULT Base\n"
                  "PLAY Base\nROLES 1 Independent\nWEIGHT 1\n"
-                 "PLAY Test\nAPPLICABLE " + line + "\nROLES 1 Striker\nWEIGHT 2\n");
+                 "PLAY Test\nAPPLICABLE " +
+                 line + "\nROLES 1 Striker\nWEIGHT 2\n");
 }
 
 std::vector<std::string> contradictions(const std::string& line,
@@ -75,7 +76,7 @@ TEST(ConditionsTest, CompatibleConditionsDoNotWarn) {
   for (const char* line : {
            "winning secondHalf",
            "winningBy2OrMoreGoals winning",
-           "!winning !losing",           // tied
+           "!winning !losing",                // tied
            "winning !winningBy2OrMoreGoals",  // exactly one goal up
            "lastMinute littleTimeLeft",
            "fewerPlayers losing",
@@ -118,11 +119,13 @@ TEST(ConditionsTest, HalfIsOneOrTwo) {
 
 TEST(ConditionsTest, WholeNumberFeaturesRoundTheirBounds) {
   // goalDiff is whole: above 0.5 means at least 1, below 1 at most 0.
-  EXPECT_EQ(contradictions("halfAGoalUp", "PREDICATE halfAGoalUp = goalDiff > 0.5 and goalDiff < 1"),
-            std::vector{clash("`halfAGoalUp` can never hold")});
+  EXPECT_EQ(
+      contradictions("halfAGoalUp", "PREDICATE halfAGoalUp = goalDiff > 0.5 and goalDiff < 1"),
+      std::vector{clash("`halfAGoalUp` can never hold")});
   // ball.x is not: there is room between 0.5 and 1.
-  EXPECT_TRUE(contradictions("ballMid", "PREDICATE ballMid = ball.x > 0.5 and ball.x < 1 HYSTERESIS 0.1")
-                  .empty());
+  EXPECT_TRUE(
+      contradictions("ballMid", "PREDICATE ballMid = ball.x > 0.5 and ball.x < 1 HYSTERESIS 0.1")
+          .empty());
 }
 
 TEST(ConditionsTest, OwnPredicatesOnClocks) {
@@ -179,8 +182,7 @@ TEST(ConditionsTest, NegatedDisjunctionIsAConjunction) {
   // A disjunction itself says nothing definite, and nothing is guessed.
   EXPECT_TRUE(
       contradictions("either !firstHalf", "PREDICATE either = firstHalf or secondHalf").empty());
-  EXPECT_TRUE(
-      contradictions("!both firstHalf", "PREDICATE both = firstHalf and tied").empty());
+  EXPECT_TRUE(contradictions("!both firstHalf", "PREDICATE both = firstHalf and tied").empty());
 }
 
 TEST(ConditionsTest, HeldPredicatesMayLag) {
@@ -207,9 +209,9 @@ TEST(ConditionsTest, HysteresisWidensByHalfTheBand) {
 TEST(ConditionsTest, ArithmeticBeyondDifferencesIsNotGuessed) {
   EXPECT_TRUE(
       contradictions("bigLead losing", "PREDICATE bigLead = ourScore > theirScore + 2").empty());
-  EXPECT_TRUE(contradictions("farBall firstHalf",
-                             "PREDICATE farBall = distance(ball, ourGoal) > 3 HOLD 1")
-                  .empty());
+  EXPECT_TRUE(
+      contradictions("farBall firstHalf", "PREDICATE farBall = distance(ball, ourGoal) > 3 HOLD 1")
+          .empty());
 }
 
 TEST(ConditionsTest, OneWarningPerLine) {

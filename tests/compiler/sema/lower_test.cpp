@@ -1,4 +1,6 @@
 // Lowering (compiler/lower/lower.*): the IR exactly as compiler/ir/ir.h documents it.
+#include "compiler/lower/lower.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -7,7 +9,6 @@
 
 #include "compiler/ir/ir_json.h"
 #include "compiler/ir/validate.h"
-#include "compiler/lower/lower.h"
 #include "tests/compiler/sema/sema_test_util.h"
 
 namespace huddle {
@@ -85,7 +86,8 @@ TEST(LowerTest, ExamplePlaybooksLowerToValidIr) {
   for (const fs::path& path : example_playbooks()) {
     const Compiled c = compile(testing_util::read_file(path), path.string());
     ASSERT_TRUE(c.output.playbook) << path << c.dump();
-    for (const ir::IrError& error : ir::validate(c.ir())) ADD_FAILURE() << path << ": " << error.to_string();
+    for (const ir::IrError& error : ir::validate(c.ir()))
+      ADD_FAILURE() << path << ": " << error.to_string();
     EXPECT_EQ(c.ir().source, path.filename().string());
   }
 }
@@ -100,9 +102,10 @@ TEST(LowerTest, SourceIsTheFileNameWithoutFolders) {
 }
 
 TEST(LowerTest, SettingsAndDefaults) {
-  const Compiled c = compile("PLAY Solo ROLES 1 Independent ROLES 2 Independent Striker "
-                             "ROLES 3 Independent Striker Defender "
-                             "ROLES 4 Independent Striker Defender Goalkeeper");
+  const Compiled c = compile(
+      "PLAY Solo ROLES 1 Independent ROLES 2 Independent Striker "
+      "ROLES 3 Independent Striker Defender "
+      "ROLES 4 Independent Striker Defender Goalkeeper");
   ASSERT_TRUE(c.output.playbook) << c.dump();
   const ir::Playbook& ir = c.ir();
   EXPECT_EQ(ir.ir_version, ir::kIrVersion);
@@ -149,7 +152,8 @@ TEST(LowerTest, FixedSortedByRobotAndForbiddenSortedAndDeduplicated) {
       "TEAM 5\nFIXED 4 Striker\nFIXED 1 Goalkeeper\n"
       "FORBID C -> A\nFORBID A -> B\nFORBID C -> A\nFORBID B -> A\n"
       "DEFAULT A\n"
-      "PLAY A ROLES 1 Defender ROLES 2 Defender Midfielder ROLES 3 Defender Midfielder Independent\n"
+      "PLAY A ROLES 1 Defender ROLES 2 Defender Midfielder ROLES 3 Defender Midfielder "
+      "Independent\n"
       "PLAY B ROLES 1 Defender ROLES 2 Defender Midfielder ROLES 3 Defender Midfielder Independent "
       "WEIGHT 2\n"
       "PLAY C ROLES 1 Defender ROLES 2 Defender Midfielder ROLES 3 Defender Midfielder Independent "
@@ -175,7 +179,8 @@ TEST(LowerTest, HysteresisBandsEachContinuousComparisonWithItsOwnSlot) {
   ASSERT_TRUE(c.output.playbook) << c.dump();
   EXPECT_TRUE(c.diagnostics().size() == 1 && c.diagnostics()[0].code == "PB902") << c.dump();
   const ir::Playbook& ir = c.ir();
-  const ir::Predicate& p = ir.predicates[static_cast<std::size_t>(predicate_index(ir, "attacking"))];
+  const ir::Predicate& p =
+      ir.predicates[static_cast<std::size_t>(predicate_index(ir, "attacking"))];
   EXPECT_EQ(p.hysteresis, 0.3);
   EXPECT_EQ(p.expr.state_slots, 2);
   std::vector<std::int32_t> slots;
@@ -230,7 +235,8 @@ TEST(LowerTest, PossessionConstantsAndPredicateReferences) {
       "TEAM 1 PLAY Solo ROLES 1 Independent\n");
   ASSERT_TRUE(c.output.playbook) << c.dump();
   const ir::Playbook& ir = c.ir();
-  const ir::Predicate& p = ir.predicates[static_cast<std::size_t>(predicate_index(ir, "theirBallLate"))];
+  const ir::Predicate& p =
+      ir.predicates[static_cast<std::size_t>(predicate_index(ir, "theirBallLate"))];
   ASSERT_EQ(p.expr.nodes.size(), 5u);
   EXPECT_EQ(p.expr.nodes[1].op, ir::Op::Constant);
   EXPECT_EQ(p.expr.nodes[1].type, ir::ValueType::Possession);

@@ -23,14 +23,16 @@ const std::string kPlay =
 
 template <class List>
 std::ptrdiff_t index_of(const List& list, const std::string& name) {
-  const auto found = std::find_if(list.begin(), list.end(), [&](const auto& d) { return d.name == name; });
+  const auto found =
+      std::find_if(list.begin(), list.end(), [&](const auto& d) { return d.name == name; });
   return found == list.end() ? -1 : found - list.begin();
 }
 
 TEST(ScopeTest, PlaybookPredicateReplacesThePreludesInPlace) {
   const Compiled prelude_only = compile(kPlay);
   ASSERT_TRUE(prelude_only.output.playbook) << prelude_only.dump();
-  const Compiled replaced = compile("PREDICATE fewerPlayers = ourActive < theirActive HOLD 2\n" + kPlay);
+  const Compiled replaced =
+      compile("PREDICATE fewerPlayers = ourActive < theirActive HOLD 2\n" + kPlay);
   ASSERT_TRUE(replaced.output.playbook) << replaced.dump();
   EXPECT_TRUE(replaced.diagnostics().empty()) << replaced.dump();
 
@@ -45,7 +47,8 @@ TEST(ScopeTest, PlaybookPredicateReplacesThePreludesInPlace) {
 }
 
 TEST(ScopeTest, PlaybookRoleReplacesThePreludesInPlace) {
-  const Compiled c = compile("ROLE Goalkeeper\n  BEHAVIOR guard\n  REGION -1 -0.3 -0.8 0.3\n" + kPlay);
+  const Compiled c =
+      compile("ROLE Goalkeeper\n  BEHAVIOR guard\n  REGION -1 -0.3 -0.8 0.3\n" + kPlay);
   ASSERT_TRUE(c.output.playbook) << c.dump();
   EXPECT_TRUE(c.diagnostics().empty()) << c.dump();
   const auto& roles = c.ir().roles;
@@ -105,14 +108,15 @@ TEST(ScopeTest, SameNameInTwoNamespacesIsFine) {
   const Compiled c = compile(
       "PREDICATE Solo = secondHalf\n"
       "ROLE Solo BEHAVIOR roam\n" +
-      kPlay + "PLAY Other\nAPPLICABLE Solo\nROLES 1 Solo\nROLES 2 Solo Solo\n"
-              "ROLES 3 Solo Solo Solo\nROLES 4 Solo Solo Solo Solo\nWEIGHT 2\n");
+      kPlay +
+      "PLAY Other\nAPPLICABLE Solo\nROLES 1 Solo\nROLES 2 Solo Solo\n"
+      "ROLES 3 Solo Solo Solo\nROLES 4 Solo Solo Solo Solo\nWEIGHT 2\n");
   EXPECT_TRUE(c.diagnostics().empty()) << c.dump();
 }
 
 TEST(ScopeTest, PredicatesCannotTakeBuiltinNames) {
-  for (const char* name : {"half", "ball", "self", "timeToBall", "ours", "none", "distance", "if",
-                           "field"}) {
+  for (const char* name :
+       {"half", "ball", "self", "timeToBall", "ours", "none", "distance", "if", "field"}) {
     const Compiled c = compile(std::string("PREDICATE ") + name + " = secondHalf\n" + kPlay);
     const auto errors = c.with_code("PB213");
     ASSERT_EQ(errors.size(), 1u) << name << "\n" << c.dump();
@@ -122,10 +126,11 @@ TEST(ScopeTest, PredicatesCannotTakeBuiltinNames) {
 }
 
 TEST(ScopeTest, UnknownNameOfAnotherKindInThePreludeGetsANote) {
-  const Compiled c = compile(kPlay + "PLAY Other\nAPPLICABLE Goalkeeper\nROLES 1 fewerPlayers\n"
-                                     "ROLES 2 Goalkeeper Defender\nROLES 3 Goalkeeper Defender "
-                                     "Striker\nROLES 4 Goalkeeper Defender Striker Midfielder\n"
-                                     "WEIGHT 2\n");
+  const Compiled c = compile(kPlay +
+                             "PLAY Other\nAPPLICABLE Goalkeeper\nROLES 1 fewerPlayers\n"
+                             "ROLES 2 Goalkeeper Defender\nROLES 3 Goalkeeper Defender "
+                             "Striker\nROLES 4 Goalkeeper Defender Striker Midfielder\n"
+                             "WEIGHT 2\n");
   const auto predicate = c.with_code("PB201");
   ASSERT_EQ(predicate.size(), 1u) << c.dump();
   ASSERT_EQ(predicate[0]->notes.size(), 1u);

@@ -121,7 +121,8 @@ std::string read_text(const fs::path& path) {
 std::vector<fs::path> every_playbook() {
   std::vector<fs::path> files;
   for (const char* folder : {"plays", "tests"}) {
-    for (const auto& entry : fs::recursive_directory_iterator(fs::path(HUDDLE_SOURCE_DIR) / folder)) {
+    for (const auto& entry :
+         fs::recursive_directory_iterator(fs::path(HUDDLE_SOURCE_DIR) / folder)) {
       if (entry.path().extension() == ".play") files.push_back(entry.path());
     }
   }

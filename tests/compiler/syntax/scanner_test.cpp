@@ -88,9 +88,9 @@ TEST(ScannerTest, MatchesTheGeneratedLexerOnTrickySpellings) {
 // Random soups of the language's pieces and of arbitrary code points.
 TEST(ScannerTest, MatchesTheGeneratedLexerOnRandomText) {
   const std::vector<std::string> pieces = {
-      "PLAY", "ROLES", "WEIGHT", "and", "or", "not", "true", "x", "_a1", "42", "0.25", "1.",
-      "->", "-", ">", "<=", "=", "==", "!", "!=", "(", ")", ",", ".", "#c\n", "//c\r\n", " ",
-      "\n", "\t", "@", "é", "€", "😀", "/", "*", "+"};
+      "PLAY", "ROLES",   "WEIGHT", "and", "or", "not", "true", "x",  "_a1", "42", "0.25", "1.",
+      "->",   "-",       ">",      "<=",  "=",  "==",  "!",    "!=", "(",   ")",  ",",    ".",
+      "#c\n", "//c\r\n", " ",      "\n",  "\t", "@",   "é",    "€",  "😀",   "/",  "*",    "+"};
   sim::Random random(20261212);
   for (int round = 0; round < 300; ++round) {
     std::string text;

@@ -22,10 +22,10 @@ using Eigen::Vector2d;
 constexpr double kControlMargin = 0.1075;
 
 struct Attempt {
-  bool scored = false;      // the ball went into their goal (team 1 conceded)
-  bool dribbled = false;    // some tick's action was Dribble
-  bool kicked = false;      // the physics saw a kick
-  double kicked_from = 0;   // m from their goal's centre when the first kick fired
+  bool scored = false;              // the ball went into their goal (team 1 conceded)
+  bool dribbled = false;            // some tick's action was Dribble
+  bool kicked = false;              // the physics saw a kick
+  double kicked_from = 0;           // m from their goal's centre when the first kick fired
   std::vector<ActionType> actions;  // each change of action, in order
 };
 

@@ -385,7 +385,8 @@ TEST(NonInterferenceTest, OfTwoRobotsEquallyFarFromTheBallTheLowerNumberChases) 
   EXPECT_NE(two.action, ActionType::Chase);
   EXPECT_TRUE(two.yielded);
   // The one that backs off stays out of the chaser's way.
-  EXPECT_GE((two.target - ball).norm(), clearance_distance(physics::RobotSpec{}, BehaviorParams{}) - 1e-9);
+  EXPECT_GE((two.target - ball).norm(),
+            clearance_distance(physics::RobotSpec{}, BehaviorParams{}) - 1e-9);
 }
 
 TEST(NonInterferenceTest, AClearlyCloserTeammateTakesTheBallWhateverItsNumber) {
@@ -575,7 +576,8 @@ TEST(WithBallTest, DribblesUpTheFieldThenShoots) {
       const Vector2d k = d.command.kick_direction;
       const double y_at_goal = p.y() + k.y() * (3.0 - p.x()) / k.x();
       EXPECT_LT(std::abs(y_at_goal), in.field.goal_width / 2);
-      EXPECT_LE((Vector2d(3, 0) - p).norm(), shoot_range(in.robot, in.ball_spec, in.field.length, BehaviorParams{}) + 1e-9);
+      EXPECT_LE((Vector2d(3, 0) - p).norm(),
+                shoot_range(in.robot, in.ball_spec, in.field.length, BehaviorParams{}) + 1e-9);
       break;
     }
     in.self.position += d.command.velocity * dt;

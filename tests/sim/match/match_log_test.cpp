@@ -1,10 +1,10 @@
 // The log's JSON Lines as a reader of docs/log.md sees them: what is written reads back, numbers
 // are rounded as documented, and a broken or foreign log is refused with the line that breaks.
+#include "sim/match/match_log.h"
+
 #include <gtest/gtest.h>
 
 #include <string>
-
-#include "sim/match/match_log.h"
 
 namespace huddle::sim::match {
 namespace {

@@ -393,7 +393,8 @@ TEST(MatchFaultTest, ACrashedFixedLeaderSendsTheTeamToTheDefaultPlayForGood) {
   EXPECT_EQ(compute_metrics(log).teams[0].leader_changes, 0);
 }
 
-TEST(MatchFaultTest, APartitionUnderAFixedLeaderSendsTheSideCutOffToTheDefaultPlayWithoutASecondLeader) {
+TEST(MatchFaultTest,
+     APartitionUnderAFixedLeaderSendsTheSideCutOffToTheDefaultPlayWithoutASecondLeader) {
   // As in the election's partition test above, but with LEADER 1: robots 3 and 4 do not hear
   // robot 1 from 5 s to 8 s, fall back, and follow it again when the partition heals.
   MatchConfig config = short_config("cmpack_legged.play", "greedy_baseline.play", 10);

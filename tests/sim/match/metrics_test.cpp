@@ -1,12 +1,13 @@
 // Metrics from a hand-made log whose counts are known: every table and count of metrics.h
 // against what the definitions give for it.
+#include "sim/match/metrics.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
 
 #include "sim/match/match_log.h"
-#include "sim/match/metrics.h"
 
 namespace huddle::sim::match {
 namespace {
@@ -60,7 +61,10 @@ std::string make_log() {
   };
   const auto role = [&](double t, int number, LogValue from, LogValue to) {
     event(t, "role_change",
-          {{"team", std::int64_t{0}}, {"number", std::int64_t{number}}, {"from", from}, {"to", to},
+          {{"team", std::int64_t{0}},
+           {"number", std::int64_t{number}},
+           {"from", from},
+           {"to", to},
            {"reason", std::string("selected")}});
   };
   const auto leader = [&](double t, LogValue from, LogValue to) {
@@ -118,7 +122,7 @@ std::string make_log() {
       case 0:
         role(0.5, 1, none, name("A"));  // the first role is not a change
         role(0.5, 2, none, name("B"));
-        leader(0.5, none, robot(1));   // nor is the first leader
+        leader(0.5, none, robot(1));  // nor is the first leader
         break;
       case 1:
         role(2.0, 1, name("A"), name("B"));  // change 1
@@ -194,7 +198,7 @@ TEST_F(MetricsTest, CountsOnlyTimeInPlay) {
 TEST_F(MetricsTest, TimePerPlaySplitsATeamThatDisagrees) {
   const auto& plays = metrics_.teams[0].time_per_play;
   ASSERT_EQ(plays.size(), 2u);
-  EXPECT_EQ(plays[0].name, "P");  // the playbook's order
+  EXPECT_EQ(plays[0].name, "P");          // the playbook's order
   EXPECT_DOUBLE_EQ(plays[0].seconds, 5);  // 4 s together, half of 2 s split
   EXPECT_DOUBLE_EQ(plays[1].seconds, 4);  // half of 2 s, 2 s alone, 1 s together
   EXPECT_DOUBLE_EQ(seconds(metrics_.teams[1].time_per_play, "P"), 9);

@@ -12,8 +12,8 @@ namespace {
 using namespace testing_support;
 
 TEST(RunCommandJsonTest, PrintsTheMetricsAsOneDocument) {
-  const CommandResult run = huddle(
-      std::string("run ") + kQuick + " --latency 0.2 --loss 0.1 --json", scratch_dir());
+  const CommandResult run =
+      huddle(std::string("run ") + kQuick + " --latency 0.2 --loss 0.1 --json", scratch_dir());
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const nlohmann::json j = nlohmann::json::parse(run.out);
   EXPECT_EQ(j["profile"], "legged");

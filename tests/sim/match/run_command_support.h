@@ -27,9 +27,9 @@ inline std::string read_text(const std::filesystem::path& path) {
 
 // A scratch folder of the build tree for the current test.
 inline std::filesystem::path scratch_dir() {
-  const std::filesystem::path dir =
-      std::filesystem::path(HUDDLE_BINARY_DIR) / "test-tmp" / "match" /
-      ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const std::filesystem::path dir = std::filesystem::path(HUDDLE_BINARY_DIR) / "test-tmp" /
+                                    "match" /
+                                    ::testing::UnitTest::GetInstance()->current_test_info()->name();
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

@@ -65,8 +65,7 @@ TEST(RunCommandTest, APlaybookWithErrorsPrintsItsDiagnosticsAndExitsOne) {
 }
 
 TEST(RunCommandTest, PlaybooksOfDifferentSizesCannotMeet) {
-  const CommandResult run =
-      huddle("run --away plays/ball_advancement_dsi.play", scratch_dir());
+  const CommandResult run = huddle("run --away plays/ball_advancement_dsi.play", scratch_dir());
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find("home TEAM 4, away TEAM 3"), std::string::npos) << run.err;
 }
@@ -79,10 +78,10 @@ TEST(RunCommandTest, PlaysTheDefaultMatchAndWritesItsLog) {
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_EQ(run.err, "");
   EXPECT_EQ(run.out.find("cmpack_legged.play (home) "), 0u) << run.out;
-  for (const char* part : {"clockwork_orange_2001.play (away)", "seed 4", "time per play:",
-                           "time per role", "robot 4:", "role changes:",
-                           "time between role changes:", "oscillations", "fallback:",
-                           "leader changes:"}) {
+  for (const char* part :
+       {"clockwork_orange_2001.play (away)", "seed 4", "time per play:", "time per role",
+        "robot 4:", "role changes:", "time between role changes:", "oscillations",
+        "fallback:", "leader changes:"}) {
     EXPECT_NE(run.out.find(part), std::string::npos) << part << "\n" << run.out;
   }
   std::string error;
@@ -94,9 +93,8 @@ TEST(RunCommandTest, PlaysTheDefaultMatchAndWritesItsLog) {
 
   // The same flags, the same log.
   const auto again = dir / "again.jsonl";
-  ASSERT_EQ(huddle(std::string("run ") + kQuick + " --seed 4 --log " + again.string(), dir)
-                .exit_code,
-            0);
+  ASSERT_EQ(
+      huddle(std::string("run ") + kQuick + " --seed 4 --log " + again.string(), dir).exit_code, 0);
   EXPECT_TRUE(read_text(again) == read_text(log_path));
 }
 

@@ -48,8 +48,10 @@ PhysicsRecording record_busy_world() {
       const Eigen::Vector2d to_ball = world.ball_state().position - s.pose.position;
       MotionCommand c;
       c.velocity = to_ball.normalized() * p.robot.max_speed;  // everyone at the ball: a scrum
-      if (id.number == 1) c.turn_rate = p.robot.max_turn_rate;  // spins past the fold
-      else c.heading = std::atan2(to_ball.y(), to_ball.x());
+      if (id.number == 1)
+        c.turn_rate = p.robot.max_turn_rate;  // spins past the fold
+      else
+        c.heading = std::atan2(to_ball.y(), to_ball.x());
       c.dribble = id.team == kHome && id.number == 2;
       c.kick = id.team == kAway && id.number == 3 && step % 400 == 0;
       c.kick_direction = to_ball;

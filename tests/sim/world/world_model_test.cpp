@@ -391,9 +391,9 @@ TEST(WorldModelTest, TeammatesWithDifferentViewsAgreeOnPossession) {
   for (int frame = 0; frame <= 60; ++frame) {
     const double t = frame * kFrame;
     const bool taken = t >= 0.5;  // the opponent reaches the ball
-    two.integrate(observation(t, Pose{{0.0, 0.2}, 0}, ball,
-                              taken ? std::vector<RobotSighting>{opponent_at_ball}
-                                    : std::vector<RobotSighting>{}));
+    two.integrate(observation(
+        t, Pose{{0.0, 0.2}, 0}, ball,
+        taken ? std::vector<RobotSighting>{opponent_at_ball} : std::vector<RobotSighting>{}));
     three.integrate(observation(t, Pose{{0.0, -0.2}, 0}, ball));
     std::erase_if(air, [&](const InFlight& m) {
       if (m.arrives > t) return false;
@@ -458,10 +458,10 @@ TEST(WorldModelTest, PossessionFromATeammateFadesWhenItsReportsStop) {
 TEST(WorldModelTest, ReportsCarryOwnPossessionEvidenceAndItsStart) {
   const Eigen::Vector2d ball(1.0, 0.0);
   WorldModel model(robot(2));
-  model.integrate(observation(1.0, Pose{{0.0, 0.0}, 0}, ball,
-                              {RobotSighting{1, 0, at({1.1, 0.0})}}));
-  model.integrate(observation(1.5, Pose{{0.0, 0.0}, 0}, ball,
-                              {RobotSighting{1, 0, at({1.1, 0.0})}}));
+  model.integrate(
+      observation(1.0, Pose{{0.0, 0.0}, 0}, ball, {RobotSighting{1, 0, at({1.1, 0.0})}}));
+  model.integrate(
+      observation(1.5, Pose{{0.0, 0.0}, 0}, ball, {RobotSighting{1, 0, at({1.1, 0.0})}}));
   TeammateReport heard = ball_report(3, 1.5, ball);
   heard.has_ball = true;
   heard.has_ball_since = 1.2;
