@@ -32,8 +32,10 @@ namespace huddle::server {
 using Frame = std::shared_ptr<const std::string>;
 
 enum class FrameKind {
-  State,    // a state frame: a slow session keeps only the newest
-  Message,  // hello, allowed, event, ack, error, upload_result: kept, up to the session's cap
+  State,  // a state frame: a slow session keeps only the newest
+  // hello, match, allowed, events, ack, error, upload_result, coach_joined: kept, up to the
+  // session's cap
+  Message,
 };
 
 class Subscriber {

@@ -59,8 +59,8 @@
 // same events and a byte-identical log. Nothing reads a clock; every container is iterated in a
 // fixed order.
 //
-// Not thread-safe: a server runs a match on one strand and calls everything from it (the agents'
-// thread is the match's own business).
+// Not thread-safe: a server runs a match on the match runner's own thread and calls everything
+// from it (server/match_runner.h); the agents' thread is the match's own business.
 #pragma once
 
 #include <array>
