@@ -522,7 +522,7 @@ double run_huddle(int viewers, const Setup& setup) {
 
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / "huddle-load-bench";
-  fs::create_directories(dir / "web");
+  fs::create_directories(dir);
   huddle::server::ServeOptions options;
   options.home = std::string(HUDDLE_SOURCE_DIR) + "/plays/cmpack_legged.play";
   options.away = std::string(HUDDLE_SOURCE_DIR) + "/plays/clockwork_orange_2001.play";
@@ -530,7 +530,7 @@ double run_huddle(int viewers, const Setup& setup) {
   options.rate = 30;
   options.io_threads = setup.io_threads;
   options.log_dir = (dir / "logs").string();
-  options.web_root = (dir / "web").string();
+  options.web_root = std::string(HUDDLE_SOURCE_DIR) + "/web";  // the server wants the viewer's
   // A thousand viewers from one loopback address: the per-address cap would refuse all but 64.
   options.max_per_address = 0;
   const long rss_before = resident_kib(getpid());
