@@ -219,16 +219,17 @@ void MatchRunner::publish_allowed(bool force) {
 void MatchRunner::publish_events() {
   // One message for the tick, however many events it had: each broadcast is a write to every
   // viewer, and a kickoff or a forced play changes every robot's role in the same tick.
-  std::span<const sim::match::LogEvent> events = match_->recent_events();
+  std::span<const sim::match::EventRecord> events = match_->recent_events();
   // A refused coach call is the log's and its coach's business (its error), not every
   // viewer's: a flood of them would otherwise be a flood to everyone.
-  const auto refused = [](const sim::match::LogEvent& e) {
-    return e.kind == "coach" && !e.flag("accepted");
+  const auto refused = [](const sim::match::EventRecord& e) {
+    const auto* call = e.as<sim::match::event::Coach>();
+    return call != nullptr && !call->accepted;
   };
-  std::vector<sim::match::LogEvent> kept;
+  std::vector<sim::match::EventRecord> kept;
   if (std::any_of(events.begin(), events.end(), refused)) {
     std::copy_if(events.begin(), events.end(), std::back_inserter(kept),
-                 [&](const sim::match::LogEvent& e) { return !refused(e); });
+                 [&](const sim::match::EventRecord& e) { return !refused(e); });
     events = kept;
   }
   if (events.empty()) return;
@@ -236,16 +237,7 @@ void MatchRunner::publish_events() {
 }
 
 void MatchRunner::publish_state() {
-  const sim::match::MatchSnapshot snapshot = match_->snapshot();
-  std::array<protocol::TeamExtra, 2> extra;
-  for (std::size_t t = 0; t < 2; ++t) {
-    if (snapshot.network[t].delivered != last_delivered_[t]) {
-      last_delivered_[t] = snapshot.network[t].delivered;
-      last_delivery_time_[t] = snapshot.time;
-    }
-    extra[t].since_last_delivery = snapshot.time - last_delivery_time_[t];
-  }
-  Frame frame = share(protocol::state(++seq_, snapshot, extra, unix_seconds()));
+  Frame frame = share(protocol::state(++seq_, match_->state(), unix_seconds()));
   hub_.set_latest_state(frame);
   hub_.broadcast(frame, FrameKind::State);
   frames_.fetch_add(1, std::memory_order_relaxed);

@@ -109,8 +109,6 @@ class MatchRunner {
   // Runner-thread state.
   std::int64_t seq_ = 0;
   std::array<std::vector<std::string>, 3> allowed_;
-  std::array<std::uint64_t, 2> last_delivered_ = {0, 0};
-  std::array<double, 2> last_delivery_time_ = {0, 0};
 };
 
 }  // namespace huddle::server

@@ -4,7 +4,8 @@
 #include <nlohmann/json.hpp>
 
 #include "compiler/ir/names.h"
-#include "sim/behavior/behavior.h"
+#include "sim/match/record_json.h"
+#include "sim/match/record_names.h"
 
 namespace huddle::server::protocol {
 
@@ -12,38 +13,12 @@ namespace {
 
 using nlohmann::json;
 
-// Positions to 0.1 mm, angles to 0.1 mrad, times to 1 ms: short frames, and more than any viewer
-// can show.
-double round_to(double value, double unit) {
-  if (!std::isfinite(value)) return 0;
-  return std::round(value / unit) * unit;
-}
-double metres(double v) { return round_to(v, 1e-4); }
-double seconds(double v) { return round_to(v, 1e-3); }
-
 // A whole number prints as one ("id": 7, not 7.0).
 json number_json(double value) {
   if (std::floor(value) == value && std::fabs(value) < 9.0e15) {
     return json(static_cast<std::int64_t>(value));
   }
   return json(value);
-}
-
-json value_json(const sim::match::LogValue& value) {
-  return std::visit(
-      [](const auto& v) -> json {
-        using T = std::decay_t<decltype(v)>;
-        if constexpr (std::is_same_v<T, std::monostate>) {
-          return nullptr;
-        } else if constexpr (std::is_same_v<T, std::vector<double>>) {
-          json list = json::array();
-          for (double d : v) list.push_back(d);
-          return list;
-        } else {
-          return v;
-        }
-      },
-      value);
 }
 
 const char* json_type(const json& value) {
@@ -198,7 +173,7 @@ ParseResult parse_command(std::string_view text) {
 }
 
 std::string phase_name(sim::referee::GamePhase phase) {
-  return std::string(sim::referee::to_string(phase));
+  return std::string(sim::match::name(phase));
 }
 
 namespace {
@@ -334,97 +309,30 @@ std::string allowed(std::span<const std::string> allowed, std::string_view phase
   return serialise(message);
 }
 
-std::string state(std::int64_t seq, const sim::match::MatchSnapshot& s,
-                  const std::array<TeamExtra, 2>& extra, double sent_at) {
-  json message;
-  message["type"] = "state";
-  message["seq"] = seq;
-  message["time"] = seconds(s.time);
-  message["sent_at"] = round_to(sent_at, 1e-6);
-  message["phase"] = phase_name(s.game.phase);
-  message["half"] = s.game.half;
-  message["half_time_left"] = seconds(s.game.half_time_left);
-  message["game_time_left"] = seconds(s.game.game_time_left);
-  message["pause_time_left"] = seconds(s.game.pause_time_left);
-  message["score"] = {s.game.score[0], s.game.score[1]};
-  message["ball"] = {{"x", metres(s.ball.position.x())}, {"y", metres(s.ball.position.y())}};
-  json robots = json::array();
-  for (const sim::match::RobotSnapshot& r : s.robots) {
-    json robot;
-    robot["team"] = r.id.team;
-    robot["number"] = r.id.number;
-    robot["x"] = metres(r.pose.position.x());
-    robot["y"] = metres(r.pose.position.y());
-    robot["heading"] = round_to(r.pose.heading, 1e-4);
-    robot["active"] = r.active;
-    robot["penalised"] = r.penalised;
-    robot["crashed"] = r.crashed;
-    robot["role"] = r.role.empty() ? json(nullptr) : json(r.role);
-    robot["play"] = r.play.empty() ? json(nullptr) : json(r.play);
-    robot["action"] = std::string(sim::behavior::name(r.status.action));
-    robot["fallback"] = r.status.fallback;
-    robot["leader"] = r.status.leader == r.id.number;
-    robot["believed"] = {{"x", metres(r.status.pose.position.x())},
-                         {"y", metres(r.status.pose.position.y())}};
-    robot["believed_ball"] = r.status.ball_known ? json{{"x", metres(r.status.ball.x())},
-                                                        {"y", metres(r.status.ball.y())}}
-                                                 : json(nullptr);
-    robots.push_back(std::move(robot));
-  }
-  message["robots"] = std::move(robots);
-  json teams = json::array();
-  for (int team = 0; team < 2; ++team) {
-    const auto t = static_cast<std::size_t>(team);
-    const int leader = s.leader[t];
-    std::string play;
-    json fallback = json::array();
-    for (const sim::match::RobotSnapshot& r : s.robots) {
-      if (r.id.team != team) continue;
-      if (r.active && r.status.fallback) fallback.push_back(r.id.number);
-      if (r.id.number == leader) play = r.play;
-    }
-    if (play.empty()) {  // nobody leads: the play of the first robot on the field
-      for (const sim::match::RobotSnapshot& r : s.robots) {
-        if (r.id.team == team && r.active && !r.play.empty()) {
-          play = r.play;
-          break;
-        }
-      }
-    }
-    const sim::net::TeamNetworkStats& net = s.network[t];
-    json entry;
-    entry["team"] = team;
-    entry["playbook"] = s.playbook[t];
-    entry["play"] = play.empty() ? json(nullptr) : json(play);
-    entry["leader"] = leader >= 1 ? json(leader) : json(nullptr);
-    entry["fallback"] = std::move(fallback);
-    entry["timeout_used"] = s.game.timeout_used[t];
-    entry["network"] = {{"delivered", net.delivered},
-                        {"lost", net.lost + net.blacked_out + net.overflowed},
-                        {"mean_latency", round_to(net.mean_latency(), 1e-4)},
-                        {"since_last_delivery", seconds(extra[t].since_last_delivery)}};
-    teams.push_back(std::move(entry));
-  }
-  message["teams"] = std::move(teams);
-  return serialise(message);
+std::string state(std::int64_t seq, const sim::match::StateRecord& record, double sent_at) {
+  std::string text;
+  sim::match::JsonWriter out(text);
+  out.begin_object();
+  out.key("type").string("state");
+  out.key("seq").integer(seq);
+  out.key("sent_at").fixed(sent_at, 6);
+  sim::match::write_members(out, record);
+  out.end_object();
+  out.finish();
+  return text;
 }
 
-std::string events(std::span<const sim::match::LogEvent> events) {
-  json list = json::array();
-  for (const sim::match::LogEvent& e : events) {
-    json entry;
-    entry["time"] = seconds(e.time);
-    entry["kind"] = e.kind;
-    for (const sim::match::LogField& field : e.fields) {
-      if (field.key == "time" || field.key == "kind") continue;
-      entry[field.key] = value_json(field.value);
-    }
-    list.push_back(std::move(entry));
-  }
-  json message;
-  message["type"] = "events";
-  message["events"] = std::move(list);
-  return serialise(message);
+std::string events(std::span<const sim::match::EventRecord> events) {
+  std::string text;
+  sim::match::JsonWriter out(text);
+  out.begin_object();
+  out.key("type").string("events");
+  out.key("events").begin_array();
+  for (const sim::match::EventRecord& e : events) sim::match::write_record(out, e);
+  out.end_array();
+  out.end_object();
+  out.finish();
+  return text;
 }
 
 std::string ack(std::optional<double> id, std::string_view command) {

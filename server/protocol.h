@@ -1,6 +1,7 @@
-// The viewer protocol (docs/protocol.md, version 2): the only JSON of the server. Commands are
+// The viewer protocol (docs/protocol.md, version 3): the only JSON of the server. Commands are
 // parsed into typed structs with precise errors; every server message is serialised here, once,
-// and shared as an immutable string by every session that sends it.
+// and shared as an immutable string by every session that sends it. The `state` and `events`
+// messages are the match's own records (sim/match/records.h), written by the log's codec.
 #pragma once
 
 #include <array>
@@ -17,9 +18,8 @@
 
 namespace huddle::server::protocol {
 
-// 2: a tick's events travel together in one `events` message (1 sent one `event` message
-// each, and a burst of them cost a thousand viewers a burst of writes: docs/protocol.md).
-inline constexpr int kVersion = 2;
+// 3: the state and events messages are the log's records (docs/protocol.md, Versioning).
+inline constexpr int kVersion = 3;
 // The largest frame a client may send; larger ones close the connection with 1009.
 inline constexpr std::size_t kMaxMessageBytes = 65536;
 inline constexpr std::string_view kTooBigReason = "message too big (limit 65536 bytes)";
@@ -102,17 +102,11 @@ std::string hello(const Role& role, double state_rate, std::string_view match_in
 std::string match_update(std::string_view match_info);
 std::string allowed(std::span<const std::string> allowed, std::string_view phase);
 
-// Per team, what the state frame says beyond the snapshot.
-struct TeamExtra {
-  double since_last_delivery = 0;  // s of match time since the team's radio last delivered
-};
-
-// A state frame. `sent_at` is the server's wall clock (s since the Unix epoch) when it was
-// serialised: an added field, for measuring delivery delay.
-std::string state(std::int64_t seq, const sim::match::MatchSnapshot& snapshot,
-                  const std::array<TeamExtra, 2>& extra, double sent_at);
+// A state frame: the state record with the frame's number and `sent_at`, the server's wall clock
+// (s since the Unix epoch) when it was serialised, for measuring delivery delay.
+std::string state(std::int64_t seq, const sim::match::StateRecord& record, double sent_at);
 // The events of one tick, in log order, as one message (never empty: the caller sends none).
-std::string events(std::span<const sim::match::LogEvent> events);
+std::string events(std::span<const sim::match::EventRecord> events);
 std::string ack(std::optional<double> id, std::string_view command);
 std::string error(std::optional<double> id, const Error& error);
 // `diagnostics_json` is the document of `huddle check --format=json` (cut to kMaxDiagnostics,

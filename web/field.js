@@ -3,13 +3,14 @@
 // camera's view cone and what it believes (its own position and the ball's) against the truth.
 //
 // World coordinates are metres with the origin at the centre spot and home defending negative x
-// (docs/protocol.md); the canvas shows x to the right and y up, as a plan of the field.
+// (docs/log.md): the ball is [x, y], a robot's true `pose` and believed `belief` [x, y, heading],
+// its `ball_belief` [x, y]. The canvas shows x to the right and y up, as a plan of the field.
 // Every frame also fills the accessible robots table and the canvas's data-robots-drawn
 // attribute, and for the selected robot's region data-region-role and data-region (the world
 // rectangle drawn, "x0 y0 x1 y1" in metres), so what the picture shows can be read without
 // looking at pixels.
 
-import { colourFor, el, regionOf, teamColour } from './model.js';
+import { colourFor, el, leads, regionOf, teamColour } from './model.js';
 
 export class FieldView extends EventTarget {
   constructor(canvas, table) {
@@ -31,7 +32,7 @@ export class FieldView extends EventTarget {
     this.resize();
   }
 
-  /** The match whose roles' regions are drawn (null: none, as in a replay). */
+  /** The match whose roles' regions are drawn (null: none). */
   setMatch(match) {
     this.match = match;
     this.draw();
@@ -86,7 +87,7 @@ export class FieldView extends EventTarget {
     const reach = Math.max(this.look.robotRadius * 1.6, 12 * this.dpr / this.scale);
     let best = null;
     for (const r of this.frame.robots || []) {
-      const d = Math.hypot(r.x - x, r.y - y);
+      const d = Math.hypot(r.pose[0] - x, r.pose[1] - y);
       if (d <= reach && (!best || d < best.d)) best = { r, d };
     }
     this.select(best ? best.r : null);
@@ -166,8 +167,9 @@ export class FieldView extends EventTarget {
   drawRobot(ctx, r, isSelected) {
     const s = this.scale;
     const radius = this.look.robotRadius * s;
-    const x = this.px(r.x);
-    const y = this.py(r.y);
+    const [wx, wy, heading] = r.pose;
+    const x = this.px(wx);
+    const y = this.py(wy);
     ctx.save();
     // An inactive robot (penalised or crashed) is drawn faded with a dashed outline.
     ctx.globalAlpha = r.active ? 1 : 0.35;
@@ -185,14 +187,14 @@ export class FieldView extends EventTarget {
     ctx.lineWidth = Math.max(1.5 * this.dpr, radius * 0.18);
     ctx.beginPath();
     ctx.moveTo(x, y);
-    ctx.lineTo(x + Math.cos(r.heading) * radius, y - Math.sin(r.heading) * radius);
+    ctx.lineTo(x + Math.cos(heading) * radius, y - Math.sin(heading) * radius);
     ctx.stroke();
     // Number on the robot, the leader marked with a star.
     ctx.fillStyle = '#ffffff';
     ctx.textAlign = 'center';
     ctx.textBaseline = 'middle';
     ctx.font = `bold ${Math.round(Math.max(10 * this.dpr, radius * 0.95))}px system-ui, sans-serif`;
-    ctx.fillText(String(r.number) + (r.leader ? '★' : ''), x, y);
+    ctx.fillText(String(r.number) + (leads(r) ? '★' : ''), x, y);
     // Role label under the robot, on a chip of the role's colour.
     const label = r.active ? (r.role || '(no role)') : (r.crashed ? 'crashed' : r.penalised ? 'penalised' : 'off');
     ctx.font = `${Math.round(11 * this.dpr)}px system-ui, sans-serif`;
@@ -214,7 +216,7 @@ export class FieldView extends EventTarget {
     ctx.strokeStyle = '#5a2a00';
     ctx.lineWidth = 1.2 * this.dpr;
     ctx.beginPath();
-    ctx.arc(this.px(ball.x), this.py(ball.y), radius, 0, 2 * Math.PI);
+    ctx.arc(this.px(ball[0]), this.py(ball[1]), radius, 0, 2 * Math.PI);
     ctx.fill();
     ctx.stroke();
   }
@@ -247,8 +249,9 @@ export class FieldView extends EventTarget {
   /** The selected robot's camera cone, and its beliefs joined to the truth by thin lines. */
   drawSelection(ctx, r, f) {
     const s = this.scale;
-    const x = this.px(r.x);
-    const y = this.py(r.y);
+    const [wx, wy, heading] = r.pose;
+    const x = this.px(wx);
+    const y = this.py(wy);
     const half = this.look.cameraFov / 2;
     ctx.save();
     if (r.active) {
@@ -258,15 +261,15 @@ export class FieldView extends EventTarget {
       ctx.lineWidth = 1.2 * this.dpr;
       ctx.beginPath();
       ctx.moveTo(x, y);
-      ctx.arc(x, y, this.look.cameraRange * s, -r.heading - half, -r.heading + half);
+      ctx.arc(x, y, this.look.cameraRange * s, -heading - half, -heading + half);
       ctx.closePath();
       ctx.fill();
       ctx.stroke();
     }
     const dash = [5 * this.dpr, 4 * this.dpr];
-    if (r.believed) {
-      const bx = this.px(r.believed.x);
-      const by = this.py(r.believed.y);
+    if (r.belief) {
+      const bx = this.px(r.belief[0]);
+      const by = this.py(r.belief[1]);
       ctx.strokeStyle = '#ffffff';
       ctx.lineWidth = 1 * this.dpr;
       ctx.beginPath();
@@ -281,13 +284,13 @@ export class FieldView extends EventTarget {
       ctx.stroke();
       ctx.setLineDash([]);
     }
-    if (r.believed_ball && f.ball) {
-      const bx = this.px(r.believed_ball.x);
-      const by = this.py(r.believed_ball.y);
+    if (r.ball_belief && f.ball) {
+      const bx = this.px(r.ball_belief[0]);
+      const by = this.py(r.ball_belief[1]);
       ctx.strokeStyle = '#ffffff';
       ctx.lineWidth = 1 * this.dpr;
       ctx.beginPath();
-      ctx.moveTo(this.px(f.ball.x), this.py(f.ball.y));
+      ctx.moveTo(this.px(f.ball[0]), this.py(f.ball[1]));
       ctx.lineTo(bx, by);
       ctx.stroke();
       ctx.strokeStyle = '#ff8a1c';
@@ -309,15 +312,15 @@ export class FieldView extends EventTarget {
       el('td', { text: r.role || '' }),
       el('td', { text: r.play || '' }),
       el('td', { text: r.action || '' }),
-      el('td', { text: r.x.toFixed(2) }),
-      el('td', { text: r.y.toFixed(2) }),
+      el('td', { text: r.pose[0].toFixed(2) }),
+      el('td', { text: r.pose[1].toFixed(2) }),
       el('td', { text: r.active ? 'yes' : 'no' })));
     body.replaceChildren(...rows);
     const ballRow = this.table.querySelector('#ball-row');
     const ball = f && f.ball;
-    ballRow.dataset.x = ball ? String(ball.x) : '';
-    ballRow.dataset.y = ball ? String(ball.y) : '';
-    ballRow.querySelector('.bx').textContent = ball ? ball.x.toFixed(2) : '';
-    ballRow.querySelector('.by').textContent = ball ? ball.y.toFixed(2) : '';
+    ballRow.dataset.x = ball ? String(ball[0]) : '';
+    ballRow.dataset.y = ball ? String(ball[1]) : '';
+    ballRow.querySelector('.bx').textContent = ball ? ball[0].toFixed(2) : '';
+    ballRow.querySelector('.by').textContent = ball ? ball[1].toFixed(2) : '';
   }
 }

@@ -1,10 +1,12 @@
 // What the viewer's modules share: a profile's look (from the server's figures), colours for
-// teams, roles and plays, the one frame shape every view draws, and ball possession as the viewer
-// derives it.
+// teams, roles and plays, who leads, and ball possession as the viewer derives it.
 //
-// The frame shape is the protocol's `state` message (docs/protocol.md). Replay turns each log
-// state record (docs/log.md) into the same shape with fromLogState(), so the field, the
-// scoreboard, the timeline and the tables never care whether a frame is live or replayed.
+// Every view draws one record shape: the match log's state record (docs/log.md). The server's
+// `state` message is that record with `seq` and `sent_at` added (docs/protocol.md), and a replay
+// hands over the log's records as they were read, so the field, the scoreboard, the teams, the
+// timeline and the tables never care whether a frame is live or replayed. Positions are arrays:
+// the ball's `[x, y]`, a robot's `pose` and `belief` `[x, y, heading]`, its `ball_belief`
+// `[x, y]` or null.
 
 /**
  * What a profile looks like, in the names the views draw with: the figures the server sends
@@ -33,7 +35,8 @@ export const TEAM_NAMES = ['home', 'away'];
  * rectangle in metres, {x0, y0, x1, y1} with x0 < x1 and y0 < y1. The simulator's robots think in
  * their team frame, which for the away team is the world turned half a circle (sim/agent/agent.h):
  * both x and y change sign, so an away robot's REGION -1 -0.5 -0.7 0.5 lies at positive x. Null
- * when the match names no such role or gives no regions (a replayed log).
+ * when the match names no such role or gives no regions (a replay after a coach's upload, or of
+ * a log whose header has none: replay.js matchAt).
  */
 export function regionOf(match, team, role, field) {
   if (!match || !role || !field) return null;
@@ -85,41 +88,12 @@ export function registerNames(match) {
   }
 }
 
-const pair = (a) => (Array.isArray(a) ? { x: a[0], y: a[1] } : null);
-
 /**
- * A log state record (docs/log.md) as a protocol state frame. The log has no per-team summary,
- * so it is derived as the server derives it: the team's leader is the lowest-numbered active
- * robot that leads itself (the log's `team_leader_change` rule), the team's play is the
- * leader's, or with nobody leading (the utility and greedy schemes) the first active robot's;
- * the robots with `fallback` set are the team's fallback list. The log has no network figures.
+ * Whether a robot of a state record leads: its `leader` is the number of the robot whose
+ * assignment it runs (null: none), so it leads when that is its own number.
  */
-export function fromLogState(rec) {
-  const robots = (rec.robots || []).map((r) => ({
-    team: r.team, number: r.number,
-    x: r.pose[0], y: r.pose[1], heading: r.pose[2],
-    active: r.active,
-    role: r.role || null, play: r.play || null, action: r.action, fallback: !!r.fallback,
-    leader: r.leader === r.number,
-    believed: pair(r.belief), believed_ball: pair(r.ball_belief),
-  }));
-  const teams = [0, 1].map((team) => {
-    const own = robots.filter((r) => r.team === team);
-    const leader = own.find((r) => r.active && r.leader);
-    const first = own.find((r) => r.active);
-    return {
-      team,
-      play: leader ? leader.play : first ? first.play : null,
-      leader: leader ? leader.number : null,
-      fallback: own.filter((r) => r.active && r.fallback).map((r) => r.number),
-      network: null,
-    };
-  });
-  return {
-    type: 'state', time: rec.t, phase: rec.phase, half: rec.half,
-    half_time_left: rec.half_left, game_time_left: rec.game_left, score: rec.score,
-    ball: pair(rec.ball), robots, teams,
-  };
+export function leads(robot) {
+  return robot.leader === robot.number;
 }
 
 /**
@@ -135,9 +109,10 @@ export function possessionOf(frame, look) {
   const reach = look.robotRadius + look.ballRadius + 0.1;
   let best = null;
   const teams = new Set();
+  const [bx, by] = frame.ball;
   for (const r of frame.robots || []) {
     if (!r.active) continue;
-    const d = Math.hypot(r.x - frame.ball.x, r.y - frame.ball.y);
+    const d = Math.hypot(r.pose[0] - bx, r.pose[1] - by);
     if (d > reach) continue;
     teams.add(r.team);
     if (!best || d < best.d) best = { team: r.team, number: r.number, d };

@@ -1,10 +1,15 @@
 // Replay of a recorded match: lists the server's logs (/api/logs), loads one (JSON Lines,
 // docs/log.md) and plays its state records back on the same field, with a time slider, play and
-// pause, and a speed. Each state record becomes a protocol-shaped frame (model.js fromLogState),
-// so every view draws it as it draws a live frame; the slider shows the last record at or
-// before its time (records come 10 times a second by default, close enough to scrub by).
+// pause, and a speed. The log's state and event records are the very objects the server sends
+// live (its `state` message is the record with `seq` and `sent_at` added, and its `events`
+// message carries the event records: docs/protocol.md), so they go to the views as they were
+// read, with no conversion. The slider shows the last state record at or before its time
+// (records come 10 times a second by default, close enough to scrub by) and the events up to it.
 
-import { el, fromLogState } from './model.js';
+import { el } from './model.js';
+
+// The log version whose records are the protocol's (docs/log.md, "Versions").
+const LOG_VERSION = 2;
 
 /**
  * The match object of a log's header, shaped as the protocol's (hello's `match`) so the views
@@ -30,8 +35,8 @@ export class Replay extends EventTarget {
     this.match = null; // matchFromHeader(header)
     this.replaced = []; // {team, t} of each accepted playbook upload, in time order
     this.matches = []; // matchAt's objects, one per number of uploads before the time
-    this.frames = [];
-    this.events = [];
+    this.frames = []; // the log's state records, in time order
+    this.events = []; // its event records, in time order
     this.name = null;
     this.t = 0;
     this.playing = false;
@@ -107,12 +112,12 @@ export class Replay extends EventTarget {
         return;
       }
       if (rec.type === 'header') header = rec;
-      else if (rec.type === 'state') frames.push(fromLogState(rec));
+      else if (rec.type === 'state') frames.push(rec);
       else if (rec.type === 'event') events.push(rec);
       else if (rec.type === 'end') end = rec;
     }
-    if (!header || header.log_version !== 1) {
-      this.status(`${name}: not a version 1 match log`, false);
+    if (!header || header.log_version !== LOG_VERSION) {
+      this.status(`${name}: not a version ${LOG_VERSION} match log`, false);
       return;
     }
     if (frames.length === 0) {
@@ -128,17 +133,18 @@ export class Replay extends EventTarget {
     this.frames = frames;
     this.events = events;
     this.name = name;
-    const last = frames[frames.length - 1].time;
+    const last = frames[frames.length - 1].t;
     const slider = this.$('replay-slider');
-    slider.min = String(frames[0].time);
+    slider.min = String(frames[0].t);
     slider.max = String(last);
     slider.step = String(1 / (header.state_rate || 10));
     slider.disabled = false;
     this.$('replay-play').disabled = false;
+    const ending = end ? `, final score ${end.score.join(':')}` : ' (no end record: cut off)';
     this.status(`${name}: ${frames.length} states, ${events.length} events, ` +
-      `${last.toFixed(1)} s${end ? `, final score ${end.score.join(':')}` : ' (no end record: cut off)'}`, true);
+      `${last.toFixed(1)} s${ending}`, true);
     this.dispatchEvent(new CustomEvent('loaded', { detail: { header, name, match: this.match } }));
-    this.seek(frames[0].time);
+    this.seek(frames[0].t);
   }
 
   /**
@@ -171,26 +177,39 @@ export class Replay extends EventTarget {
     let hi = this.frames.length - 1;
     while (lo < hi) {
       const mid = (lo + hi + 1) >> 1;
-      if (this.frames[mid].time <= t) lo = mid;
+      if (this.frames[mid].t <= t) lo = mid;
       else hi = mid - 1;
+    }
+    return lo;
+  }
+
+  /** How many of the log's events happened at or before `t` (binary search, as indexAt). */
+  eventCountAt(t) {
+    let lo = 0;
+    let hi = this.events.length;
+    while (lo < hi) {
+      const mid = (lo + hi) >> 1;
+      if (this.events[mid].t <= t) lo = mid + 1;
+      else hi = mid;
     }
     return lo;
   }
 
   seek(t) {
     if (!this.loaded) return;
-    const last = this.frames[this.frames.length - 1].time;
-    this.t = Math.min(Math.max(t, this.frames[0].time), last);
+    const last = this.frames[this.frames.length - 1].t;
+    this.t = Math.min(Math.max(t, this.frames[0].t), last);
     const slider = this.$('replay-slider');
     if (Number(slider.value) !== this.t) slider.value = String(this.t);
     this.$('replay-time').textContent = `${this.t.toFixed(1)} / ${last.toFixed(1)} s`;
     const index = this.indexAt(this.t);
-    this.dispatchEvent(new CustomEvent('frame', { detail: { frame: this.frames[index], index, t: this.t } }));
+    const frame = this.frames[index];
+    this.dispatchEvent(new CustomEvent('frame', { detail: { frame, index, t: this.t } }));
   }
 
   play() {
     if (!this.loaded) return;
-    if (this.t >= this.frames[this.frames.length - 1].time) this.seek(this.frames[0].time);
+    if (this.t >= this.frames[this.frames.length - 1].t) this.seek(this.frames[0].t);
     this.playing = true;
     this.$('replay-play').textContent = 'Pause';
     this.lastTick = performance.now();
@@ -199,7 +218,7 @@ export class Replay extends EventTarget {
       const speed = Number(this.$('replay-speed').value) || 1;
       this.seek(this.t + ((now - this.lastTick) / 1000) * speed);
       this.lastTick = now;
-      if (this.t >= this.frames[this.frames.length - 1].time) this.pause();
+      if (this.t >= this.frames[this.frames.length - 1].t) this.pause();
       else requestAnimationFrame(step);
     };
     requestAnimationFrame(step);

@@ -1,5 +1,5 @@
-// The scoreboard in the top bar: team names, score, half, the clock of the half (mm:ss from
-// `half_time_left`) and the game phase.
+// The scoreboard in the top bar: team names, score, half, the clock of the half (mm:ss from a
+// state record's `half_left`) and the game phase.
 
 import { clock } from './model.js';
 
@@ -33,10 +33,10 @@ export class Scoreboard {
     const [h, a] = frame.score || [0, 0];
     this.score.textContent = `${h} : ${a}`;
     this.half.textContent = frame.half === 2 ? '2nd half' : '1st half';
-    this.clock.textContent = clock(frame.half_time_left);
-    // During a stoppage the server may say how long it lasts (`pause_time_left`, s).
-    const pause = typeof frame.pause_time_left === 'number' && frame.pause_time_left > 0 &&
-      frame.phase !== 'playing' ? ` ${clock(frame.pause_time_left)}` : '';
+    this.clock.textContent = clock(frame.half_left);
+    // During a stoppage the record says how long it lasts (`pause_left`, s).
+    const pause = typeof frame.pause_left === 'number' && frame.pause_left > 0 &&
+      frame.phase !== 'playing' ? ` ${clock(frame.pause_left)}` : '';
     this.phase.textContent = (PHASES[frame.phase] || frame.phase || '–') + pause;
     this.phase.dataset.phase = frame.phase || '';
   }

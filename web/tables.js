@@ -1,6 +1,7 @@
-// Live tables of the match so far, computed in the viewer from the state frames it has seen
-// (since connecting, or in a replay up to the slider's time), by the rules of the match log's
-// metrics (docs/log.md, "Metrics"), so the figures read like `huddle run`'s:
+// Live tables of the match so far, computed in the viewer from the state records it has seen
+// (the server's since connecting, or in a replay the log's up to the slider's time: the same
+// records, docs/log.md), by the rules of the match log's metrics (docs/log.md, "Metrics"), so
+// the figures read like `huddle run`'s:
 //
 // - Time per play (Spaan et al.'s Table 3): each frame stands for the match time until the next
 //   one and counts only in phase `playing`; every active robot of a team gives an equal share of
@@ -36,11 +37,11 @@ export class Stats {
   }
 
   add(frame) {
-    if (this.prev && frame.time < this.prev.time) this.reset(); // a new match
-    if (this.firstTime === null) this.firstTime = frame.time;
+    if (this.prev && frame.t < this.prev.t) this.reset(); // a new match
+    if (this.firstTime === null) this.firstTime = frame.t;
     const p = this.prev;
     if (p) {
-      const dt = frame.time - p.time;
+      const dt = frame.t - p.t;
       if (dt > 0 && dt <= MAX_GAP_S && p.phase === 'playing') this.credit(p, dt);
     }
     for (const r of frame.robots || []) {
@@ -50,9 +51,9 @@ export class Stats {
       if (last !== undefined && last !== r.role) {
         if (this.lastChange.has(key)) {
           if (!this.between.has(key)) this.between.set(key, []);
-          this.between.get(key).push(frame.time - this.lastChange.get(key));
+          this.between.get(key).push(frame.t - this.lastChange.get(key));
         }
-        this.lastChange.set(key, frame.time);
+        this.lastChange.set(key, frame.t);
         this.changes.set(key, (this.changes.get(key) || 0) + 1);
       }
       this.lastRole.set(key, r.role);
@@ -91,7 +92,7 @@ export class Stats {
   }
 
   seconds() {
-    return this.prev && this.firstTime !== null ? this.prev.time - this.firstTime : 0;
+    return this.prev && this.firstTime !== null ? this.prev.t - this.firstTime : 0;
   }
 }
 

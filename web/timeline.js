@@ -3,7 +3,7 @@
 // coloured segment; at the bottom a line shows which robot has the ball (model.js possessionOf:
 // derived from which robot is within reach of the ball; no line where nobody or both teams are).
 //
-// The timeline draws Samples (one per state frame, reduced to what it needs). The live view
+// The timeline draws Samples (one per state record, reduced to what it needs). The live view
 // keeps the last WINDOW_S + a little in a History; a replay builds the samples of the whole log
 // once and shows the window that ends at the slider's time.
 
@@ -13,10 +13,10 @@ export const WINDOW_S = 60;
 // A gap between two frames longer than this is a lost connection or a seek, not a segment.
 const MAX_GAP_S = 1.5;
 
-/** One frame as the timeline needs it. */
+/** One state record as the timeline needs it; `t` is its match time. */
 export function sample(frame, look) {
   return {
-    time: frame.time,
+    t: frame.t,
     phase: frame.phase,
     plays: [0, 1].map((team) => {
       const t = (frame.teams || []).find((x) => x.team === team);
@@ -38,11 +38,11 @@ export class History {
   push(s) {
     const last = this.samples[this.samples.length - 1];
     // Match time going backwards means a new match (the server was restarted): start afresh.
-    if (last && s.time < last.time) this.samples = [];
+    if (last && s.t < last.t) this.samples = [];
     this.samples.push(s);
-    const cutoff = s.time - WINDOW_S - 5;
+    const cutoff = s.t - WINDOW_S - 5;
     let drop = 0;
-    while (drop < this.samples.length && this.samples[drop].time < cutoff) drop++;
+    while (drop < this.samples.length && this.samples[drop].t < cutoff) drop++;
     if (drop > 0) this.samples.splice(0, drop);
   }
 }
@@ -54,9 +54,9 @@ export class History {
 export function visibleSamples(samples, now) {
   const t0 = now - WINDOW_S;
   let first = 0;
-  while (first + 1 < samples.length && samples[first + 1].time <= t0) first++;
+  while (first + 1 < samples.length && samples[first + 1].t <= t0) first++;
   let end = samples.length;
-  while (end > 0 && samples[end - 1].time > now) end--;
+  while (end > 0 && samples[end - 1].t > now) end--;
   return samples.slice(first, end);
 }
 
@@ -69,8 +69,8 @@ export function runsOf(vis, now, value) {
   const out = [];
   for (let i = 0; i < vis.length; i++) {
     const v = value(vis[i]);
-    const start = vis[i].time;
-    const stop = i + 1 < vis.length ? vis[i + 1].time : now;
+    const start = vis[i].t;
+    const stop = i + 1 < vis.length ? vis[i + 1].t : now;
     if (stop - start > MAX_GAP_S && i + 1 < vis.length) continue;
     const prev = out[out.length - 1];
     if (prev && prev.v === v && Math.abs(prev.stop - start) < 1e-9) prev.stop = stop;
@@ -119,7 +119,7 @@ export class TimelineView {
     ctx.font = '11px system-ui, sans-serif';
     ctx.textBaseline = 'middle';
 
-    const now = this.now ?? (samples.length ? samples[samples.length - 1].time : 0);
+    const now = this.now ?? (samples.length ? samples[samples.length - 1].t : 0);
     const t0 = now - WINDOW_S;
     const plotW = cssW - LABEL_W - 6;
     const tx = (t) => LABEL_W + ((t - t0) / WINDOW_S) * plotW;

@@ -645,26 +645,6 @@ BehaviorDecision out_of_goal_area(BehaviorDecision out, const BehaviorInput& in)
 
 }  // namespace
 
-std::string_view name(ActionType action) {
-  switch (action) {
-    case ActionType::Turn:
-      return "turn";
-    case ActionType::Move:
-      return "move";
-    case ActionType::Dribble:
-      return "dribble";
-    case ActionType::Shoot:
-      return "shoot";
-    case ActionType::Seek:
-      return "seek";
-    case ActionType::Chase:
-      return "chase";
-    case ActionType::Stand:
-      return "stand";
-  }
-  return "?";
-}
-
 double region_margin(const physics::RobotSpec& robot, const BehaviorParams& params) {
   return params.region_hysteresis * robot.radius;
 }

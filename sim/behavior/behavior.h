@@ -41,9 +41,6 @@ enum class ActionType : std::uint8_t {
 };
 inline constexpr int kActionTypes = 7;
 
-// "turn", "move", "dribble", "shoot", "seek", "chase", "stand"; "?" outside the enumeration.
-std::string_view name(ActionType action);
-
 // The actions that go for the ball: a teammate that reported one of them is after it.
 constexpr bool goes_for_ball(ActionType action) {
   return action == ActionType::Chase || action == ActionType::Dribble ||

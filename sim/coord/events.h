@@ -1,10 +1,9 @@
 // What a coordinator reports happened to its agent in one step: the match log's play changes
 // with their reason, role changes, leader changes and fallbacks to the default play (docs/log.md).
-// Plain values; the names are for logs and are never built per step.
+// Plain values; their names are the match records' (sim/match/record_names.h).
 #pragma once
 
 #include <cstdint>
-#include <string_view>
 
 namespace huddle::sim::coord {
 
@@ -40,12 +39,5 @@ struct CoordinationEvent {
   std::int32_t to = -1;
   friend bool operator==(const CoordinationEvent&, const CoordinationEvent&) = default;
 };
-
-// "play-changed", "role-changed", "leader-changed", "fallback-entered", "fallback-left",
-// "forbid-held"; "?" for a value outside the enumeration.
-std::string_view name(EventKind kind);
-// "selected", "no-longer-applicable", "forbidden", "forced", "fallback", "recovered",
-// "broadcast", "takeover", "team-changed", "reassigned"; "?" outside the enumeration.
-std::string_view name(Reason reason);
 
 }  // namespace huddle::sim::coord

@@ -11,6 +11,7 @@
 #include "sim/common/random.h"
 #include "sim/match/agent_pipeline.h"
 #include "sim/match/match_events.h"
+#include "sim/match/record_names.h"
 
 namespace huddle::sim::match {
 
@@ -18,8 +19,21 @@ namespace {
 
 using physics::RobotId;
 
-LogPose log_pose(const Eigen::Vector2d& position, double heading) {
-  return {position.x(), position.y(), heading};
+Pose record_pose(const physics::Pose& pose) {
+  return {pose.position.x(), pose.position.y(), pose.heading};
+}
+
+NetworkRecord network_record(const net::TeamNetworkStats& s) {
+  NetworkRecord n;
+  n.sent = static_cast<std::int64_t>(s.sent);
+  n.rate_capped = static_cast<std::int64_t>(s.rate_capped);
+  n.delivered = static_cast<std::int64_t>(s.delivered);
+  n.lost = static_cast<std::int64_t>(s.lost);
+  n.blacked_out = static_cast<std::int64_t>(s.blacked_out);
+  n.overflowed = static_cast<std::int64_t>(s.overflowed);
+  n.mean_latency = s.mean_latency();
+  n.last_delivery = s.last_delivery;
+  return n;
 }
 
 }  // namespace
@@ -88,7 +102,6 @@ struct Match::Impl {
     const double frame_step = agents.camera().frame_rate * profile.step_seconds;
     ticks_per_frame =
         std::isfinite(frame_step) && frame_step > 0 && frame_step < 1 ? 1.0 / frame_step : 1.0;
-    state.robots.resize(agents.size());
     if (log) {
       log->write_header(match_log_header(config, profile));
       capture_state();
@@ -143,9 +156,9 @@ struct Match::Impl {
   void resolve_leader_crashes(double t) {
     for (int team : pending_leader_crashes) {
       int number = believed_leader(team);
-      const char* rule = "believed_leader";
+      CrashRule rule = CrashRule::BelievedLeader;
       if (number < 0) {
-        rule = "lowest_active";
+        rule = CrashRule::LowestActive;
         const referee::GameState& game = referee.state();
         for (int n = 1; n <= profile.team_size; ++n) {
           if (active(game, index(RobotId{team, n}))) {
@@ -154,7 +167,10 @@ struct Match::Impl {
           }
         }
       }
-      add_leader_crash(events, t, team, number, rule);
+      auto& e = events.add<event::LeaderCrash>(t);
+      e.team = team;
+      e.number = robot_or_none(number);
+      if (number > 0) e.rule = rule;
       if (number > 0) referee.crash_robot(RobotId{team, number});
     }
     pending_leader_crashes.clear();
@@ -170,7 +186,7 @@ struct Match::Impl {
     if (referee.finished()) return;
     // The coach's calls since the last tick lead this tick's events; the log has them already.
     events.clear();
-    for (LogEvent& e : coach_events) events.add(e.time, e.kind).fields = std::move(e.fields);
+    for (EventRecord& e : coach_events) events.push_back(std::move(e));
     coach_events.clear();
     const std::size_t carried = events.size();
 
@@ -210,7 +226,7 @@ struct Match::Impl {
     for (const referee::RefereeEvent& r : referee.poll_events()) referee_event(r);
     if (log) {
       flush_state();
-      for (const LogEvent& e : events.events_from(carried)) log->write_event(e);
+      for (const EventRecord& e : events.events_from(carried)) log->write_event(e);
       if (tick_count % state_interval == 0) capture_state();
     }
   }
@@ -232,7 +248,10 @@ struct Match::Impl {
       const int leader = believed_leader(team);
       int& last = leaders[static_cast<std::size_t>(team)];
       if (leader != last) {
-        add_team_leader_change(events, t, team, last, leader);
+        auto& e = events.add<event::TeamLeaderChange>(t);
+        e.team = team;
+        e.from = robot_or_none(last);
+        e.to = robot_or_none(leader);
         last = leader;
       }
       report_split_leadership(team, t);
@@ -243,20 +262,22 @@ struct Match::Impl {
   // its own) are reported when it starts, with every such robot, and when one leader is left.
   void report_split_leadership(int team, double t) {
     const referee::GameState& game = referee.state();
-    std::vector<double>& leading = leading_scratch;
+    std::vector<int>& leading = leading_scratch;
     leading.clear();
     for (int number = 1; number <= profile.team_size; ++number) {
       const std::size_t i = index(RobotId{team, number});
-      if (active(game, i) && agents.report(i).status.leader == number) {
-        leading.push_back(static_cast<double>(number));
-      }
+      if (active(game, i) && agents.report(i).status.leader == number) leading.push_back(number);
     }
     bool& split = split_leadership[static_cast<std::size_t>(team)];
     if (leading.size() >= 2 && !split) {
-      add_leaders_split(events, t, team, leading);
+      auto& e = events.add<event::LeadersSplit>(t);
+      e.team = team;
+      e.leaders = leading;
       split = true;
     } else if (leading.size() < 2 && split) {
-      add_leaders_merged(events, t, team, believed_leader(team));
+      auto& e = events.add<event::LeadersMerged>(t);
+      e.team = team;
+      e.leader = robot_or_none(believed_leader(team));
       split = false;
     }
   }
@@ -272,39 +293,72 @@ struct Match::Impl {
   }
 
   void capture_state() {
-    const double t = now();
+    capture(state);
+    state_pending = true;
+    last_state_time = state.time;
+  }
+
+  // The state record of now, into `out` (whose storage is reused: the log's capture allocates
+  // nothing once its record has grown).
+  void capture(StateRecord& out) const {
     const referee::GameState& game = referee.state();
     world.snapshot(state_truth);
-    state.time = t;
-    state.phase.assign(referee::to_string(game.phase));
-    state.half = game.half;
-    state.half_time_left = game.half_time_left;
-    state.game_time_left = game.game_time_left;
-    state.score = game.score;
-    state.ball = LogPoint{state_truth.ball.position.x(), state_truth.ball.position.y()};
+    out.time = now();
+    out.phase = game.phase;
+    out.half = game.half;
+    out.half_left = game.half_time_left;
+    out.game_left = game.game_time_left;
+    out.pause_left = game.pause_time_left;
+    out.score = game.score;
+    out.ball = Point{state_truth.ball.position.x(), state_truth.ball.position.y()};
+    out.robots.resize(agents.size());
     for (std::size_t i = 0; i < agents.size(); ++i) {
       const physics::RobotState& r = state_truth.robots[i];
       const agent::AgentStatus& s = agents.report(i).status;
       const ir::Playbook& playbook = *agents.report(i).playbook;
-      LogRobot& out = state.robots[i];
-      out.team = r.id.team;
-      out.number = r.id.number;
-      out.active = game.robots[i].active;
-      out.pose = log_pose(r.pose.position, r.pose.heading);
-      out.belief = log_pose(s.pose.position, s.pose.heading);
+      RobotRecord& robot = out.robots[i];
+      robot.team = r.id.team;
+      robot.number = r.id.number;
+      robot.active = game.robots[i].active;
+      robot.penalised = game.robots[i].penalised;
+      robot.crashed = game.robots[i].crashed;
+      robot.pose = record_pose(r.pose);
+      robot.belief = record_pose(s.pose);
       if (s.ball_known) {
-        out.ball_belief = LogPoint{s.ball.x(), s.ball.y()};
+        robot.ball_belief = Point{s.ball.x(), s.ball.y()};
       } else {
-        out.ball_belief.reset();
+        robot.ball_belief.reset();
       }
-      out.play.assign(name_at(playbook.plays, s.play));
-      out.role.assign(name_at(playbook.roles, s.role));
-      out.action.assign(behavior::name(s.action));
-      out.fallback = s.fallback;
-      out.leader = s.leader;
+      robot.play.assign(name_at(playbook.plays, s.play));
+      robot.role.assign(name_at(playbook.roles, s.role));
+      robot.action = s.action;
+      robot.fallback = s.fallback;
+      robot.leader = robot_or_none(s.leader);
     }
-    state_pending = true;
-    last_state_time = t;
+    for (int team = 0; team < 2; ++team) {
+      const auto t = static_cast<std::size_t>(team);
+      TeamRecord& summary = out.teams[t];
+      summary.team = team;
+      summary.playbook = playbooks[t]->source;
+      summary.leader = robot_or_none(believed_leader(team));
+      summary.play.clear();
+      summary.fallback.clear();
+      for (const RobotRecord& r : out.robots) {
+        if (r.team != team || !r.active) continue;
+        if (r.fallback) summary.fallback.push_back(r.number);
+        if (r.number == summary.leader) summary.play = r.play;
+      }
+      if (!summary.leader) {  // nobody leads: the play of the first robot on the field
+        for (const RobotRecord& r : out.robots) {
+          if (r.team == team && r.active && !r.play.empty()) {
+            summary.play = r.play;
+            break;
+          }
+        }
+      }
+      summary.timeout_used = game.timeout_used[t];
+      summary.network = network_record(agents.network_stats(team));
+    }
   }
 
   void finish() {
@@ -322,25 +376,18 @@ struct Match::Impl {
     end.physics_steps = world.steps();
     end.finished = referee.finished();
     for (int team = 0; team < 2; ++team) {
-      const net::TeamNetworkStats s = agents.radio_stats(team);
-      LogNetwork& n = end.network[static_cast<std::size_t>(team)];
-      n.sent = static_cast<std::int64_t>(s.sent);
-      n.rate_capped = static_cast<std::int64_t>(s.rate_capped);
-      n.delivered = static_cast<std::int64_t>(s.delivered);
-      n.lost = static_cast<std::int64_t>(s.lost);
-      n.blacked_out = static_cast<std::int64_t>(s.blacked_out);
-      n.overflowed = static_cast<std::int64_t>(s.overflowed);
-      n.mean_latency = s.mean_latency();
+      end.network[static_cast<std::size_t>(team)] = network_record(agents.radio_stats(team));
     }
     log->write_end(end);
   }
 
   // --- the coach -----------------------------------------------------------------------------
 
-  CoachResult coach(int team, std::string_view action, CoachResult result,
-                    std::vector<LogField> details = {}) {
-    LogEvent e =
-        coach_event(now(), team, action, std::move(details), result.accepted, result.reason);
+  // Logs the call `details` (its action and what it asked for) with the answer, and returns it.
+  CoachResult coach(event::Coach details, CoachResult result) {
+    details.accepted = result.accepted;
+    details.reason = result.reason;
+    EventRecord e{now(), std::move(details)};
     if (log) {
       flush_state();
       log->write_event(e);
@@ -384,15 +431,15 @@ struct Match::Impl {
   std::array<std::shared_ptr<const ir::Playbook>, 2> playbooks;  // each team's, as now
   AgentPipeline agents;          // declared after the world: its thread stops before the world goes
   std::optional<LogWriter> log;  // empty: no log
-  physics::WorldSnapshot state_truth;  // capture_state()'s
-  bool state_pending = false;          // `state` is captured and not yet written
+  mutable physics::WorldSnapshot state_truth;  // capture()'s, kept to spare allocations
+  bool state_pending = false;                  // `state` is captured and not yet written
   std::array<int, 2> leaders = {-1, -1};
   std::array<bool, 2> split_leadership = {false, false};  // per team: two leaders or more now
-  std::vector<double> leading_scratch;  // report_split_leadership's, kept to spare allocations
+  std::vector<int> leading_scratch;  // report_split_leadership's, kept to spare allocations
   std::vector<int> pending_leader_crashes;
-  EventList events;                    // this tick's
-  std::vector<LogEvent> coach_events;  // since the last tick
-  LogState state;
+  EventList events;                       // this tick's
+  std::vector<EventRecord> coach_events;  // since the last tick
+  StateRecord state;                      // the log's, captured and not yet written
   std::int64_t state_interval = 10;
   std::int64_t tick_count = 0;
   double ticks_per_frame = 1;        // physics ticks per camera frame, >= 1
@@ -423,100 +470,84 @@ std::int64_t Match::physics_steps() const { return impl_->world.steps(); }
 std::int64_t Match::decisions() const { return impl_->frame_count; }
 const referee::GameState& Match::game_state() const { return impl_->referee.state(); }
 
-std::span<const LogEvent> Match::recent_events() const { return impl_->events.events(); }
+std::span<const EventRecord> Match::recent_events() const { return impl_->events.events(); }
 
-MatchSnapshot Match::snapshot() const {
+StateRecord Match::state() const {
   impl_->agents.await();
-  const Impl& m = *impl_;
-  MatchSnapshot s;
-  s.time = m.now();
-  s.ticks = m.tick_count;
-  s.game = m.referee.state();
-  const physics::WorldSnapshot truth = m.world.snapshot();
-  s.ball = truth.ball;
-  s.robots.reserve(m.agents.size());
-  for (std::size_t i = 0; i < m.agents.size(); ++i) {
-    RobotSnapshot r;
-    r.id = truth.robots[i].id;
-    r.active = s.game.robots[i].active;
-    r.penalised = s.game.robots[i].penalised;
-    r.crashed = s.game.robots[i].crashed;
-    r.pose = truth.robots[i].pose;
-    r.status = m.agents.report(i).status;
-    const ir::Playbook& playbook = *m.agents.report(i).playbook;
-    r.play = std::string(name_at(playbook.plays, r.status.play));
-    r.role = std::string(name_at(playbook.roles, r.status.role));
-    s.robots.push_back(std::move(r));
-  }
-  for (int team = 0; team < 2; ++team) {
-    const auto t = static_cast<std::size_t>(team);
-    s.leader[t] = m.believed_leader(team);
-    s.network[t] = m.agents.network_stats(team);
-    s.playbook[t] = m.playbooks[t]->source;
-  }
-  return s;
+  StateRecord record;
+  impl_->capture(record);
+  return record;
 }
 
+namespace {
+
+event::Coach coach_call(int team, CoachAction action) {
+  event::Coach call;
+  call.team = team;
+  call.action = action;
+  return call;
+}
+
+}  // namespace
+
 CoachResult Match::request_timeout(int team) {
-  if (!Impl::valid_team(team)) return impl_->coach(team, "timeout", {false, "unknown team"});
+  const event::Coach call = coach_call(team, CoachAction::Timeout);
+  if (!Impl::valid_team(team)) return impl_->coach(call, {false, "unknown team"});
   const referee::RequestResult r = impl_->referee.request_timeout(team);
-  return impl_->coach(team, "timeout", {r.accepted, r.reason});
+  return impl_->coach(call, {r.accepted, r.reason});
 }
 
 CoachResult Match::resume(int team) {
-  if (!Impl::valid_team(team)) return impl_->coach(team, "resume", {false, "unknown team"});
+  const event::Coach call = coach_call(team, CoachAction::Resume);
+  if (!Impl::valid_team(team)) return impl_->coach(call, {false, "unknown team"});
   const referee::RequestResult r = impl_->referee.resume(team);
-  return impl_->coach(team, "resume", {r.accepted, r.reason});
+  return impl_->coach(call, {r.accepted, r.reason});
 }
 
 CoachResult Match::force_play(int team, std::string_view play, double hold_seconds) {
   Impl& m = *impl_;
   m.agents.await();
-  std::vector<LogField> details;
-  details.push_back({"play", std::string(play)});
-  details.push_back({"hold", std::isfinite(hold_seconds) ? LogValue{hold_seconds} : LogValue{}});
+  event::Coach call = coach_call(team, CoachAction::ForcePlay);
+  call.play = std::string(play);
+  if (std::isfinite(hold_seconds)) call.hold = hold_seconds;
   if (std::string refusal = m.strategy_refusal(team); !refusal.empty()) {
-    return m.coach(team, "force_play", {false, refusal}, std::move(details));
+    return m.coach(std::move(call), {false, refusal});
   }
   if (!(hold_seconds >= 0)) {
-    return m.coach(team, "force_play", {false, "the hold must be a number of seconds >= 0"},
-                   std::move(details));
+    return m.coach(std::move(call), {false, "the hold must be a number of seconds >= 0"});
   }
   const ir::Playbook& playbook = *m.playbooks[static_cast<std::size_t>(team)];
   const auto it = std::find_if(playbook.plays.begin(), playbook.plays.end(),
                                [&](const ir::Play& p) { return p.name == play; });
   if (it == playbook.plays.end()) {
-    return m.coach(team, "force_play",
-                   {false, "no play `" + std::string(play) + "` in " + playbook.source},
-                   std::move(details));
+    return m.coach(std::move(call),
+                   {false, "no play `" + std::string(play) + "` in " + playbook.source});
   }
   const auto index = static_cast<std::int32_t>(it - playbook.plays.begin());
   for (std::size_t i = 0; i < m.agents.size(); ++i) {
     if (m.id_at(i).team == team) m.agents.agent(i).force_play(index, hold_seconds);
   }
   m.agents.refresh_reports();
-  return m.coach(team, "force_play", {true, ""}, std::move(details));
+  return m.coach(std::move(call), {true, ""});
 }
 
 CoachResult Match::set_weights(int team, std::span<const double> weights) {
   Impl& m = *impl_;
   m.agents.await();
-  std::vector<LogField> details;
-  details.push_back({"weights", std::vector<double>(weights.begin(), weights.end())});
+  event::Coach call = coach_call(team, CoachAction::SetWeights);
+  call.weights.assign(weights.begin(), weights.end());
   if (std::string refusal = m.strategy_refusal(team); !refusal.empty()) {
-    return m.coach(team, "set_weights", {false, refusal}, std::move(details));
+    return m.coach(std::move(call), {false, refusal});
   }
   const ir::Playbook& playbook = *m.playbooks[static_cast<std::size_t>(team)];
   if (weights.size() != playbook.plays.size()) {
-    return m.coach(team, "set_weights",
+    return m.coach(std::move(call),
                    {false, std::to_string(playbook.plays.size()) + " weights needed (one per " +
-                               "play), not " + std::to_string(weights.size())},
-                   std::move(details));
+                               "play), not " + std::to_string(weights.size())});
   }
   for (double w : weights) {
     if (!std::isfinite(w)) {
-      return m.coach(team, "set_weights", {false, "every weight must be a finite number"},
-                     std::move(details));
+      return m.coach(std::move(call), {false, "every weight must be a finite number"});
     }
   }
   auto changed = std::make_shared<ir::Playbook>(playbook);
@@ -525,34 +556,32 @@ CoachResult Match::set_weights(int team, std::span<const double> weights) {
     if (m.id_at(i).team == team) m.agents.agent(i).set_weights(weights);
   }
   m.playbooks[static_cast<std::size_t>(team)] = std::move(changed);
-  m.agents
-      .refresh_reports();  // the agents' playbooks changed: the reports must not name the old ones
-  return m.coach(team, "set_weights", {true, ""}, std::move(details));
+  // The agents' playbooks changed: the reports must not name the old ones.
+  m.agents.refresh_reports();
+  return m.coach(std::move(call), {true, ""});
 }
 
 CoachResult Match::replace_playbook(int team, std::shared_ptr<const ir::Playbook> playbook) {
   Impl& m = *impl_;
   m.agents.await();
-  std::vector<LogField> details;
+  event::Coach call = coach_call(team, CoachAction::ReplacePlaybook);
   if (playbook) {
-    details.push_back({"playbook", playbook->source});
-    details.push_back({"ir_hash", playbook_hash(*playbook)});
+    call.playbook = playbook->source;
+    call.ir_hash = playbook_hash(*playbook);
   }
   if (std::string refusal = m.strategy_refusal(team); !refusal.empty()) {
-    return m.coach(team, "replace_playbook", {false, refusal}, std::move(details));
+    return m.coach(std::move(call), {false, refusal});
   }
-  if (!playbook) return m.coach(team, "replace_playbook", {false, "no playbook given"});
+  if (!playbook) return m.coach(std::move(call), {false, "no playbook given"});
   if (const auto errors = ir::validate(*playbook); !errors.empty()) {
-    return m.coach(team, "replace_playbook",
-                   {false, "the playbook is not a valid IR: " + errors.front().to_string()},
-                   std::move(details));
+    return m.coach(std::move(call),
+                   {false, "the playbook is not a valid IR: " + errors.front().to_string()});
   }
   if (playbook->team_size != m.profile.team_size) {
     return m.coach(
-        team, "replace_playbook",
+        std::move(call),
         {false, "the playbook fields TEAM " + std::to_string(playbook->team_size) +
-                    "; this match plays " + std::to_string(m.profile.team_size) + " a side"},
-        std::move(details));
+                    "; this match plays " + std::to_string(m.profile.team_size) + " a side"});
   }
   try {
     for (std::size_t i = 0; i < m.agents.size(); ++i) {
@@ -561,11 +590,11 @@ CoachResult Match::replace_playbook(int team, std::shared_ptr<const ir::Playbook
   } catch (const std::invalid_argument& e) {
     // Every robot checks the same playbook the same way, so the first one refuses it before
     // any has taken it.
-    return m.coach(team, "replace_playbook", {false, e.what()}, std::move(details));
+    return m.coach(std::move(call), {false, e.what()});
   }
   m.playbooks[static_cast<std::size_t>(team)] = std::move(playbook);
   m.agents.refresh_reports();
-  return m.coach(team, "replace_playbook", {true, ""}, std::move(details));
+  return m.coach(std::move(call), {true, ""});
 }
 
 CoachPermissions Match::coach_permissions(int team) const { return impl_->permissions(team); }

@@ -15,7 +15,7 @@
 // At frame ticks:
 //   1. the decisions of the previous frame take effect: the agents' coordination events (in
 //      agent order) and the team leaders' changes are collected, stamped `now`, and the agents'
-//      reports of that frame (4f) become those that the log and snapshot() read;
+//      reports of that frame (4f) become those that the log and state() read;
 // Every tick:
 //   2. leader-crash requests of the fault script (raised by the referee in the previous tick)
 //      are resolved: the lowest-numbered robot on the field whose agent believes it leads (its
@@ -53,7 +53,8 @@
 //
 // Where each part lives: the tick order, the leaders' bookkeeping, the state records and the
 // coach's calls here (match.cpp); steps 4a-4f and the hand-off to the agents' thread in
-// AgentPipeline (agent_pipeline.h); the events' kinds and fields in match_events.h.
+// AgentPipeline (agent_pipeline.h); the records themselves in records.h, and the translation of
+// the agents' and the referee's reports into event records in match_events.h.
 //
 // Deterministic: the same configuration (seed included) and playbooks give the same ticks, the
 // same events and a byte-identical log. Nothing reads a clock; every container is iterated in a
@@ -77,35 +78,12 @@
 #include "sim/agent/agent.h"
 #include "sim/match/match_config.h"
 #include "sim/match/match_log.h"
+#include "sim/match/records.h"
 #include "sim/net/network.h"
 #include "sim/physics/physics_world.h"
 #include "sim/referee/referee.h"
 
 namespace huddle::sim::match {
-
-// One robot as a viewer sees it: the truth and what its agent believes.
-struct RobotSnapshot {
-  physics::RobotId id;
-  bool active = true;  // on the field
-  bool penalised = false;
-  bool crashed = false;
-  physics::Pose pose;         // true
-  agent::AgentStatus status;  // believed pose and ball, play, role, action, fallback, leader
-  std::string play;           // names of status.play and status.role ("" for none)
-  std::string role;
-};
-
-struct MatchSnapshot {
-  double time = 0;  // s, match time
-  std::int64_t ticks = 0;
-  referee::GameState game;            // phase, half, clocks, score, timeouts, robots' statuses
-  physics::BallState ball;            // true
-  std::vector<RobotSnapshot> robots;  // (team, number) order
-  // Per team: the lowest-numbered robot on the field that believes it leads; -1: none.
-  std::array<int, 2> leader = {-1, -1};
-  std::array<net::TeamNetworkStats, 2> network;
-  std::array<std::string, 2> playbook;  // each team's current playbook's file name
-};
 
 // The answer to a coach's call: refused calls say why.
 struct CoachResult {
@@ -148,10 +126,12 @@ class Match {
   std::int64_t decisions() const;      // camera-frame ticks: those at which the agents decided
 
   const referee::GameState& game_state() const;
-  MatchSnapshot snapshot() const;
+  // The match as it stands, as a state record (records.h): what a viewer is sent, and what the
+  // log writes every 1/state_rate s.
+  StateRecord state() const;
   // The events of the last tick (and of coach calls made before it), as the log records them.
   // Valid until the next tick.
-  std::span<const LogEvent> recent_events() const;
+  std::span<const EventRecord> recent_events() const;
 
   // --- coach hooks (thin: the referee and the agents decide; every call is logged) -----------
   // The team's one timeout of the game (referee rules).

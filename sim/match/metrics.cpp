@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "sim/behavior/behavior.h"
+#include "sim/match/record_names.h"
 #include "sim/physics/profile.h"
 
 namespace huddle::sim::match {
@@ -51,7 +52,7 @@ Summary summarise(const std::vector<double>& values) {
 std::vector<std::string> action_order() {
   std::vector<std::string> order;
   for (int a = 0; a < behavior::kActionTypes; ++a) {
-    order.emplace_back(behavior::name(static_cast<behavior::ActionType>(a)));
+    order.emplace_back(name(static_cast<behavior::ActionType>(a)));
   }
   return order;
 }
@@ -135,7 +136,7 @@ MatchMetrics compute_metrics(const MatchLog& log, const MetricsOptions& options)
   const physics::Profile* profile = physics::find_profile(header.profile);
   const int goalkeeper =
       profile != nullptr && profile->fixed_goalkeeper ? profile->goalkeeper_number : 0;
-  const auto field_player = [&](const LogRobot& r) {
+  const auto field_player = [&](const RobotRecord& r) {
     return robot_index(r.team, r.number) >= 0 && r.number != goalkeeper;
   };
   std::vector<ClockMark> clock;
@@ -146,7 +147,7 @@ MatchMetrics compute_metrics(const MatchLog& log, const MetricsOptions& options)
   std::array<double, 2> agreed_seconds = {0, 0};
 
   for (std::size_t i = 0; i < log.states.size(); ++i) {
-    const LogState& s = log.states[i];
+    const StateRecord& s = log.states[i];
     double until = 0;
     if (i + 1 < log.states.size()) {
       until = log.states[i + 1].time;
@@ -156,7 +157,7 @@ MatchMetrics compute_metrics(const MatchLog& log, const MetricsOptions& options)
       until = s.time + state_period;
     }
     const double dt = std::max(0.0, until - s.time);
-    const bool playing = s.phase == "playing" && dt > 0;
+    const bool playing = s.phase == referee::GamePhase::Playing && dt > 0;
     clock.push_back({s.time, metrics.played_seconds, playing ? dt : 0, s.half});
     if (!playing) continue;
     metrics.played_seconds += dt;
@@ -164,7 +165,7 @@ MatchMetrics compute_metrics(const MatchLog& log, const MetricsOptions& options)
     // Per team, the play of its first field player on the field, and whether all share it.
     std::array<const std::string*, 2> first_play = {nullptr, nullptr};
     std::array<bool, 2> agree = {true, true};
-    for (const LogRobot& r : s.robots) {
+    for (const RobotRecord& r : s.robots) {
       if (!r.active || !field_player(r)) continue;
       const auto team = static_cast<std::size_t>(r.team);
       ++field_players[team];
@@ -179,7 +180,7 @@ MatchMetrics compute_metrics(const MatchLog& log, const MetricsOptions& options)
       fielded_seconds[team] += dt;
       if (agree[team]) agreed_seconds[team] += dt;
     }
-    for (const LogRobot& r : s.robots) {
+    for (const RobotRecord& r : s.robots) {
       const int index = robot_index(r.team, r.number);
       if (index < 0) continue;
       const auto team = static_cast<std::size_t>(r.team);
@@ -198,7 +199,7 @@ MatchMetrics compute_metrics(const MatchLog& log, const MetricsOptions& options)
         role_seconds[team].push_back(0);
         it = table.end() - 1;
       }
-      it->second.add(r.action, dt);
+      it->second.add(name(r.action), dt);
       role_seconds[team][static_cast<std::size_t>(it - table.begin())] += dt;
     }
   }
@@ -211,26 +212,34 @@ MatchMetrics compute_metrics(const MatchLog& log, const MetricsOptions& options)
   std::array<int, 2> fallback_entries = {0, 0};
   std::array<int, 2> play_changes = {0, 0};
   std::array<int, 2> leader_changes = {0, 0};
-  std::array<std::int64_t, 2> last_leader = {-1, -1};
-  for (const LogEvent& e : log.events) {
-    const std::int64_t team = e.integer("team");
+  std::array<int, 2> last_leader = {-1, -1};
+  // The team of an event that counts for one; -1 for the others.
+  const auto team_of = [](const EventRecord& e) {
+    if (const auto* g = e.as<event::Goal>()) return g->team;
+    if (const auto* f = e.as<event::FallbackEntered>()) return f->team;
+    if (const auto* p = e.as<event::PlayChange>()) return p->team;
+    if (const auto* l = e.as<event::TeamLeaderChange>()) return l->team;
+    if (const auto* r = e.as<event::RoleChange>()) return r->team;
+    return -1;
+  };
+  for (const EventRecord& e : log.events) {
+    const int team = team_of(e);
     if (team != 0 && team != 1) continue;
     const auto t = static_cast<std::size_t>(team);
-    if (e.kind == "goal") {
+    if (e.as<event::Goal>()) {
       ++goals[t];
-    } else if (e.kind == "fallback_entered") {
+    } else if (e.as<event::FallbackEntered>()) {
       ++fallback_entries[t];
-    } else if (e.kind == "play_change") {
+    } else if (e.as<event::PlayChange>()) {
       ++play_changes[t];
-    } else if (e.kind == "team_leader_change") {
-      const std::int64_t to = e.integer("to");
-      if (to < 1) continue;  // nobody leads for now
-      if (last_leader[t] >= 1 && to != last_leader[t]) ++leader_changes[t];
-      last_leader[t] = to;
-    } else if (e.kind == "role_change") {
-      const int index = robot_index(static_cast<int>(team), static_cast<int>(e.integer("number")));
+    } else if (const auto* leader = e.as<event::TeamLeaderChange>()) {
+      if (!leader->to) continue;  // nobody leads for now
+      if (last_leader[t] >= 1 && *leader->to != last_leader[t]) ++leader_changes[t];
+      last_leader[t] = *leader->to;
+    } else if (const auto* change = e.as<event::RoleChange>()) {
+      const int index = robot_index(team, change->number);
       if (index < 0) continue;
-      const std::string_view to = e.text("to");
+      const std::string& to = change->to;
       if (to.empty()) continue;  // off the field, or a sequence ran out: not a change
       RoleHistory& h = history[static_cast<std::size_t>(index)];
       if (h.last_role && *h.last_role != to) {
@@ -248,7 +257,7 @@ MatchMetrics compute_metrics(const MatchLog& log, const MetricsOptions& options)
         h.last_half = now.half;
         h.changed = true;
       }
-      h.last_role = std::string(to);
+      h.last_role = to;
     }
   }
 

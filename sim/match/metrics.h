@@ -110,8 +110,8 @@ struct TeamMetrics {
   double fallback_seconds = 0;   // robot-seconds of play in fallback, summed over the robots
   int fallback_entries = 0;      // fallback_entered events
   int leader_changes = 0;
-  int play_changes = 0;  // play_change events of the team's robots (each robot's own count)
-  LogNetwork network;    // the team's radio over the match (the end record's; zero without one)
+  int play_changes = 0;   // play_change events of the team's robots (each robot's own count)
+  NetworkRecord network;  // the team's radio over the match (the end record's; zero without one)
 };
 
 struct MatchMetrics {

@@ -31,7 +31,7 @@ Json summary(const Summary& s) {
   return j;
 }
 
-Json network(const LogNetwork& n) {
+Json network(const NetworkRecord& n) {
   Json j = Json::object();
   j["sent"] = n.sent;
   j["rate_capped"] = n.rate_capped;

@@ -160,6 +160,7 @@ void NetworkCore::on_delivered(RobotId sender, RobotId receiver, double sent_at,
   --stats.in_flight;
   ++stats.delivered;
   stats.latency_sum += arrives_at - sent_at;
+  stats.last_delivery = arrives_at;
   last_delivery_[link(sender, receiver)] = arrives_at;
 }
 

@@ -81,14 +81,15 @@ std::vector<std::string> network_config_problems(const NetworkConfig& config,
 // Counters of one team's radio since the match began. Counts are of per-receiver copies except
 // `sent` and `rate_capped`, which count broadcasts.
 struct TeamNetworkStats {
-  std::uint64_t sent = 0;         // broadcasts accepted
-  std::uint64_t rate_capped = 0;  // broadcasts refused by the sender's rate cap
-  std::uint64_t delivered = 0;    // copies delivered
-  std::uint64_t lost = 0;         // copies lost at random (`loss`)
-  std::uint64_t blacked_out = 0;  // copies lost to a scripted outage
-  std::uint64_t overflowed = 0;   // copies dropped because `max_in_flight` was reached
-  std::uint64_t in_flight = 0;    // copies scheduled and not yet delivered
-  double latency_sum = 0;         // s, sum of the delays of delivered copies
+  std::uint64_t sent = 0;               // broadcasts accepted
+  std::uint64_t rate_capped = 0;        // broadcasts refused by the sender's rate cap
+  std::uint64_t delivered = 0;          // copies delivered
+  std::uint64_t lost = 0;               // copies lost at random (`loss`)
+  std::uint64_t blacked_out = 0;        // copies lost to a scripted outage
+  std::uint64_t overflowed = 0;         // copies dropped because `max_in_flight` was reached
+  std::uint64_t in_flight = 0;          // copies scheduled and not yet delivered
+  double latency_sum = 0;               // s, sum of the delays of delivered copies
+  std::optional<double> last_delivery;  // s, arrival time of the last copy delivered; none yet
 
   // s, mean delay of delivered copies; 0 before the first delivery.
   double mean_latency() const {

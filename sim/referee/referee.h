@@ -126,10 +126,8 @@ enum class GamePhase : std::uint8_t {
   Timeout,
   FullTime,  // the match is over
 };
-std::string_view to_string(GamePhase phase);
 
 enum class RestartKind : std::uint8_t { Kickoff, ThrowIn, GoalKick, CornerKick, DroppedBall };
-std::string_view to_string(RestartKind kind);
 
 enum class RemovalReason : std::uint8_t {
   IllegalDefender,  // stood in its own goal area
@@ -138,7 +136,6 @@ enum class RemovalReason : std::uint8_t {
   RandomCrash,      // the seeded rate
   Requested,        // crash_robot() (e.g. a leader crash the runner resolved)
 };
-std::string_view to_string(RemovalReason reason);
 
 struct RobotStatus {
   RobotId id;
@@ -184,7 +181,6 @@ enum class RefereeEventKind : std::uint8_t {
   NetworkOutageStart,    // team
   NetworkOutageEnd,      // team
 };
-std::string_view to_string(RefereeEventKind kind);
 
 struct RefereeEvent {
   RefereeEventKind kind = RefereeEventKind::Goal;

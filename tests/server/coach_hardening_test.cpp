@@ -84,8 +84,8 @@ TEST_F(ServerHardeningTest, AnUploadBurstLeavesTheMatchRunningAndTheOtherCoachAn
     const json m = viewer.next();
     if (m["type"] != "state") continue;
     ++states;
-    if (first < 0) first = m["time"];
-    last = m["time"];
+    if (first < 0) first = m["t"];
+    last = m["t"];
   }
   EXPECT_GE(states, 30) << "60 expected in 3 s";
   EXPECT_GE(last - first, 1.5) << "the match clock stood still";
@@ -207,7 +207,7 @@ TEST_F(ServerHardeningTest, ARefusedForcePlayWithAHugeNameReachesNoViewerAndIsCl
         << m["type"];
     if (m["type"] != "events") continue;
     for (const json& e : m["events"]) {
-      EXPECT_FALSE(e.value("kind", "") == "coach" && !e.value("accepted", true)) << e.dump();
+      EXPECT_FALSE(e.value("event", "") == "coach" && !e.value("accepted", true)) << e.dump();
     }
   }
   // The match log has the refused call (flushed about once a second), its name clipped.

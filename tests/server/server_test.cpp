@@ -19,7 +19,7 @@ TEST_F(ServerTest, HelloNamesTheRoleTheMatchAndWhatASpectatorMayDo) {
   Client viewer(port());
   const json hello = viewer.next();
   EXPECT_EQ(hello["type"], "hello");
-  EXPECT_EQ(hello["protocol"], 2);
+  EXPECT_EQ(hello["protocol"], 3);
   EXPECT_EQ(hello["role"], "spectator");
   EXPECT_TRUE(hello["team"].is_null());
   EXPECT_EQ(hello["allowed"], json::array({"auth"}));
@@ -168,7 +168,7 @@ TEST_F(ServerTest, OneTicksEventsArriveInOneMessage) {
           if (m["events"].is_array()) burst = std::max(burst, m["events"].size());
         }
         if (m["type"] != "state") return false;
-        const double time = m["time"].get<double>();
+        const double time = m["t"].get<double>();
         return (time >= 3.0 && burst >= 4) || time >= 30.0;
       },
       std::chrono::seconds(30));
@@ -180,13 +180,13 @@ TEST_F(ServerTest, OneTicksEventsArriveInOneMessage) {
   for (const json& m : messages) {
     ASSERT_EQ(m["type"], "events") << m.dump();
     ASSERT_FALSE(m["events"].empty()) << m.dump();
-    const double first = m["events"][0]["time"].get<double>();
+    const double first = m["events"][0]["t"].get<double>();
     EXPECT_GE(first, last_time) << m.dump();
     for (const json& e : m["events"]) {
-      const double time = e["time"].get<double>();
+      const double time = e["t"].get<double>();
       EXPECT_GE(time, last_time) << m.dump();
       EXPECT_LE(time, first + 0.01 + 1e-9) << "more than one tick's events: " << m.dump();
-      EXPECT_TRUE(e["kind"].is_string()) << e.dump();
+      EXPECT_TRUE(e["event"].is_string()) << e.dump();
       last_time = time;
     }
     largest = std::max(largest, m["events"].size());
@@ -416,14 +416,14 @@ TEST_F(ServerTest, AtHalftimeABadUploadKeepsThePlaybookAndAValidOnePlaysTheSecon
 // the moments they arrived.
 double match_clock_rate(Client& viewer, std::chrono::milliseconds window) {
   viewer.next_of("state");  // the newest frame at connection may be older than the next ones
-  const double t0 = viewer.next_of("state")["time"];
+  const double t0 = viewer.next_of("state")["t"];
   const auto w0 = Clock::now();
   double t1 = t0;
   auto w1 = w0;
   while (Clock::now() - w0 < window) {
     const json message = viewer.next();
     if (message["type"] != "state") continue;
-    t1 = message["time"];
+    t1 = message["t"];
     w1 = Clock::now();
   }
   return (t1 - t0) / std::chrono::duration<double>(w1 - w0).count();
@@ -587,11 +587,34 @@ TEST_F(ServerTest, StoppingLeavesACompleteLogAndClosesViewersGoingAway) {
   EXPECT_FALSE(log->end->finished);
   bool coach_logged = false;
   for (const auto& e : log->events) {
-    if (e.kind == "coach" && e.text("action") == "timeout" && e.flag("accepted")) {
+    const auto* call = e.as<sim::match::event::Coach>();
+    if (call != nullptr && call->action == sim::match::CoachAction::Timeout && call->accepted) {
       coach_logged = true;
     }
   }
   EXPECT_TRUE(coach_logged);
+}
+
+// The protocol's state and events are the log's own records (docs/protocol.md): a log made of
+// the server's header line and the messages as they came reads back with the log's reader.
+TEST_F(ServerTest, TheStateAndEventsMessagesAreTheLogsRecords) {
+  start();
+  Client viewer(port());
+  const json state = viewer.next_of("state");
+  const json events = viewer.next_of("events");
+  EXPECT_TRUE(state["seq"].is_number_integer());
+  EXPECT_TRUE(state["sent_at"].is_number());
+  const std::string header =
+      read_text(server_->log_path()).substr(0, read_text(server_->log_path()).find('\n') + 1);
+  std::string text = header + state.dump() + "\n";
+  for (const json& e : events["events"]) text += e.dump() + "\n";
+  std::string error;
+  const auto log = sim::match::read_match_log(text, error);
+  ASSERT_TRUE(log) << error << "\n" << text;
+  ASSERT_EQ(log->states.size(), 1u);
+  EXPECT_EQ(log->states[0].robots.size(), 8u);
+  EXPECT_EQ(log->states[0].teams[0].playbook, "cmpack_legged.play");
+  EXPECT_EQ(log->events.size(), events["events"].size());
 }
 
 }  // namespace

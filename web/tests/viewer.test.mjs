@@ -291,6 +291,21 @@ test('replaying a recorded log moves the ball when the slider moves', { timeout:
     `the ball moved between ${early.time} and ${late.time}: ${JSON.stringify(early)} ${JSON.stringify(late)}`);
   assert.equal(await page.getAttribute('#field', 'data-robots-drawn'), String(
     await page.locator('#robots-table tbody tr').count()));
+  // The log's state records are the live ones (docs/log.md version 2, docs/protocol.md version
+  // 3): they carry the team summary and the radio counters, so the teams panel shows the radio
+  // in a replay as it does live, and the event feed shows the log's events up to the slider.
+  for (const team of [0, 1]) {
+    const card = `.team-card[data-team="${team}"]`;
+    const health = await page.getAttribute(`${card} .health`, 'data-health');
+    assert.notEqual(health, 'unknown', `team ${team}'s radio figures in the replay`);
+  }
+  assert.equal(await page.textContent('#events-scope'), 'replayed, up to the slider');
+  const replayTime = Number(late.time.split(' ')[0]);
+  const eventTimes = await page.$$eval('#events li .t',
+    (ts) => ts.map((t) => parseFloat(t.textContent)));
+  // Both times are shown to 0.1 s, so an event's may read up to that much later.
+  assert.ok(eventTimes.length > 0 && eventTimes.every((t) => t <= replayTime + 0.1),
+    `the replayed events up to ${replayTime} s: ${eventTimes.slice(0, 5)}`);
 
   // The log's header carries the roles' regions: a robot selected in the replay shows its
   // role's region as it does live. Away's keeper (FIXED 1 Goalkeeper, REGION -1 -0.5 -0.7 0.5)

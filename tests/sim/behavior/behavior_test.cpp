@@ -65,7 +65,8 @@ TEST_P(RegionRuleTest, TakesAPositionInsideItsRegionWhenTheBallIsOutside) {
   const RegionCase& c = GetParam();
   const BehaviorInput in = input(c.behavior, c.region, c.self, c.outside);
   const BehaviorDecision d = decide(in);
-  EXPECT_TRUE(d.action == ActionType::Move || d.action == ActionType::Turn) << name(d.action);
+  EXPECT_TRUE(d.action == ActionType::Move || d.action == ActionType::Turn)
+      << static_cast<int>(d.action);
   EXPECT_FALSE(d.ball_in_region);
   const Box box = region_box(c.region, in.field);
   EXPECT_TRUE(box.contains(d.target, 1e-9)) << d.target.transpose() << " outside "

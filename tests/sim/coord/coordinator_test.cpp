@@ -53,20 +53,6 @@ TEST(CoordinatorTest, IgnoresGarbledTeamListsAndTeammateEntries) {
   EXPECT_EQ(out.role, 1);
 }
 
-TEST(CoordinatorTest, EventNamesAreDistinctAndReadable) {
-  std::set<std::string_view> names;
-  for (int kind = 0; kind <= static_cast<int>(EventKind::ForbidHeld); ++kind) {
-    names.insert(name(static_cast<EventKind>(kind)));
-  }
-  for (int reason = 0; reason <= static_cast<int>(Reason::Reassigned); ++reason) {
-    names.insert(name(static_cast<Reason>(reason)));
-  }
-  EXPECT_EQ(names.size(), 16U);
-  EXPECT_EQ(names.count("?"), 0U);
-  EXPECT_EQ(name(EventKind::FallbackEntered), "fallback-entered");
-  EXPECT_EQ(name(Reason::NoLongerApplicable), "no-longer-applicable");
-}
-
 TEST(RobotSetTest, CountsRanksAndIteratesInNumberOrder) {
   const std::vector<int> numbers{4, 1, 9, 4, 0, 3};
   const RobotSet set = RobotSet::of(numbers, 4);

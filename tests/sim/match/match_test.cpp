@@ -29,6 +29,7 @@
 #include "compiler/ir/ir_json.h"
 #include "match_test_support.h"
 #include "sim/match/metrics.h"
+#include "sim/match/record_names.h"
 #include "sim/physics/raw_box2d_bench.h"
 
 namespace huddle::sim::match {
@@ -78,14 +79,15 @@ TEST(MatchDeterminismTest, TheAgentsThreadPlaysTheSameMatch) {
     while (!match.finished()) {
       match.tick();
       if (match.ticks() % 37 == 0) {
-        const MatchSnapshot s = match.snapshot();
+        const StateRecord s = match.state();
         std::string line = std::to_string(s.time);
-        for (const RobotSnapshot& r : s.robots) {
-          line += " " + r.play + "/" + r.role + "/" + std::to_string(r.status.leader) + "/" +
-                  std::to_string(r.status.pose.position.x());
+        for (const RobotRecord& r : s.robots) {
+          line += " " + r.play + "/" + r.role + "/" + std::to_string(r.leader.value_or(-1)) + "/" +
+                  std::to_string(r.belief.x);
         }
-        line += " " + std::to_string(s.leader[0]) + std::to_string(s.leader[1]) + " " +
-                std::to_string(s.network[0].delivered);
+        line += " " + std::to_string(s.teams[0].leader.value_or(-1)) +
+                std::to_string(s.teams[1].leader.value_or(-1)) + " " +
+                std::to_string(s.teams[0].network.delivered);
         snapshots.push_back(line);
       }
       if (!coached && match.time() >= 5.0) {
@@ -154,7 +156,7 @@ TEST(MatchPhysicsReplayTest, ReplayReproducesTheMatchBodiesAndContacts) {
 TEST(MatchLogShapeTest, HeaderNamesAndHashesThePlaybooks) {
   const MatchConfig config = golden_config();
   const MatchLog log = read_log(golden_log());
-  EXPECT_EQ(log.header.log_version, 1);
+  EXPECT_EQ(log.header.log_version, 2);
   EXPECT_EQ(log.header.seed, 2005u);
   EXPECT_EQ(log.header.teams[0].name, "cmpack_legged.play");
   EXPECT_EQ(log.header.teams[0].ir_hash, fnv1a64_hex(ir::to_json_text(*config.teams[0].playbook)));
@@ -179,8 +181,8 @@ TEST(MatchLogShapeTest, HeaderNamesAndHashesThePlaybooks) {
   // 10 state records a second of match time: kickoff set-ups, two 3 s halves, the halftime.
   EXPECT_NEAR(static_cast<double>(log.states.size()), log.end->time * 10, 2);
   EXPECT_EQ(log.states.front().robots.size(), 8u);
-  EXPECT_FALSE(events_of(log, "halftime").empty());
-  EXPECT_FALSE(events_of(log, "full_time").empty());
+  EXPECT_FALSE(events_of<event::HalfTime>(log).empty());
+  EXPECT_FALSE(events_of<event::FullTime>(log).empty());
   for (std::size_t i = 1; i < log.events.size(); ++i) {
     ASSERT_LE(log.events[i - 1].time, log.events[i].time) << "events out of time order";
   }
@@ -241,17 +243,17 @@ TEST(MatchFaultTest, OutageSendsTheTeamToItsDefaultPlayAndItRecovers) {
 
   std::set<int> entered;
   std::set<int> left_after;
-  for (const LogEvent& e : events_of(log, "fallback_entered")) {
-    if (e.integer("team") != 0 || e.time < 5.0) continue;
+  for (const auto& e : events_of<event::FallbackEntered>(log)) {
+    if (e.team != 0 || e.time < 5.0) continue;
     EXPECT_LT(e.time, 5.0 + 1.0 + 0.1) << "fallback later than COMM_TIMEOUT after the outage";
-    EXPECT_EQ(e.text("to"), "Balanced");
-    entered.insert(static_cast<int>(e.integer("number")));
+    EXPECT_EQ(e.to, "Balanced");
+    entered.insert(static_cast<int>(e.number));
   }
   EXPECT_EQ(entered, (std::set<int>{1, 2, 3, 4})) << "every robot falls back, the leader too";
-  for (const LogEvent& e : events_of(log, "fallback_left")) {
-    if (e.integer("team") == 0 && e.time >= 8.0) {
+  for (const auto& e : events_of<event::FallbackLeft>(log)) {
+    if (e.team == 0 && e.time >= 8.0) {
       EXPECT_LT(e.time, 8.0 + 1.0) << "recovery should follow the first broadcast heard";
-      left_after.insert(static_cast<int>(e.integer("number")));
+      left_after.insert(static_cast<int>(e.number));
     }
   }
   EXPECT_EQ(left_after, (std::set<int>{1, 2, 3, 4})) << "every robot recovers after the outage";
@@ -259,22 +261,22 @@ TEST(MatchFaultTest, OutageSendsTheTeamToItsDefaultPlayAndItRecovers) {
   // In the middle of the outage the whole team runs the default play in fallback, with the
   // rule's roles (ROLES 4 of Balanced by number among the active robots); well after it, nobody
   // is in fallback.
-  const LogState& during = state_at(log, 7.0);
+  const StateRecord& during = state_at(log, 7.0);
   const char* rule_roles[4] = {"Goalkeeper", "Defender", "Midfielder", "Striker"};
-  for (const LogRobot& r : during.robots) {
+  for (const RobotRecord& r : during.robots) {
     if (r.team != 0) continue;
     EXPECT_TRUE(r.fallback) << "robot " << r.number;
     EXPECT_EQ(r.play, "Balanced");
     EXPECT_EQ(r.role, rule_roles[r.number - 1]) << "robot " << r.number;
-    EXPECT_EQ(r.leader, -1);
+    EXPECT_EQ(r.leader.value_or(-1), -1);
   }
-  for (const LogRobot& r : state_at(log, 9.5).robots) {
+  for (const RobotRecord& r : state_at(log, 9.5).robots) {
     if (r.team == 0) {
       EXPECT_FALSE(r.fallback) << "robot " << r.number;
     }
   }
-  EXPECT_EQ(events_of(log, "network_outage_start").size(), 1u);
-  EXPECT_EQ(events_of(log, "network_outage_end").size(), 1u);
+  EXPECT_EQ(events_of<event::NetworkOutageStart>(log).size(), 1u);
+  EXPECT_EQ(events_of<event::NetworkOutageEnd>(log).size(), 1u);
   ASSERT_TRUE(log.end);
   EXPECT_GT(log.end->network[0].blacked_out, 0);
   EXPECT_EQ(log.end->network[1].blacked_out, 0) << "the other team's radio is not affected";
@@ -285,33 +287,33 @@ TEST(MatchFaultTest, ACrashedLeaderIsReplacedByTheNextRobot) {
   config.faults.leader_crashes.push_back({0, 5.0});
   const MatchLog log = read_log(play_to_log(std::move(config), 9.5));
 
-  const auto crashes = events_of(log, "leader_crash");
+  const auto crashes = events_of<event::LeaderCrash>(log);
   ASSERT_EQ(crashes.size(), 1u);
-  EXPECT_EQ(crashes[0].integer("number"), 1) << "robot 1 led: it is the lowest-numbered";
-  EXPECT_EQ(crashes[0].text("rule"), "believed_leader");
+  EXPECT_EQ(crashes[0].number, 1) << "robot 1 led: it is the lowest-numbered";
+  EXPECT_EQ(crashes[0].rule, CrashRule::BelievedLeader);
   bool crashed = false;
-  for (const LogEvent& e : events_of(log, "crash")) {
-    crashed = crashed || (e.integer("team") == 0 && e.integer("number") == 1);
+  for (const auto& e : events_of<event::Crash>(log)) {
+    crashed = crashed || (e.team == 0 && e.number == 1);
   }
   EXPECT_TRUE(crashed);
 
   // Robot 2 takes over within COMM_TIMEOUT (plus a broadcast period), and robots 3 and 4
   // follow it.
   double takeover = -1;
-  for (const LogEvent& e : events_of(log, "team_leader_change")) {
-    if (e.integer("team") == 0 && e.time > 5.0 && e.integer("to") == 2 && takeover < 0) {
+  for (const auto& e : events_of<event::TeamLeaderChange>(log)) {
+    if (e.team == 0 && e.time > 5.0 && e.to == 2 && takeover < 0) {
       takeover = e.time;
     }
   }
   ASSERT_GT(takeover, 0) << "robot 2 never led";
   EXPECT_LT(takeover, 5.0 + 1.5);
-  const LogState& after = state_at(log, 9.0);
-  for (const LogRobot& r : after.robots) {
+  const StateRecord& after = state_at(log, 9.0);
+  for (const RobotRecord& r : after.robots) {
     if (r.team != 0) continue;
     if (r.number == 1) {
       EXPECT_FALSE(r.active);
     } else {
-      EXPECT_EQ(r.leader, 2) << "robot " << r.number;
+      EXPECT_EQ(r.leader.value_or(-1), 2) << "robot " << r.number;
       EXPECT_FALSE(r.fallback) << "robot " << r.number;
     }
   }
@@ -336,30 +338,28 @@ TEST(MatchFaultTest, APartitionsTwoLeadersAreReportedAndMergedWhenItHeals) {
   cut_off_robots_3_and_4(config);
   const MatchLog log = read_log(play_to_log(std::move(config), 9.5));
 
-  const auto splits = events_of(log, "leaders_split");
+  const auto splits = events_of<event::LeadersSplit>(log);
   ASSERT_EQ(splits.size(), 1u);
-  EXPECT_EQ(splits[0].integer("team"), 0);
+  EXPECT_EQ(splits[0].team, 0);
   EXPECT_GT(splits[0].time, 5.0);
   EXPECT_LT(splits[0].time, 5.0 + 1.0 + 0.2) << "robot 3 leads once robot 1 is unheard";
-  const LogValue* leaders = splits[0].find("leaders");
-  ASSERT_NE(leaders, nullptr);
-  EXPECT_EQ(std::get<std::vector<double>>(*leaders), (std::vector<double>{1, 3}));
-  const LogState& during = state_at(log, 7.5);
-  for (const LogRobot& r : during.robots) {
+  EXPECT_EQ(splits[0].leaders, (std::vector<int>{1, 3}));
+  const StateRecord& during = state_at(log, 7.5);
+  for (const RobotRecord& r : during.robots) {
     if (r.team == 0) {
-      EXPECT_EQ(r.leader, r.number <= 2 ? 1 : 3) << "robot " << r.number;
+      EXPECT_EQ(r.leader.value_or(-1), r.number <= 2 ? 1 : 3) << "robot " << r.number;
     }
   }
 
-  const auto merges = events_of(log, "leaders_merged");
+  const auto merges = events_of<event::LeadersMerged>(log);
   ASSERT_EQ(merges.size(), 1u);
-  EXPECT_EQ(merges[0].integer("team"), 0);
+  EXPECT_EQ(merges[0].team, 0);
   EXPECT_GE(merges[0].time, 8.0);
   EXPECT_LT(merges[0].time, 8.0 + 0.3) << "robot 3 gives way at robot 1's first message";
-  EXPECT_EQ(merges[0].integer("leader"), 1);
-  for (const LogRobot& r : state_at(log, 9.0).robots) {
+  EXPECT_EQ(merges[0].leader, 1);
+  for (const RobotRecord& r : state_at(log, 9.0).robots) {
     if (r.team == 0) {
-      EXPECT_EQ(r.leader, 1) << "robot " << r.number;
+      EXPECT_EQ(r.leader.value_or(-1), 1) << "robot " << r.number;
       EXPECT_FALSE(r.fallback) << "robot " << r.number;
     }
   }
@@ -373,21 +373,21 @@ TEST(MatchFaultTest, ACrashedFixedLeaderSendsTheTeamToTheDefaultPlayForGood) {
   config.faults.leader_crashes.push_back({0, 5.0});
   const MatchLog log = read_log(play_to_log(std::move(config), 9.5));
 
-  const auto crashes = events_of(log, "leader_crash");
+  const auto crashes = events_of<event::LeaderCrash>(log);
   ASSERT_EQ(crashes.size(), 1u);
-  EXPECT_EQ(crashes[0].integer("number"), 1);
-  for (const LogEvent& e : events_of(log, "team_leader_change")) {
-    if (e.integer("team") == 0 && e.time > 5.0) {
-      EXPECT_EQ(e.integer("to"), -1) << "robot " << e.integer("to") << " took over";
+  EXPECT_EQ(crashes[0].number, 1);
+  for (const auto& e : events_of<event::TeamLeaderChange>(log)) {
+    if (e.team == 0 && e.time > 5.0) {
+      EXPECT_FALSE(e.to) << "robot " << e.to.value_or(-1) << " took over";
     }
   }
   // COMM_TIMEOUT (1 s) after the last broadcast, plus a decision tick and a state record.
   for (const double t : {6.2, 9.0}) {
-    for (const LogRobot& r : state_at(log, t).robots) {
+    for (const RobotRecord& r : state_at(log, t).robots) {
       if (r.team != 0 || r.number == 1) continue;
       EXPECT_TRUE(r.fallback) << "robot " << r.number << " at " << t;
       EXPECT_EQ(r.play, "Balanced") << "robot " << r.number << " at " << t;
-      EXPECT_EQ(r.leader, -1) << "robot " << r.number << " at " << t;
+      EXPECT_EQ(r.leader.value_or(-1), -1) << "robot " << r.number << " at " << t;
     }
   }
   EXPECT_EQ(compute_metrics(log).teams[0].leader_changes, 0);
@@ -402,27 +402,27 @@ TEST(MatchFaultTest,
   cut_off_robots_3_and_4(config);
   const MatchLog log = read_log(play_to_log(std::move(config), 9.5));
 
-  EXPECT_TRUE(events_of(log, "leaders_split").empty());
-  EXPECT_TRUE(events_of(log, "leaders_merged").empty());
-  for (const LogRobot& r : state_at(log, 7.5).robots) {
+  EXPECT_TRUE(events_of<event::LeadersSplit>(log).empty());
+  EXPECT_TRUE(events_of<event::LeadersMerged>(log).empty());
+  for (const RobotRecord& r : state_at(log, 7.5).robots) {
     if (r.team != 0) continue;
-    EXPECT_EQ(r.leader, r.number <= 2 ? 1 : -1) << "robot " << r.number;
+    EXPECT_EQ(r.leader.value_or(-1), r.number <= 2 ? 1 : -1) << "robot " << r.number;
     EXPECT_EQ(r.fallback, r.number > 2) << "robot " << r.number;
   }
-  for (const LogRobot& r : state_at(log, 9.0).robots) {
+  for (const RobotRecord& r : state_at(log, 9.0).robots) {
     if (r.team != 0) continue;
-    EXPECT_EQ(r.leader, 1) << "robot " << r.number;
+    EXPECT_EQ(r.leader.value_or(-1), 1) << "robot " << r.number;
     EXPECT_FALSE(r.fallback) << "robot " << r.number;
   }
 }
 
 // The roles the active robots of `team` hold in `state`, sorted, and the play they agree on
 // ("" when they do not agree or some robot is in fallback).
-std::pair<std::string, std::vector<std::string>> team_roles(const LogState& state, int team) {
+std::pair<std::string, std::vector<std::string>> team_roles(const StateRecord& state, int team) {
   std::string play;
   bool agree = true;
   std::vector<std::string> roles;
-  for (const LogRobot& r : state.robots) {
+  for (const RobotRecord& r : state.robots) {
     if (r.team != team || !r.active) continue;
     if (play.empty()) play = r.play;
     agree = agree && r.play == play && !r.fallback;
@@ -454,9 +454,9 @@ TEST(MatchFaultTest, APenaltyMakesTheTeamPlayRolesForOneRobotFewer) {
   const auto playbook = config.teams[0].playbook;
   const MatchLog log = read_log(play_to_log(std::move(config), 15.5));
 
-  const auto penalties = events_of(log, "penalty");
+  const auto penalties = events_of<event::Penalty>(log);
   ASSERT_EQ(penalties.size(), 1u);
-  EXPECT_EQ(penalties[0].integer("number"), 3);
+  EXPECT_EQ(penalties[0].number, 3);
 
   // Before: four robots, ROLES 4 of the play they run.
   const auto [before_play, before] = team_roles(state_at(log, 4.9), 0);
@@ -467,7 +467,7 @@ TEST(MatchFaultTest, APenaltyMakesTheTeamPlayRolesForOneRobotFewer) {
   // before robot 3 returns (whatever play the leader has moved to meanwhile: fewerPlayers holds
   // for two seconds, then StrongDefense applies).
   bool followed = false;
-  for (const LogState& s : log.states) {
+  for (const StateRecord& s : log.states) {
     if (s.time <= 5.0 || s.time > 6.5) continue;
     const auto [play, roles] = team_roles(s, 0);
     if (!play.empty() && roles.size() == 3 && roles == roles_for(*playbook, play, 3)) {
@@ -481,7 +481,7 @@ TEST(MatchFaultTest, APenaltyMakesTheTeamPlayRolesForOneRobotFewer) {
   EXPECT_EQ(late, roles_for(*playbook, late_play, 3));
 
   // And ROLES 4 again after the return.
-  EXPECT_FALSE(events_of(log, "return").empty());
+  EXPECT_FALSE(events_of<event::Return>(log).empty());
   const auto [back_play, back] = team_roles(state_at(log, 15.0), 0);
   ASSERT_FALSE(back_play.empty());
   EXPECT_EQ(back, roles_for(*playbook, back_play, 4));
@@ -499,17 +499,17 @@ double seconds_without_a_defender(double latency) {
   config.faults.robot_faults.push_back(penalty);
   const MatchLog log = read_log(play_to_log(std::move(config), 8.0));
 
-  for (const LogRobot& r : state_at(log, 4.9).robots) {
+  for (const RobotRecord& r : state_at(log, 4.9).robots) {
     if (r.team == 0 && r.number == 2) {
       EXPECT_EQ(r.role, "Defender") << "robot 2 must defend";
     }
   }
-  const auto penalties = events_of(log, "penalty");
+  const auto penalties = events_of<event::Penalty>(log);
   EXPECT_EQ(penalties.size(), 1u);
   if (penalties.empty()) return -1;
   const double at = penalties[0].time;
-  for (const LogEvent& e : events_of(log, "role_change")) {
-    if (e.integer("team") == 0 && e.time >= at && e.text("to") == "Defender") return e.time - at;
+  for (const auto& e : events_of<event::RoleChange>(log)) {
+    if (e.team == 0 && e.time >= at && e.to == "Defender") return e.time - at;
   }
   ADD_FAILURE() << "nobody took the Defender over";
   return -1;
@@ -543,11 +543,11 @@ TEST(MatchForbidTest, ClockworkOrange2002NeverGoesFromDefendToIntercept) {
         short_config("clockwork_orange_2002.play", "clockwork_orange_2001.play", 10, "midsize");
     config.seed = seed;
     const MatchLog log = read_log(play_to_log(std::move(config), 12.0));
-    for (const LogEvent& e : events_of(log, "play_change")) {
-      const auto team = static_cast<std::size_t>(e.integer("team"));
-      if (e.text("from") == "Defend" && e.text("to") == "Intercept") ++defend_to_intercept[team];
+    for (const auto& e : events_of<event::PlayChange>(log)) {
+      const auto team = static_cast<std::size_t>(e.team);
+      if (e.from == "Defend" && e.to == "Intercept") ++defend_to_intercept[team];
     }
-    forbid_held += events_of(log, "forbid_held").size();
+    forbid_held += events_of<event::ForbidHeld>(log).size();
   }
   EXPECT_EQ(defend_to_intercept[0], 0) << "FORBID Defend -> Intercept was broken";
   EXPECT_GT(defend_to_intercept[1], 0) << "the 2001 team never left Defend for Intercept";
@@ -566,11 +566,11 @@ TEST(MatchForbidTest, ClockworkOrange2002DefendersGoForTheBallInTheOpponentsHalf
   const double deep = match_profile(config)->field.length / 4;
   const MatchLog log = read_log(play_to_log(std::move(config), 60.0));
   int deep_chases = 0;
-  for (const LogState& state : log.states) {
-    for (const LogRobot& robot : state.robots) {
+  for (const StateRecord& state : log.states) {
+    for (const RobotRecord& robot : state.robots) {
       // The away team defends +x: the 2001 team's half is x < 0.
-      if (robot.team == 1 && robot.role == "ActiveDefend" && robot.action == "chase" &&
-          state.ball.x < -deep) {
+      if (robot.team == 1 && robot.role == "ActiveDefend" &&
+          robot.action == behavior::ActionType::Chase && state.ball.x < -deep) {
         ++deep_chases;
       }
     }
@@ -695,12 +695,12 @@ TEST(MatchCoachTest, TimeoutForcedPlayAndResumeAreObeyedAndLogged) {
   EXPECT_FALSE(match.request_timeout(0).accepted) << "one timeout per team per game";
   tick_until(match, match.time() + 2.0);
 
-  const MatchSnapshot snapshot = match.snapshot();
-  for (const RobotSnapshot& r : snapshot.robots) {
-    if (r.id.team == 0) {
-      EXPECT_EQ(r.play, "AllOutAttack") << "robot " << r.id.number;
+  const StateRecord state = match.state();
+  for (const RobotRecord& r : state.robots) {
+    if (r.team == 0) {
+      EXPECT_EQ(r.play, "AllOutAttack") << "robot " << r.number;
     }
-    if (r.id.team == 1) {
+    if (r.team == 1) {
       EXPECT_NE(r.play, "AllOutAttack") << "the other team is not forced";
     }
   }
@@ -708,19 +708,18 @@ TEST(MatchCoachTest, TimeoutForcedPlayAndResumeAreObeyedAndLogged) {
 
   const MatchLog log = read_log(sink.text());
   std::vector<std::string> actions;
-  for (const LogEvent& e : events_of(log, "coach")) {
-    actions.push_back(std::string(e.text("action")) + (e.flag("accepted") ? "+" : "-"));
+  for (const auto& e : events_of<event::Coach>(log)) {
+    actions.push_back(std::string(name(e.action)) + (e.accepted ? "+" : "-"));
   }
   EXPECT_EQ(actions, (std::vector<std::string>{"force_play-", "timeout+", "force_play-",
                                                "force_play+", "resume+", "timeout-"}));
   bool forced = false;
-  for (const LogEvent& e : events_of(log, "play_change")) {
-    forced = forced || (e.integer("team") == 0 && e.text("to") == "AllOutAttack" &&
-                        e.text("reason") == "forced");
+  for (const auto& e : events_of<event::PlayChange>(log)) {
+    forced = forced || (e.team == 0 && e.to == "AllOutAttack" && e.reason == coord::Reason::Forced);
   }
   EXPECT_TRUE(forced) << "no play change to the forced play with reason `forced`";
-  EXPECT_EQ(events_of(log, "timeout").size(), 1u);
-  EXPECT_EQ(events_of(log, "resume").size(), 1u);
+  EXPECT_EQ(events_of<event::Timeout>(log).size(), 1u);
+  EXPECT_EQ(events_of<event::Resume>(log).size(), 1u);
   ASSERT_TRUE(log.end);
   EXPECT_FALSE(log.end->finished) << "stopped before full time";
 }
@@ -743,11 +742,13 @@ TEST(MatchCoachTest, NewWeightsAtATimeoutKeepTheLeaderAndTheRoles) {
   // A new coordinator would know no leader and no assignment: every robot but the leader would
   // fall back to the default play until the leader's next broadcast.
   const MatchLog log = read_log(sink.text());
-  for (const char* kind : {"fallback_entered", "leader_change"}) {
-    for (const LogEvent& e : events_of(log, kind)) {
-      EXPECT_FALSE(e.integer("team") == 0 && e.time >= changed_at)
-          << kind << " at " << e.time << ", robot " << e.integer("number");
-    }
+  for (const auto& e : events_of<event::FallbackEntered>(log)) {
+    EXPECT_FALSE(e.team == 0 && e.time >= changed_at)
+        << "fallback_entered at " << e.time << ", robot " << e.number;
+  }
+  for (const auto& e : events_of<event::LeaderChange>(log)) {
+    EXPECT_FALSE(e.team == 0 && e.time >= changed_at)
+        << "leader_change at " << e.time << ", robot " << e.number;
   }
 }
 
@@ -767,11 +768,11 @@ TEST(MatchCoachTest, APlaybookReplacedAtHalftimeRunsInTheSecondHalf) {
   match.run();
 
   const MatchLog log = read_log(sink.text());
-  const auto coach = events_of(log, "coach");
+  const auto coach = events_of<event::Coach>(log);
   ASSERT_EQ(coach.size(), 2u);
-  EXPECT_EQ(coach[1].text("ir_hash"), playbook_hash(*greedy));
-  const LogState& end = log.states.back();
-  for (const LogRobot& r : end.robots) {
+  EXPECT_EQ(coach[1].ir_hash, playbook_hash(*greedy));
+  const StateRecord& end = log.states.back();
+  for (const RobotRecord& r : end.robots) {
     if (r.team == 1) {
       EXPECT_EQ(r.play, "Greedy") << "robot " << r.number;
     }
@@ -804,26 +805,33 @@ TEST(MatchConfigTest, ThreeASidePlaybooksPlayThreeASide) {
   Match match(short_config("ball_advancement_dsi.play", "ball_advancement_dmi.play"));
   EXPECT_EQ(match.profile().team_size, 3);
   EXPECT_EQ(match.profile().half_seconds, 5);
-  EXPECT_EQ(match.snapshot().robots.size(), 6u);
+  EXPECT_EQ(match.state().robots.size(), 6u);
 }
 
-TEST(MatchSnapshotTest, ShowsTruthBeliefAndNames) {
+TEST(MatchStateTest, ShowsTruthBeliefNamesAndTheTeamSummary) {
   Match match(short_config("cmpack_legged.play", "clockwork_orange_2001.play"));
   tick_until(match, 3.0);
-  const MatchSnapshot s = match.snapshot();
+  EXPECT_EQ(match.ticks(), 300);
+  const StateRecord s = match.state();
   EXPECT_NEAR(s.time, 3.0, 1e-9);
-  EXPECT_EQ(s.ticks, 300);
   ASSERT_EQ(s.robots.size(), 8u);
-  EXPECT_EQ(s.leader[0], 1);
-  EXPECT_EQ(s.leader[1], -1) << "the utility scheme has no leader";
-  EXPECT_EQ(s.playbook[1], "clockwork_orange_2001.play");
-  for (const RobotSnapshot& r : s.robots) {
+  EXPECT_EQ(s.teams[0].leader, 1);
+  EXPECT_FALSE(s.teams[1].leader) << "the utility scheme has no leader";
+  EXPECT_EQ(s.teams[1].playbook, "clockwork_orange_2001.play");
+  for (const RobotRecord& r : s.robots) {
     EXPECT_FALSE(r.play.empty());
     EXPECT_FALSE(r.role.empty());
     // A believed pose near the truth: the self-localisation noise is 0.1 m per axis.
-    EXPECT_LT((r.status.pose.position - r.pose.position).norm(), 0.6) << r.id.number;
+    EXPECT_LT(std::hypot(r.belief.x - r.pose.x, r.belief.y - r.pose.y), 0.6) << r.number;
   }
-  EXPECT_GT(s.network[0].delivered, 0u);
+  // The team's play is its leader's; with nobody leading, its first robot's on the field.
+  EXPECT_EQ(s.teams[0].play, s.robots[0].play);
+  EXPECT_EQ(s.teams[1].play, s.robots[4].play);
+  EXPECT_TRUE(s.teams[0].fallback.empty());
+  EXPECT_GT(s.teams[0].network.delivered, 0);
+  ASSERT_TRUE(s.teams[0].network.last_delivery);
+  EXPECT_LE(*s.teams[0].network.last_delivery, s.time);
+  EXPECT_GT(*s.teams[0].network.last_delivery, s.time - 0.2) << "the team talks at 10 Hz";
 }
 
 }  // namespace

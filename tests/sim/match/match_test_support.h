@@ -77,19 +77,26 @@ inline MatchLog read_log(const std::string& text) {
   return log ? std::move(*log) : MatchLog{};
 }
 
-// The events of one kind, in log order.
-inline std::vector<LogEvent> events_of(const MatchLog& log, std::string_view kind) {
-  std::vector<LogEvent> out;
-  for (const LogEvent& e : log.events) {
-    if (e.kind == kind) out.push_back(e);
+// An event of one kind with its time: its fields and `time` side by side.
+template <class Event>
+struct Timed : Event {
+  double time = 0;
+};
+
+// The events of one kind (event::RoleChange, …), in log order.
+template <class Event>
+std::vector<Timed<Event>> events_of(const MatchLog& log) {
+  std::vector<Timed<Event>> out;
+  for (const EventRecord& record : log.events) {
+    if (const Event* e = record.as<Event>()) out.push_back(Timed<Event>{*e, record.time});
   }
   return out;
 }
 
 // The last state record at or before `time` (s); the first one if none is.
-inline const LogState& state_at(const MatchLog& log, double time) {
-  const LogState* best = &log.states.front();
-  for (const LogState& s : log.states) {
+inline const StateRecord& state_at(const MatchLog& log, double time) {
+  const StateRecord* best = &log.states.front();
+  for (const StateRecord& s : log.states) {
     if (s.time <= time + 1e-9) best = &s;
   }
   return *best;

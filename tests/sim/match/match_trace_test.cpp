@@ -48,17 +48,12 @@ struct Digest {
   }
 };
 
-// An event as the log writes it, with the one name that version 2 of the log changed (the
-// event `halftime` became `half_time`, the phase's spelling).
-std::string event_line(const LogEvent& e) {
+// An event as the log writes it. (Recorded from version 1 of the log, whose event lines were
+// those of version 2 but for the name `halftime`, since `half_time`: the digest took the new name.)
+std::string event_line(const EventRecord& e) {
   StringLogSink sink;
   LogWriter(sink).write_event(e);
-  std::string line = sink.take();
-  const std::string old_name = "\"event\":\"halftime\"";
-  if (const auto at = line.find(old_name); at != std::string::npos) {
-    line.replace(at, old_name.size(), "\"event\":\"half_time\"");
-  }
-  return line;
+  return sink.take();
 }
 
 // Every tick of a match with each kind of fault and of coach call, both schemes playing.
@@ -73,19 +68,19 @@ std::string trace_digest() {
   bool coached = false;
   while (!match.finished()) {
     match.tick();
-    const MatchSnapshot s = match.snapshot();
-    digest.add(std::to_string(s.ticks) + " " + std::to_string(s.game.score[0]) + ":" +
-               std::to_string(s.game.score[1]));
-    digest.add(s.ball.position.x());
-    digest.add(s.ball.position.y());
-    for (const RobotSnapshot& r : s.robots) {
-      digest.add(std::to_string(r.id.team) + "/" + std::to_string(r.id.number) + " " +
+    const StateRecord s = match.state();
+    digest.add(std::to_string(match.ticks()) + " " + std::to_string(s.score[0]) + ":" +
+               std::to_string(s.score[1]));
+    digest.add(s.ball.x);
+    digest.add(s.ball.y);
+    for (const RobotRecord& r : s.robots) {
+      digest.add(std::to_string(r.team) + "/" + std::to_string(r.number) + " " +
                  (r.active ? "on " : "off ") + r.play + "/" + r.role);
-      digest.add(r.pose.position.x());
-      digest.add(r.pose.position.y());
+      digest.add(r.pose.x);
+      digest.add(r.pose.y);
       digest.add(r.pose.heading);
     }
-    for (const LogEvent& e : match.recent_events()) digest.add(event_line(e));
+    for (const EventRecord& e : match.recent_events()) digest.add(event_line(e));
     if (!coached && match.time() >= 5.0) {
       coached = true;
       EXPECT_TRUE(match.request_timeout(1).accepted);

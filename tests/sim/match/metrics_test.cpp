@@ -8,6 +8,7 @@
 #include <string>
 
 #include "sim/match/match_log.h"
+#include "sim/match/record_names.h"
 
 namespace huddle::sim::match {
 namespace {
@@ -52,27 +53,17 @@ std::string make_log() {
   }
   writer.write_header(h);
 
-  const auto event = [&](double t, const char* kind, std::vector<LogField> fields) {
-    LogEvent e;
-    e.time = t;
-    e.kind = kind;
-    e.fields = std::move(fields);
-    writer.write_event(e);
+  const auto event = [&](double t, EventBody body) { writer.write_event({t, std::move(body)}); };
+  const auto role = [&](double t, int number, std::string from, std::string to) {
+    event(t, event::RoleChange{0, number, std::move(from), std::move(to), coord::Reason::Selected});
   };
-  const auto role = [&](double t, int number, LogValue from, LogValue to) {
-    event(t, "role_change",
-          {{"team", std::int64_t{0}},
-           {"number", std::int64_t{number}},
-           {"from", from},
-           {"to", to},
-           {"reason", std::string("selected")}});
+  const auto leader = [&](double t, std::optional<int> from, std::optional<int> to) {
+    event(t, event::TeamLeaderChange{0, from, to});
   };
-  const auto leader = [&](double t, LogValue from, LogValue to) {
-    event(t, "team_leader_change", {{"team", std::int64_t{0}}, {"from", from}, {"to", to}});
-  };
-  const LogValue none = std::monostate{};
-  const auto name = [](const char* n) { return LogValue{std::string(n)}; };
-  const auto robot = [](int n) { return LogValue{std::int64_t{n}}; };
+  const std::string none;
+  const auto name = [](const char* n) { return std::string(n); };
+  const std::optional<int> nobody;
+  const auto robot = [](int n) { return std::optional<int>(n); };
 
   const Sample samples[11] = {
       {"P", "A", "stand", "P", "B", "stand", true, false},  // t 0: kickoff, not counted
@@ -89,26 +80,28 @@ std::string make_log() {
   };
   for (int t = 0; t <= 10; ++t) {
     const Sample& s = samples[t];
-    LogState state;
+    StateRecord state;
     state.time = t;
-    state.phase = t == 0 ? "kickoff" : t == 10 ? "full_time" : "playing";
+    state.phase = t == 0    ? referee::GamePhase::Kickoff
+                  : t == 10 ? referee::GamePhase::FullTime
+                            : referee::GamePhase::Playing;
     for (int team = 0; team < 2; ++team) {
       for (int number = 1; number <= 2; ++number) {
-        LogRobot r;
+        RobotRecord r;
         r.team = team;
         r.number = number;
         if (team == 1) {
           r.play = "P";
           r.role = "A";
-          r.action = "move";
+          r.action = behavior::ActionType::Move;
         } else if (number == 1) {
           r.play = s.play1;
           r.role = s.role1;
-          r.action = s.action1;
+          r.action = *find_name<behavior::ActionType>(s.action1);
         } else {
           r.play = s.play2;
           r.role = s.role2;
-          r.action = s.action2;
+          r.action = *find_name<behavior::ActionType>(s.action2);
           r.active = s.active2;
           r.fallback = s.fallback2;
         }
@@ -122,36 +115,36 @@ std::string make_log() {
       case 0:
         role(0.5, 1, none, name("A"));  // the first role is not a change
         role(0.5, 2, none, name("B"));
-        leader(0.5, none, robot(1));  // nor is the first leader
+        leader(0.5, nobody, robot(1));  // nor is the first leader
         break;
       case 1:
         role(2.0, 1, name("A"), name("B"));  // change 1
         break;
       case 2:
         role(3.0, 1, name("B"), name("A"));  // change 2, 1.0 s later: undoes change 1, oscillation
-        event(3.3, "goal", {{"team", std::int64_t{0}}, {"score", std::vector<double>{1, 0}}});
+        event(3.3, event::Goal{0, {1, 0}, {}});
         break;
       case 3:
-        leader(4.0, robot(1), none);
+        leader(4.0, robot(1), nobody);
         break;
       case 4:
-        leader(5.0, none, robot(1));  // the same robot again: no change
-        event(5.0, "fallback_entered", {{"team", std::int64_t{0}}, {"number", std::int64_t{2}}});
-        event(5.0, "play_change", {{"team", std::int64_t{0}}, {"number", std::int64_t{1}}});
+        leader(5.0, nobody, robot(1));  // the same robot again: no change
+        event(5.0, event::FallbackEntered{0, 2, "P", "P", coord::Reason::Fallback});
+        event(5.0, event::PlayChange{0, 1, "P", "Q", coord::Reason::Selected});
         break;
       case 6:
         role(6.5, 1, name("A"), name("B"));  // change 3, 3.5 s later: back to B, but too late
         role(6.8, 2, name("B"), none);       // off the field: not a change
         leader(7.0, robot(1), robot(2));     // leader change 1
-        event(7.0, "play_change", {{"team", std::int64_t{0}}, {"number", std::int64_t{2}}});
+        event(7.0, event::PlayChange{0, 2, "P", "Q", coord::Reason::Broadcast});
         break;
       case 7:
-        leader(8.0, robot(2), none);
+        leader(8.0, robot(2), nobody);
         break;
       case 8:
         role(8.5, 2, none, name("B"));  // back in B: not a change
-        event(8.8, "goal", {{"team", std::int64_t{1}}, {"score", std::vector<double>{1, 1}}});
-        leader(9.0, none, robot(1));  // leader change 2: another robot than the last leader
+        event(8.8, event::Goal{1, {1, 1}, {}});
+        leader(9.0, nobody, robot(1));  // leader change 2: another robot than the last leader
         break;
       case 9:
         role(9.2, 2, name("B"), name("A"));  // robot 2's one change
@@ -328,33 +321,26 @@ std::string make_halves_log() {
   }
   writer.write_header(h);
   const auto role = [&](double t, const char* from, const char* to) {
-    LogEvent e;
-    e.time = t;
-    e.kind = "role_change";
-    e.fields = {{"team", std::int64_t{0}},
-                {"number", std::int64_t{2}},
-                {"from", from == nullptr ? LogValue{} : LogValue{std::string(from)}},
-                {"to", LogValue{std::string(to)}},
-                {"reason", std::string("assigned")}};
-    writer.write_event(e);
+    writer.write_event(
+        {t, event::RoleChange{0, 2, from == nullptr ? "" : from, to, coord::Reason::Reassigned}});
   };
   const char* const phases[15] = {"kickoff",     "playing", "playing", "playing",   "playing",
                                   "goal_scored", "playing", "playing", "half_time", "half_time",
                                   "kickoff",     "playing", "playing", "playing",   "full_time"};
   for (int t = 0; t <= 14; ++t) {
-    LogState state;
+    StateRecord state;
     state.time = t;
-    state.phase = phases[t];
+    state.phase = *find_name<referee::GamePhase>(phases[t]);
     state.half = t < 10 ? 1 : 2;
     const bool b = (t >= 5 && t < 8) || t >= 12;  // robot 2 in B (by the second's start)
     for (int team = 0; team < 2; ++team) {
       for (int number = 1; number <= 2; ++number) {
-        LogRobot r;
+        RobotRecord r;
         r.team = team;
         r.number = number;
         r.play = team == 0 && number == 1 ? "Q" : "P";
         r.role = team == 1 ? "A" : number == 1 ? "G" : b ? "B" : "A";
-        r.action = "move";
+        r.action = behavior::ActionType::Move;
         state.robots.push_back(r);
       }
     }

@@ -124,11 +124,15 @@ TEST(RunCommandTest, FaultFlagsAndAFaultFileScriptTheSameMatch) {
   bool penalised = false;
   bool outage = false;
   bool leader = false;
-  for (const LogEvent& e : log->events) {
-    crashed |= e.kind == "crash" && e.integer("team") == 0 && e.integer("number") == 2;
-    penalised |= e.kind == "penalty" && e.integer("team") == 1 && e.integer("number") == 1;
-    outage |= e.kind == "network_outage_start" && e.integer("team") == 0;
-    leader |= e.kind == "leader_crash" && e.integer("team") == 1;
+  for (const EventRecord& e : log->events) {
+    const auto* crash = e.as<event::Crash>();
+    crashed |= crash != nullptr && crash->team == 0 && crash->number == 2;
+    const auto* penalty = e.as<event::Penalty>();
+    penalised |= penalty != nullptr && penalty->team == 1 && penalty->number == 1;
+    const auto* start = e.as<event::NetworkOutageStart>();
+    outage |= start != nullptr && start->team == 0;
+    const auto* leader_crash = e.as<event::LeaderCrash>();
+    leader |= leader_crash != nullptr && leader_crash->team == 1;
   }
   EXPECT_TRUE(crashed);
   EXPECT_TRUE(penalised);

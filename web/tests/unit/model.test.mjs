@@ -1,67 +1,29 @@
-// What the viewer's views share (web/model.js): a replayed log record as the frame every view
-// draws, who has the ball, where a role's region lies on the field, the clock, the colours.
+// What the viewer's views share (web/model.js): who leads, who has the ball, where a role's
+// region lies on the field, the clock, the colours.
 
 import assert from 'node:assert/strict';
 import test from 'node:test';
 
 import {
-  clock, colourFor, fromLogState, possessionOf, profileLook, regionOf, registerNames,
+  clock, colourFor, leads, possessionOf, profileLook, regionOf, registerNames,
 } from '../../model.js';
 
-import { LEGGED, MIDSIZE } from './figures.mjs';
+import { LEGGED, MIDSIZE, stateRecord } from './figures.mjs';
 
 const legged = profileLook('legged', LEGGED);
 
-/** A log state record (docs/log.md) with robots as [team, number, leader, play, extra]. */
-function logState(robots) {
-  return {
-    type: 'state', t: 12.5, phase: 'playing', half: 2, half_left: 300, game_left: 300,
-    score: [1, 0], ball: [0.5, -0.25],
-    robots: robots.map(([team, number, leader, play, extra = {}]) => ({
-      team, number, leader, play, role: 'R', action: 'position', active: true,
-      pose: [number, -number, 0.5], belief: [number, -number], ...extra,
-    })),
-  };
-}
-
-test('a log record becomes the frame a live server sends', () => {
-  const f = fromLogState(logState([[0, 1, 1, 'Attack'], [1, 1, 1, 'Defend']]));
-  assert.equal(f.type, 'state');
-  assert.equal(f.time, 12.5);
-  assert.equal(f.half, 2);
-  assert.equal(f.half_time_left, 300);
-  assert.deepEqual(f.score, [1, 0]);
-  assert.deepEqual(f.ball, { x: 0.5, y: -0.25 });
-  assert.deepEqual(f.robots[0], {
-    team: 0, number: 1, x: 1, y: -1, heading: 0.5, active: true, role: 'R', play: 'Attack',
-    action: 'position', fallback: false, leader: true, believed: { x: 1, y: -1 },
-    believed_ball: null,
-  });
-});
-
-test('the leader is the lowest-numbered active robot leading itself; the play is its', () => {
-  const f = fromLogState(logState([
-    [0, 1, 1, 'Old', { active: false }], // crashed: no longer leads
-    [0, 2, 2, 'Attack'],
-    [0, 3, 3, 'Split'], // a second leader (a partition): the lower number is the team's
-    [0, 4, 2, 'Defend', { fallback: true }],
-    [1, 1, 0, 'Utility'], // nobody leads (the utility scheme): the first active robot's play
-    [1, 2, 0, 'Other'],
-  ]));
-  assert.deepEqual(f.robots.map((r) => r.leader), [true, true, true, false, false, false],
-    'each robot that leads itself, and no follower, is drawn as a leader');
-  assert.equal(f.teams[0].leader, 2);
-  assert.equal(f.teams[0].play, 'Attack');
-  assert.deepEqual(f.teams[0].fallback, [4]);
-  assert.equal(f.teams[1].leader, null);
-  assert.equal(f.teams[1].play, 'Utility');
-  assert.equal(f.teams[1].network, null);
+test('a robot leads when its leader is its own number, follows another\'s, or has none', () => {
+  const robots = stateRecord().robots;
+  assert.deepEqual(robots.map((r) => [r.number, r.leader]), [[1, 1], [2, 1], [1, null], [2, null]]);
+  assert.deepEqual(robots.map(leads), [true, false, false, false]);
+  assert.equal(leads({ number: 3, leader: 3 }), true);
+  assert.equal(leads({ number: 3, leader: 2 }), false);
 });
 
 test('the ball is the nearest robot\'s within reach, nobody\'s when both teams are close', () => {
   const reach = legged.robotRadius + legged.ballRadius + 0.1;
-  const at = (team, number, x, active = true) => ({ team, number, x, y: 0, active });
-  const ball = { x: 0, y: 0 };
+  const at = (team, number, x, active = true) => ({ team, number, pose: [x, 0, 0], active });
+  const ball = [0, 0];
   assert.deepEqual(possessionOf({ ball, robots: [at(0, 1, reach - 0.01), at(0, 2, 0.2)] }, legged),
     { team: 0, number: 2 });
   assert.equal(possessionOf({ ball, robots: [at(0, 1, reach + 0.01)] }, legged), null);

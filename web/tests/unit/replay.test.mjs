@@ -1,13 +1,15 @@
-// A replay's match (web/replay.js): the log header read as the live `hello` match, the regions
-// dropped for a team once its coach uploaded a playbook, and the frame shown at a slider time.
+// A replay (web/replay.js): the log header read as the live `hello` match, the regions dropped
+// for a team once its coach uploaded a playbook, the frame and the events shown at a slider
+// time, and a loaded log's records handed to the views as they were read.
 
 import assert from 'node:assert/strict';
 import test from 'node:test';
 
 import { Replay, matchFromHeader } from '../../replay.js';
+import { stateRecord } from './figures.mjs';
 
 const header = {
-  type: 'header', log_version: 1, profile: 'midsize', state_rate: 10,
+  type: 'header', log_version: 2, profile: 'midsize', state_rate: 10,
   teams: [
     { team: 0, name: 'cmpack_legged.play', scheme: 'play_based', plays: ['Attack'],
       roles: ['Striker'], regions: [{ x0: 0, y0: -1, x1: 1, y1: 1 }] },
@@ -52,10 +54,67 @@ test('after a team\'s upload its old regions are no longer drawn; before it they
 
 test('the slider shows the last frame at or before its time', () => {
   const r = replay();
-  r.frames = [0, 0.1, 0.2, 0.3, 5].map((time) => ({ time }));
+  r.frames = [0, 0.1, 0.2, 0.3, 5].map((t) => ({ t }));
   assert.equal(r.indexAt(0), 0);
   assert.equal(r.indexAt(0.25), 2);
   assert.equal(r.indexAt(0.3), 3, 'a frame at the slider\'s time is shown');
   assert.equal(r.indexAt(4.9), 3);
   assert.equal(r.indexAt(99), 4);
+});
+
+test('the feed shows the events at or before the slider\'s time', () => {
+  const r = replay();
+  r.events = [0, 0, 1.5, 3, 3, 7].map((t) => ({ type: 'event', t, event: 'role_change' }));
+  assert.equal(r.eventCountAt(-1), 0);
+  assert.equal(r.eventCountAt(0), 2, 'the events of the first tick');
+  assert.equal(r.eventCountAt(2.9), 3);
+  assert.equal(r.eventCountAt(3), 5, 'an event at the slider\'s time is shown');
+  assert.equal(r.eventCountAt(99), 6);
+});
+
+/** The text of a log: the header, two state records, an event record and the end record. */
+function logText(version = 2) {
+  const first = stateRecord();
+  const second = { ...stateRecord(), t: 61.35, ball: [0.6, -0.3] };
+  const event = { type: 'event', t: 61.3, event: 'half_time' };
+  const end = { type: 'end', t: 61.35, score: [1, 0], finished: true };
+  return [{ ...header, log_version: version }, first, event, second, end]
+    .map((rec) => JSON.stringify(rec)).join('\n');
+}
+
+/** Loads `text` as the log `name` with fetch answering it; resolves to the frames dispatched. */
+async function load(r, text, name = 'match-1.jsonl') {
+  const fetched = globalThis.fetch;
+  globalThis.fetch = async () => ({ ok: true, text: async () => text });
+  const frames = [];
+  r.addEventListener('frame', (e) => frames.push(e.detail));
+  try {
+    await r.load(name);
+  } finally {
+    globalThis.fetch = fetched;
+  }
+  return frames;
+}
+
+test('a loaded log\'s state and event records reach the views as they were read', async () => {
+  const r = replay();
+  const shown = await load(r, logText());
+  assert.deepEqual(r.frames, [stateRecord(), { ...stateRecord(), t: 61.35, ball: [0.6, -0.3] }],
+    'the state records, unconverted');
+  assert.deepEqual(r.events, [{ type: 'event', t: 61.3, event: 'half_time' }]);
+  assert.equal(shown.length, 1, 'the first record is shown once loaded');
+  assert.equal(shown[0].frame, r.frames[0]);
+  assert.equal(shown[0].t, 61.25);
+  r.seek(61.3);
+  assert.equal(shown[1].frame, r.frames[0], 'the last record at or before the slider');
+  assert.equal(r.eventCountAt(shown[1].t), 1);
+});
+
+test('a log of another version is refused', async () => {
+  const r = replay();
+  const shown = await load(r, logText(1));
+  assert.equal(r.loaded, false);
+  assert.equal(shown.length, 0);
+  assert.equal(r.$('replay-status').textContent, 'match-1.jsonl: not a version 2 match log');
+  assert.equal(r.$('replay-status').dataset.ok, 'false');
 });

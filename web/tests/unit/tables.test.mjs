@@ -1,16 +1,16 @@
-// The live tables' figures (web/tables.js Stats), from state frames as the server sends them:
-// what the viewer shows as time per play, time per role per robot, off the field and the role
-// changes with the time between them.
+// The live tables' figures (web/tables.js Stats), from state records (docs/log.md, the server's
+// `state` messages and a replayed log's lines alike): what the viewer shows as time per play,
+// time per role per robot, off the field and the role changes with the time between them.
 
 import assert from 'node:assert/strict';
 import test from 'node:test';
 
 import { Stats } from '../../tables.js';
 
-/** A state frame at `time` s: robots as [team, number, role, play, active = true]. */
-function frame(time, robots, phase = 'playing') {
+/** A state record at match time `t`: robots as [team, number, role, play, active = true]. */
+function frame(t, robots, phase = 'playing') {
   return {
-    type: 'state', time, phase,
+    type: 'state', t, phase,
     robots: robots.map(([team, number, role, play, active = true]) =>
       ({ team, number, role, play, active })),
   };

@@ -10,23 +10,24 @@ import { LEGGED } from './figures.mjs';
 
 const look = profileLook('legged', LEGGED);
 
-/** A sample at `time` with robot 0:1 in `role` (null: no role; 'off': off the field). */
-const at = (time, role) => sample({
-  time, phase: 'playing', ball: { x: 5, y: 5 },
+/** A sample at match time `t` with robot 0:1 in `role` (null: no role; 'off': off the field). */
+const at = (t, role) => sample({
+  t, phase: 'playing', ball: [5, 5],
   teams: [{ team: 0, play: 'Attack' }],
   robots: [{
-    team: 0, number: 1, x: 0, y: 0, active: role !== 'off', role: role === 'off' ? 'R' : role,
+    team: 0, number: 1, pose: [0, 0, 0], active: role !== 'off', role: role === 'off' ? 'R' : role,
   }],
 }, look);
 const roleOf = (s) => (s.robots[0].active ? s.robots[0].role : 'off');
 
 test('a sample keeps each team\'s play, the roles of the robots on the field and the ball', () => {
   const s = sample({
-    time: 3, phase: 'playing', ball: { x: 0, y: 0 },
+    t: 3, phase: 'playing', ball: [0, 0],
     teams: [{ team: 1, play: 'Defend' }],
-    robots: [{ team: 0, number: 1, x: 0.2, y: 0, active: true, role: 'Striker' },
-      { team: 1, number: 2, x: 2, y: 1, active: false, role: 'Defender' }],
+    robots: [{ team: 0, number: 1, pose: [0.2, 0, 0], active: true, role: 'Striker' },
+      { team: 1, number: 2, pose: [2, 1, 0], active: false, role: 'Defender' }],
   }, look);
+  assert.equal(s.t, 3);
   assert.deepEqual(s.plays, [null, 'Defend']);
   assert.deepEqual(s.robots.map((r) => r.role), ['Striker', null]);
   assert.deepEqual(s.possession, { team: 0, number: 1 });
@@ -35,16 +36,16 @@ test('a sample keeps each team\'s play, the roles of the robots on the field and
 test('the live history keeps a little more than the window, and starts anew with a match', () => {
   const history = new History();
   for (let t = 0; t <= 100; t += 0.5) history.push(at(t, 'A'));
-  const first = history.samples[0].time;
+  const first = history.samples[0].t;
   assert.ok(first >= 100 - WINDOW_S - 5 && first < 100 - WINDOW_S, `oldest kept: ${first}`);
   history.push(at(1, 'A'));
-  assert.deepEqual(history.samples.map((s) => s.time), [1]);
+  assert.deepEqual(history.samples.map((s) => s.t), [1]);
 });
 
 test('the window shows from the last sample before its start to the last one at its end', () => {
   const samples = [0, 10, 20, 30, 40, 50, 60, 70, 80].map((t) => at(t, 'A'));
-  assert.deepEqual(visibleSamples(samples, 75).map((s) => s.time), [10, 20, 30, 40, 50, 60, 70]);
-  assert.deepEqual(visibleSamples(samples, 30).map((s) => s.time), [0, 10, 20, 30]);
+  assert.deepEqual(visibleSamples(samples, 75).map((s) => s.t), [10, 20, 30, 40, 50, 60, 70]);
+  assert.deepEqual(visibleSamples(samples, 30).map((s) => s.t), [0, 10, 20, 30]);
 });
 
 test('a lane draws one segment per role held, the last up to now', () => {
