@@ -111,7 +111,7 @@ export class FieldView extends EventTarget {
         this.drawRobot(ctx, r, sel === r);
         drawn++;
       }
-      if (f.ball) this.drawBall(ctx, f.ball);
+      if (f.ball) this.drawBall(ctx, f.ball, f.ball_velocity);
     }
     this.canvas.dataset.robotsDrawn = String(drawn);
     this.canvas.dataset.regionRole = region ? sel.role : '';
@@ -210,8 +210,17 @@ export class FieldView extends EventTarget {
     ctx.restore();
   }
 
-  drawBall(ctx, ball) {
+  /** The ball, and where it is heading: a line to where it will be in half a second. */
+  drawBall(ctx, ball, velocity) {
     const radius = Math.max(this.look.ballRadius * this.scale, 4 * this.dpr);
+    if (velocity && Math.hypot(velocity[0], velocity[1]) > 0.05) {
+      ctx.strokeStyle = '#ff8a1c';
+      ctx.lineWidth = 2 * this.dpr;
+      ctx.beginPath();
+      ctx.moveTo(this.px(ball[0]), this.py(ball[1]));
+      ctx.lineTo(this.px(ball[0] + 0.5 * velocity[0]), this.py(ball[1] + 0.5 * velocity[1]));
+      ctx.stroke();
+    }
     ctx.fillStyle = '#ff8a1c';
     ctx.strokeStyle = '#5a2a00';
     ctx.lineWidth = 1.2 * this.dpr;

@@ -311,6 +311,7 @@ struct Match::Impl {
     out.pause_left = game.pause_time_left;
     out.score = game.score;
     out.ball = Point{state_truth.ball.position.x(), state_truth.ball.position.y()};
+    out.ball_velocity = Point{state_truth.ball.velocity.x(), state_truth.ball.velocity.y()};
     out.robots.resize(agents.size());
     for (std::size_t i = 0; i < agents.size(); ++i) {
       const physics::RobotState& r = state_truth.robots[i];

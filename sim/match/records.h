@@ -136,6 +136,7 @@ struct StateRecord {
   double pause_left = 0;  // s left of the current pause (0 while playing)
   std::array<int, 2> score = {0, 0};
   Point ball;                       // the true ball
+  Point ball_velocity;              // m/s, the true ball's
   std::vector<RobotRecord> robots;  // (team, number) order
   std::array<TeamRecord, 2> teams;
 
@@ -149,6 +150,7 @@ struct StateRecord {
     io("pause_left", r.pause_left);
     io("score", r.score);
     io("ball", r.ball);
+    io("ball_velocity", r.ball_velocity);
     io("robots", r.robots);
     io("teams", r.teams);
   }

@@ -279,7 +279,8 @@ TEST(MatchLogTest, StateRecordsHaveTheDocumentedShape) {
       R"("mean_latency":0,"last_delivery":null})";
   EXPECT_EQ(sink.text(),
             R"({"type":"state","t":1.23,"phase":"playing","half":1,"half_left":598.77,)"
-            R"("game_left":1198.77,"pause_left":0,"score":[1,0],"ball":[0.1235,0],"robots":[)"
+            R"("game_left":1198.77,"pause_left":0,"score":[1,0],"ball":[0.1235,0],)"
+            R"("ball_velocity":[0,0],"robots":[)"
             R"({"team":0,"number":1,"active":true,"penalised":false,"crashed":false,)"
             R"("pose":[-2.5,0.25,3.1416],"belief":[-2.4,0.3,3.1],"ball_belief":[0.1,0],)"
             R"("play":"P","role":"R","action":"chase","fallback":false,"leader":1},)"
