@@ -7,6 +7,7 @@
 
 #include "compiler/compile.h"
 #include "compiler/diag/diagnostic_json.h"
+#include "sim/match/record_names.h"
 
 namespace huddle::server {
 
@@ -24,44 +25,19 @@ bool constant_time_equal(std::string_view a, std::string_view b) {
   return difference == 0;
 }
 
-const char* kNotNow = "only at halftime or during a timeout";
-
-protocol::Error not_allowed(std::string reason) { return {"not_allowed", std::move(reason)}; }
-
 CoachAnswer refused(const protocol::Command& command, protocol::Error error) {
   return {protocol::error(command.id, error), false, std::nullopt, error.code};
 }
 
+// The match's answer in the protocol's terms: an ack, or an error whose code is the match's
+// refusal (the same names: record_names.h).
 CoachAnswer answer(const protocol::Command& command, const sim::match::CoachResult& result,
                    bool changes_strategy) {
-  if (!result.accepted) return refused(command, not_allowed(result.reason));
+  if (!result.accepted) {
+    return refused(command, {std::string(sim::match::name(result.refusal)), result.reason});
+  }
   return {protocol::ack(command.id, protocol::command_name(command.body)), changes_strategy,
           std::nullopt, ""};
-}
-
-// The refusal of a strategy change now, in the protocol's words, or "".
-std::string strategy_refusal(const sim::match::Match& match, int team) {
-  if (match.coach_permissions(team).change_strategy) return "";
-  if (match.finished()) return "the game is over";
-  return std::string("strategy changes are allowed ") + kNotNow;
-}
-
-bool has_play(const ir::Playbook& playbook, std::string_view name) {
-  return std::any_of(playbook.plays.begin(), playbook.plays.end(),
-                     [&](const ir::Play& p) { return p.name == name; });
-}
-
-// An upload refused before compiling: logged as refused, with the reason.
-CoachAnswer refuse_upload(sim::match::Match& match, int team, const protocol::Command& command) {
-  std::string refusal = strategy_refusal(match, team);
-  match.replace_playbook(team, nullptr);  // logged as refused, with the Match's reason
-  if (refusal.empty()) {
-    // Allowed by now, but not when it arrived (the hub's permissions lag a tick).
-    refusal = std::string(
-        "strategy changes were not allowed when the upload arrived; send it "
-        "again");
-  }
-  return refused(command, not_allowed(std::move(refusal)));
 }
 
 }  // namespace
@@ -119,9 +95,10 @@ CoachAnswer install_upload(sim::match::Match& match, int team, std::optional<dou
                            const CompiledUpload& upload, std::string source) {
   if (!upload.playbook) return failed_upload(id, upload);
   const sim::match::CoachResult result = match.replace_playbook(team, upload.playbook);
-  if (!result.accepted) {
+  if (!result.accepted) {  // the match's reason: not allowed now, or another TEAM
     return {protocol::upload_result(id, false, upload.diagnostics,
-                                    result.reason + "; the running playbook stays"),
+                                    result.reason + "; the running playbook stays",
+                                    sim::match::name(result.refusal)),
             false, std::nullopt, ""};
   }
   return {protocol::upload_result(id, true, upload.diagnostics, ""), true, std::move(source), ""};
@@ -129,9 +106,7 @@ CoachAnswer install_upload(sim::match::Match& match, int team, std::optional<dou
 
 CoachAnswer execute_coach_command(sim::match::Match& match, int team,
                                   const protocol::Command& command) {
-  if (std::holds_alternative<protocol::UploadPlaybook>(command.body)) {
-    return refuse_upload(match, team, command);
-  }
+  // The match checks every call (match.h), once; this only translates.
   if (std::holds_alternative<protocol::Timeout>(command.body)) {
     return answer(command, match.request_timeout(team), false);
   }
@@ -139,42 +114,16 @@ CoachAnswer execute_coach_command(sim::match::Match& match, int team,
     return answer(command, match.resume(team), false);
   }
   if (const auto* body = std::get_if<protocol::ForcePlay>(&command.body)) {
-    // A refused call is logged with its play name clipped: a name no playbook has is
-    // refused whatever its length.
-    if (std::string refusal = strategy_refusal(match, team); !refusal.empty()) {
-      match.force_play(team, protocol::clip(body->play));  // logged as refused
-      return refused(command, not_allowed(std::move(refusal)));
-    }
-    const ir::Playbook& playbook = match.playbook(team);
-    if (!has_play(playbook, body->play)) {
-      const sim::match::CoachResult result = match.force_play(team, protocol::clip(body->play));
-      return refused(command, {"unknown_play", result.reason});
-    }
     return answer(command, match.force_play(team, body->play), false);
   }
   if (const auto* body = std::get_if<protocol::SetWeights>(&command.body)) {
-    const ir::Playbook& playbook = match.playbook(team);
-    std::vector<double> weights;
-    for (const ir::Play& play : playbook.plays) weights.push_back(play.weight);
-    if (std::string refusal = strategy_refusal(match, team); !refusal.empty()) {
-      match.set_weights(team, weights);  // logged as refused
-      return refused(command, not_allowed(std::move(refusal)));
-    }
-    // Not a structured binding: clang 14 (the fuzz preset) cannot capture one in a lambda.
-    for (const auto& entry : body->weights) {
-      const std::string& name = entry.first;
-      const double weight = entry.second;
-      const auto it = std::find_if(playbook.plays.begin(), playbook.plays.end(),
-                                   [&](const ir::Play& p) { return p.name == name; });
-      if (it == playbook.plays.end()) {
-        return refused(command, {"unknown_play",
-                                 "no play `" + protocol::clip(name) + "` in " + playbook.source});
-      }
-      weights[static_cast<std::size_t>(it - playbook.plays.begin())] = weight;
-    }
+    std::vector<sim::match::PlayWeight> weights;
+    for (const auto& [play, weight] : body->weights) weights.push_back({play, weight});
     return answer(command, match.set_weights(team, weights), true);
   }
-  return refused(command, {"unknown_type", "`auth` is not a team command"});
+  // Uploads are compiled first and installed by install_upload; auth is the session's.
+  return refused(command, {"unknown_type", "`" + std::string(protocol::command_name(command.body)) +
+                                               "` is not a command the match carries out"});
 }
 
 }  // namespace huddle::server

@@ -1,12 +1,12 @@
 // The coaches: one secret token per team, and the rules of docs/protocol.md for their commands.
 //
 // Tokens are random 128-bit values (32 hex digits from std::random_device) unless given, are
-// compared in constant time, and are never put in any message. The rules are applied to the
-// Match on the match runner's thread (execute_coach_command, install_upload): the Match's hooks
-// decide what the referee allows and log every call, so every carried-out action is in the match
-// log, refused ones too (with their client text clipped: protocol::clip). An upload is compiled
-// first, off the match thread (compile_upload, on the runner's compiler thread): the match thread
-// only installs the finished IR.
+// compared in constant time, and are never put in any message. The commands are carried out on
+// the Match on the match runner's thread (execute_coach_command, install_upload): the Match's
+// hooks check each call once and log it, so every action is in the match log, refused ones too
+// (with their client text clipped: sim::match::clip_text), and a refusal's kind is the error's
+// code. An upload is compiled first, off the match thread (compile_upload, on the runner's
+// compiler thread), whenever it arrives: the match thread installs the finished IR or refuses it.
 #pragma once
 
 #include <array>
@@ -45,9 +45,9 @@ struct CoachAnswer {
   std::string refusal;                // the error's code when refused, else ""
 };
 
-// Carries out a coach command of `team` on `match` (auth is the session's, not here). An
-// upload reaches it only when refused before compiling (the hub said strategy changes were not
-// allowed): it is logged as refused and answered `not_allowed`.
+// Carries out a coach command of `team` on `match`: timeout, resume, force_play, set_weights
+// (auth is the session's; an upload is compiled, then install_upload'ed). The match checks it
+// and logs it; a refusal is answered with an `error` whose code is the match's refusal.
 CoachAnswer execute_coach_command(sim::match::Match& match, int team,
                                   const protocol::Command& command);
 

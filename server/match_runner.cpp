@@ -31,10 +31,6 @@ std::size_t text_bytes(const protocol::Command& command) {
   return 0;
 }
 
-bool may(const std::vector<std::string>& allowed, std::string_view command) {
-  return std::find(allowed.begin(), allowed.end(), command) != allowed.end();
-}
-
 void send_answer(const std::weak_ptr<Subscriber>& reply_to, CoachAnswer& answer) {
   if (auto session = reply_to.lock()) {
     session->answer(share(std::move(answer.frame)), std::move(answer.refusal));
@@ -99,27 +95,22 @@ void MatchRunner::stop() {
 
 std::optional<protocol::Error> MatchRunner::submit(int team, protocol::Command command,
                                                    std::weak_ptr<Subscriber> reply_to) {
-  if (auto* upload = std::get_if<protocol::UploadPlaybook>(&command.body)) {
-    // Checked early from what the hub publishes, so that a refused upload is never compiled;
-    // the match thread checks again when it installs one.
-    if (may(hub_.allowed(team), "upload_playbook")) {
-      std::string file_name = hub_.playbook(team).second;
-      {
-        std::lock_guard lock(mutex_);
-        bool& pending = upload_pending_.at(static_cast<std::size_t>(team));
-        if (pending) {
-          return protocol::Error{"busy",
-                                 "your team's previous playbook is still being compiled: send "
-                                 "the next one after its upload_result"};
-        }
-        pending = true;
-        compiles_.push_back({team, std::move(command), std::move(file_name), std::move(reply_to)});
+  if (std::holds_alternative<protocol::UploadPlaybook>(command.body)) {
+    // Compiled whenever it comes, one per team at a time; the match decides when it installs it.
+    std::string file_name = hub_.playbook(team).second;
+    {
+      std::lock_guard lock(mutex_);
+      bool& pending = upload_pending_.at(static_cast<std::size_t>(team));
+      if (pending) {
+        return protocol::Error{"busy",
+                               "your team's previous playbook is still being compiled: send "
+                               "the next one after its upload_result"};
       }
-      compile_wake_.notify_one();
-      return std::nullopt;
+      pending = true;
+      compiles_.push_back({team, std::move(command), std::move(file_name), std::move(reply_to)});
     }
-    // Refused on the match thread (logged there): the source is not needed for that.
-    std::string().swap(upload->source);
+    compile_wake_.notify_one();
+    return std::nullopt;
   }
   {
     std::lock_guard lock(mutex_);

@@ -68,11 +68,7 @@ std::optional<std::string> string_field(const json& object, const char* key,
 }  // namespace
 
 std::string clip(std::string_view text, std::size_t limit) {
-  if (text.size() <= limit) return std::string(text);
-  std::size_t cut = limit;
-  // Back to the first byte of a character: continuation bytes are 10xxxxxx.
-  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
-  return std::string(text.substr(0, cut)) + "\u2026 (" + std::to_string(text.size()) + " bytes)";
+  return sim::match::clip_text(text, limit);
 }
 
 std::string_view command_name(const CommandBody& body) {
@@ -354,7 +350,7 @@ std::string error(std::optional<double> id, const Error& e) {
 }
 
 std::string upload_result(std::optional<double> id, bool ok, std::string_view diagnostics_json,
-                          std::string_view message_text) {
+                          std::string_view message_text, std::string_view refusal) {
   json message;
   message["type"] = "upload_result";
   message["id"] = id ? number_json(*id) : json(nullptr);
@@ -383,6 +379,7 @@ std::string upload_result(std::optional<double> id, bool ok, std::string_view di
   // A discarded parse would serialise as no JSON at all: null says "no diagnostics to show".
   message["diagnostics"] = diagnostics.is_discarded() ? json(nullptr) : std::move(diagnostics);
   if (!message_text.empty()) message["message"] = message_text;
+  if (!refusal.empty()) message["refusal"] = refusal;
   return serialise(message);
 }
 

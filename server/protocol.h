@@ -25,7 +25,7 @@ inline constexpr std::size_t kMaxMessageBytes = 65536;
 inline constexpr std::string_view kTooBigReason = "message too big (limit 65536 bytes)";
 // Client text (a play name, a command type) put into a message, an error, the match log or
 // stderr is clipped to this many bytes: a 60 KB name must not be echoed to anyone.
-inline constexpr std::size_t kClipBytes = 64;
+inline constexpr std::size_t kClipBytes = sim::match::kClipBytes;
 // An upload_result carries at most this many diagnostics (the count of the rest says how many
 // were left off), each message clipped to kDiagnosticBytes: a reply stays small.
 inline constexpr std::size_t kMaxDiagnostics = 100;
@@ -111,9 +111,10 @@ std::string ack(std::optional<double> id, std::string_view command);
 std::string error(std::optional<double> id, const Error& error);
 // `diagnostics_json` is the document of `huddle check --format=json` (cut to kMaxDiagnostics,
 // with `omitted`: how many were left off); `message` (optional) says why a playbook without
-// errors was still refused.
+// errors was still refused, and `refusal` (optional) the match's kind of refusal
+// (`not_allowed`, `bad_playbook`: an error's codes).
 std::string upload_result(std::optional<double> id, bool ok, std::string_view diagnostics_json,
-                          std::string_view message);
+                          std::string_view message, std::string_view refusal = {});
 // To every other coach connection of `team` when one more authenticates: `coaches` of them now.
 std::string coach_joined(int team, std::size_t coaches);
 

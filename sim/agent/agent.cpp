@@ -99,7 +99,7 @@ struct Agent::Impl {
   Impl(const AgentConfig& c, std::shared_ptr<const ir::Playbook> p)
       : config(checked(c)),
         playbook(checked(std::move(p))),
-        coordinator(coord::Coordinator::make(*playbook, config.number, config.coordination)),
+        coordinator(coord::Coordinator::make(playbook, config.number, config.coordination)),
         evaluator(*playbook),
         world(world_config(config, *playbook)),
         frame{config.team == 1} {
@@ -451,22 +451,31 @@ void Agent::release_play() {
   impl_->coordinator->release_play();
 }
 
-void Agent::set_weights(std::span<const double> weights) {
-  const ir::Playbook& current = *impl_->playbook;
-  if (weights.size() != current.plays.size()) {
-    throw std::invalid_argument("agent: set_weights: " + std::to_string(weights.size()) +
-                                " weights for " + std::to_string(current.plays.size()) + " plays");
+std::shared_ptr<const ir::Playbook> with_weights(const ir::Playbook& playbook,
+                                                 std::span<const double> weights) {
+  if (weights.size() != playbook.plays.size()) {
+    throw std::invalid_argument("set_weights: " + std::to_string(weights.size()) + " weights for " +
+                                std::to_string(playbook.plays.size()) + " plays");
   }
   for (double w : weights) {
-    if (!std::isfinite(w))
-      throw std::invalid_argument("agent: set_weights: a weight is not finite");
+    if (!std::isfinite(w)) throw std::invalid_argument("set_weights: a weight is not finite");
   }
-  auto changed = std::make_shared<ir::Playbook>(current);
+  auto changed = std::make_shared<ir::Playbook>(playbook);
   for (std::size_t i = 0; i < weights.size(); ++i) changed->plays[i].weight = weights[i];
+  return changed;
+}
+
+void Agent::set_weights(std::shared_ptr<const ir::Playbook> reweighted) {
+  Impl& a = *impl_;
+  checked(reweighted);
+  if (reweighted->plays.size() != a.playbook->plays.size()) {
+    throw std::invalid_argument("agent: set_weights: " + std::to_string(reweighted->plays.size()) +
+                                " plays, not " + std::to_string(a.playbook->plays.size()));
+  }
   // Only the weights change, so the coordinator keeps its state (the leader, the assignment, a
   // coach override waiting or running) and messages in the air stay readable: no new epoch.
-  impl_->coordinator->set_weights(weights);
-  impl_->playbook = std::move(changed);
+  a.coordinator->set_weights(reweighted);
+  a.playbook = std::move(reweighted);
 }
 
 void Agent::replace_playbook(std::shared_ptr<const ir::Playbook> playbook) {
@@ -480,7 +489,7 @@ void Agent::replace_playbook(std::shared_ptr<const ir::Playbook> playbook) {
   // Built before anything changes, so that a playbook the coordinator refuses leaves the agent
   // as it was.
   std::unique_ptr<coord::Coordinator> coordinator =
-      coord::Coordinator::make(*playbook, a.config.number, a.config.coordination);
+      coord::Coordinator::make(playbook, a.config.number, a.config.coordination);
   ir::PredicateEvaluator evaluator(*playbook);
 
   a.status.play = same_name(a.playbook->plays, a.status.play, playbook->plays);

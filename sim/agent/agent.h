@@ -166,6 +166,13 @@ struct AgentStatus {
   std::uint32_t playbook_epoch = 0;
 };
 
+// `playbook` with the play weights `weights` (one per play, in playbook order), and nothing else
+// changed: what a coach's set_weights gives every robot of the team. Throws
+// std::invalid_argument for a count other than the number of plays or a weight that is not
+// finite.
+std::shared_ptr<const ir::Playbook> with_weights(const ir::Playbook& playbook,
+                                                 std::span<const double> weights);
+
 class Agent {
  public:
   // Throws std::invalid_argument for a null or invalid playbook (ir::validate), a team other
@@ -201,12 +208,12 @@ class Agent {
   void force_play(std::int32_t play, double hold_seconds = std::numeric_limits<double>::infinity());
   void release_play();
 
-  // The coach's new play weights, one per play in playbook order, used from the next tick.
-  // Unlike replace_playbook, everything else carries on: the coordinator's state (leader,
-  // assignment, a coach override waiting or running) and the predicates. Throws
-  // std::invalid_argument for a count other than the number of plays or a weight that is not
-  // finite.
-  void set_weights(std::span<const double> weights);
+  // The coach's new play weights, used from the next tick: `reweighted` is the team's playbook
+  // with other weights (with_weights below; one for the whole team, shared). Unlike
+  // replace_playbook, everything else carries on: the coordinator's state (leader, assignment,
+  // a coach override waiting or running) and the predicates. Throws std::invalid_argument for a
+  // null playbook or one whose plays differ from the current one's in number.
+  void set_weights(std::shared_ptr<const ir::Playbook> reweighted);
 
   // The coach's new playbook (compiled and validated by the server; give it to every robot of
   // the team at the same stoppage). The belief, the message schedule and the behaviour's memory

@@ -34,7 +34,13 @@ void check_options(const CoordinatorOptions& options) {
 
 std::unique_ptr<Coordinator> Coordinator::make(const ir::Playbook& playbook, int self,
                                                const CoordinatorOptions& options) {
-  checked(playbook);
+  return make(std::make_shared<const ir::Playbook>(playbook), self, options);
+}
+
+std::unique_ptr<Coordinator> Coordinator::make(std::shared_ptr<const ir::Playbook> shared, int self,
+                                               const CoordinatorOptions& options) {
+  if (!shared) throw std::invalid_argument("coordinator: no playbook");
+  const ir::Playbook& playbook = checked(*shared);
   check_options(options);
   if (self < 1 || self > playbook.team_size) {
     throw std::invalid_argument("coordinator: robot " + std::to_string(self) +
@@ -43,20 +49,24 @@ std::unique_ptr<Coordinator> Coordinator::make(const ir::Playbook& playbook, int
   }
   switch (options.scheme.value_or(playbook.scheme)) {
     case ir::Scheme::PlayBased:
-      return std::make_unique<PlayBasedCoordinator>(playbook, self, options);
+      return std::make_unique<PlayBasedCoordinator>(std::move(shared), self, options);
     case ir::Scheme::UtilityBased:
-      return std::make_unique<UtilityBasedCoordinator>(playbook, self, options);
+      return std::make_unique<UtilityBasedCoordinator>(std::move(shared), self, options);
     case ir::Scheme::Greedy:
-      return std::make_unique<GreedyCoordinator>(playbook, self, options);
+      return std::make_unique<GreedyCoordinator>(std::move(shared), self, options);
   }
   throw std::invalid_argument("coordinator: unknown coordination scheme");
 }
 
-Coordinator::Coordinator(const ir::Playbook& playbook, int self, ir::Scheme scheme,
+Coordinator::Coordinator(std::shared_ptr<const ir::Playbook> playbook, int self, ir::Scheme scheme,
                          const CoordinatorOptions& options)
-    : playbook_(playbook), self_(self), scheme_(scheme), options_(options), selector_(playbook_) {
+    : playbook_(std::move(playbook)),
+      self_(self),
+      scheme_(scheme),
+      options_(options),
+      selector_(*playbook_) {
   fixed_role_.fill(-1);
-  for (const ir::Fixed& fixed : playbook_.fixed) {
+  for (const ir::Fixed& fixed : playbook_->fixed) {
     fixed_role_[static_cast<std::size_t>(fixed.robot)] = fixed.role;
     fixed_.insert(fixed.robot);
   }
@@ -68,7 +78,7 @@ CoordinationOutput Coordinator::step(const CoordinationInput& input,
   event_count_ = 0;
   broadcast_.reset();
 
-  const int team_size = playbook_.team_size;
+  const int team_size = playbook_->team_size;
   active_ = RobotSet::of(input.active, team_size);
   assignable_ = active_ - fixed_;
   views_.fill(nullptr);
@@ -82,7 +92,7 @@ CoordinationOutput Coordinator::step(const CoordinationInput& input,
   for (int number = 1; number <= team_size; ++number) {
     const TeammateView* view = views_[static_cast<std::size_t>(number)];
     if (view != nullptr && active_.contains(number) &&
-        now_ - view->last_heard <= playbook_.comm_timeout) {
+        now_ - view->last_heard <= playbook_->comm_timeout) {
       heard_.insert(number);
     }
   }
@@ -106,9 +116,9 @@ CoordinationOutput Coordinator::step(const CoordinationInput& input,
 }
 
 void Coordinator::force_play(std::int32_t play, double until) {
-  if (play < 0 || static_cast<std::size_t>(play) >= playbook_.plays.size()) {
+  if (play < 0 || static_cast<std::size_t>(play) >= playbook_->plays.size()) {
     throw std::out_of_range("force_play: play index " + std::to_string(play) + " out of range (" +
-                            std::to_string(playbook_.plays.size()) + " plays)");
+                            std::to_string(playbook_->plays.size()) + " plays)");
   }
   forced_play_ = play;
   forced_until_ = until;
@@ -116,10 +126,8 @@ void Coordinator::force_play(std::int32_t play, double until) {
 
 void Coordinator::release_play() { forced_play_ = -1; }
 
-void Coordinator::set_weights(std::span<const double> weights) {
-  for (std::size_t p = 0; p < playbook_.plays.size() && p < weights.size(); ++p) {
-    playbook_.plays[p].weight = weights[p];
-  }
+void Coordinator::set_weights(std::shared_ptr<const ir::Playbook> reweighted) {
+  playbook_ = std::move(reweighted);
 }
 
 const ir::RobotFeatures* Coordinator::features_of(int number) const {
@@ -165,7 +173,7 @@ Selection Coordinator::select_play(const ir::PredicateEvaluator& evaluator, std:
     selection.play = forced_play_;
     selection.reason = Reason::Forced;
   } else {
-    selection = selector_.select(playbook_, evaluator, current);
+    selection = selector_.select(*playbook_, evaluator, current);
   }
   if (selection.blocked >= 0 && selection.blocked != forbid_blocked_) {
     add_event(EventKind::ForbidHeld, Reason::Forbidden, current, selection.blocked);

@@ -123,10 +123,14 @@ struct CoordinatorOptions {
 
 class Coordinator {
  public:
-  // A coordinator for robot `self` (1..team_size) running `playbook`, which it copies (so the
-  // playbook need not outlive it). Throws std::invalid_argument when the playbook fails
-  // ir::validate, `self` is out of range, an option is negative or not finite, or the greedy
-  // scheme is asked of a playbook without the prelude roles Attacker, Defender and Supporter.
+  // A coordinator for robot `self` (1..team_size) running `playbook`, which it shares, read
+  // only, with its teammates' coordinators and agents (one playbook per team). Throws
+  // std::invalid_argument when the playbook is null or fails ir::validate, `self` is out of
+  // range, an option is negative or not finite, or the greedy scheme is asked of a playbook
+  // without the prelude roles Attacker, Defender and Supporter.
+  static std::unique_ptr<Coordinator> make(std::shared_ptr<const ir::Playbook> playbook, int self,
+                                           const CoordinatorOptions& options = {});
+  // The same with a copy of `playbook` of its own (tests, tools).
   static std::unique_ptr<Coordinator> make(const ir::Playbook& playbook, int self,
                                            const CoordinatorOptions& options = {});
 
@@ -156,17 +160,18 @@ class Coordinator {
   void force_play(std::int32_t play, double until);
   // Ends an override now: the next step selects as usual.
   void release_play();
-  // The coach's new play weights, one per play in playbook order (the caller checks them):
-  // selection uses them from the next step, and everything else carries on as it was, the
-  // leader, the assignment and a coach override included.
-  void set_weights(std::span<const double> weights);
+  // The coach's new play weights: `reweighted` is the team's playbook with other weights and
+  // nothing else changed (the caller checks it). Selection uses them from the next step, and
+  // everything else carries on as it was, the leader, the assignment and a coach override
+  // included.
+  void set_weights(std::shared_ptr<const ir::Playbook> reweighted);
 
   ir::Scheme scheme() const { return scheme_; }
   int self() const { return self_; }
-  const ir::Playbook& playbook() const { return playbook_; }
+  const ir::Playbook& playbook() const { return *playbook_; }
 
  protected:
-  Coordinator(const ir::Playbook& playbook, int self, ir::Scheme scheme,
+  Coordinator(std::shared_ptr<const ir::Playbook> playbook, int self, ir::Scheme scheme,
               const CoordinatorOptions& options);
 
   // The scheme's decision for this tick: sets the output state through set_play, set_role,
@@ -207,7 +212,7 @@ class Coordinator {
     return number >= 1 && number <= kMaxRobots ? fixed_role_[static_cast<std::size_t>(number)] : -1;
   }
 
-  ir::Playbook playbook_;  // changed only by set_weights
+  std::shared_ptr<const ir::Playbook> playbook_;  // never null; replaced only by set_weights
   const int self_;
   const ir::Scheme scheme_;
   const CoordinatorOptions options_;

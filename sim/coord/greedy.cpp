@@ -25,13 +25,13 @@ double sane(double value) { return std::isnan(value) ? kInfinity : value; }
 
 }  // namespace
 
-GreedyCoordinator::GreedyCoordinator(const ir::Playbook& playbook, int self,
+GreedyCoordinator::GreedyCoordinator(std::shared_ptr<const ir::Playbook> playbook, int self,
                                      const CoordinatorOptions& options)
-    : Coordinator(playbook, self, ir::Scheme::Greedy, options),
-      attacker_role_(role_named(playbook_, "Attacker")),
-      defender_role_(role_named(playbook_, "Defender")),
-      supporter_role_(role_named(playbook_, "Supporter")),
-      hysteresis_(options.greedy_hysteresis.value_or(playbook.greedy_hysteresis)) {}
+    : Coordinator(std::move(playbook), self, ir::Scheme::Greedy, options),
+      attacker_role_(role_named(*playbook_, "Attacker")),
+      defender_role_(role_named(*playbook_, "Defender")),
+      supporter_role_(role_named(*playbook_, "Supporter")),
+      hysteresis_(options.greedy_hysteresis.value_or(playbook_->greedy_hysteresis)) {}
 
 void GreedyCoordinator::run(const CoordinationInput& input, ir::PredicateEvaluator&) {
   RobotSet agents = heard_;
@@ -80,7 +80,7 @@ void GreedyCoordinator::run(const CoordinationInput& input, ir::PredicateEvaluat
   }
   attacker_ = attacker;
 
-  set_play(playbook_.default_play, Reason::Selected);
+  set_play(playbook_->default_play, Reason::Selected);
   set_role(role, agents != last_agents_ ? Reason::TeamChanged : Reason::Reassigned);
   last_agents_ = agents;
 }

@@ -23,7 +23,8 @@ class GreedyCoordinator final : public Coordinator {
  public:
   // Throws std::invalid_argument when the playbook has no role named Attacker, Defender or
   // Supporter (the prelude's).
-  GreedyCoordinator(const ir::Playbook& playbook, int self, const CoordinatorOptions& options);
+  GreedyCoordinator(std::shared_ptr<const ir::Playbook> playbook, int self,
+                    const CoordinatorOptions& options);
 
  private:
   void run(const CoordinationInput& input, ir::PredicateEvaluator& evaluator) override;

@@ -17,13 +17,13 @@ constexpr double kUnknownUtility = -std::numeric_limits<double>::infinity();
 
 }  // namespace
 
-PlayBasedCoordinator::PlayBasedCoordinator(const ir::Playbook& playbook, int self,
+PlayBasedCoordinator::PlayBasedCoordinator(std::shared_ptr<const ir::Playbook> playbook, int self,
                                            const CoordinatorOptions& options)
-    : Coordinator(playbook, self, ir::Scheme::PlayBased, options) {}
+    : Coordinator(std::move(playbook), self, ir::Scheme::PlayBased, options) {}
 
 void PlayBasedCoordinator::run(const CoordinationInput& input, ir::PredicateEvaluator& evaluator) {
   const bool self_active = active_.contains(self_);
-  const int fixed_leader = playbook_.fixed_leader;
+  const int fixed_leader = playbook_->fixed_leader;
   bool connected = true;
   bool leads = false;
   int elected = fixed_leader;
@@ -118,12 +118,12 @@ void PlayBasedCoordinator::follow(bool connected, const CoordinationInput& input
   const bool team_reason = self_active != was_active_;
   const bool fallback = !connected || !known_fresh();
   if (fallback) {
-    const std::int32_t play = playbook_.default_play;
+    const std::int32_t play = playbook_->default_play;
     std::int32_t role = -1;
     if (self_active) {
       role = fixed_.contains(self_)
                  ? fixed_role(self_)
-                 : rule_role(playbook_.plays[static_cast<std::size_t>(play)], assignable_, self_);
+                 : rule_role(playbook_->plays[static_cast<std::size_t>(play)], assignable_, self_);
     }
     set_fallback(true, Reason::Fallback, play);
     set_leader(-1, Reason::Fallback);
@@ -148,7 +148,7 @@ void PlayBasedCoordinator::take_broadcasts(std::span<const PlayBroadcast> broadc
     // A robot off the field leads nobody (see the header comment); under a fixed leader only
     // robot n leads.
     if (!active_.contains(broadcast.leader)) continue;
-    if (playbook_.fixed_leader > 0 && broadcast.leader != playbook_.fixed_leader) continue;
+    if (playbook_->fixed_leader > 0 && broadcast.leader != playbook_->fixed_leader) continue;
     bool adopt = !known_fresh();
     if (!adopt) {
       const PlayBroadcast& known = *known_;
@@ -172,16 +172,16 @@ void PlayBasedCoordinator::take_broadcasts(std::span<const PlayBroadcast> broadc
 bool PlayBasedCoordinator::known_fresh() const {
   // Hearing the leader sustains its assignment but never revives one: a robot in fallback
   // leaves it only at a broadcast.
-  return known_ && (now_ - known_heard_at_ <= playbook_.comm_timeout ||
+  return known_ && (now_ - known_heard_at_ <= playbook_->comm_timeout ||
                     (!fallback_ && heard_.contains(known_->leader)));
 }
 
 bool PlayBasedCoordinator::valid(const PlayBroadcast& broadcast) const {
-  if (broadcast.leader < 1 || broadcast.leader > playbook_.team_size) return false;
-  if (broadcast.play < 0 || static_cast<std::size_t>(broadcast.play) >= playbook_.plays.size()) {
+  if (broadcast.leader < 1 || broadcast.leader > playbook_->team_size) return false;
+  if (broadcast.play < 0 || static_cast<std::size_t>(broadcast.play) >= playbook_->plays.size()) {
     return false;
   }
-  const auto roles = static_cast<std::int32_t>(playbook_.roles.size());
+  const auto roles = static_cast<std::int32_t>(playbook_->roles.size());
   return std::all_of(broadcast.role_of_robot.begin(), broadcast.role_of_robot.end(),
                      [&](std::int16_t role) { return role >= -1 && role < roles; });
 }
@@ -195,11 +195,11 @@ void PlayBasedCoordinator::allocate_roles(PlayBroadcast& assignment, std::int32_
     previous_[n] = assignment.role_of_robot[static_cast<std::size_t>(number - 1)];
     ++n;
   }
-  const ir::Play& chosen = playbook_.plays[static_cast<std::size_t>(play)];
+  const ir::Play& chosen = playbook_->plays[static_cast<std::size_t>(play)];
   if (n > 0) {
     const std::vector<std::int32_t>& roles = chosen.roles_for_count[n - 1];
     for (std::size_t s = 0; s < n; ++s) {
-      const ir::Role& role = playbook_.roles[static_cast<std::size_t>(roles[s])];
+      const ir::Role& role = playbook_->roles[static_cast<std::size_t>(roles[s])];
       for (std::size_t i = 0; i < n; ++i) {
         const ir::RobotFeatures* features = features_of(robots_[i]);
         double utility = kUnknownUtility;
@@ -231,10 +231,10 @@ void PlayBasedCoordinator::allocate_roles(PlayBroadcast& assignment, std::int32_
 
 PlayBroadcast PlayBasedCoordinator::fallback_assignment() const {
   PlayBroadcast assignment;
-  assignment.play = playbook_.default_play;
+  assignment.play = playbook_->default_play;
   assignment.epoch = epoch_seen_;
   assignment.role_of_robot.fill(-1);
-  const ir::Play& play = playbook_.plays[static_cast<std::size_t>(assignment.play)];
+  const ir::Play& play = playbook_->plays[static_cast<std::size_t>(assignment.play)];
   for (int number : fixed_) {
     assignment.role_of_robot[static_cast<std::size_t>(number - 1)] =
         static_cast<std::int16_t>(fixed_role(number));
@@ -264,7 +264,7 @@ std::int32_t PlayBasedCoordinator::own_role_in(const PlayBroadcast& assignment,
 
 RobotSet PlayBasedCoordinator::assigned_robots(const PlayBroadcast& assignment) const {
   RobotSet robots;
-  for (int number = 1; number <= playbook_.team_size; ++number) {
+  for (int number = 1; number <= playbook_->team_size; ++number) {
     if (!fixed_.contains(number) &&
         assignment.role_of_robot[static_cast<std::size_t>(number - 1)] >= 0) {
       robots.insert(number);

@@ -75,7 +75,8 @@ namespace huddle::sim::coord {
 
 class PlayBasedCoordinator final : public Coordinator {
  public:
-  PlayBasedCoordinator(const ir::Playbook& playbook, int self, const CoordinatorOptions& options);
+  PlayBasedCoordinator(std::shared_ptr<const ir::Playbook> playbook, int self,
+                       const CoordinatorOptions& options);
 
  private:
   void run(const CoordinationInput& input, ir::PredicateEvaluator& evaluator) override;

@@ -13,11 +13,11 @@ constexpr double kUnknownUtility = -std::numeric_limits<double>::infinity();
 
 }  // namespace
 
-UtilityBasedCoordinator::UtilityBasedCoordinator(const ir::Playbook& playbook, int self,
-                                                 const CoordinatorOptions& options)
-    : Coordinator(playbook, self, ir::Scheme::UtilityBased, options) {
-  utilities_.assign(playbook_.roles.size(), 0.0);
-  computed_.assign(playbook_.roles.size(), 0);
+UtilityBasedCoordinator::UtilityBasedCoordinator(std::shared_ptr<const ir::Playbook> playbook,
+                                                 int self, const CoordinatorOptions& options)
+    : Coordinator(std::move(playbook), self, ir::Scheme::UtilityBased, options) {
+  utilities_.assign(playbook_->roles.size(), 0.0);
+  computed_.assign(playbook_->roles.size(), 0);
   previous_.fill(-1);
 }
 
@@ -34,7 +34,7 @@ void UtilityBasedCoordinator::run(const CoordinationInput& input,
     if (computed_[m] != 0) return utilities_[m];
     ir::RobotFeatures robot = self_features_;
     robot.holds_role = role_ == static_cast<std::int32_t>(m);
-    utilities_[m] = evaluator.utility(playbook_.roles[m], input.team, robot);
+    utilities_[m] = evaluator.utility(playbook_->roles[m], input.team, robot);
     computed_[m] = 1;
     return utilities_[m];
   };
@@ -60,7 +60,7 @@ void UtilityBasedCoordinator::run(const CoordinationInput& input,
       if (number == self_) self_index = i;
       robots_[i++] = number;
     }
-    const ir::Play& play = playbook_.plays[static_cast<std::size_t>(selection.play)];
+    const ir::Play& play = playbook_->plays[static_cast<std::size_t>(selection.play)];
     const std::vector<std::int32_t>& roles = play.roles_for_count[n - 1];
     for (std::size_t s = 0; s < n; ++s) {
       const auto m = static_cast<std::size_t>(roles[s]);

@@ -22,7 +22,7 @@ namespace huddle::sim::coord {
 
 class UtilityBasedCoordinator final : public Coordinator {
  public:
-  UtilityBasedCoordinator(const ir::Playbook& playbook, int self,
+  UtilityBasedCoordinator(std::shared_ptr<const ir::Playbook> playbook, int self,
                           const CoordinatorOptions& options);
 
  private:

@@ -387,6 +387,7 @@ struct Match::Impl {
   // Logs the call `details` (its action and what it asked for) with the answer, and returns it.
   CoachResult coach(event::Coach details, CoachResult result) {
     details.accepted = result.accepted;
+    if (!result.accepted) details.refusal = result.refusal;
     details.reason = result.reason;
     EventRecord e{now(), std::move(details)};
     if (log) {
@@ -413,16 +414,24 @@ struct Match::Impl {
     return p;
   }
 
-  // Why a strategy change is refused now, or "" when it is allowed.
-  std::string strategy_refusal(int team) const {
-    if (!valid_team(team)) return "unknown team";
-    if (permissions(team).change_strategy) return "";
-    switch (referee.state().phase) {
-      case referee::GamePhase::FullTime:
-        return "the game is over";
-      default:
-        return "strategy changes are allowed only at halftime or during a timeout";
+  // Why a strategy change is refused now; nullopt when it is allowed.
+  std::optional<CoachResult> strategy_refusal(int team) const {
+    if (!valid_team(team)) return refused(CoachRefusal::NotAllowed, "unknown team");
+    if (permissions(team).change_strategy) return std::nullopt;
+    if (referee.state().phase == referee::GamePhase::FullTime) {
+      return refused(CoachRefusal::NotAllowed, "the game is over");
     }
+    return refused(CoachRefusal::NotAllowed,
+                   "strategy changes are allowed only at halftime or during a timeout");
+  }
+
+  static CoachResult refused(CoachRefusal refusal, std::string reason) {
+    return {false, refusal, std::move(reason)};
+  }
+  static CoachResult accepted() { return {true, CoachRefusal::NotAllowed, ""}; }
+  // A referee's answer (timeouts): its refusals are the rules'.
+  static CoachResult ruled(const referee::RequestResult& r) {
+    return r.accepted ? accepted() : refused(CoachRefusal::NotAllowed, r.reason);
   }
 
   MatchConfig config;
@@ -493,73 +502,83 @@ event::Coach coach_call(int team, CoachAction action) {
 
 CoachResult Match::request_timeout(int team) {
   const event::Coach call = coach_call(team, CoachAction::Timeout);
-  if (!Impl::valid_team(team)) return impl_->coach(call, {false, "unknown team"});
-  const referee::RequestResult r = impl_->referee.request_timeout(team);
-  return impl_->coach(call, {r.accepted, r.reason});
+  if (!Impl::valid_team(team)) {
+    return impl_->coach(call, Impl::refused(CoachRefusal::NotAllowed, "unknown team"));
+  }
+  return impl_->coach(call, Impl::ruled(impl_->referee.request_timeout(team)));
 }
 
 CoachResult Match::resume(int team) {
   const event::Coach call = coach_call(team, CoachAction::Resume);
-  if (!Impl::valid_team(team)) return impl_->coach(call, {false, "unknown team"});
-  const referee::RequestResult r = impl_->referee.resume(team);
-  return impl_->coach(call, {r.accepted, r.reason});
+  if (!Impl::valid_team(team)) {
+    return impl_->coach(call, Impl::refused(CoachRefusal::NotAllowed, "unknown team"));
+  }
+  return impl_->coach(call, Impl::ruled(impl_->referee.resume(team)));
 }
 
 CoachResult Match::force_play(int team, std::string_view play, double hold_seconds) {
   Impl& m = *impl_;
   m.agents.await();
   event::Coach call = coach_call(team, CoachAction::ForcePlay);
-  call.play = std::string(play);
+  call.play = clip_text(play);  // kept whole below when the playbook has it
   if (std::isfinite(hold_seconds)) call.hold = hold_seconds;
-  if (std::string refusal = m.strategy_refusal(team); !refusal.empty()) {
-    return m.coach(std::move(call), {false, refusal});
-  }
+  if (auto refusal = m.strategy_refusal(team)) return m.coach(std::move(call), *refusal);
   if (!(hold_seconds >= 0)) {
-    return m.coach(std::move(call), {false, "the hold must be a number of seconds >= 0"});
+    return m.coach(std::move(call), Impl::refused(CoachRefusal::BadValue,
+                                                  "the hold must be a number of seconds >= 0"));
   }
   const ir::Playbook& playbook = *m.playbooks[static_cast<std::size_t>(team)];
   const auto it = std::find_if(playbook.plays.begin(), playbook.plays.end(),
                                [&](const ir::Play& p) { return p.name == play; });
   if (it == playbook.plays.end()) {
-    return m.coach(std::move(call),
-                   {false, "no play `" + std::string(play) + "` in " + playbook.source});
+    std::string reason = "no play `" + call.play + "` in " + playbook.source;
+    return m.coach(std::move(call), Impl::refused(CoachRefusal::UnknownPlay, std::move(reason)));
   }
+  call.play = it->name;
   const auto index = static_cast<std::int32_t>(it - playbook.plays.begin());
   for (std::size_t i = 0; i < m.agents.size(); ++i) {
     if (m.id_at(i).team == team) m.agents.agent(i).force_play(index, hold_seconds);
   }
   m.agents.refresh_reports();
-  return m.coach(std::move(call), {true, ""});
+  return m.coach(std::move(call), Impl::accepted());
 }
 
-CoachResult Match::set_weights(int team, std::span<const double> weights) {
+CoachResult Match::set_weights(int team, std::span<const PlayWeight> weights) {
   Impl& m = *impl_;
   m.agents.await();
   event::Coach call = coach_call(team, CoachAction::SetWeights);
-  call.weights.assign(weights.begin(), weights.end());
-  if (std::string refusal = m.strategy_refusal(team); !refusal.empty()) {
-    return m.coach(std::move(call), {false, refusal});
+  if (!Impl::valid_team(team)) {
+    return m.coach(std::move(call), Impl::refused(CoachRefusal::NotAllowed, "unknown team"));
   }
+  // The weights logged are the playbook's with the named ones applied, in playbook order.
   const ir::Playbook& playbook = *m.playbooks[static_cast<std::size_t>(team)];
-  if (weights.size() != playbook.plays.size()) {
-    return m.coach(std::move(call),
-                   {false, std::to_string(playbook.plays.size()) + " weights needed (one per " +
-                               "play), not " + std::to_string(weights.size())});
-  }
-  for (double w : weights) {
-    if (!std::isfinite(w)) {
-      return m.coach(std::move(call), {false, "every weight must be a finite number"});
+  for (const ir::Play& play : playbook.plays) call.weights.push_back(play.weight);
+  std::optional<CoachResult> refusal = m.strategy_refusal(team);
+  for (const PlayWeight& w : weights) {
+    const auto it = std::find_if(playbook.plays.begin(), playbook.plays.end(),
+                                 [&](const ir::Play& p) { return p.name == w.play; });
+    if (it == playbook.plays.end()) {
+      if (!refusal) {
+        refusal = Impl::refused(CoachRefusal::UnknownPlay,
+                                "no play `" + clip_text(w.play) + "` in " + playbook.source);
+      }
+      continue;
+    }
+    call.weights[static_cast<std::size_t>(it - playbook.plays.begin())] = w.weight;
+    if (!std::isfinite(w.weight) && !refusal) {
+      refusal = Impl::refused(CoachRefusal::BadValue, "every weight must be a finite number");
     }
   }
-  auto changed = std::make_shared<ir::Playbook>(playbook);
-  for (std::size_t p = 0; p < weights.size(); ++p) changed->plays[p].weight = weights[p];
+  if (refusal) return m.coach(std::move(call), *refusal);
+  // One new playbook for the team, shared by its robots.
+  std::shared_ptr<const ir::Playbook> reweighted = agent::with_weights(playbook, call.weights);
   for (std::size_t i = 0; i < m.agents.size(); ++i) {
-    if (m.id_at(i).team == team) m.agents.agent(i).set_weights(weights);
+    if (m.id_at(i).team == team) m.agents.agent(i).set_weights(reweighted);
   }
-  m.playbooks[static_cast<std::size_t>(team)] = std::move(changed);
+  m.playbooks[static_cast<std::size_t>(team)] = std::move(reweighted);
   // The agents' playbooks changed: the reports must not name the old ones.
   m.agents.refresh_reports();
-  return m.coach(std::move(call), {true, ""});
+  return m.coach(std::move(call), Impl::accepted());
 }
 
 CoachResult Match::replace_playbook(int team, std::shared_ptr<const ir::Playbook> playbook) {
@@ -570,19 +589,21 @@ CoachResult Match::replace_playbook(int team, std::shared_ptr<const ir::Playbook
     call.playbook = playbook->source;
     call.ir_hash = playbook_hash(*playbook);
   }
-  if (std::string refusal = m.strategy_refusal(team); !refusal.empty()) {
-    return m.coach(std::move(call), {false, refusal});
+  if (auto refusal = m.strategy_refusal(team)) return m.coach(std::move(call), *refusal);
+  if (!playbook) {
+    return m.coach(std::move(call), Impl::refused(CoachRefusal::BadValue, "no playbook given"));
   }
-  if (!playbook) return m.coach(std::move(call), {false, "no playbook given"});
   if (const auto errors = ir::validate(*playbook); !errors.empty()) {
     return m.coach(std::move(call),
-                   {false, "the playbook is not a valid IR: " + errors.front().to_string()});
+                   Impl::refused(CoachRefusal::BadPlaybook,
+                                 "the playbook is not a valid IR: " + errors.front().to_string()));
   }
   if (playbook->team_size != m.profile.team_size) {
     return m.coach(
         std::move(call),
-        {false, "the playbook fields TEAM " + std::to_string(playbook->team_size) +
-                    "; this match plays " + std::to_string(m.profile.team_size) + " a side"});
+        Impl::refused(CoachRefusal::BadPlaybook,
+                      "the playbook fields TEAM " + std::to_string(playbook->team_size) +
+                          "; this match plays " + std::to_string(m.profile.team_size) + " a side"));
   }
   try {
     for (std::size_t i = 0; i < m.agents.size(); ++i) {
@@ -591,11 +612,11 @@ CoachResult Match::replace_playbook(int team, std::shared_ptr<const ir::Playbook
   } catch (const std::invalid_argument& e) {
     // Every robot checks the same playbook the same way, so the first one refuses it before
     // any has taken it.
-    return m.coach(std::move(call), {false, e.what()});
+    return m.coach(std::move(call), Impl::refused(CoachRefusal::BadPlaybook, e.what()));
   }
   m.playbooks[static_cast<std::size_t>(team)] = std::move(playbook);
   m.agents.refresh_reports();
-  return m.coach(std::move(call), {true, ""});
+  return m.coach(std::move(call), Impl::accepted());
 }
 
 CoachPermissions Match::coach_permissions(int team) const { return impl_->permissions(team); }

@@ -88,7 +88,14 @@ namespace huddle::sim::match {
 // The answer to a coach's call: refused calls say why.
 struct CoachResult {
   bool accepted = false;
-  std::string reason;  // empty when accepted
+  CoachRefusal refusal = CoachRefusal::NotAllowed;  // when refused: the kind of refusal
+  std::string reason;                               // when refused: why, in words; else ""
+};
+
+// A play's new weight in a coach's set_weights.
+struct PlayWeight {
+  std::string play;
+  double weight = 0;
 };
 
 // What a team's coach may do now (the server greys out the rest).
@@ -133,7 +140,8 @@ class Match {
   // Valid until the next tick.
   std::span<const EventRecord> recent_events() const;
 
-  // --- coach hooks (thin: the referee and the agents decide; every call is logged) -----------
+  // --- coach hooks: each call is checked here, once (the referee's rules, the playbook's
+  // plays, the values), carried out or refused with a CoachResult, and logged either way ------
   // The team's one timeout of the game (referee rules).
   CoachResult request_timeout(int team);
   // Ends the team's own timeout.
@@ -144,8 +152,9 @@ class Match {
   // starting from it (agent::Agent::force_play).
   CoachResult force_play(int team, std::string_view play,
                          double hold_seconds = std::numeric_limits<double>::infinity());
-  // At halftime or during a timeout: new play weights, one per play in playbook order.
-  CoachResult set_weights(int team, std::span<const double> weights);
+  // At halftime or during a timeout: new weights for the plays named (the others keep theirs).
+  // The team's one playbook is replaced by a copy with the new weights, shared by its robots.
+  CoachResult set_weights(int team, std::span<const PlayWeight> weights);
   // At halftime or during a timeout: a new playbook for the team (valid, same TEAM). The log
   // records its name and IR hash; names in later records come from it.
   CoachResult replace_playbook(int team, std::shared_ptr<const ir::Playbook> playbook);

@@ -143,6 +143,12 @@ class LogWriter {
 // off before its end record reads fine, with `end` empty.
 std::optional<MatchLog> read_match_log(std::string_view text, std::string& error);
 
+// Text from outside the match (a coach's play name) as the log records it: `text` when it has
+// at most `limit` bytes; else its first bytes up to `limit`, cut at a UTF-8 character boundary,
+// then "…" and the original length ("Pressur… (61440 bytes)"). A name must not fill the log.
+inline constexpr std::size_t kClipBytes = 64;
+std::string clip_text(std::string_view text, std::size_t limit = kClipBytes);
+
 // FNV-1a 64 of `text`, as 16 lower-case hex digits: the header's IR hash of a playbook's
 // ir::to_json_text.
 std::string fnv1a64_hex(std::string_view text);

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
@@ -258,6 +259,16 @@ class FieldReader {
       return;
     }
     read(j, key, out.emplace());
+  }
+  // A list of numbers (a coach's weights): null is a number that was not finite (the writer's
+  // null), read as NaN, so that a refused call's log reads back.
+  static void read(const Json& j, const char* key, std::vector<double>& out) {
+    if (!j.is_array()) throw ShapeError(std::string("`") + key + "` must be a list of numbers");
+    out.clear();
+    for (const Json& item : j) {
+      out.push_back(item.is_null() ? std::numeric_limits<double>::quiet_NaN()
+                                   : as_number(item, key));
+    }
   }
   template <class T>
   static void read(const Json& j, const char* key, std::vector<T>& out) {

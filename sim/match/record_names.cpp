@@ -121,6 +121,14 @@ constexpr std::array<Named<CrashRule>, 2> kCrashRules = {{
 }};
 static_assert(in_order(kCrashRules) && kCrashRules.back().value == CrashRule::LowestActive);
 
+constexpr std::array<Named<CoachRefusal>, 4> kCoachRefusals = {{
+    {CoachRefusal::NotAllowed, "not_allowed"},
+    {CoachRefusal::UnknownPlay, "unknown_play"},
+    {CoachRefusal::BadValue, "bad_value"},
+    {CoachRefusal::BadPlaybook, "bad_playbook"},
+}};
+static_assert(in_order(kCoachRefusals) && kCoachRefusals.back().value == CoachRefusal::BadPlaybook);
+
 }  // namespace
 
 template <>
@@ -154,6 +162,11 @@ std::span<const Named<CoachAction>> all_names() {
 template <>
 std::span<const Named<CrashRule>> all_names() {
   return kCrashRules;
+}
+
+template <>
+std::span<const Named<CoachRefusal>> all_names() {
+  return kCoachRefusals;
 }
 
 }  // namespace huddle::sim::match

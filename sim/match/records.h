@@ -194,6 +194,14 @@ enum class EventKind : std::uint8_t {
 // What a coach's call asked for.
 enum class CoachAction : std::uint8_t { Timeout, Resume, ForcePlay, SetWeights, ReplacePlaybook };
 
+// Why a coach's call was refused: the log's `refusal`, and the protocol's error code.
+enum class CoachRefusal : std::uint8_t {
+  NotAllowed,   // not now (the referee's rules, the game over), or no such team
+  UnknownPlay,  // a play the team's playbook lacks
+  BadValue,     // a hold below 0, a weight that is not finite, no playbook given
+  BadPlaybook,  // not a valid IR, or a playbook for another team size
+};
+
 // How the fault script's "the leader crashes" chose its robot.
 enum class CrashRule : std::uint8_t {
   BelievedLeader,  // the team's leader: the lowest-numbered robot on the field that leads
@@ -304,8 +312,8 @@ struct LeaderCrash {
   }
 };
 
-// A coach's call, accepted or refused (`reason` says why; "" when accepted), with the details
-// of its action.
+// A coach's call, accepted or refused (`refusal` and `reason` say why; none and "" when
+// accepted), with the details of its action.
 struct Coach {
   static constexpr EventKind kind = EventKind::Coach;
   int team = 0;
@@ -316,6 +324,7 @@ struct Coach {
   std::string playbook;         // ReplacePlaybook: its file name ("": none given)
   std::string ir_hash;          // ReplacePlaybook: playbook_hash()
   bool accepted = false;
+  std::optional<CoachRefusal> refusal;
   std::string reason;
 
   template <class R, class Io>
@@ -339,6 +348,7 @@ struct Coach {
         break;
     }
     io("accepted", r.accepted);
+    io("refusal", r.refusal);
     io("reason", r.reason);
   }
 };

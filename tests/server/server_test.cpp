@@ -122,7 +122,9 @@ TEST_F(ServerTest, StrategyCommandsAreRefusedDuringPlayAndAcceptedInATimeout) {
         json{{"type", "set_weights"}, {"weights", {{"Pressure", 7}}}},
         json{{"type", "upload_playbook"}, {"source", playbook_text("cmpack_legged.play")}}}) {
     const json refused = home.command(command);
-    EXPECT_EQ(refused["code"], "not_allowed") << command["type"];
+    // An upload is compiled first and refused by the match: its answer is an upload_result.
+    const char* key = command["type"] == "upload_playbook" ? "refusal" : "code";
+    EXPECT_EQ(refused.value(key, ""), "not_allowed") << refused.dump();
     EXPECT_NE(refused["message"].get<std::string>().find(kWhy), std::string::npos)
         << refused.dump();
   }
@@ -356,7 +358,9 @@ TEST_F(ServerTest, AtHalftimeACoachForcesAPlayAndSetsWeightsForTheSecondHalfOnly
         json{{"type", "set_weights"}, {"weights", {{"Balanced", 2}}}},
         json{{"type", "upload_playbook"}, {"source", playbook_text("cmpack_legged.play")}}}) {
     const json refused = home.command(command);
-    EXPECT_EQ(refused["code"], "not_allowed") << command["type"];
+    // An upload is compiled first and refused by the match: its answer is an upload_result.
+    const char* key = command["type"] == "upload_playbook" ? "refusal" : "code";
+    EXPECT_EQ(refused.value(key, ""), "not_allowed") << refused.dump();
     EXPECT_NE(refused["message"].get<std::string>().find(kWhy), std::string::npos)
         << refused.dump();
   }

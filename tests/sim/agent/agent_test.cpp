@@ -361,7 +361,7 @@ TEST(AgentTest, NewWeightsKeepACoachsForcedPlayWaitingOrRunning) {
   // Forced, then weighted, at one timeout: both hold once play resumes.
   run(timeout, 10);
   agent.force_play(testing::play_index(*playbook, "Bold"));  // held until told otherwise
-  agent.set_weights(weights);
+  agent.set_weights(with_weights(agent.playbook(), weights));
   run(timeout, 100);
   run(playing, 300);
   EXPECT_EQ(testing::play_name(agent), "Bold");
@@ -369,7 +369,7 @@ TEST(AgentTest, NewWeightsKeepACoachsForcedPlayWaitingOrRunning) {
 
   // Weighted again at a later timeout: the running override carries over too.
   run(timeout, 100);
-  agent.set_weights(weights);
+  agent.set_weights(with_weights(agent.playbook(), weights));
   run(timeout, 100);
   run(playing, 300);
   EXPECT_EQ(testing::play_name(agent), "Bold");
@@ -406,15 +406,27 @@ TEST(AgentTest, NewWeightsChangeWhichPlayIsSelected) {
   run(20);
   EXPECT_EQ(testing::play_name(agent), "Eager");
   const double weights[] = {3, 2};  // Steady is the default: Eager must now outweigh 3
-  agent.set_weights(weights);
+  const auto reweighted = with_weights(*playbook, weights);
+  agent.set_weights(reweighted);
   run(20);
   EXPECT_EQ(testing::play_name(agent), "Steady");
   EXPECT_EQ(agent.status().playbook_epoch, 0u) << "the same plays and roles: messages still read";
   EXPECT_EQ(agent.playbook().plays[0].weight, 3);
+  EXPECT_EQ(&agent.playbook(), reweighted.get()) << "the team's one playbook, shared, not a copy";
   // The shared playbook it was built from is untouched.
   EXPECT_EQ(playbook->plays[0].weight, 1);
   const double wrong[] = {1};
-  EXPECT_THROW(agent.set_weights(wrong), std::invalid_argument);
+  EXPECT_THROW(with_weights(*playbook, wrong), std::invalid_argument);
+  const double not_finite[] = {1, std::numeric_limits<double>::infinity()};
+  EXPECT_THROW(with_weights(*playbook, not_finite), std::invalid_argument);
+  EXPECT_THROW(agent.set_weights(compile(R"(
+TEAM 1
+DEFAULT Steady
+PLAY Steady
+ROLES 1 Defender
+)")),
+               std::invalid_argument)
+      << "another number of plays is another playbook";
 }
 
 TEST(AgentTest, NewPlaybookKeepsTheRoleByName) {

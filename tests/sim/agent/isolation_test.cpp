@@ -324,7 +324,7 @@ TEST(IsolationTest, TickingOneAgentNeverChangesAnother) {
   }
   busy.force_play(testing::play_index(*playbook, "Pressure"));
   const double weights[] = {1, 9, 3, 4, 5};
-  busy.set_weights(weights);
+  busy.set_weights(with_weights(busy.playbook(), weights));
 
   EXPECT_EQ(watched.status().pose.position, before.pose.position);
   EXPECT_EQ(watched.status().pose.heading, before.pose.heading);

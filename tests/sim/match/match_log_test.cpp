@@ -109,6 +109,7 @@ std::vector<EventRecord> every_kind_of_event() {
   event::Coach weights;
   weights.action = CoachAction::SetWeights;
   weights.weights = {1, 2.5};
+  weights.refusal = CoachRefusal::NotAllowed;
   weights.reason = "strategy changes are allowed only at halftime or during a timeout";
   add(weights);
   event::Coach replace;
@@ -215,10 +216,10 @@ TEST(MatchLogTest, EventsHaveTheDocumentedShape) {
             std::string::npos)
       << text;
   EXPECT_NE(text.find(R"("event":"coach","team":1,"action":"force_play","play":"Q","hold":12.5,)"
-                      R"("accepted":true,"reason":null})"),
+                      R"("accepted":true,"refusal":null,"reason":null})"),
             std::string::npos);
   EXPECT_NE(text.find(R"("event":"coach","team":0,"action":"set_weights","weights":[1,2.5],)"
-                      R"("accepted":false,"reason":"strategy changes)"),
+                      R"("accepted":false,"refusal":"not_allowed","reason":"strategy changes)"),
             std::string::npos);
   EXPECT_NE(text.find(R"("event":"leaders_split","team":0,"leaders":[1,3]})"), std::string::npos);
   EXPECT_NE(text.find(R"("event":"leader_crash","team":0,"number":null,"rule":null})"),

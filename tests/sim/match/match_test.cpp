@@ -20,6 +20,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <string>
@@ -96,8 +97,7 @@ TEST(MatchDeterminismTest, TheAgentsThreadPlaysTheSameMatch) {
         match.tick();
         EXPECT_TRUE(match.force_play(1, "Intercept").accepted);
         match.tick();
-        EXPECT_TRUE(match.set_weights(0, std::vector<double>(match.playbook(0).plays.size(), 2.0))
-                        .accepted);
+        EXPECT_TRUE(match.set_weights(0, every_play_weighted(match, 0, 2.0)).accepted);
         EXPECT_TRUE(match.replace_playbook(0, compile_play("cmpack_legged.play")).accepted);
         for (int i = 0; i < 50; ++i) match.tick();
         EXPECT_TRUE(match.resume(1).accepted);
@@ -724,6 +724,54 @@ TEST(MatchCoachTest, TimeoutForcedPlayAndResumeAreObeyedAndLogged) {
   EXPECT_FALSE(log.end->finished) << "stopped before full time";
 }
 
+// The match checks a coach's every call itself: each refusal says its kind and why, is logged
+// with them, and changes nothing.
+TEST(MatchCoachTest, EveryRefusalIsLoggedWithItsKindAndChangesNothing) {
+  StringLogSink sink;
+  Match match(short_config("cmpack_legged.play", "cmpack_legged.play", 20), &sink);
+  tick_until(match, 2.0);
+  const auto kind = [](const CoachResult& r) {
+    return r.accepted ? std::string("accepted") : std::string(name(r.refusal));
+  };
+  EXPECT_EQ(kind(match.force_play(0, "Pressure")), "not_allowed") << "not during play";
+  EXPECT_EQ(kind(match.request_timeout(2)), "not_allowed") << "no team 2";
+  ASSERT_TRUE(match.request_timeout(0).accepted);
+  match.tick();
+  const std::string long_name(200, 'Z');
+  const CoachResult unknown = match.force_play(0, long_name);
+  EXPECT_EQ(kind(unknown), "unknown_play");
+  EXPECT_LT(unknown.reason.size(), 150u) << "client text is clipped: " << unknown.reason;
+  EXPECT_EQ(kind(match.force_play(0, "Pressure", -1)), "bad_value");
+  const double before = match.playbook(0).plays[0].weight;
+  const std::vector<PlayWeight> unknown_weight = {{"Pressure", 3}, {"Nonsense", 1}};
+  EXPECT_EQ(kind(match.set_weights(0, unknown_weight)), "unknown_play");
+  const std::vector<PlayWeight> infinite = {
+      {match.playbook(0).plays[0].name, std::numeric_limits<double>::infinity()}};
+  EXPECT_EQ(kind(match.set_weights(0, infinite)), "bad_value");
+  EXPECT_EQ(match.playbook(0).plays[0].weight, before) << "a refused call changes nothing";
+  EXPECT_EQ(kind(match.replace_playbook(0, compile_play("ball_advancement_dsi.play"))),
+            "bad_playbook")
+      << "another TEAM";
+  EXPECT_EQ(kind(match.replace_playbook(0, nullptr)), "bad_value");
+  EXPECT_EQ(kind(match.resume(1)), "not_allowed") << "not its timeout";
+  match.finish();
+
+  std::vector<std::string> logged;
+  for (const auto& e : events_of<event::Coach>(read_log(sink.text()))) {
+    logged.push_back(std::string(name(e.action)) + ":" +
+                     (e.refusal ? std::string(name(*e.refusal)) : "accepted"));
+    EXPECT_EQ(e.accepted, !e.refusal);
+    EXPECT_EQ(e.reason.empty(), e.accepted);
+    EXPECT_LE(e.play.size(), 100u);
+  }
+  EXPECT_EQ(logged,
+            (std::vector<std::string>{"force_play:not_allowed", "timeout:not_allowed",
+                                      "timeout:accepted", "force_play:unknown_play",
+                                      "force_play:bad_value", "set_weights:unknown_play",
+                                      "set_weights:bad_value", "replace_playbook:bad_playbook",
+                                      "replace_playbook:bad_value", "resume:not_allowed"}));
+}
+
 TEST(MatchCoachTest, NewWeightsAtATimeoutKeepTheLeaderAndTheRoles) {
   StringLogSink sink;
   Match match(short_config("cmpack_legged.play", "cmpack_legged.play", 20), &sink);
@@ -732,10 +780,16 @@ TEST(MatchCoachTest, NewWeightsAtATimeoutKeepTheLeaderAndTheRoles) {
   match.tick();
   ASSERT_EQ(match.game_state().phase, referee::GamePhase::Timeout);
   const double changed_at = match.time();
-  std::vector<double> weights;
-  for (const ir::Play& play : match.playbook(0).plays) weights.push_back(play.weight + 1);
+  std::vector<PlayWeight> weights;
+  for (const ir::Play& play : match.playbook(0).plays) {
+    weights.push_back({play.name, play.weight + 1});
+  }
   ASSERT_TRUE(match.set_weights(0, weights).accepted);
-  EXPECT_EQ(match.playbook(0).plays.front().weight, weights.front());
+  EXPECT_EQ(match.playbook(0).plays.front().weight, weights.front().weight);
+  // One playbook for the team, shared by its robots: no copy per robot.
+  for (int number = 1; number <= 4; ++number) {
+    EXPECT_EQ(&match.agent({0, number}).playbook(), &match.playbook(0)) << "robot " << number;
+  }
   tick_until(match, changed_at + 2.0);
   match.finish();
 

@@ -77,6 +77,13 @@ inline MatchLog read_log(const std::string& text) {
   return log ? std::move(*log) : MatchLog{};
 }
 
+// Every play of the team's playbook weighted `weight`, as Match::set_weights takes weights.
+inline std::vector<PlayWeight> every_play_weighted(const Match& match, int team, double weight) {
+  std::vector<PlayWeight> weights;
+  for (const ir::Play& play : match.playbook(team).plays) weights.push_back({play.name, weight});
+  return weights;
+}
+
 // An event of one kind with its time: its fields and `time` side by side.
 template <class Event>
 struct Timed : Event {

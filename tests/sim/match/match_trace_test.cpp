@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "match_test_support.h"
+#include "sim/match/record_names.h"
 
 namespace huddle::sim::match {
 namespace {
@@ -50,10 +51,19 @@ struct Digest {
 
 // An event as the log writes it. (Recorded from version 1 of the log, whose event lines were
 // those of version 2 but for the name `halftime`, since `half_time`: the digest took the new name.)
+// Keys added to an event since the digest was recorded are left out of it: a coach event's
+// `refusal`.
 std::string event_line(const EventRecord& e) {
   StringLogSink sink;
   LogWriter(sink).write_event(e);
-  return sink.take();
+  std::string line = sink.take();
+  if (const auto* call = e.as<event::Coach>()) {
+    const std::string added =
+        std::string(",\"refusal\":") +
+        (call->refusal ? "\"" + std::string(name(*call->refusal)) + "\"" : "null");
+    if (const auto at = line.find(added); at != std::string::npos) line.erase(at, added.size());
+  }
+  return line;
 }
 
 // Every tick of a match with each kind of fault and of coach call, both schemes playing.
@@ -88,8 +98,7 @@ std::string trace_digest() {
       EXPECT_TRUE(match.force_play(1, "Intercept").accepted);
       EXPECT_FALSE(match.force_play(1, "NoSuchPlay").accepted);
       match.tick();
-      EXPECT_TRUE(
-          match.set_weights(0, std::vector<double>(match.playbook(0).plays.size(), 2.0)).accepted);
+      EXPECT_TRUE(match.set_weights(0, every_play_weighted(match, 0, 2.0)).accepted);
       EXPECT_TRUE(match.replace_playbook(0, compile_play("cmpack_legged.play")).accepted);
       for (int i = 0; i < 50; ++i) match.tick();
       EXPECT_TRUE(match.resume(1).accepted);
