@@ -135,7 +135,7 @@ std::optional<std::string> add_fault(std::string_view word, std::string_view val
   }
   const auto t = parse_seconds(time);
   if (!t) return form;
-  sim::referee::RobotFault fault;
+  sim::match::RobotFault fault;
   fault.robot = {*team, *number};
   fault.at = *t;
   fault.duration = crash ? 0 : duration;

@@ -62,11 +62,8 @@ AgentPipeline::AgentPipeline(const MatchConfig& config, const physics::Profile& 
     const auto t = static_cast<std::size_t>(team);
     net::NetworkConfig network_config = config.network[t];
     network_config.seed = Random::stream(config.seed, "match.network", t).next_u64();
-    for (const referee::NetworkOutage& outage : config.faults.network_outages) {
-      if (outage.team == team) {
-        network_config.outages.push_back(
-            net::Outage{outage.team, outage.start, outage.end, outage.robots});
-      }
+    for (const net::Outage& outage : config.faults.network_outages) {
+      if (outage.team == team) network_config.outages.push_back(outage);
     }
     networks_[t] = std::make_unique<net::Network<agent::TeamMessage>>(network_config,
                                                                       std::array<int, 2>{n, n});

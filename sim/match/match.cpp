@@ -92,7 +92,8 @@ struct Match::Impl {
       : config(std::move(c)),
         profile(checked_profile(config)),
         world(profile, recording),
-        referee(world, referee_config(), config.faults),
+        referee(world, referee_config()),
+        faults(config.faults, profile.step_seconds),
         playbooks{config.teams[0].playbook, config.teams[1].playbook},
         agents(config, profile, playbooks),
         log(sink != nullptr ? std::optional<LogWriter>(std::in_place, *sink) : std::nullopt) {
@@ -132,11 +133,29 @@ struct Match::Impl {
   // --- events --------------------------------------------------------------------------------
 
   void referee_event(const referee::RefereeEvent& r) {
-    if (r.kind == referee::RefereeEventKind::LeaderCrashRequested) {
-      pending_leader_crashes.push_back(r.team);
-      return;
-    }
     add_referee_event(events, r, referee.state().score);
+  }
+
+  // The events of the step just taken: the referee's, and the fault script's outages. The
+  // script's removals lead the referee's events (it applies them before its rules), and the
+  // outages follow them, all stamped with the step's end.
+  void step_events(const FaultSchedule::Due& due) {
+    const std::vector<referee::RefereeEvent>& polled = referee.poll_events();
+    const auto scripted = [](const referee::RefereeEvent& e) {
+      return (e.kind == referee::RefereeEventKind::PenaltyStart ||
+              e.kind == referee::RefereeEventKind::Crash) &&
+             e.reason == referee::RemovalReason::Scripted;
+    };
+    std::size_t i = 0;
+    for (; i < polled.size() && scripted(polled[i]); ++i) referee_event(polled[i]);
+    for (const FaultSchedule::OutageChange& change : due.outages) {
+      if (change.start) {
+        events.add<event::NetworkOutageStart>(now()).team = change.team;
+      } else {
+        events.add<event::NetworkOutageEnd>(now()).team = change.team;
+      }
+    }
+    for (; i < polled.size(); ++i) referee_event(polled[i]);
   }
 
   // --- the tick ------------------------------------------------------------------------------
@@ -218,12 +237,16 @@ struct Match::Impl {
       next_frame_tick = std::max(tick_count + 1, frame_tick(frame_count));
     }
 
-    // 5. The rules, and physics when the ball is in play.
-    referee.step();
+    // 5. The rules, after what the fault script takes off in this step, and physics when the
+    // ball is in play. A leader crash falling due is resolved at the next tick's step 2.
+    const FaultSchedule::Due& due = faults.advance(referee.steps() + 1);
+    pending_leader_crashes.insert(pending_leader_crashes.end(), due.leader_crashes.begin(),
+                                  due.leader_crashes.end());
+    referee.step(due.removals);
     ++tick_count;
 
-    // 6. The referee's events; a state record when due.
-    for (const referee::RefereeEvent& r : referee.poll_events()) referee_event(r);
+    // 6. The step's events; a state record when due.
+    step_events(due);
     if (log) {
       flush_state();
       for (const EventRecord& e : events.events_from(carried)) log->write_event(e);
@@ -438,6 +461,7 @@ struct Match::Impl {
   physics::Profile profile;
   physics::PhysicsWorld world;
   referee::Referee referee;
+  FaultSchedule faults;  // the match's fault script, step by step
   std::array<std::shared_ptr<const ir::Playbook>, 2> playbooks;  // each team's, as now
   AgentPipeline agents;          // declared after the world: its thread stops before the world goes
   std::optional<LogWriter> log;  // empty: no log

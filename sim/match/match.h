@@ -17,8 +17,8 @@
 //      agent order) and the team leaders' changes are collected, stamped `now`, and the agents'
 //      reports of that frame (4f) become those that the log and state() read;
 // Every tick:
-//   2. leader-crash requests of the fault script (raised by the referee in the previous tick)
-//      are resolved: the lowest-numbered robot on the field whose agent believes it leads (its
+//   2. the fault script's leader crashes that fell due in the previous tick's step are
+//      resolved: the lowest-numbered robot on the field whose agent believes it leads (its
 //      report names itself as leader), else the lowest-numbered robot on the field, is crashed
 //      through referee.crash_robot;
 // At frame ticks:
@@ -44,10 +44,12 @@
 //      and the other thread the rest: each depends only on the true state and the robot's own
 //      camera stream, so who takes it changes nothing.
 // Every tick:
-//   5. referee.step(): the rules, and a physics step when the ball is in play;
-//   6. the referee's events are collected, stamped when they happened; the tick's events go to
-//      the log, then a state record if one is due (every 1/state_rate seconds of match time,
-//      whatever the frame rate).
+//   5. referee.step(): the robots the fault script (fault_script.h, which the match owns) takes
+//      off in this step, then the rules, and a physics step when the ball is in play;
+//   6. the referee's events and the fault script's outages are collected, stamped when they
+//      happened (the script's removals first, then its outages, then the rules'); the tick's
+//      events go to the log, then a state record if one is due (every 1/state_rate seconds of match
+//      time, whatever the frame rate).
 // The coach's calls between ticks (request_timeout, resume, force_play, set_weights,
 // replace_playbook) act at once and are logged as `coach` events at the current match time.
 //

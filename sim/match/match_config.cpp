@@ -117,8 +117,8 @@ std::vector<std::string> match_config_problems(const MatchConfig& config) {
     problems.push_back("camera: " + problem);
   }
 
-  const referee::FaultScript& faults = config.faults;
-  for (const referee::RobotFault& fault : faults.robot_faults) {
+  const FaultScript& faults = config.faults;
+  for (const RobotFault& fault : faults.robot_faults) {
     if ((fault.robot.team != 0 && fault.robot.team != 1) || fault.robot.number < 1 ||
         (size > 0 && fault.robot.number > size)) {
       std::string team = fault.robot.team == 0 || fault.robot.team == 1
@@ -133,7 +133,7 @@ std::vector<std::string> match_config_problems(const MatchConfig& config) {
       problems.push_back("fault script: a robot fault's time and duration must be seconds >= 0");
     }
   }
-  for (const referee::NetworkOutage& outage : faults.network_outages) {
+  for (const net::Outage& outage : faults.network_outages) {
     if (outage.team != 0 && outage.team != 1) {
       problems.push_back("fault script: an outage's team must be 0 or 1, not " +
                          std::to_string(outage.team));
@@ -143,7 +143,7 @@ std::vector<std::string> match_config_problems(const MatchConfig& config) {
                          number(outage.end) + ") must be finite with start <= end");
     }
   }
-  for (const referee::LeaderCrash& crash : faults.leader_crashes) {
+  for (const LeaderCrash& crash : faults.leader_crashes) {
     if (crash.team != 0 && crash.team != 1) {
       problems.push_back("fault script: a leader crash's team must be 0 or 1, not " +
                          std::to_string(crash.team));

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "compiler/ir/ir.h"
+#include "sim/match/fault_script.h"
 #include "sim/net/network.h"
 #include "sim/perception/camera.h"
 #include "sim/referee/referee.h"
@@ -48,7 +49,7 @@ struct MatchConfig {
   // midsize_camera()).
   std::optional<perception::CameraModel> camera;
   referee::RefereeConfig referee = referee::default_referee_config();
-  referee::FaultScript faults;
+  FaultScript faults;  // the experiment's scripted faults (fault_script.h)
   // Hz of match time: how often the log records the full state (docs/log.md). At most one per
   // tick; 10 Hz resolves role changes to a tenth of a second, and events carry exact times.
   double state_rate = 10.0;
@@ -74,9 +75,9 @@ struct MatchOptions {
   std::optional<double> latency;           // s, both radios' one-way delay, >= 0
   std::optional<double> jitter;            // s, both radios' uniform jitter, >= 0
   std::optional<double> loss;              // fraction of both radios' messages lost, 0..1
-  // Scripted penalties, crashes, leader crashes and radio outages (referee.h), in the order
-  // given; times in s of match time.
-  referee::FaultScript faults;
+  // Scripted penalties, crashes, leader crashes and radio outages (fault_script.h), in the
+  // order given; times in s of match time.
+  FaultScript faults;
   std::optional<double> penalty_rate;  // random penalties per robot per minute of play, >= 0
   std::optional<double> crash_rate;    // random crashes per robot per minute of play, >= 0
 };

@@ -125,14 +125,6 @@ void add_referee_event(EventList& events, const referee::RefereeEvent& r,
     case K::FullTime:
       events.add<event::FullTime>(t);
       break;
-    case K::LeaderCrashRequested:
-      break;
-    case K::NetworkOutageStart:
-      events.add<event::NetworkOutageStart>(t).team = r.team;
-      break;
-    case K::NetworkOutageEnd:
-      events.add<event::NetworkOutageEnd>(t).team = r.team;
-      break;
   }
 }
 

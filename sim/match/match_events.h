@@ -1,5 +1,5 @@
-// Event translation: what the coordination layer, the referee, the leaders' bookkeeping and the
-// coach report during a match, as the match's event records (records.h; docs/log.md lists each
+// Event translation: what the coordination layer and the referee report during a match, as the
+// match's event records (records.h; docs/log.md lists each
 // kind and its fields). The match collects one tick's events in an EventList and writes them in
 // order.
 #pragma once
@@ -62,8 +62,7 @@ void add_coordination_event(EventList& events, physics::RobotId robot,
                             const coord::CoordinationEvent& event, const ir::Playbook& playbook,
                             double time);
 
-// What the referee reports, `score` the score after it. A request the match acts on instead of
-// logging (RefereeEventKind::LeaderCrashRequested) adds nothing.
+// What the referee reports, `score` the score after it.
 void add_referee_event(EventList& events, const referee::RefereeEvent& event,
                        const std::array<int, 2>& score);
 

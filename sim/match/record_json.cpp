@@ -519,7 +519,7 @@ std::string match_config_json(const MatchConfig& c) {
   out.end_object();
   out.key("faults").begin_object();
   out.key("robot_faults").begin_array();
-  for (const referee::RobotFault& f : c.faults.robot_faults) {
+  for (const RobotFault& f : c.faults.robot_faults) {
     out.begin_object();
     out.key("team").integer(f.robot.team);
     out.key("number").integer(f.robot.number);
@@ -530,7 +530,7 @@ std::string match_config_json(const MatchConfig& c) {
   }
   out.end_array();
   out.key("network_outages").begin_array();
-  for (const referee::NetworkOutage& o : c.faults.network_outages) {
+  for (const net::Outage& o : c.faults.network_outages) {
     out.begin_object();
     out.key("team").integer(o.team);
     out.key("start").number(o.start);
@@ -542,7 +542,7 @@ std::string match_config_json(const MatchConfig& c) {
   }
   out.end_array();
   out.key("leader_crashes").begin_array();
-  for (const referee::LeaderCrash& l : c.faults.leader_crashes) {
+  for (const LeaderCrash& l : c.faults.leader_crashes) {
     out.begin_object();
     out.key("team").integer(l.team);
     out.key("at").number(l.at);

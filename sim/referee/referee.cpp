@@ -143,43 +143,12 @@ Pose kickoff_pose(const Profile& profile, RobotId id, int kickoff_team) {
 // ---------------------------------------------------------------------------------------------
 
 struct Referee::Impl {
-  Impl(PhysicsWorld& w, const RefereeConfig& c, FaultScript f)
-      : world(w), profile(w.profile()), config(c), faults(std::move(f)), dt(profile.step_seconds) {
+  Impl(PhysicsWorld& w, const RefereeConfig& c)
+      : world(w), profile(w.profile()), config(c), dt(profile.step_seconds) {
     check_config(config, profile);
     if (!world.robots().empty()) {
       throw std::invalid_argument("referee: the world must have no robots; the referee adds them");
     }
-    const auto valid = [this](RobotId id) {
-      return (id.team == kHome || id.team == kAway) && id.number >= 1 &&
-             id.number <= profile.team_size;
-    };
-    const auto valid_time = [](double t) { return std::isfinite(t) && t >= 0; };
-    const auto known_team = [](int t) { return t == kHome || t == kAway; };
-    for (const RobotFault& rf : faults.robot_faults) {
-      if (!valid(rf.robot)) throw std::invalid_argument("fault script: no such robot");
-      if (!valid_time(rf.at) || (!rf.for_good && !valid_time(rf.duration))) {
-        throw std::invalid_argument("fault script: robot fault times must be finite and >= 0");
-      }
-    }
-    for (const NetworkOutage& o : faults.network_outages) {
-      if (!known_team(o.team))
-        throw std::invalid_argument("fault script: outage of an unknown team");
-      if (!valid_time(o.start) || !valid_time(o.end)) {
-        throw std::invalid_argument("fault script: outage times must be finite and >= 0");
-      }
-    }
-    for (const LeaderCrash& lc : faults.leader_crashes) {
-      if (!known_team(lc.team))
-        throw std::invalid_argument("fault script: leader of an unknown team");
-      if (!valid_time(lc.at)) throw std::invalid_argument("fault script: leader crash time");
-    }
-    std::stable_sort(faults.robot_faults.begin(), faults.robot_faults.end(),
-                     [](const RobotFault& a, const RobotFault& b) { return a.at < b.at; });
-    std::stable_sort(faults.leader_crashes.begin(), faults.leader_crashes.end(),
-                     [](const LeaderCrash& a, const LeaderCrash& b) { return a.at < b.at; });
-    outage_started.assign(faults.network_outages.size(), false);
-    outage_ended.assign(faults.network_outages.size(), false);
-
     half_steps = steps_for(profile.half_seconds);
     records.reserve(static_cast<std::size_t>(2 * profile.team_size));
     for (int team : {kHome, kAway}) {
@@ -198,10 +167,6 @@ struct Referee::Impl {
 
   // Steps in `seconds`, rounded to the nearest step.
   std::int64_t steps_for(double seconds) const { return std::llround(seconds / dt); }
-  // The first match step at whose end the match time has reached `t`.
-  std::int64_t step_at(double t) const {
-    return std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(t / dt - 1e-9)));
-  }
   double now() const { return static_cast<double>(match_step) * dt; }
 
   RobotRecord& record(RobotId id) {
@@ -547,51 +512,31 @@ struct Referee::Impl {
     }
   }
 
-  // --- the fault script ----------------------------------------------------------------------
+  // --- the fault script's removals ----------------------------------------------------------
 
-  void apply_faults() {
-    while (next_robot_fault < faults.robot_faults.size() &&
-           step_at(faults.robot_faults[next_robot_fault].at) <= match_step) {
-      const RobotFault& f = faults.robot_faults[next_robot_fault++];
-      if (f.for_good) {
-        crash_record(record(f.robot), RemovalReason::Scripted);
+  bool valid(RobotId id) const {
+    return (id.team == kHome || id.team == kAway) && id.number >= 1 &&
+           id.number <= profile.team_size;
+  }
+
+  void apply_removals(std::span<const ScriptedRemoval> removals) {
+    for (const ScriptedRemoval& r : removals) {
+      if (!valid(r.robot)) throw std::invalid_argument("scripted removal: no such robot");
+      if (r.for_good) {
+        crash_record(record(r.robot), RemovalReason::Scripted);
       } else {
-        penalise(record(f.robot), RemovalReason::Scripted, f.duration);
-      }
-    }
-    while (next_leader_crash < faults.leader_crashes.size() &&
-           step_at(faults.leader_crashes[next_leader_crash].at) <= match_step) {
-      RefereeEvent e;
-      e.kind = RefereeEventKind::LeaderCrashRequested;
-      e.team = faults.leader_crashes[next_leader_crash++].team;
-      emit(e);
-    }
-    for (std::size_t i = 0; i < faults.network_outages.size(); ++i) {
-      const NetworkOutage& o = faults.network_outages[i];
-      if (!outage_started[i] && step_at(o.start) <= match_step) {
-        outage_started[i] = true;
-        RefereeEvent e;
-        e.kind = RefereeEventKind::NetworkOutageStart;
-        e.team = o.team;
-        emit(e);
-      }
-      if (outage_started[i] && !outage_ended[i] && step_at(o.end) <= match_step) {
-        outage_ended[i] = true;
-        RefereeEvent e;
-        e.kind = RefereeEventKind::NetworkOutageEnd;
-        e.team = o.team;
-        emit(e);
+        penalise(record(r.robot), RemovalReason::Scripted, r.seconds);
       }
     }
   }
 
   // --- the step ------------------------------------------------------------------------------
 
-  void step() {
+  void step(std::span<const ScriptedRemoval> removals) {
     last_physics = {};
     if (phase == GamePhase::FullTime) return;
     ++match_step;
-    apply_faults();
+    apply_removals(removals);
     switch (phase) {
       case GamePhase::Kickoff:
         if (--pause_left <= 0) phase = GamePhase::Playing;
@@ -691,7 +636,6 @@ struct Referee::Impl {
   PhysicsWorld& world;
   const Profile& profile;  // the world's own copy
   RefereeConfig config;
-  FaultScript faults;
   double dt;
 
   std::int64_t match_step = 0;
@@ -716,10 +660,6 @@ struct Referee::Impl {
   std::int64_t stall_count = 0;
 
   std::vector<RobotRecord> records;  // (team, number) order
-  std::size_t next_robot_fault = 0;
-  std::size_t next_leader_crash = 0;
-  std::vector<bool> outage_started;
-  std::vector<bool> outage_ended;
 
   std::vector<RefereeEvent> pending;
   std::vector<RefereeEvent> polled;
@@ -727,12 +667,13 @@ struct Referee::Impl {
   GameState state;
 };
 
-Referee::Referee(PhysicsWorld& world, const RefereeConfig& config, FaultScript faults)
-    : impl_(std::make_unique<Impl>(world, config, std::move(faults))) {}
+Referee::Referee(PhysicsWorld& world, const RefereeConfig& config)
+    : impl_(std::make_unique<Impl>(world, config)) {}
 
 Referee::~Referee() = default;
 
-void Referee::step() { impl_->step(); }
+void Referee::step(std::span<const ScriptedRemoval> removals) { impl_->step(removals); }
+std::int64_t Referee::steps() const { return impl_->match_step; }
 
 const GameState& Referee::state() const { return impl_->state; }
 
@@ -759,16 +700,6 @@ void Referee::crash_robot(RobotId id, RemovalReason reason) {
   }
   impl_->crash_record(impl_->record(id), reason);
   impl_->refresh_state();
-}
-
-bool Referee::outage_active(int team, double t) const {
-  return std::any_of(
-      impl_->faults.network_outages.begin(), impl_->faults.network_outages.end(),
-      [&](const NetworkOutage& o) { return o.team == team && o.start <= t && t < o.end; });
-}
-
-std::span<const NetworkOutage> Referee::network_outages() const {
-  return impl_->faults.network_outages;
 }
 
 const RefereeConfig& Referee::config() const { return impl_->config; }

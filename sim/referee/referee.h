@@ -28,7 +28,9 @@
 //   With Profile::fixed_goalkeeper the goalkeeper is that robot number; otherwise (the legged
 //   league, where the goalkeeper is a role) it is whichever robot of the team has been in the area
 //   longest. Optionally also a seeded random rate per robot-minute of play.
-// - Crashes take a robot off for good: a seeded random rate, the fault script, or crash_robot().
+// - Crashes take a robot off for good: a seeded random rate, or crash_robot().
+// - The match's fault script (sim/match/fault_script.h) takes robots off through step()'s
+//   removals; the referee knows nothing else of it.
 // - One timeout per team per game, requested by the team's coach; the game is paused until the
 //   team resumes or timeout_max_seconds pass, then continues where it stopped.
 // - Halftime ends every penalty; penalised robots are back for the second-half kickoff.
@@ -88,34 +90,12 @@ struct RefereeConfig {
 
 RefereeConfig default_referee_config();
 
-// Scripted faults, for experiments. All times are match time, in seconds.
-struct RobotFault {
+// A robot the match's fault script takes off in a step (sim/match/fault_script.h): penalised for
+// `seconds`, or for good. The referee applies it by its rules, with RemovalReason::Scripted.
+struct ScriptedRemoval {
   RobotId robot;
-  double at = 0;          // s
-  double duration = 0;    // s off the field; ignored when for_good
+  double seconds = 0;     // s off the field; ignored when for_good
   bool for_good = false;  // a crash: it never comes back
-};
-// The network layer applies these (the referee only records them and reports their start and
-// end as events): nothing of `team`'s radio gets through in [start, end), or, for a partition,
-// nothing between `robots` and the rest of the team.
-struct NetworkOutage {
-  int team = physics::kHome;
-  double start = 0;  // s, inclusive
-  double end = 0;    // s, exclusive
-  // Robot numbers of one side of a partition; empty: the whole radio is out.
-  std::vector<int> robots;
-};
-// "The leader of team X crashes at t": the referee cannot know who leads, so at `at` it yields a
-// LeaderCrashRequested event and the match runner, which can ask the team's agents, resolves it
-// with crash_robot(id).
-struct LeaderCrash {
-  int team = physics::kHome;
-  double at = 0;  // s
-};
-struct FaultScript {
-  std::vector<RobotFault> robot_faults;
-  std::vector<NetworkOutage> network_outages;
-  std::vector<LeaderCrash> leader_crashes;
 };
 
 enum class GamePhase : std::uint8_t {
@@ -177,9 +157,6 @@ enum class RefereeEventKind : std::uint8_t {
   TimeoutStart,  // team
   TimeoutEnd,    // team
   FullTime,
-  LeaderCrashRequested,  // team: resolve with crash_robot(the team's leader)
-  NetworkOutageStart,    // team
-  NetworkOutageEnd,      // team
 };
 
 struct RefereeEvent {
@@ -215,14 +192,16 @@ class Referee {
   // Adds both teams' robots to `world` (which must have none; std::invalid_argument otherwise, or
   // for a team size outside 1..kMaxTeamSize, or a bad configuration) and sets up the first
   // kickoff. The world must outlive the referee.
-  Referee(PhysicsWorld& world, const RefereeConfig& config = {}, FaultScript faults = {});
+  Referee(PhysicsWorld& world, const RefereeConfig& config = {});
   Referee(const Referee&) = delete;
   Referee& operator=(const Referee&) = delete;
   ~Referee();
 
-  // One step of Profile::step_seconds of match time: the rules, and a physics step when the
-  // ball is in play. Does nothing at full time.
-  void step();
+  // One step of Profile::step_seconds of match time: first the fault script's `removals` for
+  // this step (RemovalReason::Scripted; std::invalid_argument for a robot not in the match),
+  // then the rules, and a physics step when the ball is in play. Does nothing at full time.
+  void step(std::span<const ScriptedRemoval> removals = {});
+  std::int64_t steps() const;  // steps taken
 
   const GameState& state() const;
   bool finished() const;
@@ -240,13 +219,9 @@ class Referee {
   // Ends the team's own timeout early; the game continues where it stopped.
   RequestResult resume(int team);
 
-  // Takes a robot off for good (e.g. resolving LeaderCrashRequested). No effect on a robot that
-  // has already crashed.
+  // Takes a robot off for good (e.g. the fault script's leader crash, resolved). No effect on a
+  // robot that has already crashed.
   void crash_robot(RobotId id, RemovalReason reason = RemovalReason::Requested);
-
-  // Whether a scripted outage silences `team`'s radio at match time `t`.
-  bool outage_active(int team, double t) const;
-  std::span<const NetworkOutage> network_outages() const;
 
   const RefereeConfig& config() const;
 

@@ -323,7 +323,7 @@ TEST(MatchFaultTest, ACrashedLeaderIsReplacedByTheNextRobot) {
 
 // Home robots 3 and 4 hear each other but not robots 1 and 2 from 5 s to 8 s.
 void cut_off_robots_3_and_4(MatchConfig& config) {
-  referee::NetworkOutage partition;
+  net::Outage partition;
   partition.team = 0;
   partition.start = 5.0;
   partition.end = 8.0;
@@ -446,7 +446,7 @@ std::vector<std::string> roles_for(const ir::Playbook& playbook, const std::stri
 
 TEST(MatchFaultTest, APenaltyMakesTheTeamPlayRolesForOneRobotFewer) {
   MatchConfig config = short_config("cmpack_legged.play", "greedy_baseline.play", 14);
-  referee::RobotFault penalty;
+  RobotFault penalty;
   penalty.robot = {0, 3};
   penalty.at = 5.0;
   penalty.duration = 8.0;
@@ -492,7 +492,7 @@ TEST(MatchFaultTest, APenaltyMakesTheTeamPlayRolesForOneRobotFewer) {
 double seconds_without_a_defender(double latency) {
   MatchConfig config = short_config("cmpack_legged.play", "greedy_baseline.play", 10);
   for (auto& network : config.network) network.latency = latency;
-  referee::RobotFault penalty;
+  RobotFault penalty;
   penalty.robot = {0, 2};
   penalty.at = 5.0;
   penalty.duration = 8.0;

@@ -29,12 +29,18 @@ RefereeConfig quick_config() {
   return c;
 }
 
+// A removal the match's fault script would give the referee at match time `at`.
+struct TimedRemoval {
+  double at = 0;  // s: given with the step that reaches it
+  ScriptedRemoval removal;
+};
+
 // A match the test drives as the runner would: it may give commands, place the ball (a scripted
-// shot) and read everything.
+// shot), take robots off as a fault script does, and read everything.
 struct Match {
   explicit Match(physics::Profile p, const RefereeConfig& config = quick_config(),
-                 FaultScript faults = {})
-      : profile(std::move(p)), world(profile), referee(world, config, std::move(faults)) {
+                 std::vector<TimedRemoval> removals = {})
+      : profile(std::move(p)), world(profile), referee(world, config), script(std::move(removals)) {
     collect();
   }
 
@@ -45,7 +51,14 @@ struct Match {
 
   void step(int n = 1) {
     for (int i = 0; i < n; ++i) {
-      referee.step();
+      // A time falls due at the first step that reaches it (sim/match/fault_script.h).
+      std::vector<ScriptedRemoval> due;
+      for (const TimedRemoval& r : script) {
+        const auto at_step = std::max<std::int64_t>(
+            1, static_cast<std::int64_t>(std::ceil(r.at / profile.step_seconds - 1e-9)));
+        if (at_step == referee.steps() + 1) due.push_back(r.removal);
+      }
+      referee.step(due);
       collect();
     }
   }
@@ -92,6 +105,7 @@ struct Match {
   PhysicsWorld world;
   Referee referee;
   std::vector<RefereeEvent> log;
+  std::vector<TimedRemoval> script;
 };
 
 TEST(RefereeTest, KickoffPutsTeamsInFormationAndTheBallOnTheCentreSpot) {
@@ -345,12 +359,10 @@ TEST(RefereeTest, FixedGoalkeeperMayStayButAFieldPlayerMayNot) {
 }
 
 TEST(RefereeTest, ScriptedCrashTakesARobotOffForGood) {
-  FaultScript faults;
-  faults.robot_faults.push_back({RobotId{kAway, 3}, 1.0, 0.0, true});
-  faults.robot_faults.push_back({RobotId{kHome, 4}, 1.5, 1.0, false});
   physics::Profile p = physics::legged_profile();
   p.half_seconds = 3.0;
-  Match m(p, quick_config(), faults);
+  Match m(p, quick_config(),
+          {{1.0, {RobotId{kAway, 3}, 0.0, true}}, {1.5, {RobotId{kHome, 4}, 1.0, false}}});
   ASSERT_TRUE(m.step_until_phase(GamePhase::FullTime, 2000));
   const auto crashes = m.events(RefereeEventKind::Crash);
   ASSERT_EQ(crashes.size(), 1U);
@@ -365,33 +377,17 @@ TEST(RefereeTest, ScriptedCrashTakesARobotOffForGood) {
   EXPECT_EQ(active_robots(m.referee.state(), kAway), 3);
 }
 
-TEST(RefereeTest, LeaderCrashIsRequestedAndResolvedByTheRunner) {
-  FaultScript faults;
-  faults.leader_crashes.push_back({kHome, 0.8});
-  faults.network_outages.push_back({kAway, 0.5, 1.5, {}});
-  Match m(physics::legged_profile(), quick_config(), faults);
-  EXPECT_FALSE(m.referee.outage_active(kAway, 0.4));
-  EXPECT_TRUE(m.referee.outage_active(kAway, 0.5));
-  EXPECT_TRUE(m.referee.outage_active(kAway, 1.49));
-  EXPECT_FALSE(m.referee.outage_active(kAway, 1.5));
-  EXPECT_FALSE(m.referee.outage_active(kHome, 1.0));
-  ASSERT_EQ(m.referee.network_outages().size(), 1U);
-
-  ASSERT_TRUE(
-      m.step_until([&] { return !m.events(RefereeEventKind::LeaderCrashRequested).empty(); }, 200));
-  EXPECT_NEAR(m.referee.match_time(), 0.8, 1e-9);
-  EXPECT_EQ(m.events(RefereeEventKind::LeaderCrashRequested)[0].team, kHome);
-  m.referee.crash_robot({kHome, 1});  // the runner knows home's leader is robot 1
+TEST(RefereeTest, ARequestedCrashTakesTheRobotOffAtOnce) {
+  Match m(physics::legged_profile(), quick_config());
+  m.step(80);
+  m.referee.crash_robot({kHome, 1});  // the match resolved "the leader crashes" to robot 1
   m.collect();
   ASSERT_EQ(m.events(RefereeEventKind::Crash).size(), 1U);
   EXPECT_EQ(m.events(RefereeEventKind::Crash)[0].reason, RemovalReason::Requested);
+  EXPECT_NEAR(m.events(RefereeEventKind::Crash)[0].match_time, 0.8, 1e-9);
   EXPECT_TRUE(m.status({kHome, 1}).crashed);
-
-  m.step(100);
-  ASSERT_EQ(m.events(RefereeEventKind::NetworkOutageStart).size(), 1U);
-  ASSERT_EQ(m.events(RefereeEventKind::NetworkOutageEnd).size(), 1U);
-  EXPECT_NEAR(m.events(RefereeEventKind::NetworkOutageStart)[0].match_time, 0.5, 1e-9);
-  EXPECT_NEAR(m.events(RefereeEventKind::NetworkOutageEnd)[0].match_time, 1.5, 1e-9);
+  EXPECT_THROW(m.referee.step(std::vector<ScriptedRemoval>{{RobotId{kAway, 9}, 1.0, false}}),
+               std::invalid_argument);
 }
 
 TEST(RefereeTest, HalftimeComesAtHalfSecondsAndTheGameEndsAfterTwoHalves) {
@@ -429,11 +425,9 @@ TEST(RefereeTest, HalftimeComesAtHalfSecondsAndTheGameEndsAfterTwoHalves) {
 }
 
 TEST(RefereeTest, PenaltiesEndAtHalftime) {
-  FaultScript faults;
-  faults.robot_faults.push_back({RobotId{kHome, 2}, 2.0, 100.0, false});
   physics::Profile p = physics::legged_profile();
   p.half_seconds = 3.0;
-  Match m(p, quick_config(), faults);
+  Match m(p, quick_config(), {{2.0, {RobotId{kHome, 2}, 100.0, false}}});
   ASSERT_TRUE(m.step_until_phase(GamePhase::HalfTime, 2000));
   EXPECT_TRUE(m.status({kHome, 2}).active);
   ASSERT_TRUE(m.step_until_phase(GamePhase::Kickoff, 200));
@@ -596,10 +590,6 @@ TEST(RefereeTest, RefusesAWorldThatAlreadyHasRobots) {
   PhysicsWorld world(physics::legged_profile());
   world.add_robot({kHome, 1}, Pose{});
   EXPECT_THROW(Referee(world, quick_config()), std::invalid_argument);
-  PhysicsWorld empty(physics::legged_profile());
-  FaultScript bad;
-  bad.robot_faults.push_back({RobotId{kAway, 9}, 1.0, 1.0, false});
-  EXPECT_THROW(Referee(empty, quick_config(), bad), std::invalid_argument);
 }
 
 }  // namespace
