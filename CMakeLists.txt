@@ -37,6 +37,7 @@ add_compile_options(-ffp-contract=off)
 # Includes are written from the repository root: #include "compiler/sema/resolve.h".
 include_directories(${PROJECT_SOURCE_DIR})
 
+add_subdirectory(ir)
 add_subdirectory(compiler)
 add_subdirectory(lsp)
 add_subdirectory(sim)

@@ -5,7 +5,7 @@
 #include "cli/command.h"
 #include "cli/diagnostic_output.h"
 #include "compiler/compile.h"
-#include "compiler/ir/ir_json.h"
+#include "ir/ir_json.h"
 
 namespace huddle::cli {
 

@@ -1,7 +1,5 @@
 # The compiler, one library per phase:
 #   huddle_diag    diag/    sources, diagnostics and their console/JSON emitters
-#   huddle_ir      ir/      the IR structs, JSON, the validating loader, the evaluator (no ANTLR:
-#                           the simulator links this alone)
 #   huddle_syntax  syntax/  ANTLR parse tree -> AST (the only place that includes ANTLR)
 #   huddle_compiler sema/ lower/ and the driver: names, types, checks, lowering, the prelude
 
@@ -18,7 +16,6 @@ function(huddle_library name)
 endfunction()
 
 huddle_library(huddle_diag DIRS diag LIBS nlohmann_json::nlohmann_json)
-huddle_library(huddle_ir DIRS ir LIBS nlohmann_json::nlohmann_json)
 
 # --- syntax: generate the ANTLR parser into the build tree at build time, never committed.
 set(grammar ${PROJECT_SOURCE_DIR}/grammar/Playbook.g4)

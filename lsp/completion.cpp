@@ -4,11 +4,11 @@
 #include <array>
 #include <cctype>
 
-#include "compiler/ir/features.h"
-#include "compiler/ir/names.h"
 #include "compiler/sema/types.h"
 #include "compiler/syntax/keywords.h"
 #include "compiler/syntax/parse.h"
+#include "ir/features.h"
+#include "ir/names.h"
 #include "lsp/symbols.h"
 
 namespace huddle::lsp {

@@ -2,8 +2,8 @@
 
 #include <vector>
 
-#include "compiler/ir/features.h"
-#include "compiler/ir/names.h"
+#include "ir/features.h"
+#include "ir/names.h"
 
 namespace huddle::lsp {
 namespace {

@@ -7,12 +7,12 @@
 #include <string_view>
 #include <tuple>
 
-#include "compiler/ir/features.h"
-#include "compiler/ir/names.h"
 #include "compiler/prelude.h"
 #include "compiler/sema/scope.h"
 #include "compiler/syntax/format.h"
 #include "compiler/syntax/parse.h"
+#include "ir/features.h"
+#include "ir/names.h"
 
 namespace huddle::lsp {
 namespace {

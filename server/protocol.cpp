@@ -3,7 +3,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "compiler/ir/names.h"
+#include "ir/names.h"
 #include "sim/match/record_json.h"
 #include "sim/match/record_names.h"
 

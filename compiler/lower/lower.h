@@ -1,11 +1,11 @@
-// Lowering: a checked SemanticModel and the ASTs it points into -> the IR (compiler/ir/ir.h),
+// Lowering: a checked SemanticModel and the ASTs it points into -> the IR (ir/ir.h),
 // exactly as its comments document it. Deterministic: the same input gives the same IR.
 #pragma once
 
 #include <string_view>
 
-#include "compiler/ir/ir.h"
 #include "compiler/sema/semantic_model.h"
+#include "ir/ir.h"
 
 namespace huddle::lower {
 

@@ -5,8 +5,8 @@
 #include <cstddef>
 #include <string>
 
-#include "compiler/ir/names.h"
 #include "compiler/sema/types.h"
+#include "ir/names.h"
 
 namespace huddle::sema {
 namespace {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <tuple>
 
-#include "compiler/ir/names.h"
+#include "ir/names.h"
 
 namespace huddle::sema {
 namespace {

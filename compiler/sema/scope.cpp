@@ -3,8 +3,8 @@
 #include <string>
 #include <unordered_map>
 
-#include "compiler/ir/features.h"
 #include "compiler/sema/types.h"
+#include "ir/features.h"
 
 namespace huddle::sema {
 namespace {

@@ -10,9 +10,9 @@
 #include <unordered_map>
 #include <vector>
 
-#include "compiler/ir/features.h"
-#include "compiler/ir/ir.h"
 #include "compiler/syntax/ast.h"
+#include "ir/features.h"
+#include "ir/ir.h"
 
 namespace huddle::sema {
 

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <string>
 
-#include "compiler/ir/features.h"
 #include "compiler/sema/postorder.h"
+#include "ir/features.h"
 
 namespace huddle::sema {
 namespace {

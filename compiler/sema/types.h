@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "compiler/diag/diagnostic.h"
-#include "compiler/ir/ir.h"
 #include "compiler/sema/semantic_model.h"
 #include "compiler/syntax/ast.h"
+#include "ir/ir.h"
 
 namespace huddle::sema {
 

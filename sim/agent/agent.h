@@ -29,8 +29,8 @@
 #include <span>
 #include <vector>
 
-#include "compiler/ir/eval.h"
-#include "compiler/ir/ir.h"
+#include "ir/eval.h"
+#include "ir/ir.h"
 #include "sim/behavior/behavior.h"
 #include "sim/coord/coordinator.h"
 #include "sim/net/network.h"

@@ -22,7 +22,7 @@
 #include <span>
 #include <string_view>
 
-#include "compiler/ir/ir.h"
+#include "ir/ir.h"
 #include "sim/perception/pose.h"
 #include "sim/physics/profile.h"
 

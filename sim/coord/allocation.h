@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <span>
 
-#include "compiler/ir/ir.h"
+#include "ir/ir.h"
 #include "sim/coord/robot_set.h"
 
 namespace huddle::sim::coord {

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "compiler/ir/validate.h"
+#include "ir/validate.h"
 #include "sim/coord/greedy.h"
 #include "sim/coord/play_based.h"
 #include "sim/coord/utility_based.h"

@@ -30,8 +30,8 @@
 #include <span>
 #include <vector>
 
-#include "compiler/ir/eval.h"
-#include "compiler/ir/ir.h"
+#include "ir/eval.h"
+#include "ir/ir.h"
 #include "sim/coord/events.h"
 #include "sim/coord/play_selector.h"
 #include "sim/coord/robot_set.h"

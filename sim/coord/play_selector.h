@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "compiler/ir/eval.h"
-#include "compiler/ir/ir.h"
+#include "ir/eval.h"
+#include "ir/ir.h"
 #include "sim/coord/events.h"
 
 namespace huddle::sim::coord {

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <span>
 
-#include "compiler/ir/ir.h"
+#include "ir/ir.h"
 
 namespace huddle::sim::coord {
 

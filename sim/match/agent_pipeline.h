@@ -14,7 +14,7 @@
 #include <thread>
 #include <vector>
 
-#include "compiler/ir/ir.h"
+#include "ir/ir.h"
 #include "sim/agent/agent.h"
 #include "sim/common/random.h"
 #include "sim/match/match_config.h"

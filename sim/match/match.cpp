@@ -5,9 +5,9 @@
 #include <stdexcept>
 #include <utility>
 
-#include "compiler/ir/ir_json.h"
-#include "compiler/ir/names.h"
-#include "compiler/ir/validate.h"
+#include "ir/ir_json.h"
+#include "ir/names.h"
+#include "ir/validate.h"
 #include "sim/common/random.h"
 #include "sim/match/agent_pipeline.h"
 #include "sim/match/match_events.h"

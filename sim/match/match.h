@@ -76,7 +76,7 @@
 #include <string_view>
 #include <vector>
 
-#include "compiler/ir/ir.h"
+#include "ir/ir.h"
 #include "sim/agent/agent.h"
 #include "sim/match/match_config.h"
 #include "sim/match/match_log.h"

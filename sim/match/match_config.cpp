@@ -3,8 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "compiler/ir/names.h"
-#include "compiler/ir/validate.h"
+#include "ir/names.h"
+#include "ir/validate.h"
 #include "sim/physics/profile.h"
 
 namespace huddle::sim::match {

@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-#include "compiler/ir/ir.h"
+#include "ir/ir.h"
 #include "sim/match/fault_script.h"
 #include "sim/net/network.h"
 #include "sim/perception/camera.h"

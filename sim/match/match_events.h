@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-#include "compiler/ir/ir.h"
+#include "ir/ir.h"
 #include "sim/coord/events.h"
 #include "sim/match/records.h"
 #include "sim/physics/profile.h"

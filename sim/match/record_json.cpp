@@ -17,7 +17,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "compiler/ir/names.h"
+#include "ir/names.h"
 #include "sim/match/match_config.h"
 #include "sim/match/match_log.h"
 #include "sim/match/record_names.h"

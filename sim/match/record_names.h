@@ -1,5 +1,5 @@
 // The names of every enumeration the match records carry, one table each (in the style of
-// compiler/ir/names.h): the log and the protocol write them, the log's reader reads them back,
+// ir/names.h): the log and the protocol write them, the log's reader reads them back,
 // and docs/log.md lists them. No other table of these names exists.
 #pragma once
 
@@ -7,7 +7,7 @@
 #include <span>
 #include <string_view>
 
-#include "compiler/ir/names.h"
+#include "ir/names.h"
 #include "sim/match/records.h"
 
 namespace huddle::sim::match {

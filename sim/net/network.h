@@ -20,7 +20,7 @@
 #include <utility>
 #include <vector>
 
-#include "compiler/ir/ir.h"
+#include "ir/ir.h"
 #include "sim/common/random.h"
 #include "sim/common/robot.h"
 

@@ -9,8 +9,8 @@
 
 #include "compiler/compile.h"
 #include "compiler/diag/diagnostic.h"
-#include "compiler/ir/ir_json.h"
-#include "compiler/ir/ir_loader.h"
+#include "ir/ir_json.h"
+#include "ir/ir_loader.h"
 
 namespace huddle {
 namespace {

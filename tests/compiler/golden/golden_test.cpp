@@ -22,7 +22,7 @@
 
 #include "compiler/compile.h"
 #include "compiler/diag/diagnostic.h"
-#include "compiler/ir/ir_json.h"
+#include "ir/ir_json.h"
 
 namespace huddle {
 namespace {

@@ -1,4 +1,4 @@
-// Lowering (compiler/lower/lower.*): the IR exactly as compiler/ir/ir.h documents it.
+// Lowering (compiler/lower/lower.*): the IR exactly as ir/ir.h documents it.
 #include "compiler/lower/lower.h"
 
 #include <gtest/gtest.h>
@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <string>
 
-#include "compiler/ir/ir_json.h"
-#include "compiler/ir/validate.h"
+#include "ir/ir_json.h"
+#include "ir/validate.h"
 #include "tests/compiler/sema/sema_test_util.h"
 
 namespace huddle {

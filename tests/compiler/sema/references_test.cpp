@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "compiler/compile.h"
-#include "compiler/ir/names.h"
+#include "ir/names.h"
 
 namespace huddle {
 namespace {

@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "compiler/compile.h"
-#include "compiler/ir/ir_json.h"
 #include "compiler/syntax/parse.h"
+#include "ir/ir_json.h"
 
 namespace huddle::syntax {
 namespace {

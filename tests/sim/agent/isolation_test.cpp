@@ -138,12 +138,12 @@ TEST(IsolationTest, AgentCodeIncludesOnlyBeliefSideHeaders) {
   expect_only_allowed_includes(
       "sim/agent", {"sim/agent/", "sim/behavior/", "sim/coord/", "sim/world/", "sim/net/network.h",
                     "sim/perception/observation.h", "sim/perception/pose.h",
-                    "sim/physics/profile.h", "sim/common/", "compiler/ir/"});
+                    "sim/physics/profile.h", "sim/common/", "ir/"});
 }
 
 TEST(IsolationTest, BehaviourCodeIncludesOnlyBeliefSideHeaders) {
   expect_only_allowed_includes("sim/behavior", {"sim/behavior/", "sim/perception/pose.h",
-                                                "sim/physics/profile.h", "compiler/ir/ir.h"});
+                                                "sim/physics/profile.h", "ir/ir.h"});
 }
 
 TEST(IsolationTest, TheIncludeCheckSeesAForbiddenHeaderBehindAnother) {

@@ -14,9 +14,9 @@
 #include <utility>
 #include <vector>
 
-#include "compiler/ir/eval.h"
-#include "compiler/ir/ir.h"
-#include "compiler/ir/validate.h"
+#include "ir/eval.h"
+#include "ir/ir.h"
+#include "ir/validate.h"
 #include "sim/coord/coordinator.h"
 
 namespace huddle::sim::coord::testing {

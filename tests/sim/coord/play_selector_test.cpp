@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "compiler/ir/eval.h"
+#include "ir/eval.h"
 #include "tests/sim/coord/coord_test_support.h"
 
 namespace huddle::sim::coord {

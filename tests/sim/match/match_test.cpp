@@ -27,7 +27,7 @@
 #include <utility>
 #include <vector>
 
-#include "compiler/ir/ir_json.h"
+#include "ir/ir_json.h"
 #include "match_test_support.h"
 #include "sim/match/metrics.h"
 #include "sim/match/record_names.h"

@@ -1,6 +1,6 @@
 // Validation of an in-memory IR: every index in range, every tape well formed and well typed,
 // every count consistent with the team. A playbook that passes can be run by the evaluator
-// (compiler/ir/eval.h) and the simulator with no further checks. The loader (ir_loader.h) runs
+// (ir/eval.h) and the simulator with no further checks. The loader (ir_loader.h) runs
 // this after reading JSON; the compiler's tests run it on what lowering produces. docs/ir.md
 // lists every rule.
 #pragma once
@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-#include "compiler/ir/ir.h"
+#include "ir/ir.h"
 
 namespace huddle::ir {
 

@@ -7,7 +7,7 @@
 #include <span>
 #include <string_view>
 
-#include "compiler/ir/ir.h"
+#include "ir/ir.h"
 
 namespace huddle::ir {
 

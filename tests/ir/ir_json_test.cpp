@@ -1,4 +1,4 @@
-#include "compiler/ir/ir_json.h"
+#include "ir/ir_json.h"
 
 #include <gtest/gtest.h>
 
@@ -11,10 +11,10 @@
 #include <set>
 #include <string>
 
-#include "compiler/ir/features.h"
-#include "compiler/ir/ir_loader.h"
-#include "compiler/ir/names.h"
-#include "tests/compiler/ir/sample_ir.h"
+#include "ir/features.h"
+#include "ir/ir_loader.h"
+#include "ir/names.h"
+#include "tests/ir/sample_ir.h"
 
 namespace huddle::ir {
 namespace {
@@ -136,7 +136,7 @@ TEST(IrJsonTest, OutputIsDeterministic) {
 // The golden file is the documented example of the format: a change to it is a change of the
 // IR's JSON form, to be made on purpose (UPDATE_GOLDEN=1) and with docs/ir.md in the same commit.
 TEST(IrJsonTest, MatchesTheGoldenFile) {
-  const std::string path = "tests/compiler/ir/testdata/sample.ir.json";
+  const std::string path = "tests/ir/testdata/sample.ir.json";
   const std::string text = to_json_text(sample_playbook());
   if (std::getenv("UPDATE_GOLDEN") != nullptr) {
     std::ofstream(std::string(HUDDLE_SOURCE_DIR) + "/" + path, std::ios::binary) << text;

@@ -11,7 +11,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "compiler/ir/ir.h"
+#include "ir/ir.h"
 
 namespace huddle::ir {
 

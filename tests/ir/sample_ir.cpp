@@ -1,10 +1,10 @@
-#include "tests/compiler/ir/sample_ir.h"
+#include "tests/ir/sample_ir.h"
 
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
-#include "compiler/ir/features.h"
+#include "ir/features.h"
 
 namespace huddle::ir::testing {
 

@@ -1,4 +1,4 @@
-#include "compiler/ir/ir_loader.h"
+#include "ir/ir_loader.h"
 
 #include <cerrno>
 #include <cstring>
@@ -8,7 +8,7 @@
 #include <system_error>
 #include <utility>
 
-#include "compiler/ir/ir_json.h"
+#include "ir/ir_json.h"
 
 namespace huddle::ir {
 

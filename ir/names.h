@@ -1,4 +1,4 @@
-// The names of the IR's enumerations other than features (compiler/ir/features.h): one table per
+// The names of the IR's enumerations other than features (ir/features.h): one table per
 // enumeration, shared by the semantic phase (BEHAVIOR and COORDINATION names), the JSON writer
 // and loader, and docs/ir.md. No JSON here.
 #pragma once
@@ -7,7 +7,7 @@
 #include <span>
 #include <string_view>
 
-#include "compiler/ir/ir.h"
+#include "ir/ir.h"
 
 namespace huddle::ir {
 

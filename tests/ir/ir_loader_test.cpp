@@ -1,4 +1,4 @@
-#include "compiler/ir/ir_loader.h"
+#include "ir/ir_loader.h"
 
 #include <gtest/gtest.h>
 
@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "compiler/ir/eval.h"
-#include "compiler/ir/ir_json.h"
-#include "tests/compiler/ir/sample_ir.h"
+#include "ir/eval.h"
+#include "ir/ir_json.h"
+#include "tests/ir/sample_ir.h"
 
 namespace huddle::ir {
 namespace {

@@ -1,4 +1,4 @@
-#include "compiler/ir/ir_json.h"
+#include "ir/ir_json.h"
 
 #include <cstdint>
 #include <exception>
@@ -9,8 +9,8 @@
 #include <span>
 #include <utility>
 
-#include "compiler/ir/features.h"
-#include "compiler/ir/names.h"
+#include "ir/features.h"
+#include "ir/names.h"
 
 namespace huddle::ir {
 

@@ -1,4 +1,4 @@
-#include "compiler/ir/validate.h"
+#include "ir/validate.h"
 
 #include <algorithm>
 #include <charconv>
@@ -8,8 +8,8 @@
 #include <unordered_map>
 #include <utility>
 
-#include "compiler/ir/features.h"
-#include "compiler/ir/names.h"
+#include "ir/features.h"
+#include "ir/names.h"
 
 namespace huddle::ir {
 

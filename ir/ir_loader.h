@@ -9,8 +9,8 @@
 #include <string_view>
 #include <vector>
 
-#include "compiler/ir/ir.h"
-#include "compiler/ir/validate.h"
+#include "ir/ir.h"
+#include "ir/validate.h"
 
 namespace huddle::ir {
 

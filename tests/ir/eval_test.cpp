@@ -3,7 +3,7 @@
 // mismatched new/delete; they are a matched pair by construction.
 #pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 
-#include "compiler/ir/eval.h"
+#include "ir/eval.h"
 
 #include <gtest/gtest.h>
 
@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "compiler/ir/validate.h"
-#include "tests/compiler/ir/sample_ir.h"
+#include "ir/validate.h"
+#include "tests/ir/sample_ir.h"
 
 // Counts every allocation of the test program, so that a test can show that the evaluator makes
 // none in steady state.

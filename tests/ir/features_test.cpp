@@ -1,4 +1,4 @@
-#include "compiler/ir/features.h"
+#include "ir/features.h"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "compiler/ir/names.h"
+#include "ir/names.h"
 
 namespace huddle::ir {
 namespace {

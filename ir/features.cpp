@@ -1,4 +1,4 @@
-#include "compiler/ir/features.h"
+#include "ir/features.h"
 
 #include <array>
 #include <cstddef>

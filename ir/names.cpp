@@ -1,4 +1,4 @@
-#include "compiler/ir/names.h"
+#include "ir/names.h"
 
 #include <array>
 #include <cstddef>

@@ -1,4 +1,4 @@
-#include "compiler/ir/eval.h"
+#include "ir/eval.h"
 
 #include <algorithm>
 #include <bit>

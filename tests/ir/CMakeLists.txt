@@ -1,4 +1,4 @@
-huddle_add_test(compiler_ir_test
+huddle_add_test(ir_test
   SOURCES
     features_test.cpp
     ir_json_test.cpp

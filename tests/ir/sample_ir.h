@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "compiler/ir/ir.h"
+#include "ir/ir.h"
 
 namespace huddle::ir::testing {
 
