@@ -255,8 +255,7 @@ struct Server::Impl {
     if (address_ec) throw ServeError(2, "`" + options.bind + "` is not an IP address", true);
     // Four lanes a core. On loopback a send also runs the viewer's half of TCP, and a lane
     // that the kernel holds up there, or that the match's tick preempts, holds back only its
-    // share of the sweep. Measured with bench/load_bench --floor at 1000 viewers on two cores:
-    // p99 9-14 ms with one lane a core, 6.7-10 ms with four, against 5.6-8.1 ms for bare sends.
+    // share of the sweep (docs/performance.md, "Lanes per core", has the figures).
     const int threads =
         options.io_threads > 0
             ? options.io_threads

@@ -29,8 +29,8 @@ agent::GamePhase agent_phase(referee::GamePhase phase) {
 }
 
 // How long a thread spins on the other's progress before it blocks or gives up: 4000 pause
-// instructions, some 70 us on this project's machines (a pause's length differs between
-// processors), several frames' share of either thread.
+// instructions (a pause's length differs between processors), more than a frame's share of
+// either thread, so that a thread that is merely behind is waited for without a sleep.
 constexpr int kSpins = 4000;
 
 void spin_pause() {
@@ -198,9 +198,9 @@ net::TeamNetworkStats AgentPipeline::radio_stats(int team) const {
 
 // Copied by whoever just touched the agents and radios (decide() at its end, a coach's call):
 // the copies of a frame wait in decided_* until it takes effect. The agents' thread writes them,
-// so that between frames no line of an agent or a radio is read from the other core: on a
-// virtual machine a cache line crossing cores costs some 200 ns, and a frame's share of the
-// agents is a few microseconds.
+// so that between frames no line of an agent or a radio is read from the other core: a cache
+// line crossing cores is dear (on a virtual machine above all), and a frame's share of the
+// agents is short.
 void AgentPipeline::report_decisions() {
   for (std::size_t i = 0; i < agents_.size(); ++i) {
     decided_reports_[i].status = agents_[i].status();
