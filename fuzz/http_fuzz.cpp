@@ -95,14 +95,16 @@ struct Server {
     const std::string away_text = read_file(away);
     config.teams[0].playbook = compile_text(home, home_text);
     config.teams[1].playbook = compile_text(away, away_text);
-    hub.set_playbook(0, home_text, home.filename().string());
-    hub.set_playbook(1, away_text, away.filename().string());
+    board.set_playbook(0, home_text, home.filename().string());
+    board.set_playbook(1, away_text, away.filename().string());
     runner = std::make_unique<server::MatchRunner>(
-        std::make_unique<sim::match::Match>(std::move(config)), hub, server::RunnerOptions{});
+        std::make_unique<sim::match::Match>(std::move(config)), hub, board,
+        server::RunnerOptions{});
     // Plain HTTP (no TLS context) and the default idle timeout, as `huddle serve` without flags.
     std::vector<std::string> origins = {std::string(kAllowedOrigin)};
     context = std::make_unique<server::Context>(server::Context{
         .hub = hub,
+        .board = board,
         .runner = *runner,
         .tokens = tokens,
         .limits = limits,
@@ -120,6 +122,7 @@ struct Server {
   }
 
   server::Hub hub;
+  server::Board board;
   server::LoginGuard logins;
   server::CoachTokens tokens{"0123456789abcdef0123456789abcdef",
                              "fedcba9876543210fedcba9876543210"};

@@ -2,7 +2,7 @@
 # code that includes Boost.Beast, which is heavy to compile: it stays in listener.cpp,
 # http_session.cpp, routes.cpp and websocket_session.cpp (serve.cpp uses plain Asio). The only
 # JSON of the server is protocol.cpp's.
-add_library(huddle_server STATIC coach.cpp connection_limits.cpp http_session.cpp hub.cpp
+add_library(huddle_server STATIC board.cpp coach.cpp connection_limits.cpp http_session.cpp hub.cpp
                                  listener.cpp log_file.cpp login_guard.cpp match_runner.cpp
                                  protocol.cpp routes.cpp serve.cpp websocket_session.cpp)
 target_link_libraries(huddle_server

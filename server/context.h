@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "server/board.h"
 #include "server/coach.h"
 #include "server/connection_limits.h"
 #include "server/hub.h"
@@ -20,7 +21,8 @@ class context;
 namespace huddle::server {
 
 struct Context {
-  Hub& hub;
+  Hub& hub;      // the sessions
+  Board& board;  // the match's published facts
   MatchRunner& runner;
   const CoachTokens& tokens;
   ConnectionLimits& limits;

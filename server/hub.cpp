@@ -4,10 +4,6 @@
 
 namespace huddle::server {
 
-namespace {
-std::size_t role_index(int team) { return team == 0 ? 1 : team == 1 ? 2 : 0; }
-}  // namespace
-
 void Hub::set_lanes(std::vector<LanePost> lanes) {
   lanes_.clear();
   for (LanePost& post : lanes) {
@@ -96,46 +92,6 @@ void Hub::shut_down_all() {
 
 void Hub::drop_all() {
   for (const auto& session : live()) session->drop();
-}
-
-void Hub::set_match_info(std::string json) {
-  std::lock_guard lock(mutex_);
-  match_info_ = std::move(json);
-}
-
-std::string Hub::match_info() const {
-  std::lock_guard lock(mutex_);
-  return match_info_;
-}
-
-void Hub::set_playbook(int team, std::string source, std::string path) {
-  std::lock_guard lock(mutex_);
-  playbooks_.at(static_cast<std::size_t>(team)) = {std::move(source), std::move(path)};
-}
-
-std::pair<std::string, std::string> Hub::playbook(int team) const {
-  std::lock_guard lock(mutex_);
-  return playbooks_.at(static_cast<std::size_t>(team));
-}
-
-void Hub::set_allowed(std::array<std::vector<std::string>, 3> allowed) {
-  std::lock_guard lock(mutex_);
-  allowed_ = std::move(allowed);
-}
-
-std::vector<std::string> Hub::allowed(int team) const {
-  std::lock_guard lock(mutex_);
-  return allowed_[role_index(team)];
-}
-
-void Hub::set_latest_state(Frame frame) {
-  std::lock_guard lock(mutex_);
-  latest_state_ = std::move(frame);
-}
-
-Frame Hub::latest_state() const {
-  std::lock_guard lock(mutex_);
-  return latest_state_;
 }
 
 }  // namespace huddle::server

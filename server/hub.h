@@ -1,7 +1,6 @@
-// The hub: what every session shares. The registry of connected WebSocket sessions (weak
-// pointers: a session's lifetime is its own), the broadcast of one serialised frame to all of
-// them, and the match's published facts (its description, each team's playbook text, what each
-// role may do now, the newest state frame) that the match runner writes and sessions read.
+// The hub: the registry of connected WebSocket sessions (weak pointers: a session's lifetime is
+// its own) and the broadcast of one serialised frame to all of them. The match's published facts
+// are the board's (board.h).
 //
 // Sessions live on lanes: one I/O thread each (serve.cpp), whose handlers never run
 // concurrently. A broadcast hands each lane one task that gives the frame to every session of
@@ -27,9 +26,9 @@
 #include <string>
 #include <vector>
 
-namespace huddle::server {
+#include "server/board.h"
 
-using Frame = std::shared_ptr<const std::string>;
+namespace huddle::server {
 
 enum class FrameKind {
   State,  // a state frame: a slow session keeps only the newest
@@ -82,17 +81,6 @@ class Hub {
   void count_replaced_state() { replaced_.fetch_add(1, std::memory_order_relaxed); }
   std::uint64_t replaced_states() const { return replaced_.load(std::memory_order_relaxed); }
 
-  // --- what the match runner publishes ------------------------------------------------------
-  void set_match_info(std::string json);
-  std::string match_info() const;
-  void set_playbook(int team, std::string source, std::string path);
-  std::pair<std::string, std::string> playbook(int team) const;  // source, path
-  // What a role may send now: index 0 spectators, 1 home, 2 away.
-  void set_allowed(std::array<std::vector<std::string>, 3> allowed);
-  std::vector<std::string> allowed(int team) const;
-  void set_latest_state(Frame frame);
-  Frame latest_state() const;
-
  private:
   using Batch = std::vector<std::shared_ptr<Subscriber>>;
   // One lane and its sessions, in the order they joined.
@@ -110,11 +98,6 @@ class Hub {
 
   std::vector<std::unique_ptr<Lane>> lanes_;  // set once, before any session joins
 
-  mutable std::mutex mutex_;  // guards what follows
-  std::string match_info_ = "{}";
-  std::array<std::pair<std::string, std::string>, 2> playbooks_;
-  std::array<std::vector<std::string>, 3> allowed_;
-  Frame latest_state_;
   std::atomic<std::uint64_t> replaced_{0};
 };
 

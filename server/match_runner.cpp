@@ -44,8 +44,9 @@ double unix_seconds() {
 
 }  // namespace
 
-MatchRunner::MatchRunner(std::unique_ptr<sim::match::Match> match, Hub& hub, RunnerOptions options)
-    : match_(std::move(match)), hub_(hub), options_(std::move(options)) {
+MatchRunner::MatchRunner(std::unique_ptr<sim::match::Match> match, Hub& hub, Board& board,
+                         RunnerOptions options)
+    : match_(std::move(match)), hub_(hub), board_(board), options_(std::move(options)) {
   if (!(options_.speed > 0)) throw std::invalid_argument("the speed must be > 0");
   if (!(options_.rate >= kMinRate && options_.rate <= kMaxRate)) {
     throw std::invalid_argument("the state rate must be " + rate_bounds());
@@ -97,7 +98,7 @@ std::optional<protocol::Error> MatchRunner::submit(int team, protocol::Command c
                                                    std::weak_ptr<Subscriber> reply_to) {
   if (std::holds_alternative<protocol::UploadPlaybook>(command.body)) {
     // Compiled whenever it comes, one per team at a time; the match decides when it installs it.
-    std::string file_name = hub_.playbook(team).second;
+    std::string file_name = board_.playbook(team).second;
     {
       std::lock_guard lock(mutex_);
       bool& pending = upload_pending_.at(static_cast<std::size_t>(team));
@@ -175,7 +176,7 @@ void MatchRunner::execute(Job& job) {
   }
   if (answer.strategy_changed) publish_info(true);
   if (answer.source) {
-    hub_.set_playbook(job.team, std::move(*answer.source), match_->playbook(job.team).source);
+    board_.set_playbook(job.team, std::move(*answer.source), match_->playbook(job.team).source);
   }
   send_answer(job.reply_to, answer);
   publish_allowed(false);
@@ -186,7 +187,7 @@ void MatchRunner::publish_info(bool announce) {
   // Set before the broadcast: a session joins the hub before it reads the info for its hello,
   // so every client gets the new description one way or the other. Announced before the
   // coach's answer goes out, so a viewer has the new plays and regions when it reads the answer.
-  hub_.set_match_info(info);
+  board_.set_match_info(info);
   if (announce) hub_.broadcast(share(protocol::match_update(info)), FrameKind::Message);
 }
 
@@ -199,7 +200,7 @@ void MatchRunner::publish_allowed(bool force) {
   }
   if (!force && allowed == allowed_) return;
   allowed_ = allowed;
-  hub_.set_allowed(allowed);
+  board_.set_allowed(allowed);
   if (force) return;
   const std::string phase = protocol::phase_name(match_->game_state().phase);
   std::array<Frame, 3> frames;
@@ -229,7 +230,7 @@ void MatchRunner::publish_events() {
 
 void MatchRunner::publish_state() {
   Frame frame = share(protocol::state(++seq_, match_->state(), unix_seconds()));
-  hub_.set_latest_state(frame);
+  board_.set_latest_state(frame);
   hub_.broadcast(frame, FrameKind::State);
   frames_.fetch_add(1, std::memory_order_relaxed);
 }

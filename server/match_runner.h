@@ -27,6 +27,7 @@
 #include <optional>
 #include <thread>
 
+#include "server/board.h"
 #include "server/coach.h"
 #include "server/hub.h"
 #include "server/protocol.h"
@@ -44,7 +45,8 @@ struct RunnerOptions {
 
 class MatchRunner {
  public:
-  MatchRunner(std::unique_ptr<sim::match::Match> match, Hub& hub, RunnerOptions options);
+  MatchRunner(std::unique_ptr<sim::match::Match> match, Hub& hub, Board& board,
+              RunnerOptions options);
   ~MatchRunner();
   MatchRunner(const MatchRunner&) = delete;
   MatchRunner& operator=(const MatchRunner&) = delete;
@@ -92,7 +94,8 @@ class MatchRunner {
   void publish_state();
 
   std::unique_ptr<sim::match::Match> match_;
-  Hub& hub_;
+  Hub& hub_;      // the sessions, to broadcast to
+  Board& board_;  // what the match publishes
   RunnerOptions options_;
   std::thread thread_;
   std::thread compiler_;

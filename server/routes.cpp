@@ -255,10 +255,10 @@ Routed route(const Context& context, const HttpRequest& request) {
                        api == "logs" || (api.starts_with("logs/") && api.size() > 5);
     if (!known) return error(http::status::not_found, "no such API: " + excerpt(path));
     if (!get) return error(http::status::method_not_allowed, excerpt(path) + " takes GET only");
-    if (api == "match") return json(context.hub.match_info());
+    if (api == "match") return json(context.board.match_info());
     if (api.starts_with("playbooks/")) {
       const int team = api == "playbooks/home" ? 0 : 1;
-      const auto [source, name] = context.hub.playbook(team);
+      const auto [source, name] = context.board.playbook(team);
       return json(protocol::playbook_json(team, source, name));
     }
     if (api == "logs") {

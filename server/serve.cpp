@@ -225,19 +225,20 @@ struct Server::Impl {
     } catch (const std::exception& e) {
       throw ServeError(2, std::string("the match cannot be played: ") + e.what());
     }
-    hub.set_playbook(0, std::move(home.source), home.ir->source);
-    hub.set_playbook(1, std::move(away.source), away.ir->source);
+    board.set_playbook(0, std::move(home.source), home.ir->source);
+    board.set_playbook(1, std::move(away.source), away.ir->source);
     RunnerOptions runner_options;
     runner_options.speed = options.speed;
     runner_options.rate = options.rate;
     runner_options.flush = [this] { log->flush(); };
     runner_options.warnings = options.warnings;
-    runner = std::make_unique<MatchRunner>(std::move(match), hub, std::move(runner_options));
+    runner = std::make_unique<MatchRunner>(std::move(match), hub, board, std::move(runner_options));
     std::vector<std::string> origins;
     for (const std::string& origin : options.allowed_origins)
       origins.push_back(normal_origin(origin));
     context = std::make_unique<Context>(Context{
         .hub = hub,
+        .board = board,
         .runner = *runner,
         .tokens = tokens,
         .limits = limits,
@@ -286,6 +287,7 @@ struct Server::Impl {
   };
 
   Hub hub;
+  Board board;
   CoachTokens tokens;
   ConnectionLimits limits;
   std::unique_ptr<net::ssl::context> tls;  // null: plain

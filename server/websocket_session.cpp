@@ -83,9 +83,9 @@ void WebSocketSession<NextLayer>::on_accept(beast::error_code ec) {
   if (ec) return fail(ec, "accept");
   context_.hub.join(this->shared_from_this(), lane_);
   joined_ = true;
-  const std::vector<std::string> allowed = context_.hub.allowed(-1);
-  reply(protocol::hello({-1}, context_.runner.state_rate(), context_.hub.match_info(), allowed));
-  if (Frame state = context_.hub.latest_state()) on_send(std::move(state), FrameKind::State);
+  const std::vector<std::string> allowed = context_.board.allowed(-1);
+  reply(protocol::hello({-1}, context_.runner.state_rate(), context_.board.match_info(), allowed));
+  if (Frame state = context_.board.latest_state()) on_send(std::move(state), FrameKind::State);
   do_read();
 }
 
@@ -173,8 +173,9 @@ void WebSocketSession<NextLayer>::login(std::optional<double> id, const std::str
   }
   context_.logins.succeeded(address_);
   const int before = team_.exchange(*team, std::memory_order_relaxed);
-  const std::vector<std::string> allowed = context_.hub.allowed(*team);
-  reply(protocol::hello({*team}, context_.runner.state_rate(), context_.hub.match_info(), allowed));
+  const std::vector<std::string> allowed = context_.board.allowed(*team);
+  reply(
+      protocol::hello({*team}, context_.runner.state_rate(), context_.board.match_info(), allowed));
   if (before == *team) return;
   // Every coach connection of a team coaches it; the others are told that one more does.
   const std::vector<std::shared_ptr<Subscriber>> coaches = context_.hub.coaches(*team);
