@@ -20,6 +20,7 @@
 
 #include "compiler/compile.h"
 #include "compiler/diag/diagnostic.h"
+#include "compiler/diag/source.h"
 
 namespace huddle {
 namespace {
@@ -156,11 +157,11 @@ void compile_input(benchmark::State& state, const Input* input) {
   state.SetBytesProcessed(state.iterations() * static_cast<std::int64_t>(input->text.size()));
 }
 
+// The file's text through the compiler's own reader (diag::read_file); "" when unreadable, which
+// fails where the text is used.
 std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  std::string error;
+  return diag::read_file(path.string(), error).value_or("");
 }
 
 }  // namespace

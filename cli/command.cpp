@@ -2,9 +2,16 @@
 
 #include <array>
 #include <cerrno>
+#include <charconv>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <string>
+#include <utility>
+
+#include "server/serve.h"
+#include "sim/match/match_config.h"
+#include "sim/physics/profile.h"
 
 namespace huddle::cli {
 
@@ -15,7 +22,7 @@ namespace huddle::cli {
   "\n"                                                                                      \
   "Faults (TEAM is home or away, NUMBER a robot 1..TEAM, times s of match time from the\n"  \
   "first kickoff, pauses included; each may be given many times):\n"                        \
-  "  --penalise TEAM:NUMBER@T[+S]  take the robot off at T for S s (default 30)\n"          \
+  "  --penalise TEAM:NUMBER@T[+S]  take the robot off at T for S s (default {penalty})\n"   \
   "  --crash TEAM:NUMBER@T     the robot crashes at T and leaves for good\n"                \
   "  --crash-leader TEAM@T     whichever robot leads the team at T crashes\n"               \
   "  --radio-out TEAM@T1-T2    nothing of the team's radio gets through from T1 to T2\n"    \
@@ -26,21 +33,21 @@ namespace huddle::cli {
   "                            their --: `crash away:3@120`; `#` starts a comment\n"
 
 // The flags that shape a match, which `run` and `serve` read alike (MatchFlags, cli/flags.h):
-// one text for both usages. The defaults are sim::match::MatchOptions', the profile's, the
-// referee's and sim/net's.
+// one text for both usages. Each {name} is a default, filled in from where it is defined
+// (with_defaults below).
 #define HUDDLE_MATCH_FLAGS_HELP                                                             \
   "  --home FILE, --away FILE  the playbooks (default: the example playbooks\n"             \
   "                            plays/cmpack_legged.play against\n"                          \
   "                            plays/clockwork_orange_2001.play, from huddle's share\n"     \
   "                            folder or source tree); both must field the same TEAM\n"     \
   "  --profile NAME            legged (default: 6 m x 4 m, slow robots) or midsize\n"       \
-  "  --seed N                  the match seed (default 1): the same seed, playbooks and\n"  \
+  "  --seed N                  the match seed (default {seed}): the same seed, playbooks and\n" \
   "                            flags give the same match and the same log, byte for byte\n" \
-  "  --half-seconds S          seconds of play per half (default: the profile's 600)\n"     \
-  "  --halftime-seconds S      length of the halftime break (default 60)\n"                 \
+  "  --half-seconds S          seconds of play per half (default: the profile's {half})\n"  \
+  "  --halftime-seconds S      length of the halftime break (default {halftime})\n"         \
   "  --latency S, --jitter S   both radios' one-way delay and its uniform jitter\n"         \
-  "                            (default 0.05 and 0.01)\n"                                   \
-  "  --loss F                  fraction of radio messages lost, 0 to 1 (default 0)\n"
+  "                            (default {latency} and {jitter})\n"                          \
+  "  --loss F                  fraction of radio messages lost, 0 to 1 (default {loss})\n"
 
 // The warning flags of every command that compiles (compiler/diag/warning_policy.h).
 #define HUDDLE_WARNING_FLAGS_HELP                                                           \
@@ -48,8 +55,52 @@ namespace huddle::cli {
   "                            `# huddle: allow CODE` silences the one on the next line\n"  \
   "  -Werror                   report every warning left as an error (then there is no IR)\n"
 
-std::span<const Command> commands() {
-  static const std::array<Command, 6> kCommands = {{
+namespace {
+
+std::string number_text(double value) {
+  char text[32];
+  const auto result = std::to_chars(text, text + sizeof text, value);
+  return std::string(text, result.ptr);
+}
+
+// `text` with each {name} replaced by the default it names, from the constants that define it:
+// the help never states a default of its own.
+std::string with_defaults(std::string_view text) {
+  const sim::match::MatchOptions match;
+  const sim::referee::RefereeConfig referee = sim::referee::default_referee_config();
+  const sim::net::NetworkConfig network = sim::net::default_network_config();
+  const server::ServeOptions serve;
+  const std::pair<std::string_view, std::string> defaults[] = {
+      {"{seed}", std::to_string(match.seed)},
+      {"{half}", number_text(sim::physics::find_profile(match.profile)->half_seconds)},
+      {"{halftime}", number_text(referee.halftime_seconds)},
+      {"{penalty}", number_text(referee.penalty_seconds)},
+      {"{latency}", number_text(network.latency)},
+      {"{jitter}", number_text(network.jitter)},
+      {"{loss}", number_text(network.loss)},
+      {"{port}", std::to_string(serve.port)},
+      {"{bind}", serve.bind},
+      {"{speed}", number_text(serve.speed)},
+      {"{rate}", number_text(serve.rate)},
+      {"{min_rate}", number_text(server::kMinRate)},
+      {"{max_rate}", number_text(server::kMaxRate)},
+      {"{log_dir}", serve.log_dir},
+      {"{max_viewers}", std::to_string(serve.max_viewers)},
+      {"{per_address}", std::to_string(serve.max_per_address)},
+  };
+  std::string out(text);
+  for (const auto& [name, value] : defaults) {
+    for (std::size_t at; (at = out.find(name)) != std::string::npos;) {
+      out.replace(at, name.size(), value);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+namespace {
+const std::array<Command, 6> kCommandTexts = {{
       {"check", "check playbooks and report their diagnostics",
        "usage: huddle check [--format=text|json] [-Wno-CODE]... [-Werror] FILE...\n"
        "\n"
@@ -111,11 +162,12 @@ std::span<const Command> commands() {
        "SIGINT, SIGTERM or SIGHUP stops the server, with the match log complete.\n"
        "\n"
        HUDDLE_MATCH_FLAGS_HELP
-       "  --port N                  the TCP port (default 8080; 0: any free port)\n"
-       "  --bind ADDR               the address to listen on (default 127.0.0.1)\n"
-       "  --speed X                 match seconds per second of wall time (default 1)\n"
-       "  --rate HZ                 state frames per second to viewers, 1 to 60 (default 20)\n"
-       "  --log-dir DIR             where match logs go (default ./logs)\n"
+       "  --port N                  the TCP port (default {port}; 0: any free port)\n"
+       "  --bind ADDR               the address to listen on (default {bind})\n"
+       "  --speed X                 match seconds per second of wall time (default {speed})\n"
+       "  --rate HZ                 state frames per second to viewers, {min_rate} to {max_rate}\n"
+       "                            (default {rate})\n"
+       "  --log-dir DIR             where match logs go (default ./{log_dir})\n"
        "  --web-root DIR            the viewer's files (default: $HUDDLE_WEB_ROOT, else\n"
        "                            share/huddle/web beside the installed huddle, else the\n"
        "                            source tree's web/)\n"
@@ -126,8 +178,8 @@ std::span<const Command> commands() {
        "                            $HUDDLE_HOME_TOKEN / $HUDDLE_AWAY_TOKEN). Default: random.\n"
        "                            A given token must carry at least 128 bits: 32 hex\n"
        "                            digits or 22 letters and digits (`openssl rand -hex 16`)\n"
-       "  --max-viewers N           WebSocket viewers at once (default 2000; 0: no limit)\n"
-       "  --max-per-address N       connections at once from one IP address (default 64;\n"
+       "  --max-viewers N           WebSocket viewers at once (default {max_viewers}; 0: no limit)\n"
+       "  --max-per-address N       connections at once from one IP address (default {per_address};\n"
        "                            0: no limit); one more is answered 503\n"
        "  --allow-origin URL        also let pages of URL (e.g. https://lab.example:8443) open\n"
        "                            the WebSocket; by default only the server's own pages may\n"
@@ -171,9 +223,23 @@ std::span<const Command> commands() {
        "Exit status: 0 when every file is formatted (with --check: none would change), 1 when\n"
        "a file has a syntax error or, with --check, would change, 2 on a usage or I/O error.\n",
        run_fmt},
-  }};
+}};
+
+}  // namespace
+
+std::span<const Command> commands() {
+  static const std::array<Command, 6> kCommands = [] {
+    std::array<Command, 6> commands = kCommandTexts;
+    static std::array<std::string, 6> usages;
+    for (std::size_t i = 0; i < commands.size(); ++i) {
+      usages[i] = with_defaults(commands[i].usage);
+      commands[i].usage = usages[i];
+    }
+    return commands;
+  }();
   return kCommands;
 }
+
 // clang-format on
 
 #undef HUDDLE_FAULT_FLAGS_HELP

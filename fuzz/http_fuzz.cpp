@@ -59,22 +59,20 @@ using namespace huddle;
 // The one origin --allow-origin adds in this server.
 constexpr std::string_view kAllowedOrigin = "http://viewer.example:8080";
 
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-std::shared_ptr<const ir::Playbook> compile_text(const fs::path& path, const std::string& text) {
+// A playbook of plays/ compiled as `huddle serve` compiles it, with its text.
+struct Compiled {
+  std::shared_ptr<const ir::Playbook> playbook;
+  std::string text;
+};
+Compiled compile_play(const fs::path& path) {
   diag::SourceManager sources;
-  const diag::FileId file = sources.add(path.filename().string(), text);
-  compiler::CompileOutput output = compiler::compile(sources, file);
-  if (!output.playbook) {
+  compiler::FileCompileOutput compiled = compiler::compile_file(sources, path.string());
+  if (compiled.read_error || !compiled.output.playbook) {
     std::fprintf(stderr, "http_fuzz: %s does not compile\n", path.c_str());
     std::exit(2);
   }
-  return std::make_shared<const ir::Playbook>(std::move(*output.playbook));
+  return {std::make_shared<const ir::Playbook>(std::move(*compiled.output.playbook)),
+          sources.file(compiled.file).text};
 }
 
 // The server's shared state as serve.cpp builds it, made once for the whole run.
@@ -91,12 +89,12 @@ struct Server {
     const fs::path home = source / "plays/cmpack_legged.play";
     const fs::path away = source / "plays/clockwork_orange_2001.play";
     sim::match::MatchConfig config = sim::match::default_match_config("legged");
-    const std::string home_text = read_file(home);
-    const std::string away_text = read_file(away);
-    config.teams[0].playbook = compile_text(home, home_text);
-    config.teams[1].playbook = compile_text(away, away_text);
-    board.set_playbook(0, home_text, home.filename().string());
-    board.set_playbook(1, away_text, away.filename().string());
+    Compiled home_play = compile_play(home);
+    Compiled away_play = compile_play(away);
+    config.teams[0].playbook = home_play.playbook;
+    config.teams[1].playbook = away_play.playbook;
+    board.set_playbook(0, std::move(home_play.text), home_play.playbook->source);
+    board.set_playbook(1, std::move(away_play.text), away_play.playbook->source);
     runner = std::make_unique<server::MatchRunner>(
         std::make_unique<sim::match::Match>(std::move(config)), hub, board,
         server::RunnerOptions{});

@@ -67,6 +67,25 @@ const char* kUnknownRole =
     "PLAY Lonely\n"
     "  ROLES 1 Golie\n";
 
+// The help states each default as the code defines it: filled in, none left as a placeholder.
+TEST_F(CliTest, HelpTextsStateTheDefaultsTheCodeUses) {
+  for (const char* command : {"check", "compile", "run", "serve", "lsp", "fmt"}) {
+    const CommandResult help = huddle(std::string(command) + " --help");
+    EXPECT_EQ(help.exit_code, 0) << command;
+    EXPECT_EQ(help.out.find("{"), std::string::npos) << command << ":\n" << help.out;
+  }
+  const CommandResult serve = huddle("serve --help");
+  for (const char* stated : {"(default 8080;", "(default 127.0.0.1)", "(default 20)", "1 to 60",
+                             "(default 2000;", "(default 64;", "(default ./logs)"}) {
+    EXPECT_NE(serve.out.find(stated), std::string::npos) << stated;
+  }
+  const CommandResult run = huddle("run --help");
+  for (const char* stated : {"(default 1):", "the profile's 600", "(default 60)",
+                             "(default 0.05 and 0.01)", "(default 30)"}) {
+    EXPECT_NE(run.out.find(stated), std::string::npos) << stated;
+  }
+}
+
 TEST_F(CliTest, CheckOfAValidPlaybookExitsZeroSilently) {
   const CommandResult run = huddle("check plays/cmpack_legged.play");
   EXPECT_EQ(run.exit_code, 0) << run.err;

@@ -22,6 +22,7 @@
 
 #include "compiler/compile.h"
 #include "compiler/diag/diagnostic.h"
+#include "compiler/diag/source.h"
 #include "ir/ir_json.h"
 
 namespace huddle {
@@ -31,11 +32,11 @@ namespace fs = std::filesystem;
 
 const fs::path kTestdata = fs::path(HUDDLE_SOURCE_DIR) / "tests/compiler/testdata";
 
+// The file's text through the compiler's own reader (diag::read_file); "" when unreadable, which
+// fails where the text is used.
 std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  std::string error;
+  return diag::read_file(path.string(), error).value_or("");
 }
 
 // The line of expectations about the prelude: `CHECK@prelude`.
