@@ -9,7 +9,7 @@ target_compile_definitions(compile_bench PRIVATE HUDDLE_SOURCE_DIR="${PROJECT_SO
 
 # What a whole 2 x 10 minute match costs over raw Box2D stepping the same bodies (target 1.5x).
 add_executable(match_bench match_bench.cpp)
-target_link_libraries(match_bench PRIVATE huddle_match huddle_compiler huddle_physics
+target_link_libraries(match_bench PRIVATE huddle_match huddle_compiler huddle_physics_bench
                       huddle_warnings)
 target_compile_definitions(match_bench PRIVATE HUDDLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -38,6 +38,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -107,7 +108,9 @@ MatchRun play(const sim::match::MatchConfig& config,
       hashing != nullptr ? static_cast<sim::match::LogSink&>(*hashing) : counting;
   const double cpu_start = process_cpu_seconds();
   const auto start = Clock::now();
-  sim::match::Match match(config, &sink, recording);
+  std::optional<sim::physics::PhysicsRecorder> recorder;
+  if (recording != nullptr) recorder.emplace(*recording, *sim::match::match_profile(config));
+  sim::match::Match match(config, &sink, recorder ? &*recorder : nullptr);
   match.run();
   const auto stop = Clock::now();
   MatchRun run;

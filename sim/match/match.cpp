@@ -88,10 +88,10 @@ LogHeader match_log_header(const MatchConfig& config, const physics::Profile& pr
 // ---------------------------------------------------------------------------------------------
 
 struct Match::Impl {
-  Impl(MatchConfig c, LogSink* sink, physics::PhysicsRecording* recording)
+  Impl(MatchConfig c, LogSink* sink, physics::BodyObserver* body_observer)
       : config(std::move(c)),
         profile(checked_profile(config)),
-        world(profile, recording),
+        world(profile, body_observer),
         referee(world, referee_config()),
         faults(config.faults, profile.step_seconds),
         playbooks{config.teams[0].playbook, config.teams[1].playbook},
@@ -483,8 +483,8 @@ struct Match::Impl {
   bool finished_log = false;
 };
 
-Match::Match(MatchConfig config, LogSink* log, physics::PhysicsRecording* physics_recording)
-    : impl_(std::make_unique<Impl>(std::move(config), log, physics_recording)) {}
+Match::Match(MatchConfig config, LogSink* log, physics::BodyObserver* body_observer)
+    : impl_(std::make_unique<Impl>(std::move(config), log, body_observer)) {}
 
 Match::~Match() = default;
 

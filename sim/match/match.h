@@ -111,11 +111,12 @@ class Match {
  public:
   // Builds the world, the referee, the radios and the agents, and writes the log's header to
   // `log` (which must outlive the match; null: no log). Throws std::invalid_argument listing
-  // match_config_problems() when the configuration cannot be played. With a `physics_recording`
-  // (which must outlive the match), the physics world records what the match does to its bodies
-  // (physics::PhysicsRecording, for the match benchmark's replay); the match is the same.
+  // match_config_problems() when the configuration cannot be played. With a `body_observer`
+  // (which must outlive the match), the physics world reports what the match does to its bodies
+  // (physics/body_observer.h: the match benchmark records them to replay); the match is the
+  // same.
   explicit Match(MatchConfig config, LogSink* log = nullptr,
-                 physics::PhysicsRecording* physics_recording = nullptr);
+                 physics::BodyObserver* body_observer = nullptr);
   ~Match();
   Match(const Match&) = delete;
   Match& operator=(const Match&) = delete;

@@ -4,9 +4,10 @@
 // benchmark measures "raw Box2D stepping the same bodies": the bodies doing what they did in the
 // match (clustered at the ball, pushing each other), not a scripted drive.
 //
-// A PhysicsWorld constructed with a recording appends to it from its first body on; without one
-// it records nothing and pays one null test per mutation. Recording only reads the world: a
-// recorded match is the same match (the golden hashes hold that).
+// A PhysicsRecorder, the BodyObserver (body_observer.h) a PhysicsWorld is constructed with,
+// fills the recording from the world's first body on; a world without an observer pays one null
+// test per mutation. Recording only reads the world: a recorded match is the same match (the
+// golden hashes hold that). Bench and test code only: library huddle_physics_bench.
 //
 // What is recorded, compactly (16 bytes an op):
 //   - each robot added (where, and its dense index, which fixes its Box2D tag and creation order);
@@ -25,6 +26,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "sim/physics/body_observer.h"
 #include "sim/physics/profile.h"
 
 namespace huddle::sim::physics {
@@ -39,7 +41,7 @@ struct PhysicsRecording {
     Steps,      // steps: how many Box2D steps, one Profile::step_seconds each
   };
   // The body an op applies to: a robot's dense index (team * team_size + number - 1) or kBall.
-  static constexpr std::uint8_t kBall = 0xff;
+  static constexpr std::uint8_t kBall = BodyObserver::kBall;
 
   struct Op {
     OpKind kind = OpKind::Steps;
@@ -61,6 +63,35 @@ struct PhysicsRecording {
   std::int64_t steps = 0;
 
   std::size_t bytes() const { return ops.size() * sizeof(Op) + checks.size() * sizeof(Check); }
+};
+
+// Records what a world does into `recording` (emptied first, its profile set to `profile`, the
+// world's).
+class PhysicsRecorder final : public BodyObserver {
+ public:
+  PhysicsRecorder(PhysicsRecording& recording, const Profile& profile);
+
+  void robot_added(std::uint8_t body, float x, float y, float angle) override;
+  void moved(std::uint8_t body, float x, float y, float angle) override;
+  void robot_active(std::uint8_t body, bool active) override;
+  void stepping(std::span<const Motion> bodies) override;
+  void stepped(std::uint64_t state_hash, std::uint32_t touching_contacts,
+               std::span<const Motion> bodies) override;
+
+ private:
+  // A body's velocity as of the last op or step, as float bits: what a replay's body holds at
+  // that point (a new body is at rest, +0).
+  struct Shadow {
+    std::uint32_t vx = 0, vy = 0, w = 0;
+  };
+  static Shadow shadow_of(const Motion& m);
+  Shadow& shadow(std::uint8_t body);
+  void record(PhysicsRecording::OpKind kind, std::uint8_t body, float x = 0, float y = 0,
+              float a = 0);
+
+  PhysicsRecording& recording_;
+  Shadow robots_[256];
+  Shadow ball_;
 };
 
 }  // namespace huddle::sim::physics

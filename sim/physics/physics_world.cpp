@@ -75,8 +75,7 @@ struct Robot {
 }  // namespace
 
 struct PhysicsWorld::Impl final : b2ContactListener {
-  Impl(const Profile& p, PhysicsRecording* r)
-      : profile(p), world(b2Vec2(0.0f, 0.0f)), recording(r) {
+  Impl(const Profile& p, BodyObserver* o) : profile(p), world(b2Vec2(0.0f, 0.0f)), observer(o) {
     if (profile.team_size < 1) throw std::invalid_argument("profile team_size must be at least 1");
     if (!(profile.step_seconds > 0)) throw std::invalid_argument("profile step must be positive");
     if (!(profile.field.margin > profile.field.goal_depth)) {
@@ -90,11 +89,6 @@ struct PhysicsWorld::Impl final : b2ContactListener {
     pending.reserve(64);
     polled.reserve(64);
     ids.reserve(robots.size());
-    if (recording != nullptr) {
-      *recording = PhysicsRecording{};
-      recording->profile = profile;
-      shadow.resize(robots.size() + 1);  // the robots, then the ball
-    }
   }
 
   Impl(const Impl&) = delete;
@@ -336,62 +330,32 @@ struct PhysicsWorld::Impl final : b2ContactListener {
     ball_over_line = true;
   }
 
-  // --- recording (physics_recording.h); every helper is called only with a recording ---------
-
-  using Op = PhysicsRecording::Op;
-  using OpKind = PhysicsRecording::OpKind;
+  // --- the observer (body_observer.h); every helper is called only with one -----------------
 
   static std::uint8_t op_body(std::size_t robot_index) {
     return static_cast<std::uint8_t>(robot_index);
   }
-  void record(OpKind kind, std::uint8_t body, float x = 0, float y = 0, float a = 0) {
-    recording->ops.push_back(Op{kind, body, 0, x, y, a});
+  void observe_moved(std::uint8_t body, const b2Body* b) {
+    observer->moved(body, b->GetPosition().x, b->GetPosition().y, b->GetAngle());
   }
-  void record_transform(std::uint8_t body, const b2Body* b) {
-    record(OpKind::Transform, body, b->GetPosition().x, b->GetPosition().y, b->GetAngle());
-  }
-  // The body's velocity as of the last op or step: what a replay's body holds at this point.
-  struct Shadow {
-    std::uint32_t vx = 0, vy = 0, w = 0;  // float bits; a new body is at rest (+0)
-  };
-  static Shadow shadow_of(const b2Body* b) {
-    return Shadow{std::bit_cast<std::uint32_t>(b->GetLinearVelocity().x),
-                  std::bit_cast<std::uint32_t>(b->GetLinearVelocity().y),
-                  std::bit_cast<std::uint32_t>(b->GetAngularVelocity())};
-  }
-  // Before a step: the velocities set since the last one, where they changed.
-  void record_velocities() {
-    auto note = [&](std::uint8_t body, const b2Body* b, Shadow& last) {
-      const Shadow now = shadow_of(b);
-      if (now.vx == last.vx && now.vy == last.vy && now.w == last.w) return;
-      record(OpKind::Velocity, body, b->GetLinearVelocity().x, b->GetLinearVelocity().y,
-             b->GetAngularVelocity());
-      last = now;
+  // Every body's velocity: the robots made, in order, then the ball.
+  std::span<const BodyObserver::Motion> motions() {
+    const auto motion = [](std::uint8_t body, const b2Body* b) {
+      return BodyObserver::Motion{body, b->GetLinearVelocity().x, b->GetLinearVelocity().y,
+                                  b->GetAngularVelocity()};
     };
+    motion_scratch.clear();
     for (std::size_t i = 0; i < robots.size(); ++i) {
-      if (robots[i].body != nullptr) note(op_body(i), robots[i].body, shadow[i]);
+      if (robots[i].body != nullptr) motion_scratch.push_back(motion(op_body(i), robots[i].body));
     }
-    note(PhysicsRecording::kBall, ball, shadow.back());
+    motion_scratch.push_back(motion(BodyObserver::kBall, ball));
+    return motion_scratch;
   }
-  void record_step() {
-    std::vector<Op>& ops = recording->ops;
-    if (!ops.empty() && ops.back().kind == OpKind::Steps && ops.back().steps < 0xffff) {
-      ++ops.back().steps;
-    } else {
-      ops.push_back(Op{OpKind::Steps, 0, 1, 0, 0, 0});
-    }
-    ++recording->steps;
-  }
-  // After a step: what the bodies hold now, as the next step's baseline and as the check.
-  void record_after_step() {
+  void observe_stepped() {
     check_bodies.clear();
-    for (std::size_t i = 0; i < robots.size(); ++i) {
-      check_bodies.push_back(robots[i].body);
-      if (robots[i].body != nullptr) shadow[i] = shadow_of(robots[i].body);
-    }
-    shadow.back() = shadow_of(ball);
-    recording->checks.push_back(PhysicsRecording::Check{
-        internal::body_state_hash(ball, check_bodies), internal::touching_contacts(world)});
+    for (const Robot& r : robots) check_bodies.push_back(r.body);
+    observer->stepped(internal::body_state_hash(ball, check_bodies),
+                      internal::touching_contacts(world), motions());
   }
 
   void step() {
@@ -417,10 +381,7 @@ struct PhysicsWorld::Impl final : b2ContactListener {
     }
     ball->SetLinearVelocity(to_b2(ball_velocity));
 
-    if (recording != nullptr) {
-      record_velocities();
-      record_step();
-    }
+    if (observer != nullptr) observer->stepping(motions());
     world.Step(static_cast<float>(dt), profile.velocity_iterations, profile.position_iterations);
     ++steps;
 
@@ -430,10 +391,10 @@ struct PhysicsWorld::Impl final : b2ContactListener {
       const double a = body->GetAngle();
       if (std::abs(a) > kAngleFoldLimit) {
         body->SetTransform(body->GetPosition(), static_cast<float>(wrap_angle(a)));
-        if (recording != nullptr) record_transform(op_body(i), body);
+        if (observer != nullptr) observe_moved(op_body(i), body);
       }
     }
-    if (recording != nullptr) record_after_step();
+    if (observer != nullptr) observe_stepped();
     detect_crossing(ball_before, from_b2(ball->GetPosition()));
   }
 
@@ -448,13 +409,13 @@ struct PhysicsWorld::Impl final : b2ContactListener {
   double event_time = 0;
   // The ball is wholly over a line and that was reported; no new crossing until it is back in.
   bool ball_over_line = false;
-  PhysicsRecording* recording = nullptr;    // not owned; null: not recording
-  std::vector<Shadow> shadow;               // recording: the robots' (dense), then the ball's
-  std::vector<const b2Body*> check_bodies;  // recording: scratch for the check's hash
+  BodyObserver* observer = nullptr;                  // not owned; null: nobody watches
+  std::vector<BodyObserver::Motion> motion_scratch;  // observed: motions()'
+  std::vector<const b2Body*> check_bodies;           // observed: scratch for the state hash
 };
 
-PhysicsWorld::PhysicsWorld(const Profile& profile, PhysicsRecording* recording)
-    : impl_(std::make_unique<Impl>(profile, recording)) {}
+PhysicsWorld::PhysicsWorld(const Profile& profile, BodyObserver* observer)
+    : impl_(std::make_unique<Impl>(profile, observer)) {}
 PhysicsWorld::~PhysicsWorld() = default;
 PhysicsWorld::PhysicsWorld(PhysicsWorld&&) noexcept = default;
 PhysicsWorld& PhysicsWorld::operator=(PhysicsWorld&&) noexcept = default;
@@ -476,9 +437,9 @@ void PhysicsWorld::add_robot(RobotId id, const Pose& pose) {
       internal::fixture_tag(FixtureKind::Robot, static_cast<std::uint32_t>(index)));
   r.active = true;
   m.ids.insert(std::upper_bound(m.ids.begin(), m.ids.end(), id), id);
-  if (m.recording != nullptr) {
-    m.record(PhysicsRecording::OpKind::AddRobot, Impl::op_body(index), r.body->GetPosition().x,
-             r.body->GetPosition().y, r.body->GetAngle());
+  if (m.observer != nullptr) {
+    m.observer->robot_added(Impl::op_body(index), r.body->GetPosition().x, r.body->GetPosition().y,
+                            r.body->GetAngle());
   }
 }
 
@@ -526,7 +487,7 @@ WorldSnapshot PhysicsWorld::snapshot() const {
 void PhysicsWorld::place_ball(const Eigen::Vector2d& position, const Eigen::Vector2d& velocity) {
   Impl& m = *impl_;
   m.ball->SetTransform(to_b2(finite_or_zero(position)), 0.0f);
-  if (m.recording != nullptr) m.record_transform(PhysicsRecording::kBall, m.ball);
+  if (m.observer != nullptr) m.observe_moved(BodyObserver::kBall, m.ball);
   m.ball->SetLinearVelocity(to_b2(finite_or_zero(velocity)));
   m.ball->SetAngularVelocity(0.0f);
   m.ball_over_line = false;
@@ -539,7 +500,7 @@ void PhysicsWorld::place_robot(RobotId id, const Pose& pose) {
   Robot& r = m.robots[index];
   r.body->SetTransform(to_b2(finite_or_zero(pose.position)),
                        static_cast<float>(wrap_angle(finite_or_zero(pose.heading))));
-  if (m.recording != nullptr) m.record_transform(Impl::op_body(index), r.body);
+  if (m.observer != nullptr) m.observe_moved(Impl::op_body(index), r.body);
   r.body->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
   r.body->SetAngularVelocity(0.0f);
   r.dribbling = false;
@@ -556,10 +517,7 @@ void PhysicsWorld::set_robot_active(RobotId id, bool active) {
   r.body->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
   r.body->SetAngularVelocity(0.0f);
   r.body->SetEnabled(active);
-  if (m.recording != nullptr) {
-    m.record(active ? PhysicsRecording::OpKind::Enable : PhysicsRecording::OpKind::Disable,
-             Impl::op_body(index));
-  }
+  if (m.observer != nullptr) m.observer->robot_active(Impl::op_body(index), active);
 }
 
 double PhysicsWorld::time() const {

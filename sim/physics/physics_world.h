@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "sim/common/robot.h"
-#include "sim/physics/physics_recording.h"
+#include "sim/physics/body_observer.h"
 #include "sim/physics/profile.h"
 
 namespace huddle::sim::physics {
@@ -82,10 +82,11 @@ struct PhysicsEvent {
 class PhysicsWorld {
  public:
   // The world keeps its own copy of the profile. Builds the field, goals and ball (at the centre
-  // spot, at rest); robots are added with add_robot. With a `recording` (which must outlive the
-  // world), everything done to the bodies is recorded into it from the start, for a benchmark to
-  // replay in a bare Box2D world (physics_recording.h); it changes nothing in the simulation.
-  explicit PhysicsWorld(const Profile& profile, PhysicsRecording* recording = nullptr);
+  // spot, at rest); robots are added with add_robot. With an `observer` (which must outlive the
+  // world), everything done to the bodies is reported to it from the start, for a benchmark to
+  // record and replay in a bare Box2D world (physics_recording.h); it changes nothing in the
+  // simulation.
+  explicit PhysicsWorld(const Profile& profile, BodyObserver* observer = nullptr);
   ~PhysicsWorld();
   PhysicsWorld(const PhysicsWorld&) = delete;
   PhysicsWorld& operator=(const PhysicsWorld&) = delete;

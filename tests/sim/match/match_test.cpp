@@ -140,8 +140,9 @@ TEST(MatchPhysicsReplayTest, ReplayReproducesTheMatchBodiesAndContacts) {
   // Long enough for the robots to reach the ball and each other.
   const MatchConfig config = short_config("cmpack_legged.play", "clockwork_orange_2001.play", 10);
   physics::PhysicsRecording recording;
+  physics::PhysicsRecorder recorder(recording, *match_profile(config));
   StringLogSink sink;
-  Match match(config, &sink, &recording);
+  Match match(config, &sink, &recorder);
   match.run();
   EXPECT_TRUE(sink.text() == play_to_log(config)) << "recording changed the match";
   EXPECT_EQ(recording.steps, match.physics_steps());

@@ -34,7 +34,8 @@ TEST(RawBox2dBenchTest, DriveStaysWithinTheRobotsLimits) {
 PhysicsRecording record_busy_world() {
   const Profile p = legged_profile();
   PhysicsRecording recording;
-  PhysicsWorld world(p, &recording);
+  PhysicsRecorder recorder(recording, p);
+  PhysicsWorld world(p, &recorder);
   for (int team = 0; team < 2; ++team) {
     for (int number = 1; number <= p.team_size; ++number) {
       const double x = (team == kHome ? -1.0 : 1.0) * (0.3 + 0.25 * number);
@@ -111,7 +112,8 @@ TEST(RawBox2dBenchTest, ReplayMissingAnOpIsCaught) {
 TEST(RawBox2dBenchTest, RecordingChangesNothing) {
   const Profile p = legged_profile();
   PhysicsRecording recording;
-  PhysicsWorld recorded(p, &recording);
+  PhysicsRecorder recorder(recording, p);
+  PhysicsWorld recorded(p, &recorder);
   PhysicsWorld plain(p);
   for (PhysicsWorld* w : {&recorded, &plain}) {
     w->add_robot({kHome, 1}, Pose{Eigen::Vector2d(-0.5, 0.0), 0.0});
