@@ -213,31 +213,25 @@ MatchMetrics compute_metrics(const MatchLog& log, const MetricsOptions& options)
   std::array<int, 2> play_changes = {0, 0};
   std::array<int, 2> leader_changes = {0, 0};
   std::array<int, 2> last_leader = {-1, -1};
-  // The team of an event that counts for one; -1 for the others.
-  const auto team_of = [](const EventRecord& e) {
-    if (const auto* g = e.as<event::Goal>()) return g->team;
-    if (const auto* f = e.as<event::FallbackEntered>()) return f->team;
-    if (const auto* p = e.as<event::PlayChange>()) return p->team;
-    if (const auto* l = e.as<event::TeamLeaderChange>()) return l->team;
-    if (const auto* r = e.as<event::RoleChange>()) return r->team;
-    return -1;
+  // The team an event is about, as an index; nullopt for a value no log holds.
+  const auto team_index = [](int team) -> std::optional<std::size_t> {
+    if (team != 0 && team != 1) return std::nullopt;
+    return static_cast<std::size_t>(team);
   };
   for (const EventRecord& e : log.events) {
-    const int team = team_of(e);
-    if (team != 0 && team != 1) continue;
-    const auto t = static_cast<std::size_t>(team);
-    if (e.as<event::Goal>()) {
-      ++goals[t];
-    } else if (e.as<event::FallbackEntered>()) {
-      ++fallback_entries[t];
-    } else if (e.as<event::PlayChange>()) {
-      ++play_changes[t];
+    if (const auto* goal = e.as<event::Goal>()) {
+      if (const auto t = team_index(goal->team)) ++goals[*t];
+    } else if (const auto* entered = e.as<event::FallbackEntered>()) {
+      if (const auto t = team_index(entered->team)) ++fallback_entries[*t];
+    } else if (const auto* play = e.as<event::PlayChange>()) {
+      if (const auto t = team_index(play->team)) ++play_changes[*t];
     } else if (const auto* leader = e.as<event::TeamLeaderChange>()) {
-      if (!leader->to) continue;  // nobody leads for now
-      if (last_leader[t] >= 1 && *leader->to != last_leader[t]) ++leader_changes[t];
-      last_leader[t] = *leader->to;
+      const auto t = team_index(leader->team);
+      if (!t || !leader->to) continue;  // nobody leads for now
+      if (last_leader[*t] >= 1 && *leader->to != last_leader[*t]) ++leader_changes[*t];
+      last_leader[*t] = *leader->to;
     } else if (const auto* change = e.as<event::RoleChange>()) {
-      const int index = robot_index(team, change->number);
+      const int index = robot_index(change->team, change->number);
       if (index < 0) continue;
       const std::string& to = change->to;
       if (to.empty()) continue;  // off the field, or a sequence ran out: not a change
