@@ -98,7 +98,7 @@ std::optional<std::string> unplayable(const MatchConfig& config);
 
 // The configuration as one compact JSON object, keys in a fixed order, for the log's header
 // (docs/log.md): everything but the playbooks themselves, which the header names and hashes.
-// Defined in match_log_json.cpp.
+// Defined in record_json.cpp.
 std::string match_config_json(const MatchConfig& config);
 
 }  // namespace huddle::sim::match
