@@ -6,16 +6,6 @@
 namespace huddle::ir {
 namespace {
 
-// Every table lists its enumeration in order, so that name(value) is an index; in_order checks it
-// at compile time.
-template <typename Table>
-constexpr bool in_order(const Table& table) {
-  for (std::size_t i = 0; i < table.size(); ++i) {
-    if (static_cast<std::size_t>(table[i].value) != i) return false;
-  }
-  return true;
-}
-
 constexpr std::array<Named<Behavior>, 9> kBehaviors = {{
     {Behavior::KeepGoal, "keep_goal"},
     {Behavior::Defend, "defend"},

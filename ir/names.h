@@ -3,6 +3,7 @@
 // and loader, and docs/ir.md. No JSON here.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <span>
 #include <string_view>
@@ -16,6 +17,16 @@ struct Named {
   Enum value;
   std::string_view name;
 };
+
+// A table of Named lists its enumeration in order, so that name(value) is an index: true when
+// it does (checked at compile time by each table's static_assert).
+template <typename Table>
+constexpr bool in_order(const Table& table) {
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    if (static_cast<std::size_t>(table[i].value) != i) return false;
+  }
+  return true;
+}
 
 // Behaviors by their playbook-language spelling: keep_goal, defend, guard, support, roam, attack,
 // intercept, dribble, advance.

@@ -17,7 +17,7 @@ FaultSchedule::FaultSchedule(FaultScript script, double step_seconds)
 }
 
 std::int64_t FaultSchedule::step_at(double t) const {
-  return std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(t / step_seconds_ - 1e-9)));
+  return referee::first_step_reaching(t, step_seconds_);
 }
 
 const FaultSchedule::Due& FaultSchedule::advance(std::int64_t step) {

@@ -26,6 +26,17 @@ namespace huddle::sim::match {
 
 namespace {
 
+void write_outage(JsonWriter& out, const net::Outage& o) {
+  out.begin_object();
+  out.key("team").integer(o.team);
+  out.key("start").number(o.start);
+  out.key("end").number(o.end);
+  out.key("robots").begin_array();
+  for (int robot : o.robots) out.integer(robot);
+  out.end_array();
+  out.end_object();
+}
+
 void write_network(JsonWriter& out, const net::NetworkConfig& n) {
   out.begin_object();
   out.key("latency").number(n.latency);
@@ -35,16 +46,7 @@ void write_network(JsonWriter& out, const net::NetworkConfig& n) {
   out.key("rate_burst").number(n.rate_burst);
   out.key("max_in_flight").unsigned_integer(n.max_in_flight);
   out.key("outages").begin_array();
-  for (const net::Outage& o : n.outages) {
-    out.begin_object();
-    out.key("team").integer(o.team);
-    out.key("start").number(o.start);
-    out.key("end").number(o.end);
-    out.key("robots").begin_array();
-    for (int robot : o.robots) out.integer(robot);
-    out.end_array();
-    out.end_object();
-  }
+  for (const net::Outage& o : n.outages) write_outage(out, o);
   out.end_array();
   out.end_object();
 }
@@ -530,16 +532,7 @@ std::string match_config_json(const MatchConfig& c) {
   }
   out.end_array();
   out.key("network_outages").begin_array();
-  for (const net::Outage& o : c.faults.network_outages) {
-    out.begin_object();
-    out.key("team").integer(o.team);
-    out.key("start").number(o.start);
-    out.key("end").number(o.end);
-    out.key("robots").begin_array();
-    for (int robot : o.robots) out.integer(robot);
-    out.end_array();
-    out.end_object();
-  }
+  for (const net::Outage& o : c.faults.network_outages) write_outage(out, o);
   out.end_array();
   out.key("leader_crashes").begin_array();
   for (const LeaderCrash& l : c.faults.leader_crashes) {

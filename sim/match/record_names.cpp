@@ -6,15 +6,7 @@
 namespace huddle::sim::match {
 namespace {
 
-// Every table lists its enumeration in order, so that name(value) is an index; in_order checks it
-// at compile time.
-template <typename Table>
-constexpr bool in_order(const Table& table) {
-  for (std::size_t i = 0; i < table.size(); ++i) {
-    if (static_cast<std::size_t>(table[i].value) != i) return false;
-  }
-  return true;
-}
+using ir::in_order;
 
 constexpr std::array<Named<EventKind>, 25> kEventKinds = {{
     {EventKind::PlayChange, "play_change"},

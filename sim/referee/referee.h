@@ -39,7 +39,9 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -89,6 +91,12 @@ struct RefereeConfig {
 };
 
 RefereeConfig default_referee_config();
+
+// The first step at whose end the match clock (steps x step_seconds) has reached match time
+// `t`, step 1 at the earliest: the step in which a scripted time falls due.
+inline std::int64_t first_step_reaching(double t, double step_seconds) {
+  return std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(t / step_seconds - 1e-9)));
+}
 
 // A robot the match's fault script takes off in a step (sim/match/fault_script.h): penalised for
 // `seconds`, or for good. The referee applies it by its rules, with RemovalReason::Scripted.

@@ -67,7 +67,7 @@ const char* kUnknownRole =
     "PLAY Lonely\n"
     "  ROLES 1 Golie\n";
 
-// The help states each default as the code defines it: filled in, none left as a placeholder.
+// The help states each default as the code defines it: every {name} in the texts is filled in.
 TEST_F(CliTest, HelpTextsStateTheDefaultsTheCodeUses) {
   for (const char* command : {"check", "compile", "run", "serve", "lsp", "fmt"}) {
     const CommandResult help = huddle(std::string(command) + " --help");

@@ -51,12 +51,12 @@ struct Match {
 
   void step(int n = 1) {
     for (int i = 0; i < n; ++i) {
-      // A time falls due at the first step that reaches it (sim/match/fault_script.h).
+      // A time falls due at the first step that reaches it, as the match's fault script has it.
       std::vector<ScriptedRemoval> due;
       for (const TimedRemoval& r : script) {
-        const auto at_step = std::max<std::int64_t>(
-            1, static_cast<std::int64_t>(std::ceil(r.at / profile.step_seconds - 1e-9)));
-        if (at_step == referee.steps() + 1) due.push_back(r.removal);
+        if (first_step_reaching(r.at, profile.step_seconds) == referee.steps() + 1) {
+          due.push_back(r.removal);
+        }
       }
       referee.step(due);
       collect();
