@@ -12,6 +12,14 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+# A golden's update switch makes its test rewrite the golden instead of checking it
+# (tests/golden_file.h): a run with one set would pass whatever the code does.
+if switches="$(env | grep -o '^UPDATE_[A-Z_]*' | sort | tr '\n' ' ')" && [ -n "$switches" ]; then
+  echo "scripts/test.sh: refusing to run with a golden's update switch set: ${switches% }" >&2
+  echo "(those re-record the goldens; unset them to test)" >&2
+  exit 1
+fi
+
 jobs="$(nproc)"
 fuzz_seconds="${HUDDLE_FUZZ_SECONDS:-60}"
 format_check="${HUDDLE_FORMAT_CHECK:-1}"

@@ -7,7 +7,7 @@
 // A PhysicsRecorder, the BodyObserver (body_observer.h) a PhysicsWorld is constructed with,
 // fills the recording from the world's first body on; a world without an observer pays one null
 // test per mutation. Recording only reads the world: a recorded match is the same match (the
-// golden hashes hold that). Bench and test code only: library huddle_physics_bench.
+// golden traces hold that). Bench and test code only: library huddle_physics_bench.
 //
 // What is recorded, compactly (16 bytes an op):
 //   - each robot added (where, and its dense index, which fixes its Box2D tag and creation order);

@@ -14,7 +14,7 @@ else()
            COMMAND ${CMAKE_COMMAND} "-DWHY=${install_hint}"
                    -P ${PROJECT_SOURCE_DIR}/tests/web/fail.cmake)
 endif()
-set_tests_properties(EditorGrammarTest PROPERTIES TIMEOUT 120 LABELS editor)
+set_tests_properties(EditorGrammarTest PROPERTIES TIMEOUT 120 LABELS "editor;fast")
 
 if(NOT TARGET huddle)
   return()
@@ -29,4 +29,4 @@ else()
            COMMAND ${CMAKE_COMMAND} "-DWHY=${install_hint}"
                    -P ${PROJECT_SOURCE_DIR}/tests/web/fail.cmake)
 endif()
-set_tests_properties(EditorLspTest PROPERTIES TIMEOUT 120 LABELS editor)
+set_tests_properties(EditorLspTest PROPERTIES TIMEOUT 120 LABELS "editor;fast")

@@ -8,6 +8,6 @@ add_test(NAME InstallTest
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR})
 add_test(NAME DebianPackageTest
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/deb_test.sh ${PROJECT_BINARY_DIR})
-set_tests_properties(InstallTest DebianPackageTest PROPERTIES TIMEOUT 300 LABELS install)
+set_tests_properties(InstallTest DebianPackageTest PROPERTIES TIMEOUT 300 LABELS "install;slow")
 # Both read what the build wrote (the man pages) and the package is made from the same files.
 set_tests_properties(DebianPackageTest PROPERTIES RUN_SERIAL TRUE)

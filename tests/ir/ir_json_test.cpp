@@ -14,6 +14,7 @@
 #include "ir/features.h"
 #include "ir/ir_loader.h"
 #include "ir/names.h"
+#include "tests/golden_file.h"
 #include "tests/ir/sample_ir.h"
 
 namespace huddle::ir {
@@ -134,14 +135,11 @@ TEST(IrJsonTest, OutputIsDeterministic) {
 }
 
 // The golden file is the documented example of the format: a change to it is a change of the
-// IR's JSON form, to be made on purpose (UPDATE_GOLDEN=1) and with docs/ir.md in the same commit.
+// IR's JSON form, to be made on purpose (UPDATE_IR_JSON_GOLDEN=1) and with docs/ir.md in the same
+// commit.
 TEST(IrJsonTest, MatchesTheGoldenFile) {
-  const std::string path = "tests/ir/testdata/sample.ir.json";
-  const std::string text = to_json_text(sample_playbook());
-  if (std::getenv("UPDATE_GOLDEN") != nullptr) {
-    std::ofstream(std::string(HUDDLE_SOURCE_DIR) + "/" + path, std::ios::binary) << text;
-  }
-  EXPECT_EQ(text, testing::read_source_file(path));
+  golden::expect_matches("tests/ir/testdata/sample.ir.json", to_json_text(sample_playbook()),
+                         "UPDATE_IR_JSON_GOLDEN");
 }
 
 // docs/ir.md's example is an IR in canonical form: it loads, and writes back byte for byte.

@@ -9,7 +9,7 @@
 // The text after the code is a substring of the message. Notes count like any diagnostic;
 // notes that point into the prelude are checked only where a CHECK@prelude line asks for them.
 // Files under testdata/valid/ also have their expected IR beside them (NAME.ir.json);
-// UPDATE_GOLDEN=1 rewrites those.
+// UPDATE_IR_GOLDEN=1 rewrites those (tests/golden_file.h).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -24,6 +24,7 @@
 #include "compiler/diag/diagnostic.h"
 #include "compiler/diag/source.h"
 #include "ir/ir_json.h"
+#include "tests/golden_file.h"
 
 namespace huddle {
 namespace {
@@ -167,14 +168,8 @@ TEST_P(GoldenTest, DiagnosticsAndIrMatchExpectations) {
   ASSERT_TRUE(output.playbook.has_value());
   fs::path golden = path;
   golden.replace_extension(".ir.json");
-  const std::string ir_text = ir::to_json_text(*output.playbook);
-  if (std::getenv("UPDATE_GOLDEN") != nullptr) {
-    std::ofstream(golden, std::ios::binary) << ir_text;
-    return;
-  }
-  ASSERT_TRUE(fs::exists(golden)) << golden << " is missing; run with UPDATE_GOLDEN=1";
-  EXPECT_EQ(ir_text, read_text(golden))
-      << "IR differs from " << golden << " (UPDATE_GOLDEN=1 regenerates it)";
+  golden::expect_matches(fs::relative(golden, HUDDLE_SOURCE_DIR).string(),
+                         ir::to_json_text(*output.playbook), "UPDATE_IR_GOLDEN");
 }
 
 std::string test_name(const testing::TestParamInfo<fs::path>& info) {

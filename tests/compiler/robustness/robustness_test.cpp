@@ -6,9 +6,9 @@
 //   - every diagnostic names a line the file has, or is about the whole file;
 //   - the same bytes give the same diagnostics, rendered byte for byte, twice;
 //   - rendering to the console and to JSON never throws.
-// Random work is bounded by a count and a time budget, whichever ends first; nothing asserts on
-// time, so a slow machine runs fewer inputs and never fails for it. An input that breaks a rule
-// is saved under <build>/test-tmp/robustness/failures/ to be minimised into crashers/, whose
+// Random work is a fixed number of inputs from a fixed seed: every machine, however busy, runs the
+// same inputs, so a result never depends on how fast the machine was that day. An input that breaks
+// a rule is saved under <build>/test-tmp/robustness/failures/ to be minimised into crashers/, whose
 // every file is run too, each in a child process so that a crash or a hang fails that input alone
 // (scripts/fuzz.sh feeds the same folder to the fuzzer).
 #include <fcntl.h>
@@ -250,27 +250,11 @@ std::string codes(const Outcome& outcome) {
 // ---------------------------------------------------------------------------------------------
 // Random inputs, bounded.
 
-// Stops random work after `max_inputs` inputs or `seconds`, whichever comes first. Tests never
-// assert on the time: it only caps the work on a slow machine.
-class Budget {
- public:
-  Budget(int max_inputs, double seconds)
-      : max_inputs_(max_inputs),
-        deadline_(Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                     std::chrono::duration<double>(seconds))) {}
-
-  bool next() {
-    if (count_ >= max_inputs_ || Clock::now() >= deadline_) return false;
-    ++count_;
-    return true;
-  }
-  int count() const { return count_; }
-
- private:
-  int max_inputs_;
-  Clock::time_point deadline_;
-  int count_ = 0;
-};
+// How many random inputs each test compiles (twice each): about a second of a Debug build's time
+// apiece on an idle machine. scripts/fuzz.sh is the place for long random runs.
+constexpr int kRandomBytesInputs = 250;
+constexpr int kTokenSoupInputs = 200;
+constexpr int kMutationsPerSample = 30;
 
 // A random run stops reporting after a few broken inputs: the first ones say enough.
 constexpr int kMaxReportedFailures = 5;
@@ -344,44 +328,39 @@ class Random {
 
 TEST(RobustnessTest, SurvivesRandomBytes) {
   Random random(20260101);
-  Budget budget(500, 2.0);
   int failures = 0;
-  while (budget.next() && failures < kMaxReportedFailures) {
+  for (int input = 1; input <= kRandomBytesInputs && failures < kMaxReportedFailures; ++input) {
     const std::string text = random.bytes(random.below(512));
-    if (!expect_robust("random bytes #" + std::to_string(budget.count()), text).problem.empty()) {
+    if (!expect_robust("random bytes #" + std::to_string(input), text).problem.empty()) {
       ++failures;
     }
   }
-  EXPECT_GT(budget.count(), 0);
 }
 
 TEST(RobustnessTest, SurvivesRandomTokenSoup) {
   Random random(20260102);
-  Budget budget(500, 2.0);
   int failures = 0;
-  while (budget.next() && failures < kMaxReportedFailures) {
+  for (int input = 1; input <= kTokenSoupInputs && failures < kMaxReportedFailures; ++input) {
     const std::string text = random.token_soup(1 + random.below(200));
-    if (!expect_robust("token soup #" + std::to_string(budget.count()), text).problem.empty()) {
+    if (!expect_robust("token soup #" + std::to_string(input), text).problem.empty()) {
       ++failures;
     }
   }
-  EXPECT_GT(budget.count(), 0);
 }
 
 TEST(RobustnessTest, SurvivesMutationsOfEveryRealPlaybook) {
   Random random(20260103);
-  // Shared across the samples in turn, so every one of them gets its share before time runs out.
-  Budget budget(2000, 5.0);
+  // The samples in turn, so that each gets the same share.
+  const int inputs = kMutationsPerSample * static_cast<int>(samples().size());
   int failures = 0;
-  while (budget.next() && failures < kMaxReportedFailures) {
-    const Sample& sample = samples()[static_cast<std::size_t>(budget.count()) % samples().size()];
+  for (int input = 1; input <= inputs && failures < kMaxReportedFailures; ++input) {
+    const Sample& sample = samples()[static_cast<std::size_t>(input) % samples().size()];
     const std::string text = random.mutate(sample.text);
-    if (!expect_robust("mutation #" + std::to_string(budget.count()) + " of " + sample.name, text)
+    if (!expect_robust("mutation #" + std::to_string(input) + " of " + sample.name, text)
              .problem.empty()) {
       ++failures;
     }
   }
-  EXPECT_GE(budget.count(), static_cast<int>(samples().size()));
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -3,14 +3,13 @@
 // replaced; a penalty makes the team play ROLES k-1; FORBID holds; the coach's calls act and are
 // recorded. Halves are a few seconds long (see match_test_support.h) to keep Debug runs short.
 //
-// The golden hash (testdata/match_golden_hash.txt) is the FNV-1a 64 of the log of a short seeded
-// match. It changes whenever the simulation does on purpose (physics, referee, perception,
-// network, world model, coordination, behaviours, the log format): regenerate it then, and
-// commit the new file with the change:
-//   UPDATE_DETERMINISM_HASH=1 <build>/tests/sim/match/sim_match_test
-//       --gtest_filter='MatchDeterminismTest.*'
-// A variable of its own, not the IR goldens' UPDATE_GOLDEN: re-blessing the IR must never
-// re-bless a changed match along with it.
+// The log's format is held against a golden excerpt of a log (testdata/match_log_excerpt.txt,
+// the records pretty-printed one member a line), so that a change of the format shows as the
+// lines it changes. The simulation itself is pinned by match_trace_test.cpp. After a change of
+// the log made on purpose, review the diff and re-record it (its switch is its own,
+// tests/golden_file.h):
+//   UPDATE_MATCH_LOG_GOLDEN=1 <build>/tests/sim/match/sim_match_test
+//       --gtest_filter='MatchLogGoldenTest.*'
 #include "sim/match/match.h"
 
 #include <gtest/gtest.h>
@@ -22,7 +21,9 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -32,13 +33,12 @@
 #include "sim/match/metrics.h"
 #include "sim/match/record_names.h"
 #include "sim/physics/raw_box2d_bench.h"
+#include "tests/golden_file.h"
 
 namespace huddle::sim::match {
 namespace {
 
 using namespace testing_support;
-
-const char* const kGoldenPath = HUDDLE_SOURCE_DIR "/tests/sim/match/testdata/match_golden_hash.txt";
 
 MatchConfig golden_config() {
   MatchConfig config = short_config("cmpack_legged.play", "clockwork_orange_2001.play", 3);
@@ -69,14 +69,11 @@ TEST(MatchDeterminismTest, SameSeedSameLogByteForByte) {
 // one thread and on two.
 TEST(MatchDeterminismTest, TheAgentsThreadPlaysTheSameMatch) {
   const auto play = [](bool agents_thread, std::vector<std::string>& snapshots) {
-    MatchConfig config = short_config("cmpack_legged.play", "clockwork_orange_2002.play", 8);
+    MatchConfig config = every_fault_config();
     config.agents_thread = agents_thread;
-    config.faults.network_outages.push_back({1, 2.0, 3.5, {}});
-    config.faults.leader_crashes.push_back({0, 3.0});
-    config.faults.robot_faults.push_back({physics::RobotId{1, 3}, 1.5, 2.0, false});
     StringLogSink sink;
     Match match(std::move(config), &sink);
-    bool coached = false;
+    CoachCallsAtFiveSeconds coach;
     while (!match.finished()) {
       match.tick();
       if (match.ticks() % 37 == 0) {
@@ -91,17 +88,7 @@ TEST(MatchDeterminismTest, TheAgentsThreadPlaysTheSameMatch) {
                 std::to_string(s.teams[0].network.delivered);
         snapshots.push_back(line);
       }
-      if (!coached && match.time() >= 5.0) {
-        coached = true;
-        EXPECT_TRUE(match.request_timeout(1).accepted);
-        match.tick();
-        EXPECT_TRUE(match.force_play(1, "Intercept").accepted);
-        match.tick();
-        EXPECT_TRUE(match.set_weights(0, every_play_weighted(match, 0, 2.0)).accepted);
-        EXPECT_TRUE(match.replace_playbook(0, compile_play("cmpack_legged.play")).accepted);
-        for (int i = 0; i < 50; ++i) match.tick();
-        EXPECT_TRUE(match.resume(1).accepted);
-      }
+      coach(match);
     }
     match.finish();
     return sink.take();
@@ -117,19 +104,55 @@ TEST(MatchDeterminismTest, TheAgentsThreadPlaysTheSameMatch) {
   EXPECT_NE(first.find("\"leader_crash\""), std::string::npos);
 }
 
-TEST(MatchDeterminismTest, LogMatchesTheGoldenHash) {
-  const std::string hash = fnv1a64_hex(golden_log());
-  if (std::getenv("UPDATE_DETERMINISM_HASH") != nullptr) {
-    std::ofstream(kGoldenPath) << hash << "\n";
-    GTEST_SKIP() << "wrote " << kGoldenPath << ": " << hash;
+// A record as a person reviews it: a member a line, and each object of an array of objects (the
+// robots, the teams, the regions) on a line of its own.
+std::string reviewable(const nlohmann::ordered_json& record) {
+  std::string out = "{\n";
+  for (auto member = record.begin(); member != record.end(); ++member) {
+    out += "  \"" + member.key() + "\": ";
+    const nlohmann::ordered_json& value = member.value();
+    if (value.is_array() && !value.empty() && value.front().is_object()) {
+      out += "[\n";
+      for (std::size_t i = 0; i < value.size(); ++i) {
+        out += "    " + value[i].dump() + (i + 1 < value.size() ? ",\n" : "\n");
+      }
+      out += "  ]";
+    } else {
+      out += value.dump();
+    }
+    out += std::next(member) != record.end() ? ",\n" : "\n";
   }
-  std::ifstream in(kGoldenPath);
-  std::string golden;
-  in >> golden;
-  ASSERT_FALSE(golden.empty()) << "no golden hash at " << kGoldenPath
-                               << "; run with UPDATE_DETERMINISM_HASH=1 to record one";
-  EXPECT_EQ(hash, golden) << "the match log changed; if the simulation changed on purpose, "
-                             "regenerate with UPDATE_DETERMINISM_HASH=1 (see this file's header)";
+  return out + "}\n";
+}
+
+// The excerpt: the header, the first state of each phase, the first event of each kind and the
+// end record of the pinned match of every fault and coach call.
+TEST(MatchLogGoldenTest, TheLogsFormatMatchesTheGoldenExcerpt) {
+  StringLogSink sink;
+  Match match(every_fault_config(), &sink);
+  CoachCallsAtFiveSeconds coach;
+  while (!match.finished()) {
+    match.tick();
+    coach(match);
+  }
+  match.finish();
+  std::istringstream log(sink.take());
+  std::string excerpt;
+  std::set<std::string> seen;
+  for (std::string line; std::getline(log, line);) {
+    const nlohmann::ordered_json record = nlohmann::ordered_json::parse(line);
+    // One of each: an event by its kind, a state by its phase.
+    std::string kind = record["type"];
+    if (kind == "event") kind += " " + record["event"].get<std::string>();
+    if (kind == "state") kind += " in " + record["phase"].get<std::string>();
+    if (!seen.insert(kind).second) continue;
+    excerpt += "# the first " + kind + "\n" + reviewable(record);
+  }
+  EXPECT_TRUE(seen.contains("event coach") && seen.contains("event penalty") &&
+              seen.contains("event crash") && seen.contains("end"))
+      << "the pinned match must write every kind of record the excerpt is meant to show";
+  golden::expect_matches("tests/sim/match/testdata/match_log_excerpt.txt", excerpt,
+                         "UPDATE_MATCH_LOG_GOLDEN");
 }
 
 // The match benchmark's baseline (bench/match_bench.cpp): a bare Box2D world replaying what a

@@ -84,6 +84,40 @@ inline std::vector<PlayWeight> every_play_weighted(const Match& match, int team,
   return weights;
 }
 
+// The pinned match of every kind of fault and of coach call: CMPack's plays against Clockwork
+// Orange 2002's utility, halves of 8 s; an away radio outage from 2 to 3.5 s, a home partition of
+// robots 1 and 2 from 9 to 10 s, the home leader's crash at 3 s, away #3 penalised at 1.5 s for
+// 2 s. Play it with CoachCallsAtFiveSeconds.
+inline MatchConfig every_fault_config() {
+  MatchConfig config = short_config("cmpack_legged.play", "clockwork_orange_2002.play", 8);
+  config.faults.network_outages.push_back({1, 2.0, 3.5, {}});
+  config.faults.network_outages.push_back({0, 9.0, 10.0, {1, 2}});
+  config.faults.leader_crashes.push_back({0, 3.0});
+  config.faults.robot_faults.push_back({physics::RobotId{1, 3}, 1.5, 2.0, false});
+  return config;
+}
+
+// Every kind of coach call, once, when match time first reaches 5 s: the away coach calls a
+// timeout and forces Intercept (and a play its playbook lacks, refused), the home coach sets
+// every weight to 2 and uploads its playbook again, and half a second later the away coach
+// resumes. Called after every tick.
+struct CoachCallsAtFiveSeconds {
+  bool done = false;
+  void operator()(Match& match) {
+    if (done || match.time() < 5.0) return;
+    done = true;
+    EXPECT_TRUE(match.request_timeout(1).accepted);
+    match.tick();
+    EXPECT_TRUE(match.force_play(1, "Intercept").accepted);
+    EXPECT_FALSE(match.force_play(1, "NoSuchPlay").accepted);
+    match.tick();
+    EXPECT_TRUE(match.set_weights(0, every_play_weighted(match, 0, 2.0)).accepted);
+    EXPECT_TRUE(match.replace_playbook(0, compile_play("cmpack_legged.play")).accepted);
+    for (int i = 0; i < 50; ++i) match.tick();
+    EXPECT_TRUE(match.resume(1).accepted);
+  }
+};
+
 // An event of one kind with its time: its fields and `time` side by side.
 template <class Event>
 struct Timed : Event {

@@ -1,32 +1,34 @@
-// The match itself, apart from how its records are written: a digest of every tick's true
-// positions, activity, plays, roles, score and events, held against a golden figure. The log's
-// format may change (its own golden hash in match_test.cpp changes with it); this digest must
-// not, unless the simulation does: the same seed plays the same match.
+// The match itself, apart from how its log is written: pinned matches, each held against a trace
+// a person can read and diff (testdata/traces/). Per second of match time the trace has the
+// phase, the score, the ball, every robot's play, role and position (to the centimetre), and a
+// digest of every tick of that second bit for bit; between them, every event as it happens. The
+// same seed plays the same match, so a trace changes only when the simulation does; its diff
+// then shows the second where the match first went another way.
 //
-// The golden figure was recorded before the match records became typed (log version 1), from
-// that code's snapshots and event lines; the records' redesign kept it. To re-record it after a
-// change of the simulation made on purpose:
-//   UPDATE_DETERMINISM_HASH=1 build/dev/tests/sim/match/sim_match_test
+// The pinned matches cover both profiles, the three schemes (plays, utility, greedy), every kind
+// of fault and every kind of coach call. To re-record them after a change of the simulation made
+// on purpose (review the diff before committing it):
+//   UPDATE_MATCH_TRACES=1 build/dev/tests/sim/match/sim_match_test
 //       --gtest_filter='MatchTraceTest.*'   (one command)
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <cstdlib>
-#include <fstream>
+#include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
-#include <vector>
 
 #include "match_test_support.h"
 #include "sim/match/record_names.h"
+#include "tests/golden_file.h"
 
 namespace huddle::sim::match {
 namespace {
 
 using namespace testing_support;
 
-const char* const kGoldenPath = HUDDLE_SOURCE_DIR "/tests/sim/match/testdata/match_trace_hash.txt";
-
+// FNV-1a 64 over the exact bits of what a tick shows.
 struct Digest {
   std::uint64_t hash = 1469598103934665603ull;
   void add(std::string_view text) {
@@ -37,88 +39,135 @@ struct Digest {
     hash ^= '\n';
     hash *= 1099511628211ull;
   }
-  void add(double value) {  // bit for bit
+  void add(double value) {
     char text[32];
     std::snprintf(text, sizeof text, "%a", value);
     add(text);
   }
-  std::string hex() const {
-    char text[17];
-    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash));
+  std::string hex8() const {
+    char text[9];
+    std::snprintf(text, sizeof text, "%08llx", static_cast<unsigned long long>(hash >> 32));
     return text;
   }
 };
 
-// An event as the log writes it. (Recorded from version 1 of the log, whose event lines were
-// those of version 2 but for the name `halftime`, since `half_time`: the digest took the new name.)
-// Keys added to an event since the digest was recorded are left out of it: a coach event's
-// `refusal`.
+std::string fixed(double value, int decimals) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.*f", decimals, value);
+  std::string s = text;
+  if (s == "-0.00" || s == "-0.000") s.erase(0, 1);  // a robot on the line, either side of it
+  return s;
+}
+
+// One event as its log line says it, without the keys every event has: `@t kind {fields}`.
 std::string event_line(const EventRecord& e) {
   StringLogSink sink;
   LogWriter(sink).write_event(e);
-  std::string line = sink.take();
-  if (const auto* call = e.as<event::Coach>()) {
-    const std::string added =
-        std::string(",\"refusal\":") +
-        (call->refusal ? "\"" + std::string(name(*call->refusal)) + "\"" : "null");
-    if (const auto at = line.find(added); at != std::string::npos) line.erase(at, added.size());
-  }
-  return line;
+  nlohmann::ordered_json line = nlohmann::ordered_json::parse(sink.take());
+  const std::string kind = line["event"];
+  for (const char* key : {"type", "t", "event"}) line.erase(key);
+  return "    @" + fixed(e.time, 3) + " " + kind + (line.empty() ? "" : " " + line.dump());
 }
 
-// Every tick of a match with each kind of fault and of coach call, both schemes playing.
-std::string trace_digest() {
-  MatchConfig config = short_config("cmpack_legged.play", "clockwork_orange_2002.play", 8);
-  config.faults.network_outages.push_back({1, 2.0, 3.5, {}});
-  config.faults.network_outages.push_back({0, 9.0, 10.0, {1, 2}});
-  config.faults.leader_crashes.push_back({0, 3.0});
-  config.faults.robot_faults.push_back({physics::RobotId{1, 3}, 1.5, 2.0, false});
+// A second of the match as the trace shows it: the state, then the digest of its ticks.
+std::string second_line(const StateRecord& s, const Digest& ticks) {
+  std::string out = fixed(s.time, 1) + " " + std::string(name(s.phase)) + " " +
+                    std::to_string(s.score[0]) + ":" + std::to_string(s.score[1]) + " ball " +
+                    fixed(s.ball.x, 2) + " " + fixed(s.ball.y, 2) + "  ticks " + ticks.hex8() +
+                    "\n";
+  for (int team = 0; team < 2; ++team) {
+    out += team == 0 ? "  home" : "  away";
+    for (const RobotRecord& r : s.robots) {
+      if (r.team != team) continue;
+      out += "  " + std::to_string(r.number) + " ";
+      out += r.active ? (r.play.empty() ? "-" : r.play) + "/" + (r.role.empty() ? "-" : r.role)
+                      : std::string(r.crashed ? "crashed" : "penalised");
+      out += " " + fixed(r.pose.x, 2) + "," + fixed(r.pose.y, 2);
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+void add_tick(Digest& digest, const Match& match) {
+  const StateRecord s = match.state();
+  digest.add(std::to_string(s.score[0]) + ":" + std::to_string(s.score[1]));
+  digest.add(s.ball.x);
+  digest.add(s.ball.y);
+  for (const RobotRecord& r : s.robots) {
+    digest.add(std::string(r.active ? "on " : "off ") + r.play + "/" + r.role);
+    digest.add(r.pose.x);
+    digest.add(r.pose.y);
+    digest.add(r.pose.heading);
+  }
+}
+
+// The trace of a whole match; `coach` is called after every tick and may call the coach's
+// commands.
+std::string trace(MatchConfig config, const std::string& title,
+                  const std::function<void(Match&)>& coach = {}) {
+  std::string out = "# " + title + "\n# seed " + std::to_string(config.seed) + ", " +
+                    config.profile + ", halves of " + fixed(*config.half_seconds, 0) + " s\n";
   Match match(std::move(config));
-  Digest digest;
-  bool coached = false;
+  Digest ticks;
+  double next_second = 0;
   while (!match.finished()) {
     match.tick();
-    const StateRecord s = match.state();
-    digest.add(std::to_string(match.ticks()) + " " + std::to_string(s.score[0]) + ":" +
-               std::to_string(s.score[1]));
-    digest.add(s.ball.x);
-    digest.add(s.ball.y);
-    for (const RobotRecord& r : s.robots) {
-      digest.add(std::to_string(r.team) + "/" + std::to_string(r.number) + " " +
-                 (r.active ? "on " : "off ") + r.play + "/" + r.role);
-      digest.add(r.pose.x);
-      digest.add(r.pose.y);
-      digest.add(r.pose.heading);
+    add_tick(ticks, match);
+    for (const EventRecord& e : match.recent_events()) out += event_line(e) + "\n";
+    if (match.time() >= next_second - 1e-9 || match.finished()) {
+      out += second_line(match.state(), ticks);
+      ticks = Digest{};
+      next_second = std::floor(match.time() + 1e-9) + 1;
     }
-    for (const EventRecord& e : match.recent_events()) digest.add(event_line(e));
-    if (!coached && match.time() >= 5.0) {
-      coached = true;
-      EXPECT_TRUE(match.request_timeout(1).accepted);
-      match.tick();
-      EXPECT_TRUE(match.force_play(1, "Intercept").accepted);
-      EXPECT_FALSE(match.force_play(1, "NoSuchPlay").accepted);
-      match.tick();
-      EXPECT_TRUE(match.set_weights(0, every_play_weighted(match, 0, 2.0)).accepted);
-      EXPECT_TRUE(match.replace_playbook(0, compile_play("cmpack_legged.play")).accepted);
-      for (int i = 0; i < 50; ++i) match.tick();
-      EXPECT_TRUE(match.resume(1).accepted);
-    }
+    if (coach) coach(match);
   }
-  return digest.hex();
+  return out;
 }
 
-TEST(MatchTraceTest, TheSameSeedPlaysTheSameMatchAsBefore) {
-  const std::string hash = trace_digest();
-  if (std::getenv("UPDATE_DETERMINISM_HASH") != nullptr) {
-    std::ofstream(kGoldenPath) << hash << "\n";
-    GTEST_SKIP() << "wrote " << kGoldenPath << ": " << hash;
-  }
-  std::ifstream in(kGoldenPath);
-  std::string golden;
-  in >> golden;
-  ASSERT_FALSE(golden.empty()) << "no golden digest at " << kGoldenPath;
-  EXPECT_EQ(hash, golden) << "the match changed: positions, activity, plays, roles, score or "
-                             "events differ at some tick";
+// The pinned match of every kind of fault and coach call (match_test_support.h).
+TEST(MatchTraceTest, LeggedPlaysAgainstUtilityWithFaultsAndCoachCalls) {
+  const std::string text =
+      trace(every_fault_config(),
+            "cmpack_legged.play (plays) vs clockwork_orange_2002.play (utility); away outage "
+            "2-3.5 s, home partition {1,2} 9-10 s, home leader crash at 3 s, away #3 penalised "
+            "1.5 s for 2 s; away timeout at 5 s: force Intercept, a refused force, home weights "
+            "and playbook, resume",
+            CoachCallsAtFiveSeconds{});
+  golden::expect_matches("tests/sim/match/testdata/traces/legged_faults_and_coach.trace", text,
+                         "UPDATE_MATCH_TRACES");
+}
+
+// Midsize, Clockwork Orange 2001's utility against the greedy baseline with hysteresis, a
+// penalty and a return.
+TEST(MatchTraceTest, MidsizeUtilityAgainstGreedyWithAPenalty) {
+  MatchConfig config =
+      short_config("clockwork_orange_2001.play", "greedy_baseline.play", 8, "midsize");
+  config.seed = 11;
+  config.faults.robot_faults.push_back({physics::RobotId{0, 2}, 4.0, 3.0, false});
+  const std::string text = trace(std::move(config),
+                                 "clockwork_orange_2001.play (utility) vs greedy_baseline.play "
+                                 "(greedy); home #2 penalised at 4 s for 3 s");
+  golden::expect_matches("tests/sim/match/testdata/traces/midsize_utility_vs_greedy.trace", text,
+                         "UPDATE_MATCH_TRACES");
+}
+
+// Legged, three a side: a playbook of plays with a halftime coach's new weights.
+TEST(MatchTraceTest, LeggedThreeASideWithHalftimeWeights) {
+  MatchConfig config = short_config("ball_advancement_switch.play", "ball_advancement_dmi.play", 8);
+  config.seed = 3;
+  bool coached = false;
+  const std::string text =
+      trace(std::move(config),
+            "ball_advancement_switch.play vs ball_advancement_dmi.play (plays, three a side); home "
+            "weights every play 3 at halftime",
+            [&](Match& match) {
+              if (coached || match.state().phase != referee::GamePhase::HalfTime) return;
+              coached = true;
+              EXPECT_TRUE(match.set_weights(0, every_play_weighted(match, 0, 3.0)).accepted);
+            });
+  golden::expect_matches("tests/sim/match/testdata/traces/legged_three_a_side.trace", text,
+                         "UPDATE_MATCH_TRACES");
 }
 
 }  // namespace

@@ -1,11 +1,13 @@
 // Same inputs, same trajectory, bit for bit (like Box2D's test_determinism): two worlds stepped
-// with the same scripted commands agree exactly, and a 2000-step scripted match hashes to the
-// value recorded in testdata/physics_golden_hash.txt.
+// with the same scripted commands agree exactly, and a 2000-step scripted match on each profile
+// follows the trace recorded in testdata/scripted_<profile>.trace: every 100 steps the bodies'
+// positions (to the millimetre), the kicks and touches so far, and a digest of every double of
+// the 100 steps' states.
 //
-// The golden hash changes whenever the physics does (a profile figure, a body's material, the
-// controller, Box2D's version). After an intended change, regenerate it and commit the new file
-// with the change:
-//   UPDATE_DETERMINISM_HASH=1 <build>/tests/sim/physics/sim_physics_test
+// The traces change whenever the physics does (a profile figure, a body's material, the
+// controller, Box2D's version). After an intended change, review their diff and re-record them
+// with the change (the switch is the physics' own, tests/golden_file.h):
+//   UPDATE_PHYSICS_GOLDEN=1 <build>/tests/sim/physics/sim_physics_test
 //       --gtest_filter='DeterminismTest.*'
 #include <gtest/gtest.h>
 
@@ -19,15 +21,15 @@
 #include <vector>
 
 #include "sim/physics/physics_world.h"
+#include "tests/golden_file.h"
 
 namespace huddle::sim::physics {
 namespace {
 
 using Eigen::Vector2d;
 
-const char* const kGoldenPath =
-    HUDDLE_SOURCE_DIR "/tests/sim/physics/testdata/physics_golden_hash.txt";
 constexpr int kGoldenSteps = 2000;
+constexpr int kStepsPerTraceLine = 100;
 
 // Both teams at full strength in a kickoff-like layout.
 void add_teams(PhysicsWorld& world) {
@@ -123,42 +125,44 @@ TEST(DeterminismTest, SameScriptedCommandsGiveBitIdenticalStates) {
   }
 }
 
-TEST(DeterminismTest, ScriptedMatchMatchesTheGoldenHash) {
-  PhysicsWorld world(legged_profile());
-  add_teams(world);
-  Counts counts;
-  std::uint64_t hash = 1469598103934665603ULL;
-  for (int step = 0; step < kGoldenSteps; ++step) {
-    scripted_step(world, step, counts);
-    const std::vector<double> w = state_words(world);
-    hash = fnv1a(hash, w.data(), w.size() * sizeof(double));
-  }
-  // A trajectory in which nothing happens would hash the same under many broken physics.
-  EXPECT_GT(counts.kicks, 5);
-  EXPECT_GT(counts.touches, 5);
+std::string millimetres(double metres) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3f", metres);
+  return std::string(text) == "-0.000" ? "0.000" : text;
+}
 
-  std::ostringstream hex;
-  hex << "0x" << std::hex << hash;
-  if (std::getenv("UPDATE_DETERMINISM_HASH") != nullptr) {
-    std::ofstream out(kGoldenPath);
-    out << "# FNV-1a-64 of every state double over " << kGoldenSteps
-        << " scripted legged steps (tests/sim/physics/determinism_test.cpp).\n"
-        << "# Regenerate after an intended physics change: UPDATE_DETERMINISM_HASH=1 "
-           "sim_physics_test --gtest_filter='DeterminismTest.*'\n"
-        << hex.str() << "\n";
-    ASSERT_TRUE(out.good()) << "cannot write " << kGoldenPath;
-    return;
+TEST(DeterminismTest, ScriptedMatchFollowsTheGoldenTrace) {
+  for (const Profile& p : {legged_profile(), midsize_profile()}) {
+    SCOPED_TRACE(p.name);
+    PhysicsWorld world(p);
+    add_teams(world);
+    Counts counts;
+    std::string trace = "# " + std::to_string(kGoldenSteps) + " scripted steps on the " + p.name +
+                        " profile (tests/sim/physics/determinism_test.cpp)\n";
+    std::uint64_t hash = 1469598103934665603ULL;
+    for (int step = 1; step <= kGoldenSteps; ++step) {
+      scripted_step(world, step - 1, counts);
+      const std::vector<double> w = state_words(world);
+      hash = fnv1a(hash, w.data(), w.size() * sizeof(double));
+      if (step % kStepsPerTraceLine != 0) continue;
+      const WorldSnapshot s = world.snapshot();
+      char digest[17];
+      std::snprintf(digest, sizeof digest, "%016llx", static_cast<unsigned long long>(hash));
+      trace += "step " + std::to_string(step) + " kicks " + std::to_string(counts.kicks) +
+               " touches " + std::to_string(counts.touches) + " digest " + digest + "\n  ball " +
+               millimetres(s.ball.position.x()) + "," + millimetres(s.ball.position.y()) + "\n ";
+      for (const RobotState& r : s.robots) {
+        trace += " " + millimetres(r.pose.position.x()) + "," + millimetres(r.pose.position.y());
+      }
+      trace += "\n";
+      hash = 1469598103934665603ULL;
+    }
+    // A trajectory in which nothing happens would match under many broken physics.
+    EXPECT_GT(counts.kicks, 5);
+    EXPECT_GT(counts.touches, 5);
+    golden::expect_matches("tests/sim/physics/testdata/scripted_" + p.name + ".trace", trace,
+                           "UPDATE_PHYSICS_GOLDEN");
   }
-  std::ifstream in(kGoldenPath);
-  ASSERT_TRUE(in.good()) << "missing " << kGoldenPath
-                         << "; run with UPDATE_DETERMINISM_HASH=1 to create it";
-  std::string line;
-  std::string golden;
-  while (std::getline(in, line)) {
-    if (!line.empty() && line[0] != '#') golden = line;
-  }
-  EXPECT_EQ(hex.str(), golden) << "the physics changed; if on purpose, regenerate (see the top "
-                                  "of determinism_test.cpp)";
 }
 
 }  // namespace
