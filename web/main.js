@@ -41,8 +41,7 @@ const live = {
 };
 // `eventsShown`: how many of the log's events the feed shows (replay.js eventCountAt).
 const rep = {
-  look: null, match: null, samples: [], stats: new Stats(), statsIndex: -1, frame: null,
-  eventsShown: -1,
+  look: null, match: null, samples: [], stats: new Stats(), frame: null, eventsShown: -1,
 };
 let mode = 'live';
 let drawPending = false;
@@ -110,7 +109,10 @@ conn.addEventListener('message', (e) => {
       if (mode === 'live') requestDraw();
       break;
     case 'events': // one tick's event records, in log order
-      for (const e of msg.events) addLiveEvent(e);
+      for (const e of msg.events) {
+        live.stats.add(e);
+        addLiveEvent(e);
+      }
       break;
     default:
       break;
@@ -128,7 +130,6 @@ replay.addEventListener('loaded', (e) => {
   registerNames(rep.match);
   rep.samples = replay.frames.map((f) => sample(f, rep.look));
   rep.stats.reset();
-  rep.statsIndex = -1;
   rep.eventsShown = -1;
   mode = 'replay';
   $('mode-banner').hidden = false;
@@ -148,12 +149,8 @@ replay.addEventListener('frame', (e) => {
   const match = replay.matchAt(frame.t);
   if (mode === 'replay' && field.match !== match) field.setMatch(match);
   // The statistics up to the slider: added forwards; a seek backwards starts them again.
-  if (index < rep.statsIndex) {
-    rep.stats.reset();
-    rep.statsIndex = -1;
-  }
-  for (let i = rep.statsIndex + 1; i <= index; i++) rep.stats.add(replay.frames[i]);
-  rep.statsIndex = index;
+  if (index < rep.stats.logState) rep.stats.reset();
+  rep.stats.addLog(replay.frames, replay.events, index);
   // The feed shows the log's events up to the slider, as the live feed shows the match's.
   const shown = replay.eventCountAt(t);
   if (mode === 'replay' && shown !== rep.eventsShown) {

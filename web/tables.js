@@ -1,18 +1,21 @@
-// Live tables of the match so far, computed in the viewer from the state records it has seen
-// (the server's since connecting, or in a replay the log's up to the slider's time: the same
-// records, docs/log.md), by the rules of the match log's metrics (docs/log.md, "Metrics"), so
-// the figures read like `huddle run`'s:
+// Live tables of the match so far, computed in the viewer from the records it has seen (the
+// server's `state` and `events` messages since connecting, or in a replay the log's records up to
+// the slider's time: the same records, docs/log.md), by the rules of the match log's metrics
+// (docs/log.md, "Metrics"), so the figures read like `huddle run`'s (a unit test holds them to
+// `huddle run --json` on the same log):
 //
-// - Time per play (Spaan et al.'s Table 3): each frame stands for the match time until the next
-//   one and counts only in phase `playing`; every active robot of a team gives an equal share of
-//   it to the play it runs.
+// - Time per play (Spaan et al.'s Table 3): each state record stands for the match time until
+//   the next one and counts only in phase `playing`; every active robot of a team gives an equal
+//   share of it to the play it runs. (The middle-size profile's fixed goalkeeper, which the
+//   metrics leave out, is counted: the protocol does not say which robot it is.)
 // - Time per role per robot (Table 4), while on the field; `off` is time of play off the field.
-// - Role changes: a robot taking a role other than the last role it held (taking none is not a
-//   change); the time between a robot's consecutive changes, mean and sample standard deviation,
-//   per robot and pooled over the team (as the paper pooled its robots), and switches per minute.
+// - Role changes, from the `role_change` events: a robot taking a role other than the last role
+//   it held (taking none is not a change); the time between a robot's consecutive changes in the
+//   same half on the play clock (the time of play counted above, at the event's time), mean and
+//   sample standard deviation, per robot and pooled over the team (as the paper pooled its
+//   robots), and switches per minute of match time.
 //
-// The viewer sees frames, not ticks: a role held for less than one frame (1/state_rate s) can be
-// missed, and a gap of more than MAX_GAP_S (a lost connection) counts for nothing.
+// A gap of more than MAX_GAP_S between two state records (a lost connection) counts for nothing.
 
 import { el } from './model.js';
 
@@ -31,12 +34,36 @@ export class Stats {
     this.roleSeconds = new Map(); // "team:number" -> Map role -> s
     this.offSeconds = new Map(); // "team:number" -> s
     this.lastRole = new Map(); // "team:number" -> role
-    this.lastChange = new Map(); // "team:number" -> match time of the last change
+    this.lastChange = new Map(); // "team:number" -> {played, half}: the play clock at the last change
     this.between = new Map(); // "team:number" -> [s between consecutive changes]
     this.changes = new Map(); // "team:number" -> count
+    this.logState = -1; // addLog: the last of the log's state records added
+    this.logEvents = 0; // addLog: how many of its events were added
   }
 
-  add(frame) {
+  /** Adds a record, live or from a log: a state record, or an event record (`type` "event"). */
+  add(record) {
+    if (record.type === 'event') this.event(record);
+    else this.state(record);
+  }
+
+  /**
+   * Adds a log's records up to its state record `index` (replay.js `frames` and `events`, both
+   * in time order), carrying on from the last call: each event after the last state record at or
+   * before its time, as the metrics place it on the play clock.
+   */
+  addLog(frames, events, index) {
+    for (let i = this.logState + 1; i <= index; i++) {
+      this.state(frames[i]);
+      const until = i + 1 < frames.length ? frames[i + 1].t : Infinity;
+      while (this.logEvents < events.length && events[this.logEvents].t < until) {
+        this.event(events[this.logEvents++]);
+      }
+    }
+    this.logState = Math.max(this.logState, index);
+  }
+
+  state(frame) {
     if (this.prev && frame.t < this.prev.t) this.reset(); // a new match
     if (this.firstTime === null) this.firstTime = frame.t;
     const p = this.prev;
@@ -44,21 +71,33 @@ export class Stats {
       const dt = frame.t - p.t;
       if (dt > 0 && dt <= MAX_GAP_S && p.phase === 'playing') this.credit(p, dt);
     }
-    for (const r of frame.robots || []) {
-      const key = `${r.team}:${r.number}`;
-      if (!r.active || !r.role) continue;
-      const last = this.lastRole.get(key);
-      if (last !== undefined && last !== r.role) {
-        if (this.lastChange.has(key)) {
-          if (!this.between.has(key)) this.between.set(key, []);
-          this.between.get(key).push(frame.t - this.lastChange.get(key));
-        }
-        this.lastChange.set(key, frame.t);
-        this.changes.set(key, (this.changes.get(key) || 0) + 1);
-      }
-      this.lastRole.set(key, r.role);
-    }
     this.prev = frame;
+  }
+
+  /** The play clock at match time `t` (not before the last state record) and its half. */
+  clockAt(t) {
+    const p = this.prev;
+    if (!p) return { played: this.played, half: 1 };
+    const since = t - p.t;
+    const running = p.phase === 'playing' && since > 0 && since <= MAX_GAP_S;
+    return { played: this.played + (running ? since : 0), half: p.half };
+  }
+
+  /** A role change is a robot's `role_change` to a role other than the last one it held. */
+  event(e) {
+    if (e.event !== 'role_change' || !e.to) return;
+    const key = `${e.team}:${e.number}`;
+    const last = this.lastRole.get(key);
+    this.lastRole.set(key, e.to);
+    if (last === undefined || last === e.to) return;
+    const now = this.clockAt(e.t);
+    const previous = this.lastChange.get(key);
+    if (previous && previous.half === now.half) {
+      if (!this.between.has(key)) this.between.set(key, []);
+      this.between.get(key).push(now.played - previous.played);
+    }
+    this.lastChange.set(key, now);
+    this.changes.set(key, (this.changes.get(key) || 0) + 1);
   }
 
   /** Gives the `dt` seconds after frame `f` to what it shows. */

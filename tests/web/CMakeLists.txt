@@ -5,7 +5,8 @@ find_program(HUDDLE_NODE node)
 set(web_tests ${PROJECT_SOURCE_DIR}/web/tests)
 
 # Unit tests of the modules that need no page (web/tests/unit/): one CTest test per file, named
-# after the module it tests. Node alone runs them: no server, no browser, no npm package.
+# after the module it tests. Node alone runs them: no server, no browser, no npm package; the
+# metrics test plays a short match with the huddle executable (HUDDLE_BIN).
 file(GLOB web_unit_tests CONFIGURE_DEPENDS ${web_tests}/unit/*.test.mjs)
 if(HUDDLE_NODE)
   foreach(file ${web_unit_tests})
@@ -13,6 +14,10 @@ if(HUDDLE_NODE)
     add_test(NAME WebUnitTest.${module} COMMAND ${HUDDLE_NODE} --test ${file}
              WORKING_DIRECTORY ${web_tests})
     set_tests_properties(WebUnitTest.${module} PROPERTIES TIMEOUT 60 LABELS web)
+    if(TARGET huddle)
+      set_tests_properties(WebUnitTest.${module} PROPERTIES
+                           ENVIRONMENT HUDDLE_BIN=$<TARGET_FILE:huddle>)
+    endif()
   endforeach()
 else()
   add_test(NAME WebUnitTest

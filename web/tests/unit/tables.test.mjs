@@ -51,20 +51,52 @@ test('a robot off the field counts as off, not in its last role', () => {
   close(stats.offSeconds.get('1:2'), 1.0, 'time off the field');
 });
 
-test('role changes are counted with the time between a robot\'s consecutive changes', () => {
+/** A `role_change` event record at match time `t`. */
+const roleChange = (t, team, number, from, to) =>
+  ({ type: 'event', t, event: 'role_change', team, number, from, to, reason: 'broadcast' });
+
+test('role changes are counted with the play clock between a robot\'s consecutive changes', () => {
   const stats = new Stats();
-  const roles = [[0, 'A'], [1, 'A'], [2, 'B'], [3, null], [4, 'B'], [6.5, 'A'], [7, 'C']];
-  for (const [t, role] of roles) stats.add(frame(t, [[0, 3, role, 'P']]));
-  // A -> B at 2, B -> A at 6.5 (taking no role at 3 is not a change), A -> C at 7.
+  const robots = [[0, 3, 'A', 'P']];
+  stats.add(frame(0, robots));
+  stats.add(roleChange(0, 0, 3, null, 'A'));
+  stats.add(frame(1, robots));
+  stats.add(roleChange(2, 0, 3, 'A', 'B'));
+  stats.add(frame(2.5, robots));
+  stats.add(roleChange(3, 0, 3, 'B', null)); // taking no role is not a change
+  stats.add(roleChange(3.2, 0, 3, null, 'B')); // nor is B -> none -> B
+  stats.add(roleChange(3.3, 0, 3, 'B', null));
+  stats.add(frame(3.5, robots, 'goal_scored'));
+  stats.add(frame(5.5, robots)); // the two seconds of the goal pause are not play
+  stats.add(roleChange(6, 0, 3, null, 'A'));
+  stats.add(roleChange(6.5, 0, 3, 'A', 'C'));
+  // A -> B at 2 s of play, B -> A at 4, A -> C at 4.5.
   assert.equal(stats.changes.get('0:3'), 3);
-  assert.deepEqual(stats.between.get('0:3'), [4.5, 0.5]);
+  assert.deepEqual(stats.between.get('0:3'), [2, 0.5]);
   assert.deepEqual(stats.robots(0), [3]);
-  close(stats.seconds(), 7, 'seconds seen');
+  close(stats.seconds(), 5.5, 'seconds seen');
+});
+
+test('the first role change of the second half starts the intervals afresh', () => {
+  const stats = new Stats();
+  const robots = [[1, 2, 'A', 'P']];
+  stats.add({ ...frame(0, robots), half: 1 });
+  stats.add(roleChange(0, 1, 2, null, 'A'));
+  stats.add(roleChange(1, 1, 2, 'A', 'B'));
+  stats.add({ ...frame(2, robots, 'half_time'), half: 1 });
+  stats.add({ ...frame(3, robots), half: 2 });
+  stats.add(roleChange(4, 1, 2, 'B', 'A'));
+  stats.add({ ...frame(4.5, robots), half: 2 });
+  stats.add(roleChange(5, 1, 2, 'A', 'B'));
+  assert.equal(stats.changes.get('1:2'), 3);
+  assert.deepEqual(stats.between.get('1:2'), [1]);
 });
 
 test('match time going back is a new match: the figures start afresh', () => {
   const stats = new Stats();
   stats.add(frame(100, [[0, 1, 'A', 'P']]));
+  stats.add(roleChange(100.5, 0, 1, null, 'B'));
+  stats.add(roleChange(100.7, 0, 1, 'B', 'A'));
   stats.add(frame(101, [[0, 1, 'B', 'P']]));
   stats.add(frame(0, [[0, 1, 'A', 'Q']]));
   stats.add(frame(0.5, [[0, 1, 'A', 'Q']]));

@@ -35,7 +35,12 @@ function tableFigures(make) {
   next.t += 0.1;
   next.robots[0].role = 'Striker';
   next.robots[1].role = 'Goalkeeper';
+  // The role changes come as event records, the log's line and the live message's element alike.
+  const roleChange = (t, from, to) =>
+    ({ type: 'event', t, event: 'role_change', team: 0, number: 1, from, to, reason: 'broadcast' });
   stats.add(first);
+  stats.add(roleChange(61.25, null, 'Goalkeeper'));
+  stats.add(roleChange(61.3, 'Goalkeeper', 'Striker'));
   stats.add(make(next));
   return {
     played: stats.played, playSeconds: stats.playSeconds, roleSeconds: stats.roleSeconds,
