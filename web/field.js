@@ -5,10 +5,9 @@
 // World coordinates are metres with the origin at the centre spot and home defending negative x
 // (docs/log.md): the ball is [x, y], a robot's true `pose` and believed `belief` [x, y, heading],
 // its `ball_belief` [x, y]. The canvas shows x to the right and y up, as a plan of the field.
-// Every frame also fills the accessible robots table and the canvas's data-robots-drawn
-// attribute, and for the selected robot's region data-region-role and data-region (the world
-// rectangle drawn, "x0 y0 x1 y1" in metres), so what the picture shows can be read without
-// looking at pixels.
+// Every frame also fills the accessible robots table, and for the selected robot's region the
+// canvas's data-region-role and data-region (the world rectangle drawn, "x0 y0 x1 y1" in
+// metres).
 
 import { colourFor, el, leads, regionOf, teamColour } from './model.js';
 
@@ -101,19 +100,14 @@ export class FieldView extends EventTarget {
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     this.drawPitch(ctx);
     const f = this.frame;
-    let drawn = 0;
     const sel = this.selectedRobot();
     const region = this.selectedRegion();
     if (f) {
       if (region) this.drawRegion(ctx, sel, region);
       if (sel) this.drawSelection(ctx, sel, f);
-      for (const r of f.robots || []) {
-        this.drawRobot(ctx, r, sel === r);
-        drawn++;
-      }
+      for (const r of f.robots || []) this.drawRobot(ctx, r, sel === r);
       if (f.ball) this.drawBall(ctx, f.ball, f.ball_velocity);
     }
-    this.canvas.dataset.robotsDrawn = String(drawn);
     this.canvas.dataset.regionRole = region ? sel.role : '';
     this.canvas.dataset.regionTeam = region ? String(sel.team) : '';
     this.canvas.dataset.region = region

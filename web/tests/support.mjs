@@ -1,6 +1,7 @@
-// What the browser tests need around the page: a real `huddle serve` on a free loopback port
-// (stopped and started again on the same port for the reconnect test), and Debian's Chromium
-// driven by playwright-core on a fresh profile, everything written under the build tree.
+// What the browser tests need around the page: a real `huddle serve` on a loopback port it
+// chooses itself (`--port 0`; stopped and started again on that port for the reconnect test),
+// and Debian's Chromium driven by playwright-core on a fresh profile, everything written under
+// the build tree.
 //
 // Environment:
 //   HUDDLE_BIN        the huddle executable (default: build/dev/huddle from the repository root)
@@ -9,12 +10,12 @@
 
 import { spawn } from 'node:child_process';
 import fs from 'node:fs';
-import net from 'node:net';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 export const REPO_ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
-export const HUDDLE_BIN = path.resolve(REPO_ROOT, process.env.HUDDLE_BIN || 'build/dev/huddle');
+export const HUDDLE_BIN = process.env.HUDDLE_BIN
+  ? path.resolve(process.env.HUDDLE_BIN) : path.join(REPO_ROOT, 'build/dev/huddle');
 export const ARTIFACTS = path.resolve(
   process.env.HUDDLE_ARTIFACTS || path.join(path.dirname(HUDDLE_BIN), 'web-test-artifacts'));
 export const CHROMIUM = '/usr/bin/chromium';
@@ -37,55 +38,55 @@ export function screenshotPath(name) {
   return path.join(ARTIFACTS, 'screenshots', `${name}.png`);
 }
 
-/** A port that was free a moment ago on 127.0.0.1. */
-export function freePort() {
-  return new Promise((resolve, reject) => {
-    const s = net.createServer();
-    s.once('error', reject);
-    s.listen(0, '127.0.0.1', () => {
-      const { port } = s.address();
-      s.close(() => resolve(port));
-    });
-  });
-}
+// What `huddle serve` prints once it listens (server/serve.cpp), naming the port it holds.
+const SERVING = /^Huddle serving http:\/\/127\.0\.0\.1:(\d+)\/$/m;
 
-const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
-
-/** One `huddle serve` process. */
+/** One `huddle serve` process: the first start takes any free port, a restart the same one. */
 export class HuddleServer {
-  constructor(port, { speed = 4 } = {}) {
-    this.port = port;
+  constructor({ speed = 4 } = {}) {
+    this.port = 0;
     this.speed = speed;
     this.child = null;
     this.runs = 0;
-    this.url = `http://127.0.0.1:${port}/`;
+    this.url = null;
   }
 
-  /** Starts the server and waits until its API answers. */
+  /** Starts the server and waits until it says it serves (it listens by then). */
   async start() {
     if (!fs.existsSync(HUDDLE_BIN)) throw new Error(`no huddle executable at ${HUDDLE_BIN} (set HUDDLE_BIN)`);
     this.runs++;
-    const out = fs.openSync(path.join(ARTIFACTS, `server-${this.runs}.log`), 'w');
-    this.child = spawn(HUDDLE_BIN, ['serve', '--port', String(this.port), '--speed', String(this.speed),
-      '--seed', '1', '--home-token', TOKENS.home, '--away-token', TOKENS.away,
-      '--log-dir', path.join(ARTIFACTS, 'logs'), '--web-root', path.join(REPO_ROOT, 'web')],
-    { cwd: REPO_ROOT, stdio: ['ignore', out, out] });
-    fs.closeSync(out);
+    const logName = `server-${this.runs}.log`;
+    const out = fs.createWriteStream(path.join(ARTIFACTS, logName));
+    this.child = spawn(HUDDLE_BIN, ['serve', '--bind', '127.0.0.1', '--port', String(this.port),
+      '--speed', String(this.speed), '--seed', '1', '--home-token', TOKENS.home,
+      '--away-token', TOKENS.away, '--log-dir', path.join(ARTIFACTS, 'logs'),
+      '--web-root', path.join(REPO_ROOT, 'web')],
+    { cwd: REPO_ROOT, stdio: ['ignore', 'pipe', 'pipe'] });
     const child = this.child;
-    let exited = null;
-    child.once('exit', (code, signal) => { exited = { code, signal }; });
-    const deadline = Date.now() + 30000;
-    while (Date.now() < deadline) {
-      if (exited) throw new Error(`huddle serve exited at start (${JSON.stringify(exited)}); see server-${this.runs}.log`);
-      try {
-        const res = await fetch(`${this.url}api/match`);
-        if (res.ok) return;
-      } catch {
-        // not listening yet
-      }
-      await sleep(100);
-    }
-    throw new Error('huddle serve did not answer within 30 s');
+    // Both streams go to the one file, closed once the process and its streams are done.
+    child.stderr.pipe(out, { end: false });
+    child.once('close', () => out.end());
+    let printed = '';
+    const port = await new Promise((resolve, reject) => {
+      // Generous: only a hung server ends the wait.
+      const timer = setTimeout(() => reject(new Error(`huddle serve did not say it serves within 60 s; see ${logName}`)), 60000);
+      child.stdout.on('data', (chunk) => {
+        out.write(chunk);
+        printed += chunk;
+        const m = SERVING.exec(printed);
+        if (m) {
+          clearTimeout(timer);
+          resolve(Number(m[1]));
+        }
+      });
+      child.once('exit', (code, signal) => {
+        clearTimeout(timer);
+        reject(new Error(`huddle serve exited at start (${JSON.stringify({ code, signal })}); see ${logName}`));
+      });
+    });
+    if (this.port !== 0 && port !== this.port) throw new Error(`huddle serve took port ${port}, not ${this.port}`);
+    this.port = port;
+    this.url = `http://127.0.0.1:${port}/`;
   }
 
   /** Stops it with SIGTERM (the clean shutdown that completes the match log) and waits. */

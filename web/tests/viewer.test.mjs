@@ -2,29 +2,69 @@
 // coach tokens) and the page in headless Chromium. The steps share one server and one page and
 // run in order, like one coach's session: watch, call a timeout, upload a broken playbook, force
 // a play and resume, survive a server restart, then replay the first server's recorded match.
+// What the page shows (its text, the field's and the timeline's pixels) is compared with the
+// WebSocket frames it received, or in the replay with the log's records. Script errors,
+// console.error messages, failed requests and HTTP errors the steps did not cause fail the run.
 // Screenshots go to <artefacts>/screenshots (support.mjs).
 //
 // Run: node --test (from web/tests), or ctest -R WebViewer from the build tree.
 
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
+import path from 'node:path';
 import { after, before, test } from 'node:test';
+import { isDeepStrictEqual as isDeepEqual } from 'node:util';
 
-import { HuddleServer, TOKENS, freePort, launchBrowser, prepareArtifacts, screenshotPath } from './support.mjs';
+import { Stats } from '../tables.js';
+import { ARTIFACTS, HuddleServer, TOKENS, launchBrowser, prepareArtifacts, screenshotPath } from './support.mjs';
+import { assertFieldDrawn, comparable, expectedText, readPage, shows } from './shown.mjs';
 
 const STEP_TIMEOUT = 90000;
 let server;
 let context;
 let page;
-const pageErrors = [];
+let match; // /api/match: the field's figures
+// What the page's WebSockets received, in order: the state frames, and every record (state
+// frames and the events messages' event records) as the page's statistics take them.
+const received = { states: [], records: [] };
+// Script errors, console.error messages, failed requests and HTTP errors: each fails the run,
+// but the page's failed reconnection attempts while the server is down on purpose.
+const problems = [];
+let serverDown = false;
+
+function watchPage(p) {
+  p.on('websocket', (ws) => ws.on('framereceived', ({ payload }) => {
+    const msg = JSON.parse(payload);
+    if (msg.type === 'state') {
+      received.states.push(msg);
+      received.records.push(msg);
+    } else if (msg.type === 'events') {
+      received.records.push(...msg.events);
+    }
+  }));
+  p.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
+  p.on('console', (m) => {
+    if (m.type() !== 'error') return;
+    if (serverDown && /WebSocket connection to .* failed/.test(m.text())) return;
+    problems.push(`console.error: ${m.text()}`);
+  });
+  p.on('requestfailed', (r) => {
+    if (serverDown && r.url().endsWith('/ws')) return;
+    problems.push(`request failed: ${r.method()} ${r.url()}: ${r.failure()?.errorText}`);
+  });
+  p.on('response', (r) => {
+    if (r.status() >= 400) problems.push(`HTTP ${r.status()} for ${r.request().method()} ${r.url()}`);
+  });
+}
 
 before(async () => {
   prepareArtifacts();
-  server = new HuddleServer(await freePort());
+  server = new HuddleServer();
   await server.start();
+  match = await (await fetch(`${server.url}api/match`)).json();
   context = await launchBrowser();
   page = await context.newPage();
-  page.on('pageerror', (e) => pageErrors.push(e.message));
+  watchPage(page);
   page.setDefaultTimeout(30000);
   await page.goto(server.url);
 });
@@ -33,6 +73,45 @@ after(async () => {
   if (context) await context.close();
   if (server) await server.stop();
 });
+
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+
+/** Reads `read()` again until `holds` its result, for a generous minute; the last result. */
+async function until(read, holds) {
+  let result;
+  for (const deadline = Date.now() + 60000; Date.now() < deadline; await sleep(200)) {
+    result = await read();
+    if (holds(result)) break;
+  }
+  return result;
+}
+
+// The page draws at most once per screen refresh and the test hears of a frame a little after
+// the page does: the frame shown is among the newest few received when the page was read.
+const RECENT_FRAMES = 10;
+
+/**
+ * What the page shows now and the state frame it shows, one of the newest it received (from
+ * `since` on, an index into received.states): the scoreboard, the teams panel and the robots
+ * table must read exactly as that frame says. Retries while the page catches up; fails, with
+ * the difference from the newest frame, when it does not within a generous minute.
+ */
+async function shownFrame(since = 0) {
+  const deadline = Date.now() + 60000;
+  let seen;
+  while (Date.now() < deadline) {
+    const count = received.states.length;
+    seen = await readPage(page, match.field, match.robot_radius);
+    for (let polls = 0; polls < 20 && received.states.length <= count + RECENT_FRAMES; polls++) {
+      const frame = received.states.slice(Math.max(since, count - RECENT_FRAMES)).findLast((f) => shows(seen, f));
+      if (frame) return { seen, frame };
+      await sleep(50);
+    }
+  }
+  assert.ok(received.states.length > since, 'state frames received');
+  assert.deepEqual(comparable(seen), expectedText(received.states.at(-1)), 'the page shows the newest frame');
+  throw new Error(`the page shows the newest frame only now, not within a minute of its arrival`);
+}
 
 /** The text of the home team's "play" in the teams panel. */
 const homePlay = () => page.getAttribute('.team-card[data-team="0"] .team-play', 'data-play');
@@ -79,13 +158,12 @@ const selectedAndRegion = (team, number) => page.evaluate(([t, n]) => {
 
 test('the field renders every robot and the ball', { timeout: STEP_TIMEOUT }, async () => {
   await page.waitForSelector('#connection[data-state="connected"]');
-  const teamSize = await page.evaluate(async () => (await (await fetch('/api/match')).json()).team_size);
-  const robots = 2 * teamSize;
-  // Drawn on the canvas and listed in the accessible table, one row each.
-  await page.waitForFunction((n) => document.getElementById('field').dataset.robotsDrawn === String(n), robots);
-  assert.equal(await page.locator('#robots-table tbody tr').count(), robots);
-  assert.equal(await page.locator('#robots-table tbody tr[data-team="0"]').count(), teamSize);
-  assert.notEqual(await page.getAttribute('#ball-row', 'data-x'), '');
+  // The scoreboard, the teams panel and the accessible table read as a frame the page got, and
+  // the canvas draws that frame's robots where it puts them.
+  const { seen, frame } = await shownFrame();
+  assert.equal(frame.robots.length, 2 * match.team_size);
+  assert.equal(seen.robots.length, 2 * match.team_size);
+  assertFieldDrawn(seen, frame);
   // The field keeps the field's proportions (6 m x 4 m plus margins on the legged profile).
   const box = await page.locator('#field').boundingBox();
   assert.ok(box.width > 400 && box.height > 250, `the field is drawn at ${box.width}x${box.height}`);
@@ -167,11 +245,110 @@ test('a coach calls a timeout and the buttons follow what the server allows', { 
   await page.waitForSelector('#timeout-button:enabled', { timeout: 60000 });
   assert.equal(await page.isDisabled('#force-play-button'), true, 'no strategy change while playing');
   await page.click('#timeout-button');
+  // The server's answer, then the stoppage it starts.
+  const answer = page.locator('#coach-log li', { hasText: /^timeout (called|refused)/ });
+  await answer.waitFor({ timeout: 60000 });
+  assert.equal(await answer.getAttribute('data-ok'), 'true', await answer.textContent());
   await page.waitForSelector('#score-phase[data-phase="timeout"]');
   await page.waitForSelector('#force-play-button:enabled');
   assert.equal(await page.isDisabled('#upload-button'), false);
   assert.equal(await page.isDisabled('#resume-button'), false);
   assert.equal(await page.isDisabled('#timeout-button'), true, 'the one timeout is used');
+});
+
+/** The statistics tables as the page shows them, per team: each table's rows of cell texts. */
+const readTables = () => page.evaluate(() => ({
+  scope: document.getElementById('tables-scope').textContent,
+  teams: [0, 1].map((team) => {
+    const rows = (cls) => [...document.querySelectorAll(`.team-tables[data-team="${team}"] .${cls} tr`)]
+      .map((tr) => [...tr.children].map((c) => c.textContent));
+    return { plays: rows('time-per-play'), roles: rows('time-per-role'), changes: rows('role-changes') };
+  }),
+}));
+
+/**
+ * The tables `stats` must show, written out as docs/log.md's metrics read (tables.js's Stats is
+ * held to `huddle run --json` by unit/metrics.test.mjs): seconds to 0.1, shares in whole per
+ * cent, the time between changes to 0.01 s, "–" where there is none.
+ */
+function expectedTables(stats) {
+  const fmt = (x, digits = 1) => (x === null ? '–' : x.toFixed(digits));
+  const meanStd = (xs) => {
+    if (xs.length === 0) return [null, null];
+    const mean = xs.reduce((a, b) => a + b, 0) / xs.length;
+    if (xs.length < 2) return [mean, null];
+    return [mean, Math.sqrt(xs.reduce((a, b) => a + (b - mean) ** 2, 0) / (xs.length - 1))];
+  };
+  return {
+    scope: `since connecting: ${fmt(stats.played)} s of play`,
+    teams: [0, 1].map((team) => {
+      const numbers = stats.robots(team);
+      const plays = [...stats.playSeconds[team]].sort((a, b) => b[1] - a[1]);
+      const total = plays.reduce((a, [, x]) => a + x, 0);
+      const perRobot = numbers.map((n) => stats.roleSeconds.get(`${team}:${n}`) || new Map());
+      const roles = [...new Set(perRobot.flatMap((m) => [...m.keys()]))].sort();
+      const pooled = numbers.flatMap((n) => stats.between.get(`${team}:${n}`) || []);
+      const changes = (n) => stats.changes.get(`${team}:${n}`) || 0;
+      return {
+        plays: [['play', 's', '%'], ...plays.map(([play, x]) => [play, fmt(x), fmt(100 * x / total, 0)])],
+        roles: [['role', ...numbers.map((n) => `#${n}`)],
+          ...roles.map((role) => [role, ...perRobot.map((m) => (m.has(role) ? fmt(m.get(role)) : ''))]),
+          ['off the field', ...numbers.map((n) => fmt(stats.offSeconds.get(`${team}:${n}`) || 0))]],
+        changes: [['robot', 'changes', 'mean between (s)', 'std (s)'],
+          ...numbers.map((n) => [`#${n}`, String(changes(n)),
+            ...meanStd(stats.between.get(`${team}:${n}`) || []).map((x) => fmt(x, 2))]),
+          ['team', String(numbers.reduce((a, n) => a + changes(n), 0)), ...meanStd(pooled).map((x) => fmt(x, 2))]],
+      };
+    }),
+  };
+}
+
+test('in the timeout the page shows the match as the frames it got say', { timeout: STEP_TIMEOUT }, async () => {
+  // The game is stopped: the figures of play stand still while the page is read.
+  const { seen, frame } = await shownFrame();
+  assert.equal(frame.phase, 'timeout');
+  assert.match(seen.scoreboard.phase, /^timeout \d\d:\d\d$/);
+  assertFieldDrawn(seen, frame);
+
+  // The tables: every record the page got (since it connected), by the metrics' rules. They are
+  // redrawn twice a second: wait for a redraw after the last record that changed them.
+  const tablesNow = async () => {
+    const stats = new Stats();
+    for (const r of received.records) stats.add(r);
+    return { shown: await readTables(), expected: expectedTables(stats) };
+  };
+  const tables = await until(tablesNow, ({ shown, expected }) => isDeepEqual(shown, expected));
+  assert.deepEqual(tables.shown, tables.expected);
+  assert.ok(tables.expected.teams.every((t) => t.plays.length > 1), 'some play to show');
+
+  // The timeline's right end is now: the colours there of each team's play and of each robot's
+  // role are the legend's for those names (read with the frame shown, as roles may change).
+  const timelineNow = async () => {
+    const { frame: now } = await shownFrame();
+    const timeline = await page.evaluate(() => {
+      const canvas = document.getElementById('timeline');
+      const dpr = window.devicePixelRatio || 1;
+      const column = canvas.getContext('2d')
+        .getImageData(canvas.width - Math.round(8 * dpr), 0, 1, canvas.height).data;
+      const colours = new Set();
+      for (let i = 0; i < column.length; i += 4) colours.add(`rgb(${column[i]}, ${column[i + 1]}, ${column[i + 2]})`);
+      const legend = {};
+      for (const item of document.querySelectorAll('#timeline-legend > span')) {
+        const swatch = item.querySelector('.swatch');
+        if (swatch) legend[item.textContent] = getComputedStyle(swatch).backgroundColor;
+      }
+      return { colours: [...colours], legend };
+    });
+    const names = [...now.teams.map((t) => t.play), ...now.robots.filter((r) => r.active).map((r) => r.role)];
+    return names.filter(Boolean).map((name) => ({ name, legend: timeline.legend[name] || null,
+      atNow: Boolean(timeline.legend[name]) && timeline.colours.includes(timeline.legend[name]) }));
+  };
+  const shownNow = await until(timelineNow, (names) => names.every((n) => n.atNow));
+  assert.ok(shownNow.length > 0);
+  for (const n of shownNow) {
+    assert.ok(n.legend, `the legend names ${n.name}`);
+    assert.ok(n.atNow, `the timeline shows ${n.name} now, in the legend's ${n.legend}`);
+  }
 });
 
 test('a bad playbook upload shows its error at the right line of the editor', { timeout: STEP_TIMEOUT }, async () => {
@@ -249,13 +426,18 @@ test('forcing a play during the timeout and resuming changes the play shown', { 
 });
 
 test('the viewer reconnects after the server is restarted', { timeout: STEP_TIMEOUT }, async () => {
+  serverDown = true;
   await server.stop();
   await page.waitForSelector('#connection[data-state="disconnected"]');
   await page.locator('.topbar').screenshot({ path: screenshotPath('04-disconnected') });
-  await server.start();
+  const framesBefore = received.states.length;
+  await server.start(); // on the same port: the page's address
   await page.waitForSelector('#connection[data-state="connected"]', { timeout: 30000 });
-  // Live again: frames of the new match arrive and the coach is signed in again by itself.
-  await page.waitForFunction(() => document.getElementById('field').dataset.robotsDrawn !== '0');
+  serverDown = false;
+  // Live again: the page shows the new match's frames, and the coach is signed in again by itself.
+  const { seen, frame } = await shownFrame(framesBefore);
+  assert.ok(frame.t < received.states[framesBefore - 1].t, `a new match: ${frame.t} s`);
+  assertFieldDrawn(seen, frame);
   await page.waitForSelector('#coach-identity[data-role="coach"]');
 });
 
@@ -280,8 +462,8 @@ test('replaying a recorded log moves the ball when the slider moves', { timeout:
     await page.waitForFunction((t) => document.getElementById('replay-time').textContent !== t, before);
     return {
       time: await page.textContent('#replay-time'),
-      x: Number(await page.getAttribute('#ball-row', 'data-x')),
-      y: Number(await page.getAttribute('#ball-row', 'data-y')),
+      x: Number(await page.textContent('#ball-row .bx')),
+      y: Number(await page.textContent('#ball-row .by')),
     };
   };
   const early = await ballAt(0.3);
@@ -289,8 +471,20 @@ test('replaying a recorded log moves the ball when the slider moves', { timeout:
   assert.notEqual(early.time, late.time);
   assert.ok(Math.hypot(early.x - late.x, early.y - late.y) > 0.01,
     `the ball moved between ${early.time} and ${late.time}: ${JSON.stringify(early)} ${JSON.stringify(late)}`);
-  assert.equal(await page.getAttribute('#field', 'data-robots-drawn'), String(
-    await page.locator('#robots-table tbody tr').count()));
+  // The page shows the log's state record at the slider's time, its robots drawn where it puts them.
+  const lines = fs.readFileSync(path.join(ARTIFACTS, 'logs', longest.name), 'utf8').split('\n')
+    .filter((l) => l).map((l) => JSON.parse(l));
+  const header = lines.find((r) => r.type === 'header');
+  const records = lines.filter((r) => r.type === 'state');
+  const seen = await readPage(page, match.field, match.robot_radius);
+  const lateT = Number(late.time.split(' ')[0]);
+  const record = records.filter((r) => shows(seen, r))
+    .sort((a, b) => Math.abs(a.t - lateT) - Math.abs(b.t - lateT))[0];
+  assert.ok(record, `the replay shows a record of ${longest.name} at ${late.time}`);
+  // Both shown to 0.1 s: the slider's time, and the last record at or before it.
+  assert.ok(record.t <= lateT + 0.05 && lateT - record.t <= 0.1 + 1 / header.state_rate,
+    `the record shown is the slider's: ${record.t} s at ${late.time}`);
+  assertFieldDrawn(seen, record);
   // The log's state records are the live ones (docs/log.md version 2, docs/protocol.md version
   // 3): they carry the team summary and the radio counters, so the teams panel shows the radio
   // in a replay as it does live, and the event feed shows the log's events up to the slider.
@@ -347,7 +541,7 @@ test('replaying a recorded log moves the ball when the slider moves', { timeout:
   await page.waitForSelector('#mode-banner[hidden]', { state: 'attached' });
 });
 
-test('the page raised no script error', () => {
-  assert.deepEqual(pageErrors, []);
+test('the page raised no script error, console error or failed request', () => {
+  assert.deepEqual(problems, []);
   assert.ok(fs.existsSync(screenshotPath('01-live')));
 });
