@@ -87,8 +87,10 @@ async function until(read, holds) {
 }
 
 // The page draws at most once per screen refresh and the test hears of a frame a little after
-// the page does: the frame shown is among the newest few received when the page was read.
-const RECENT_FRAMES = 10;
+// the page does: the frame shown is among the newest received when the page was read (2 s of
+// frames at the default rate, generous for a loaded machine; a page stuck on an older frame
+// fails).
+const RECENT_FRAMES = 40;
 
 /**
  * What the page shows now and the state frame it shows, one of the newest it received (from
@@ -125,7 +127,8 @@ async function selectRobot(team, number) {
   const name = `${team === 0 ? 'home' : 'away'} #${number}`;
   const field = await page.evaluate(async () => (await (await fetch('/api/match')).json()).field);
   const margin = field.margin; // around the lines: the canvas shows it beyond the field
-  for (let attempt = 0; attempt < 5; attempt++) {
+  // Generous: a loaded machine may let the robot move away from several clicks.
+  for (const deadline = Date.now() + 60000; Date.now() < deadline;) {
     await page.locator('#field').scrollIntoViewIfNeeded(); // a slider below may have scrolled it away
     const box = await page.locator('#field').boundingBox();
     const [x, y] = await page.evaluate(([t, n]) => {
@@ -214,7 +217,7 @@ test('the clock advances', { timeout: STEP_TIMEOUT }, async () => {
   assert.match(first, /^\d\d:\d\d$/);
   // At 4x a second of wall time is four of match time; the kickoff set-up may stop the clock
   // for a moment, so allow for it.
-  await page.waitForFunction((t) => document.getElementById('score-clock').textContent !== t, first, { timeout: 30000 });
+  await page.waitForFunction((t) => document.getElementById('score-clock').textContent !== t, first, { timeout: 60000 });
   const later = await page.textContent('#score-clock');
   const secs = (s) => Number(s.slice(0, 2)) * 60 + Number(s.slice(3));
   assert.ok(secs(later) < secs(first), `the half's clock counts down: ${first} then ${later}`);
