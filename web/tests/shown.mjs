@@ -1,8 +1,9 @@
 // What the page shows, read as a user reads it (the scoreboard's, the teams panel's and the robots
-// table's text, the field's and the timeline's pixels), and what it should show for a state
-// record, written out here from docs/protocol.md rather than taken from the viewer's modules.
+// table's text, the field's pixels), and what it should show for a state record, written out
+// here from docs/protocol.md rather than taken from the viewer's modules.
 
 import assert from 'node:assert/strict';
+import { isDeepStrictEqual } from 'node:util';
 
 /**
  * Everything the page shows of one state frame, read in one go so that it is one frame's: the
@@ -119,14 +120,7 @@ export function comparable(seen) {
 }
 
 /** Whether the texts the page shows are those of state record `f`. */
-export function shows(seen, f) {
-  try {
-    assert.deepEqual(comparable(seen), expectedText(f));
-    return true;
-  } catch {
-    return false;
-  }
-}
+export const shows = (seen, f) => isDeepStrictEqual(comparable(seen), expectedText(f));
 
 /** Parses a CSS colour `#rrggbb` into [r, g, b]. */
 function rgb(hex) {
