@@ -13,7 +13,7 @@ if(HUDDLE_NODE)
     get_filename_component(module ${file} NAME_WE)
     add_test(NAME WebUnitTest.${module} COMMAND ${HUDDLE_NODE} --test ${file}
              WORKING_DIRECTORY ${web_tests})
-    set_tests_properties(WebUnitTest.${module} PROPERTIES TIMEOUT 60 LABELS web)
+    set_tests_properties(WebUnitTest.${module} PROPERTIES TIMEOUT 60 LABELS "web;fast")
     if(TARGET huddle)
       set_tests_properties(WebUnitTest.${module} PROPERTIES
                            ENVIRONMENT HUDDLE_BIN=$<TARGET_FILE:huddle>)
@@ -24,7 +24,7 @@ else()
            COMMAND ${CMAKE_COMMAND}
                    "-DWHY=the viewer's unit tests need node: run scripts/install-deps.sh --browser"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/fail.cmake)
-  set_tests_properties(WebUnitTest PROPERTIES LABELS web)
+  set_tests_properties(WebUnitTest PROPERTIES LABELS "web;fast")
 endif()
 
 # The browser tests: a real `huddle serve` and the page in Debian's Chromium, driven by

@@ -372,6 +372,27 @@ TEST_F(FollowerTest, PrefersTheLeaderItWouldElectAndIgnoresMalformedBroadcasts) 
   EXPECT_EQ(out.play, kPressure);
 }
 
+// COMM_TIMEOUT is inclusive: a teammate last heard exactly COMM_TIMEOUT ago is still heard. Robot
+// 3 last heard robots 1 and 2 at once: exactly COMM_TIMEOUT later it still follows robot 1; any
+// later, the two lower-numbered robots are lost, and robot 3 leads.
+TEST_F(FollowerTest, ATeammateHeardExactlyCommTimeoutAgoIsStillHeard) {
+  step(1.0, {broadcast(1, kPressure, kMidfielder, 5, 0.99)});
+  const double timeout = playbook_.comm_timeout;
+  const auto step_with_1_and_2_last_heard_at = [&](double now, double heard) {
+    for (auto& view : views_) view.last_heard = view.number < 3 ? heard : now;
+    CoordinationInput input;
+    input.now = now;
+    input.active = active_;
+    input.teammates = views_;
+    evaluator_.update(input.team, now);
+    return coordinator_->step(input, evaluator_);
+  };
+  CoordinationOutput out = step_with_1_and_2_last_heard_at(1.0 + timeout, 1.0);
+  EXPECT_EQ(out.leader, 1) << "robots 1 and 2 heard exactly COMM_TIMEOUT ago";
+  out = step_with_1_and_2_last_heard_at(1.01 + timeout, 1.0);
+  EXPECT_EQ(out.leader, 3) << "robots 1 and 2 heard longer ago than COMM_TIMEOUT";
+}
+
 TEST_F(FollowerTest, RobotTheBroadcastLeavesOutPredictsItsRoleAndHasNoneOffTheField) {
   // Robot 3 has just come back: the leader's broadcast (Balanced ROLES 3 for robots 1, 2, 4)
   // still gives it no role. ROLES 4 keeps the other three and leaves it the Midfielder.
