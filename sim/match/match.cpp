@@ -413,7 +413,9 @@ struct Match::Impl {
     if (!result.accepted) details.refusal = result.refusal;
     details.reason = result.reason;
     EventRecord e{now(), std::move(details)};
-    if (log) {
+    // After full time the log is complete (its end record is its last line): a call then, always
+    // refused, is answered but not logged.
+    if (log && !finished_log) {
       flush_state();
       log->write_event(e);
     }
