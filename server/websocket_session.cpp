@@ -31,7 +31,11 @@ net::ip::tcp::socket& tcp_socket(websocket::stream<TlsStream>& ws) {
 template <class NextLayer>
 WebSocketSession<NextLayer>::WebSocketSession(NextLayer&& next_layer, Context& context,
                                               std::size_t lane, std::shared_ptr<void> slot)
-    : ws_(std::move(next_layer)), context_(context), lane_(lane), slot_(std::move(slot)) {
+    : ws_(std::move(next_layer)),
+      slow_close_(ws_.get_executor()),
+      context_(context),
+      lane_(lane),
+      slot_(std::move(slot)) {
   // A modest kernel buffer: a viewer that stops reading fills it within a second or two, and
   // from then on it gets only the newest state instead of seconds of stale frames.
   beast::error_code ignored;
@@ -357,11 +361,15 @@ void WebSocketSession<NextLayer>::do_close(websocket::close_reason reason, bool 
   while (queue_.size() > (writing_ ? 1u : 0u)) queue_.pop_back();
   if (writing_) {
     // A write that never completes (a peer that stopped reading) would keep the close waiting
-    // for ever: when already closing, or too slow, drop the connection instead.
-    if (was_closing || too_slow) {
-      beast::error_code ignored;
-      tcp_socket(ws_).shutdown(net::ip::tcp::socket::shutdown_both, ignored);
-      tcp_socket(ws_).close(ignored);
+    // for ever: when already closing, drop the connection; when too slow, give the peer
+    // kSlowCloseGrace to take the frame, so that it reads why it is closed.
+    if (was_closing) {
+      drop_socket();
+    } else if (too_slow) {
+      slow_close_.expires_after(kSlowCloseGrace);
+      slow_close_.async_wait([self = this->shared_from_this()](beast::error_code ec) {
+        if (!ec && !self->close_sent_) self->drop_socket();
+      });
     }
     return;  // on_write closes
   }
@@ -371,18 +379,21 @@ void WebSocketSession<NextLayer>::do_close(websocket::close_reason reason, bool 
 }
 
 template <class NextLayer>
+void WebSocketSession<NextLayer>::drop_socket() {
+  closing_ = true;
+  beast::error_code ignored;
+  tcp_socket(ws_).shutdown(net::ip::tcp::socket::shutdown_both, ignored);
+  tcp_socket(ws_).close(ignored);
+}
+
+template <class NextLayer>
 void WebSocketSession<NextLayer>::on_close(beast::error_code ec) {
   if (ec) fail(ec, "close");
 }
 
 template <class NextLayer>
 void WebSocketSession<NextLayer>::drop() {
-  net::post(ws_.get_executor(), [self = this->shared_from_this()] {
-    self->closing_ = true;
-    beast::error_code ignored;
-    tcp_socket(self->ws_).shutdown(net::ip::tcp::socket::shutdown_both, ignored);
-    tcp_socket(self->ws_).close(ignored);
-  });
+  net::post(ws_.get_executor(), [self = this->shared_from_this()] { self->drop_socket(); });
 }
 
 template <class NextLayer>

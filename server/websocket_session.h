@@ -4,11 +4,11 @@
 // Outgoing queue (the slow-client policy): at most one state frame waits (a newer one replaces
 // it: a slow viewer gets only the newest state), and at most kMaxQueuedMessages other frames
 // (events, replies) of at most kMaxQueuedBytes in all. A viewer that lets more pile up is too
-// slow to follow the match: the connection is closed (1008, "too slow: …"; if its socket does
-// not even take the frame being written, it is dropped). The socket's kernel send buffer is set to
-// 64 KiB, so a stalled viewer reaches the newest-state-only regime within a second or two. Frames
-// are shared, never copied, so a queue costs pointers, and the kernel's socket buffer bounds the
-// rest.
+// slow to follow the match: the connection is closed (1008, "too slow: …") once the frame being
+// written has gone; if its socket does not take that frame within kSlowCloseGrace, it is dropped.
+// The socket's kernel send buffer is set to 64 KiB, so a stalled viewer reaches the
+// newest-state-only regime within a second or two. Frames are shared, never copied, so a queue
+// costs pointers, and the kernel's socket buffer bounds the rest.
 //
 // Incoming: text frames up to protocol::kMaxMessageBytes; a larger message closes the connection
 // with 1009 and the reason, whatever length its frame declares (read in chunks, so a huge frame
@@ -31,6 +31,7 @@
 
 #include <array>
 #include <atomic>
+#include <boost/asio/steady_timer.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
@@ -61,6 +62,9 @@ class WebSocketSession : public Subscriber,
   static constexpr double kMessageBurst = 40;
   static constexpr int kMaxFailedLogins = 10;  // per connection, checked or refused unchecked
   static constexpr std::chrono::seconds kSummaryPeriod{10};
+  // How long a too-slow viewer's socket has to take the frame being written before the close
+  // frame with the reason can follow it; past that it is dropped.
+  static constexpr std::chrono::seconds kSlowCloseGrace{2};
 
   // `socket`'s executor is the lane `lane` (hub.h): one thread, so no strand is needed.
   // `slot`: the connection's place in ConnectionLimits, held for the session's life.
@@ -104,11 +108,14 @@ class WebSocketSession : public Subscriber,
   // `too_slow`: the peer does not read, so a write in progress is not waited for.
   void do_close(boost::beast::websocket::close_reason reason, bool too_slow = false);
   void on_close(boost::beast::error_code ec);
+  // Closes the socket at once, without a close handshake.
+  void drop_socket();
   void fail(boost::beast::error_code ec, const char* what);
 
   using Clock = std::chrono::steady_clock;
 
   boost::beast::websocket::stream<NextLayer> ws_;
+  boost::asio::steady_timer slow_close_;  // kSlowCloseGrace, for a too-slow viewer
   Context& context_;
   std::size_t lane_;
   std::shared_ptr<void> slot_;
