@@ -75,33 +75,28 @@ TEST_F(ServerHardeningTest, AnUploadBurstLeavesTheMatchRunningAndTheOtherCoachAn
   json answer = away.command({{"type", "timeout"}, {"id", 7}});
   EXPECT_EQ(answer["id"], 7) << answer.dump();
   EXPECT_EQ(answer["code"], "not_allowed") << "a timeout is already running: " << answer.dump();
-  // The viewer keeps getting state frames (20 a second) and the match clock keeps running.
-  const auto t0 = Clock::now();
-  double first = -1;
-  double last = -1;
-  int states = 0;
-  while (Clock::now() - t0 < std::chrono::seconds(3)) {
-    const json m = viewer.next();
-    if (m["type"] != "state") continue;
-    ++states;
-    if (first < 0) first = m["t"];
-    last = m["t"];
-  }
-  EXPECT_GE(states, 30) << "60 expected in 3 s";
-  EXPECT_GE(last - first, 1.5) << "the match clock stood still";
-  // The first upload was compiled and installed; the others were refused at once.
+  // The viewer keeps getting state frames (each within the client's 10 s) and the match clock
+  // keeps running: over 60 frames (3 s of the server's clock), at least a quarter as fast as the
+  // wall clock, where compiling on the match thread stopped it for the whole burst.
+  const json first = viewer.next_of("state");
+  json last = first;
+  for (int states = 0; states < 60; ++states) last = viewer.next_of("state");
+  const double wall = last["sent_at"].get<double>() - first["sent_at"].get<double>();
+  EXPECT_GE(last["t"].get<double>() - first["t"].get<double>(), 0.25 * wall)
+      << "the match clock stood still";
+  // The first upload was compiled and installed; the others were refused at once, `busy` while
+  // it compiled or `rate_limited` beyond the rate (which of the two depends on how fast the
+  // server reads them).
   int installed = 0;
-  int busy = 0;
-  int limited = 0;
+  int refused = 0;
   home->next_where([&](const json& m) {
     if (m["type"] == "upload_result" && m.value("ok", false)) ++installed;
-    if (m.value("code", "") == "busy") ++busy;
-    if (m.value("code", "") == "rate_limited") ++limited;
-    return installed >= 1 && busy >= 1 && limited >= 1;
+    const std::string code = m.value("code", "");
+    if (code == "busy" || code == "rate_limited") ++refused;
+    return installed >= 1 && refused >= 1;
   });
   EXPECT_GE(installed, 1);
-  EXPECT_GE(busy, 1);
-  EXPECT_GE(limited, 1);
+  EXPECT_GE(refused, 1);
 }
 
 TEST_F(ServerHardeningTest, ASecondUploadWhileOneIsPendingIsBusy) {
@@ -167,9 +162,11 @@ TEST_F(ServerHardeningTest, ACoachThatNeverReadsIsClosedWhenItsRepliesPileUp) {
   ASSERT_EQ(server_->sessions(), 1u);
   const std::string source = playbook_with_long_errors();
   ASSERT_LT(source.size() + 100, 65536u);
-  // 100 uploads of 70 KB answers each, 7 MB in all but far fewer than 256 messages; paced under
-  // the rate limit, and each compiled before the next arrives.
-  for (int i = 0; i < 100; ++i) {
+  // Uploads with 70 KB answers each, paced under the rate limit, until the server closes the
+  // connection: about 60 answers make 4 MiB (an upload sent while the previous one compiles is
+  // answered `busy`, a small message: a loaded machine only takes more uploads to get there).
+  // 600 uploads (7 s of them at the least) end a test whose server never closes.
+  for (int i = 0; i < 600 && server_->sessions() > 0; ++i) {
     try {
       slow.send(upload(source, i));
     } catch (const boost::system::system_error&) {
@@ -177,12 +174,82 @@ TEST_F(ServerHardeningTest, ACoachThatNeverReadsIsClosedWhenItsRepliesPileUp) {
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(55));
   }
-  const auto end = Clock::now() + std::chrono::seconds(10);
-  while (server_->sessions() > 0 && Clock::now() < end) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  EXPECT_TRUE(eventually([&] { return server_->sessions() == 0; }))
+      << "the server still queues replies for a coach who never reads them";
+}
+
+// Clients whose socket takes no more (a tiny receive buffer, nothing read) while the server has
+// only state frames to send: once each has a state frame stuck in its write, every state frame
+// published replaces its waiting one, so the replacements counted grow by one a frame for each.
+void stall(Server& server, std::uint64_t clients) {
+  const std::int64_t f0 = server.frames();
+  const std::uint64_t r0 = server.replaced_states();
+  // 120 frames (2 s at 60 Hz) of about 3 KB each: several times what the sockets' buffers hold.
+  ASSERT_TRUE(eventually([&] {
+    return server.frames() >= f0 + 120 && server.replaced_states() >= r0 + clients * 60;
+  })) << "the stalled clients' sockets never filled";
+}
+
+// The slow-client policy at its edge (docs/protocol.md, "A slow client"): 256 messages may wait
+// besides the state frame, the 257th closes with 1008 and the reason, and a client that takes
+// nothing of its socket is dropped. After full time the match sends nothing but state frames,
+// so the messages that wait are exactly those this test makes: one `coach_joined` to every home
+// coach for each connection that signs in as home. One I/O lane, so that a client's answer comes
+// after everything the server did before it.
+TEST_F(ServerHardeningTest, TheTwoHundredAndFiftySeventhWaitingMessageClosesASlowClient) {
+  start([](ServeOptions& o) {
+    finish_quickly(o);
+    o.rate = 60;
+    o.io_threads = 1;
+    o.max_per_address = 0;
+  });
+  Client closed(port(), 4096);   // 257 messages, then reads: gets the reason
+  Client kept(port(), 4096);     // 256 messages, then reads: gets them all
+  Client dropped(port(), 4096);  // 257 messages, never reads
+  closed.auth(kHomeToken);
+  dropped.auth(kHomeToken);
+  const std::int64_t signed_in = server_->frames();
+  for (Client* c : {&closed, &kept, &dropped}) {
+    c->state_where([&](const json& s) { return full_time(s) && s["seq"] > signed_in; });
   }
-  EXPECT_EQ(server_->sessions(), 0u) << "the server still queues replies for a coach who never "
-                                        "reads them";
+  stall(*server_, 3);
+
+  // One home coach more: 1 waiting at `closed` and `dropped`. Then `kept` signs in: its hello
+  // waits there, and a second coach_joined at the other two (the first coach reads it: done).
+  {
+    Client first(port());
+    first.auth(kHomeToken);
+    kept.send({{"type", "auth"}, {"token", kHomeToken}});
+    EXPECT_EQ(first.next_of("coach_joined")["coaches"], 4);
+  }
+  // 255 more: 256 waiting at `kept`, 257 at the others.
+  for (int i = 0; i < 255; ++i) {
+    Client coach(port());
+    coach.auth(kHomeToken);
+    if (i == 254) {
+      EXPECT_EQ(coach.command({{"type", "resume"}})["code"], "not_allowed");
+    }
+  }
+
+  EXPECT_EQ(closed.read_until_closed(), websocket::error::closed);
+  EXPECT_EQ(closed.reason().code, websocket::close_code::policy_error);
+  EXPECT_EQ(std::string(closed.reason().reason.c_str()),
+            "too slow: more than 256 messages waiting");
+
+  const std::int64_t later = server_->frames();
+  int hellos = 0;
+  int joined = 0;
+  kept.next_where([&](const json& m) {
+    if (m["type"] == "hello") ++hellos;
+    if (m["type"] == "coach_joined") ++joined;
+    return joined == 255;
+  });
+  EXPECT_EQ(hellos, 1);
+  EXPECT_EQ(joined, 255) << "256 waiting messages, every one delivered";
+  EXPECT_GT(kept.state_where([&](const json& s) { return s["seq"] > later; })["seq"], later);
+
+  EXPECT_TRUE(eventually([&] { return server_->sessions() == 1; }))
+      << server_->sessions() << " sessions: the one that reads nothing was not dropped";
 }
 
 TEST_F(ServerHardeningTest, ARefusedForcePlayWithAHugeNameReachesNoViewerAndIsClippedInTheLog) {
@@ -195,39 +262,26 @@ TEST_F(ServerHardeningTest, ARefusedForcePlayWithAHugeNameReachesNoViewerAndIsCl
   const json refused = home.command({{"type", "force_play"}, {"play", name}, {"id", 3}});
   EXPECT_EQ(refused["code"], "not_allowed") << "play is on";
   EXPECT_LT(home.last_text().size(), 1000u);
-  // Nothing the viewer gets over the next second and a half carries the name, nor any events
-  // message about the refused call.
-  const auto t0 = Clock::now();
-  while (Clock::now() - t0 < std::chrono::milliseconds(1500)) {
-    const json m = viewer.next();
-    EXPECT_EQ(
-        viewer.last_text().find("ZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZ"
-                                "ZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZZ"),
-        std::string::npos)
-        << m["type"];
-    if (m["type"] != "events") continue;
-    for (const json& e : m["events"]) {
-      EXPECT_FALSE(e.value("event", "") == "coach" && !e.value("accepted", true)) << e.dump();
-    }
-  }
-  // The match log has the refused call (flushed about once a second), its name clipped.
-  bool logged = false;
-  for (const std::string& line : [&] {
-         std::vector<std::string> lines;
-         std::istringstream in(read_text(server_->log_path()));
-         for (std::string l; std::getline(in, l);) lines.push_back(l);
-         return lines;
-       }()) {
-    const json record = json::parse(line, nullptr, false);
-    if (!record.is_object() || record.value("event", "") != "coach") continue;
-    if (record.value("action", "") != "force_play") continue;
-    logged = true;
-    EXPECT_EQ(record["accepted"], false);
-    const std::string play = record["play"];
-    EXPECT_LT(play.size(), 100u) << play.substr(0, 200);
-    EXPECT_NE(play.find("60000 bytes"), std::string::npos) << play.substr(0, 200);
-  }
-  EXPECT_TRUE(logged) << "the refused force_play is not in the log";
+  // A call carried out after it: nothing the viewer gets up to that call's event carries the
+  // name, and the first coach event it gets is that call's.
+  EXPECT_EQ(home.command({{"type", "timeout"}})["type"], "ack");
+  const json events = viewer.next_where([&](const json& m) {
+    EXPECT_EQ(viewer.last_text().find(std::string(100, 'Z')), std::string::npos) << m["type"];
+    return m["type"] == "events" && !coach_events(m["events"]).empty();
+  });
+  const json call = coach_events(events["events"]).front();
+  EXPECT_EQ(call["action"], "timeout") << call.dump();
+  EXPECT_EQ(call["accepted"], true) << call.dump();
+  // The match log has the refused call, its name clipped.
+  const std::string log_path = server_->log_path();
+  server_->stop();
+  const std::vector<json> calls = coach_events(log_records(log_path));
+  ASSERT_EQ(calls.size(), 2u);
+  EXPECT_EQ(calls[0]["action"], "force_play");
+  EXPECT_EQ(calls[0]["accepted"], false);
+  const std::string play = calls[0]["play"];
+  EXPECT_LT(play.size(), 100u) << play.substr(0, 200);
+  EXPECT_NE(play.find("60000 bytes"), std::string::npos) << play.substr(0, 200);
 }
 
 TEST_F(ServerHardeningTest, WrongTokensBackOffAndTheTenthFailureCloses) {

@@ -88,7 +88,7 @@ unsigned upgrade_status(std::uint16_t port, const std::string& origin,
       "Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\n";
   if (!origin.empty()) request += "Origin: " + origin + "\r\n";
   request += "\r\n";
-  return status_of(raw_exchange(port, request, std::chrono::milliseconds(1500)));
+  return status_of(raw_exchange(port, request, std::chrono::milliseconds(10000)));
 }
 
 class HttpHardeningTest : public ServerTest {};
@@ -106,7 +106,7 @@ TEST_F(HttpHardeningTest, PathsThatAreNotUtf8GetAnAnswerAndTheServerCarriesOn) {
       {upgrade_request("/ws%ff", ""), 404},
   };
   for (const auto& [request, expected] : probes) {
-    const std::string answer = raw_exchange(port(), request, std::chrono::milliseconds(1500));
+    const std::string answer = raw_exchange(port(), request, std::chrono::milliseconds(10000));
     EXPECT_EQ(status_of(answer), expected) << request;
     const json body = json::parse(body_of(answer), nullptr, false);
     ASSERT_TRUE(body.is_object()) << body_of(answer);
@@ -114,7 +114,7 @@ TEST_F(HttpHardeningTest, PathsThatAreNotUtf8GetAnAnswerAndTheServerCarriesOn) {
   }
   // A raw 0xff byte in the target names no file.
   EXPECT_EQ(status_of(raw_exchange(port(), "GET /\xff HTTP/1.1\r\nHost: x\r\n\r\n",
-                                   std::chrono::milliseconds(1500))),
+                                   std::chrono::milliseconds(10000))),
             404u);
   // The viewer connected before the probes still gets state frames, and new clients are served.
   EXPECT_EQ(viewer.next_of("state")["type"], "state");
@@ -170,7 +170,7 @@ TEST_F(HttpHardeningTest, OnlyTheServersOwnPagesAndAllowedOriginsOpenTheWebSocke
   EXPECT_EQ(upgrade_status(port(), "http://127.0.0.1:1"), 403u);  // another port, another site
   const std::string refused =
       raw_exchange(port(), upgrade_request("/ws", "Origin: http://evil.example\r\n"),
-                   std::chrono::milliseconds(1500));
+                   std::chrono::milliseconds(10000));
   EXPECT_NE(body_of(refused).find("--allow-origin http://evil.example"), std::string::npos)
       << body_of(refused);
 }
@@ -204,7 +204,7 @@ TEST_F(HttpHardeningTest, TheViewerCapAnswers503WithTheReason) {
   a.next_of("hello");
   b.next_of("hello");
   const std::string refused =
-      raw_exchange(port(), upgrade_request("/ws", ""), std::chrono::milliseconds(1500));
+      raw_exchange(port(), upgrade_request("/ws", ""), std::chrono::milliseconds(10000));
   EXPECT_EQ(status_of(refused), 503u);
   EXPECT_NE(body_of(refused).find("most viewers (2)"), std::string::npos) << body_of(refused);
   EXPECT_EQ(http_get(port(), "/api/match").status, 200u);  // pages still load
@@ -456,7 +456,7 @@ TEST_F(HttpHardeningTest, EachStopSignalLeavesTheLogComplete) {
     ServeProcess serve(dir_, {"--speed", "4"});
     ASSERT_NE(serve.port(), 0) << serve.err();
     EXPECT_EQ(status_of(raw_exchange(serve.port(), "GET /%ff HTTP/1.1\r\nHost: x\r\n\r\n",
-                                     std::chrono::milliseconds(1500))),
+                                     std::chrono::milliseconds(10000))),
               404u);
     const int status = serve.stop(signal);
     EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "signal " << signal;

@@ -20,6 +20,8 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "server/serve.h"
 
@@ -91,12 +93,16 @@ class Client {
     last_text_ = beast::buffers_to_string(buffer.data());
     return json::parse(last_text_);
   }
-  // Reads until the server closes the connection; the error of the last read.
-  beast::error_code read_until_closed() {
-    for (;;) {
+  // Reads until the server closes the connection; the error of the last read, or
+  // beast::error::timeout when the connection is still open after `limit` (state frames never
+  // stop coming, so a server that does not close would keep this reading for ever).
+  beast::error_code read_until_closed(std::chrono::seconds limit = std::chrono::seconds(20)) {
+    const auto end = Clock::now() + limit;
+    while (Clock::now() < end) {
       beast::flat_buffer buffer;
       if (const beast::error_code ec = read(buffer)) return ec;
     }
+    return beast::error::timeout;
   }
   // Reads until a message satisfies `match` (skipping state frames, events…).
   json next_where(const std::function<bool(const json&)>& match,
@@ -123,6 +129,12 @@ class Client {
     ws_.text(true);
     ws_.write(net::buffer(text));
   }
+  // `text` in one frame, however long (the client otherwise splits a long message in fragments).
+  void send_frame(const std::string& text) {
+    ws_.auto_fragment(false);
+    send_text(text);
+    ws_.auto_fragment(true);
+  }
   void send_binary(const std::string& bytes) {
     ws_.binary(true);
     ws_.write(net::buffer(bytes));
@@ -131,21 +143,14 @@ class Client {
     send(message);
     return answer();
   }
-  void auth(const std::string& token) {
+  // Signs in as a coach; the hello that answers it.
+  json auth(const std::string& token) {
     send({{"type", "auth"}, {"token", token}});
     const json hello = next_where([](const json& m) {
       return (m["type"] == "hello" && m["role"] == "coach") || m["type"] == "error";
     });
-    ASSERT_EQ(hello["type"], "hello") << hello.dump();
-  }
-  // State frames received in `window`.
-  int count_states(std::chrono::milliseconds window) {
-    const auto end = Clock::now() + window;
-    int states = 0;
-    while (Clock::now() < end) {
-      if (next()["type"] == "state") ++states;
-    }
-    return states;
+    EXPECT_EQ(hello["type"], "hello") << hello.dump();
+    return hello;
   }
   // Reads state frames until one satisfies `match`.
   json state_where(const std::function<bool(const json&)>& match) {
@@ -180,6 +185,47 @@ class Client {
   websocket::stream<net::ip::tcp::socket> ws_;
   std::string last_text_;
 };
+
+// Polls `done` until it holds; false when `limit` passed first (a limit that only ends a hung
+// test, never a bound on how fast the server is).
+inline bool eventually(const std::function<bool()>& done,
+                       std::chrono::seconds limit = std::chrono::seconds(30)) {
+  const auto end = Clock::now() + limit;
+  while (!done()) {
+    if (Clock::now() > end) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
+}
+
+// Every record of the match log at `path`, one JSON object a line.
+inline std::vector<json> log_records(const std::string& path) {
+  std::vector<json> records;
+  std::istringstream lines(read_text(path));
+  for (std::string line; std::getline(lines, line);) {
+    if (!line.empty()) records.push_back(json::parse(line));
+  }
+  return records;
+}
+
+// The `coach` events of `records` (the log's, or the events messages' elements).
+inline std::vector<json> coach_events(const std::vector<json>& records) {
+  std::vector<json> calls;
+  for (const json& r : records) {
+    if (r.value("event", "") == "coach") calls.push_back(r);
+  }
+  return calls;
+}
+
+// A match that is over within a few seconds of wall time: two halves of 2 s with no break,
+// at 20 times real time.
+inline void finish_quickly(ServeOptions& o) {
+  o.speed = 20;
+  o.match.half_seconds = 2;
+  o.match.halftime_seconds = 0;
+}
+
+inline bool full_time(const json& state) { return state["phase"] == "full_time"; }
 
 struct HttpAnswer {
   unsigned status = 0;

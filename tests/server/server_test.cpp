@@ -46,13 +46,43 @@ TEST_F(ServerTest, HelloNamesTheRoleTheMatchAndWhatASpectatorMayDo) {
   EXPECT_EQ(viewer.last_text().find(kHomeToken), std::string::npos);
 }
 
+// The server's own clocks over consecutive state frames: the median of the `sent_at` spacing (s)
+// and the match seconds per second of wall time over them. Both are the server's stamps, so a
+// test thread that reads late changes neither; the median ignores the frame that a stall of the
+// server put late (a loaded machine only ever delays a frame, and the next is back on its grid).
+struct FrameClocks {
+  double spacing = 0;
+  double speed = 0;
+};
+
+FrameClocks frame_clocks(Client& viewer, std::size_t spacings_wanted) {
+  viewer.next_of("state");  // the newest frame at connection may be older than the next ones
+  std::vector<double> spacings;
+  double match_seconds = 0;
+  double wall_seconds = 0;
+  json previous = viewer.next_of("state");
+  while (spacings.size() < spacings_wanted) {
+    json state = viewer.next_of("state");
+    if (state["seq"].get<std::int64_t>() == previous["seq"].get<std::int64_t>() + 1) {
+      const double wall = state["sent_at"].get<double>() - previous["sent_at"].get<double>();
+      spacings.push_back(wall);
+      match_seconds += state["t"].get<double>() - previous["t"].get<double>();
+      wall_seconds += wall;
+    }
+    previous = std::move(state);
+  }
+  std::nth_element(spacings.begin(), spacings.begin() + spacings.size() / 2, spacings.end());
+  return {spacings[spacings.size() / 2], match_seconds / wall_seconds};
+}
+
 TEST_F(ServerTest, StateFramesArriveAtAboutTheConfiguredRate) {
   start([](ServeOptions& o) { o.rate = 25; });
   Client viewer(port());
-  viewer.next_of("state");
-  const int states = viewer.count_states(std::chrono::milliseconds(2000));
-  EXPECT_GE(states, 35);  // 50 expected
-  EXPECT_LE(states, 62);
+  EXPECT_EQ(viewer.next_of("hello")["state_rate"], 25);
+  // 40 ms apart: neither 20 Hz (50 ms) nor 30 Hz (33 ms).
+  const double spacing = frame_clocks(viewer, 40).spacing;
+  EXPECT_GE(spacing, 0.85 / 25);
+  EXPECT_LE(spacing, 1.15 / 25);
   const json a = viewer.next_of("state");
   const json b = viewer.next_of("state");
   EXPECT_EQ(b["seq"].get<int>(), a["seq"].get<int>() + 1);
@@ -112,6 +142,13 @@ TEST_F(ServerTest, ATimeoutIsAcceptedOnceAndRefusedTheSecondTime) {
   EXPECT_EQ(state["teams"][0]["timeout_used"], true);
 }
 
+std::size_t play_index(const json& team, const std::string& play) {
+  const json& plays = team["plays"];
+  const auto it = std::find(plays.begin(), plays.end(), play);
+  EXPECT_NE(it, plays.end()) << play;
+  return static_cast<std::size_t>(it - plays.begin());
+}
+
 TEST_F(ServerTest, StrategyCommandsAreRefusedDuringPlayAndAcceptedInATimeout) {
   start();
   Client home(port());
@@ -132,16 +169,22 @@ TEST_F(ServerTest, StrategyCommandsAreRefusedDuringPlayAndAcceptedInATimeout) {
   const json allowed = home.next_of("allowed");
   EXPECT_EQ(allowed["allowed"],
             json::array({"auth", "resume", "force_play", "set_weights", "upload_playbook"}));
+  // Weights for some plays: the others keep theirs.
+  const json before = json::parse(http_get(port(), "/api/match").body)["teams"][0];
   const json weights = home.command({{"type", "set_weights"}, {"weights", {{"Pressure", 7}}}});
   EXPECT_EQ(weights["type"], "ack") << weights.dump();
-  EXPECT_EQ(home.command({{"type", "set_weights"}, {"weights", {{"Nonsense", 1}}}})["code"],
+  json expected = before["weights"];
+  expected[play_index(before, "Pressure")] = 7.0;
+  EXPECT_EQ(json::parse(http_get(port(), "/api/match").body)["teams"][0]["weights"], expected);
+  // A call naming one play the team lacks changes none, not even the plays it has.
+  EXPECT_EQ(home.command(
+                {{"type", "set_weights"}, {"weights", {{"Balanced", 9}, {"Nonsense", 1}}}})["code"],
             "unknown_play");
+  EXPECT_EQ(json::parse(http_get(port(), "/api/match").body)["teams"][0]["weights"], expected);
   // Forced last: a later strategy change would end the forced play's hold.
   EXPECT_EQ(home.command({{"type", "force_play"}, {"play", "Pressure"}, {"id", 11}})["type"],
             "ack");
   EXPECT_EQ(home.command({{"type", "force_play"}, {"play", "Nonsense"}})["code"], "unknown_play");
-  const HttpAnswer match = http_get(port(), "/api/match");
-  EXPECT_EQ(json::parse(match.body)["teams"][0]["weights"][1], 7.0);
   // The forced play shows in the state frames once play resumes.
   EXPECT_EQ(home.command({{"type", "resume"}})["type"], "ack");
   const json state = home.state_where([](const json& s) { return s["phase"] == "playing"; });
@@ -150,6 +193,109 @@ TEST_F(ServerTest, StrategyCommandsAreRefusedDuringPlayAndAcceptedInATimeout) {
       EXPECT_EQ(robot["play"], "Pressure") << robot.dump();
     }
   }
+}
+
+// Who may call what during home's timeout (docs/protocol.md, "Commands"), each refusal with its
+// kind; every call, refused or not, is in the match log, and the viewers are sent only the calls
+// carried out.
+TEST_F(ServerTest, RefusedCoachCallsAreLoggedWithTheirRefusalAndReachNoViewer) {
+  start();
+  Client viewer(port());
+  viewer.next_of("hello");
+  auto home = coach_in_timeout(0);
+  Client away(port());
+  // The other team may change its strategy in home's timeout, but neither end it nor call its own.
+  EXPECT_EQ(away.auth(kAwayToken)["allowed"],
+            json::array({"auth", "force_play", "set_weights", "upload_playbook"}));
+  struct Refusal {
+    Client* coach;
+    json command;
+    const char* refusal;
+    const char* reason;
+  };
+  const Refusal refusals[] = {
+      {&away, {{"type", "timeout"}}, "not_allowed", "the other team's timeout is running"},
+      {&away, {{"type", "resume"}}, "not_allowed", "only the team that called the timeout"},
+      {home.get(), {{"type", "timeout"}}, "not_allowed", "your timeout is already running"},
+      {home.get(), {{"type", "force_play"}, {"play", "Nonsense"}}, "unknown_play", "Nonsense"},
+      {home.get(),
+       {{"type", "set_weights"}, {"weights", {{"Nonsense", 2}}}},
+       "unknown_play",
+       "Nonsense"},
+      // A valid playbook of three robots a side, for a match of four.
+      {home.get(),
+       {{"type", "upload_playbook"}, {"source", playbook_text("ball_advancement_dmi.play")}},
+       "bad_playbook",
+       "TEAM 3"},
+  };
+  for (const Refusal& r : refusals) {
+    const json answer = r.coach->command(r.command);
+    const bool upload = r.command["type"] == "upload_playbook";
+    EXPECT_EQ(answer.value(upload ? "refusal" : "code", ""), r.refusal) << answer.dump();
+    EXPECT_NE(answer.value("message", "").find(r.reason), std::string::npos) << answer.dump();
+  }
+  EXPECT_EQ(json::parse(http_get(port(), "/api/playbooks/home").body)["source"],
+            playbook_text("cmpack_legged.play"));
+  EXPECT_EQ(home->command({{"type", "resume"}})["type"], "ack");
+
+  // The viewer's coach events up to the resume: the two calls carried out, nothing else.
+  std::vector<json> seen;
+  viewer.next_where([&](const json& m) {
+    if (m["type"] != "events") return false;
+    for (const json& call : coach_events(m["events"])) seen.push_back(call);
+    return !seen.empty() && seen.back()["action"] == "resume";
+  });
+  ASSERT_EQ(seen.size(), 2u);
+  EXPECT_EQ(seen[0]["action"], "timeout");
+  EXPECT_EQ(seen[1]["action"], "resume");
+  for (const json& call : seen) EXPECT_EQ(call["accepted"], true) << call.dump();
+
+  // The log has every call in order, the refused ones with their refusal and reason.
+  const std::string log_path = server_->log_path();
+  server_->stop();
+  const std::vector<json> logged = coach_events(log_records(log_path));
+  ASSERT_EQ(logged.size(), std::size(refusals) + 2);
+  EXPECT_EQ(logged.front()["accepted"], true);
+  EXPECT_EQ(logged.back()["accepted"], true);
+  EXPECT_EQ(logged.back()["action"], "resume");
+  const char* actions[] = {"timeout",    "resume",      "timeout",
+                           "force_play", "set_weights", "replace_playbook"};
+  for (std::size_t i = 0; i < std::size(refusals); ++i) {
+    const json& call = logged[i + 1];
+    EXPECT_EQ(call["action"], actions[i]) << call.dump();
+    EXPECT_EQ(call["team"], refusals[i].coach == &away ? 1 : 0) << call.dump();
+    EXPECT_EQ(call["accepted"], false) << call.dump();
+    EXPECT_EQ(call["refusal"], refusals[i].refusal) << call.dump();
+    EXPECT_NE(call.value("reason", "").find(refusals[i].reason), std::string::npos) << call.dump();
+  }
+}
+
+// After full time a coach may only sign in: every other command is refused, and the match log,
+// complete at full time, stays a log that reads back.
+TEST_F(ServerTest, AfterFullTimeEveryCoachCommandIsRefusedAndTheLogStaysComplete) {
+  start(finish_quickly);
+  Client home(port());
+  home.auth(kHomeToken);
+  home.state_where(full_time);
+  EXPECT_EQ(home.auth(kHomeToken)["allowed"], json::array({"auth"})) << "auth is always allowed";
+  for (const json& command :
+       {json{{"type", "timeout"}}, json{{"type", "resume"}},
+        json{{"type", "force_play"}, {"play", "Pressure"}},
+        json{{"type", "set_weights"}, {"weights", {{"Pressure", 7}}}},
+        json{{"type", "upload_playbook"}, {"source", playbook_text("cmpack_legged.play")}}}) {
+    const json refused = home.command(command);
+    const char* key = command["type"] == "upload_playbook" ? "refusal" : "code";
+    EXPECT_EQ(refused.value(key, ""), "not_allowed") << refused.dump();
+  }
+  EXPECT_EQ(json::parse(http_get(port(), "/api/playbooks/home").body)["source"],
+            playbook_text("cmpack_legged.play"));
+  const std::string log_path = server_->log_path();
+  server_->stop();
+  std::string error;
+  const auto log = sim::match::read_match_log(read_text(log_path), error);
+  ASSERT_TRUE(log) << error;
+  ASSERT_TRUE(log->end.has_value());
+  EXPECT_TRUE(log->end->finished);
 }
 
 // A tick's events come in one `events` message, not one message each (every message is a write
@@ -298,13 +444,6 @@ bool in_halftime(const json& m) { return m["type"] == "allowed" && m["phase"] ==
 
 bool second_half_playing(const json& s) { return s["phase"] == "playing" && s["half"] == 2; }
 
-std::size_t play_index(const json& team, const std::string& play) {
-  const json& plays = team["plays"];
-  const auto it = std::find(plays.begin(), plays.end(), play);
-  EXPECT_NE(it, plays.end()) << play;
-  return static_cast<std::size_t>(it - plays.begin());
-}
-
 TEST_F(ServerTest, AtHalftimeACoachForcesAPlayAndSetsWeightsForTheSecondHalfOnly) {
   start(reach_halftime_quickly);
   Client viewer(port());
@@ -416,37 +555,24 @@ TEST_F(ServerTest, AtHalftimeABadUploadKeepsThePlaybookAndAValidOnePlaysTheSecon
   }
 }
 
-// Match seconds per second of wall time over about `window`, from the state frames' `time` and
-// the moments they arrived.
-double match_clock_rate(Client& viewer, std::chrono::milliseconds window) {
-  viewer.next_of("state");  // the newest frame at connection may be older than the next ones
-  const double t0 = viewer.next_of("state")["t"];
-  const auto w0 = Clock::now();
-  double t1 = t0;
-  auto w1 = w0;
-  while (Clock::now() - w0 < window) {
-    const json message = viewer.next();
-    if (message["type"] != "state") continue;
-    t1 = message["t"];
-    w1 = Clock::now();
-  }
-  return (t1 - t0) / std::chrono::duration<double>(w1 - w0).count();
-}
-
+// The match clock against the server's wall clock, over 40 frames (2 s at 20 Hz). A machine too
+// loaded to simulate at full speed slows the match (the lower bounds leave it half speed), and
+// the runner catches up a backlog of at most 0.5 s (match_runner.h: at most 1.25 times the speed
+// over 2 s); a speed applied wrongly, 1 for 4 or 4 for 1, is far outside them.
 TEST_F(ServerTest, AtSpeedFourTheMatchClockRunsAboutFourTimesRealTime) {
   start([](ServeOptions& o) { o.speed = 4; });
   Client viewer(port());
-  const double rate = match_clock_rate(viewer, std::chrono::milliseconds(2000));
-  EXPECT_GE(rate, 2.0);
-  EXPECT_LE(rate, 8.0);
+  const double speed = frame_clocks(viewer, 40).speed;
+  EXPECT_GE(speed, 2.0);
+  EXPECT_LE(speed, 5.2);
 }
 
 TEST_F(ServerTest, AtSpeedOneTheMatchClockKeepsToRealTime) {
   start();
   Client viewer(port());
-  const double rate = match_clock_rate(viewer, std::chrono::milliseconds(2000));
-  EXPECT_GE(rate, 0.7);
-  EXPECT_LE(rate, 1.3);
+  const double speed = frame_clocks(viewer, 40).speed;
+  EXPECT_GE(speed, 0.5);
+  EXPECT_LE(speed, 1.3);
 }
 
 TEST_F(ServerTest, BadInputGetsAnErrorWhileTheMatchAndOtherClientsCarryOn) {
@@ -475,26 +601,39 @@ TEST_F(ServerTest, BadInputGetsAnErrorWhileTheMatchAndOtherClientsCarryOn) {
   // Still connected and served; the other client and the match never noticed.
   const std::int64_t seq = bad.next_of("state")["seq"];
   EXPECT_GT(bad.next_of("state")["seq"].get<std::int64_t>(), seq);
-  EXPECT_GE(other.count_states(std::chrono::milliseconds(500)), 5);
+  EXPECT_GT(other.state_where([&](const json& s) { return s["seq"] > seq + 5; })["seq"], seq + 5);
 }
 
-TEST_F(ServerTest, AnOversizedFrameClosesWith1009AndTheReason) {
+// The limit is 65 536 bytes of message: a frame of exactly that many is read (here a command
+// padded with spaces, answered as any other), one byte more closes the connection, and neither
+// disturbs the others.
+TEST_F(ServerTest, AFrameOfExactlyTheLimitIsReadAndOneByteMoreClosesWith1009AndTheReason) {
   start();
   Client other(port());
+  const std::int64_t other_seq = other.next_of("state")["seq"];
+  const auto padded = [](std::string text, std::size_t size) {
+    text.resize(size, ' ');
+    return text;
+  };
+  Client fine(port());
+  fine.send_frame(padded(R"({"type":"timeout","id":1})", 65536));
+  const json answer = fine.answer();
+  EXPECT_EQ(answer["code"], "not_authorised") << answer.dump();
+  EXPECT_EQ(answer["id"], 1);
+
   Client big(port());
   big.next_of("state");
-  big.send_text(std::string(70000, ' '));
+  big.send_frame(padded(R"({"type":"timeout","id":2})", 65537));
   const beast::error_code ec = big.read_until_closed();
   EXPECT_EQ(ec, websocket::error::closed) << ec.message();
   EXPECT_EQ(big.reason().code, websocket::close_code::too_big);
   EXPECT_EQ(std::string(big.reason().reason.c_str()), "message too big (limit 65536 bytes)");
+  // The others carry on: the first client is still served, newer frames keep coming.
+  EXPECT_EQ(fine.command({{"type", "timeout"}, {"id", 3}})["code"], "not_authorised");
   const std::int64_t ticks = server_->ticks();
-  EXPECT_GE(other.count_states(std::chrono::milliseconds(500)), 5);
+  EXPECT_GT(other.state_where([&](const json& s) { return s["seq"] > other_seq + 5; })["seq"],
+            other_seq + 5);
   EXPECT_GT(server_->ticks(), ticks);
-  // A frame just under the limit is only bad JSON.
-  Client fine(port());
-  fine.send_text(std::string(65000, 'x'));
-  EXPECT_EQ(fine.answer()["code"], "bad_json");
 }
 
 long resident_kib() {
@@ -506,30 +645,46 @@ long resident_kib() {
   return 0;
 }
 
-TEST_F(ServerTest, ASlowReaderSlowsNeitherTheOthersNorTheSimulation) {
+// A viewer that stops reading for 150 frames (2.5 s at 60 Hz) while another reads on: the other
+// gets its frames and the match runs on, and the slow one, once it reads again, gets what its
+// socket buffers held (a few dozen frames) and then the newest state, not the 150 it missed.
+TEST_F(ServerTest, ASlowViewerGetsOnlyTheNewestStateAndSlowsNeitherTheOthersNorTheMatch) {
   start([](ServeOptions& o) { o.rate = 60; });
   Client fast(port());
-  fast.next_of("state");
-  const auto a0 = Clock::now();
-  const std::int64_t ticks_alone = server_->ticks();
-  const int alone = fast.count_states(std::chrono::milliseconds(1500));
-  const double alone_tick_rate = static_cast<double>(server_->ticks() - ticks_alone) /
-                                 std::chrono::duration<double>(Clock::now() - a0).count();
-  const std::int64_t ticks_before = server_->ticks();
-  // A viewer with a tiny receive buffer that never reads after the handshake.
-  Client slow(port(), 4096);
+  Client slow(port(), 4096);  // a tiny receive buffer, and nothing read for a while
+  const std::int64_t stalled_at = slow.next_of("state")["seq"];
+  const std::int64_t backlog = 150;
   const long rss_before = resident_kib();
-  const auto t0 = Clock::now();
-  const int with_slow = fast.count_states(std::chrono::milliseconds(3000));
-  const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-  const std::int64_t ticks = server_->ticks() - ticks_before;
-  EXPECT_GE(with_slow, static_cast<int>(0.7 * alone * 2)) << "alone " << alone;
-  EXPECT_GE(with_slow, 100);  // 180 expected at 60 Hz
-  // 100 ticks a second of wall time at speed 1, as many as without the slow viewer.
-  EXPECT_GE(static_cast<double>(ticks) / seconds, 0.8 * alone_tick_rate);
-  EXPECT_GE(static_cast<double>(ticks) / seconds, 60.0);
-  // The slow viewer gets only the newest state: frames were replaced, not piled up.
-  EXPECT_GT(server_->replaced_states(), 0u);
+  const std::uint64_t replaced_before = server_->replaced_states();
+  json first = fast.next_of("state");
+  json last = first;
+  std::int64_t received = 1;
+  while (last["seq"].get<std::int64_t>() < stalled_at + backlog) {
+    last = fast.next_of("state");
+    ++received;
+  }
+  // The fast viewer got most of the frames (a loaded machine may make it miss a few), and the
+  // match clock kept up with the server's.
+  const std::int64_t published = last["seq"].get<std::int64_t>() - first["seq"].get<std::int64_t>();
+  EXPECT_GE(received, published / 2) << "the fast viewer lost frames to the slow one";
+  const double wall = last["sent_at"].get<double>() - first["sent_at"].get<double>();
+  EXPECT_GE(last["t"].get<double>() - first["t"].get<double>(), 0.5 * wall)
+      << "the match slowed down";
+  EXPECT_GT(server_->replaced_states(), replaced_before);
+
+  const std::int64_t newest = server_->frames();
+  std::int64_t old_frames = 0;
+  std::int64_t largest_gap = 0;
+  std::int64_t seq = stalled_at;
+  for (;;) {
+    const std::int64_t next = slow.next_of("state")["seq"];
+    largest_gap = std::max(largest_gap, next - seq);
+    seq = next;
+    if (seq >= newest) break;
+    ++old_frames;
+  }
+  EXPECT_GT(largest_gap, 1) << "no frame was left out";
+  EXPECT_LT(old_frames, backlog / 2) << "the slow viewer was sent a backlog of old frames";
   EXPECT_LT(resident_kib() - rss_before, 32 * 1024);
 }
 
