@@ -279,6 +279,21 @@ inline ir::Playbook legged(ir::Scheme scheme = ir::Scheme::PlayBased) {
   return b.build();
 }
 
+// plays/greedy_baseline.play: FIXED 1 Goalkeeper, one play, the prelude's greedy roles, the
+// Attacker kept within `hysteresis` seconds to the ball.
+inline ir::Playbook greedy_baseline(double hysteresis) {
+  PlaybookBuilder b(4, ir::Scheme::Greedy);
+  b.role("Goalkeeper", minus_distance_to_our_goal(), ir::Behavior::KeepGoal)
+      .role("Attacker", minus(ir::Feature::TimeToBall), ir::Behavior::Attack)
+      .role("Defender", minus_distance_to_our_goal(), ir::Behavior::Defend)
+      .role("Supporter", minus(ir::Feature::TimeToBall), ir::Behavior::Support)
+      .fixed(1, "Goalkeeper")
+      .play_order("Greedy", 1, {}, {"Attacker", "Defender", "Supporter"})
+      .default_play("Greedy")
+      .greedy_hysteresis(hysteresis);
+  return b.build();
+}
+
 // --- A team on an ideal radio --------------------------------------------------------------
 
 // One step's output, copied out of the coordinator (whose spans last only until its next step).

@@ -10,25 +10,12 @@
 namespace huddle::sim::coord {
 namespace {
 
+using testing::greedy_baseline;
 using testing::PlaybookBuilder;
 using testing::TeamHarness;
 using Roles = std::vector<std::int32_t>;
 
 constexpr std::int32_t kGoalkeeper = 0, kAttacker = 1, kDefender = 2, kSupporter = 3;
-
-// plays/greedy_baseline.play: FIXED 1 Goalkeeper, one play, the prelude's greedy roles.
-ir::Playbook greedy_baseline(double hysteresis) {
-  PlaybookBuilder b(4, ir::Scheme::Greedy);
-  b.role("Goalkeeper", testing::minus_distance_to_our_goal(), ir::Behavior::KeepGoal)
-      .role("Attacker", testing::minus(ir::Feature::TimeToBall), ir::Behavior::Attack)
-      .role("Defender", testing::minus_distance_to_our_goal(), ir::Behavior::Defend)
-      .role("Supporter", testing::minus(ir::Feature::TimeToBall), ir::Behavior::Support)
-      .fixed(1, "Goalkeeper")
-      .play_order("Greedy", 1, {}, {"Attacker", "Defender", "Supporter"})
-      .default_play("Greedy")
-      .greedy_hysteresis(hysteresis);
-  return b.build();
-}
 
 TEST(GreedyTest, FastestAttacksNearestOurGoalDefendsTheRestSupport) {
   TeamHarness team(greedy_baseline(0));
