@@ -1,13 +1,21 @@
 // The `huddle` executable as a user runs it: exit codes, the console format, JSON output.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
+#include <chrono>
+#include <csignal>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
+#include <thread>
 
 namespace {
 
@@ -233,6 +241,55 @@ TEST_F(CliTest, WarningsCanBeTurnedOffByCodeAndBecomeErrorsWithWerror) {
   EXPECT_EQ(serve.exit_code, 1) << "serve does not start on a playbook that -Werror refuses";
 }
 
+// The last line of `check` counts what it printed, in the singular for one (cli/
+// diagnostic_output.cpp); a file with warnings only is valid and prints each of them.
+TEST_F(CliTest, CheckCountsErrorsAndWarningsInItsLastLine) {
+  const fs::path two = write("two.play", kTwoWarnings);
+  const CommandResult warnings_only = huddle("check " + two.string());
+  EXPECT_EQ(warnings_only.exit_code, 0);
+  EXPECT_EQ(warnings_only.out, "");
+  EXPECT_NE(warnings_only.err.find(two.string() + ":3:21: warning[PB503]"), std::string::npos)
+      << warnings_only.err;
+  EXPECT_NE(warnings_only.err.find(two.string() + ":4:18: warning[PB503]"), std::string::npos)
+      << warnings_only.err;
+  EXPECT_TRUE(warnings_only.err.ends_with("\n0 errors and 2 warnings\n")) << warnings_only.err;
+
+  std::string one_warning = kTwoWarnings;
+  one_warning.replace(one_warning.find("ball.y > 0"), 10, "ourScore > 0");
+  const fs::path one = write("one.play", one_warning);
+  const CommandResult single = huddle("check " + one.string());
+  EXPECT_EQ(single.exit_code, 0);
+  EXPECT_TRUE(single.err.ends_with("\n0 errors and 1 warning\n")) << single.err;
+
+  // One error (an unknown role) beside the one warning; then three of each: PB503 on lines 3, 4
+  // and 5, PB202 for `Golie` twice and `Strikr` once.
+  std::string one_each = one_warning;
+  one_each.replace(one_each.find("Striker"), 7, "Golie");
+  const CommandResult singular = huddle("check " + write("one_each.play", one_each).string());
+  EXPECT_EQ(singular.exit_code, 1);
+  EXPECT_TRUE(singular.err.ends_with("\n1 error and 1 warning\n")) << singular.err;
+
+  const std::string many =
+      "TEAM 2\n"
+      "DEFAULT Pair\n"
+      "PREDICATE upfield = ball.x > 1\n"
+      "PREDICATE left = ball.y > 0\n"
+      "PREDICATE wide = ball.y < 1\n"
+      "PLAY Pair\n"
+      "  APPLICABLE upfield left wide\n"
+      "  ROLES 1 Golie\n"
+      "  ROLES 2 Golie Strikr\n";
+  const CommandResult plural = huddle("check " + write("many.play", many).string());
+  EXPECT_EQ(plural.exit_code, 1);
+  EXPECT_TRUE(plural.err.ends_with("\n3 errors and 3 warnings\n")) << plural.err;
+
+  // A note counts as neither: the Fig. 2 file has one note and nothing else, so no last line.
+  const CommandResult note = huddle("check plays/fig2_strong_defense.play");
+  EXPECT_EQ(note.exit_code, 0);
+  EXPECT_NE(note.err.find("note[PB902]"), std::string::npos) << note.err;
+  EXPECT_EQ(note.err.find(" warning"), std::string::npos) << note.err;
+}
+
 TEST_F(CliTest, AnAllowCommentSilencesTheWarningOnTheNextLineOnly) {
   std::string text = kTwoWarnings;
   text.insert(text.find("PREDICATE left"), "# huddle: allow PB503\n");
@@ -391,11 +448,90 @@ TEST_F(CliTest, EverySubcommandHasHelp) {
   EXPECT_NE(top.out.find("compile"), std::string::npos);
   EXPECT_NE(top.out.find("lsp"), std::string::npos);
   EXPECT_NE(top.out.find("fmt"), std::string::npos);
-  for (const char* command : {"check", "compile", "lsp", "fmt"}) {
+  EXPECT_NE(top.out.find("run"), std::string::npos);
+  EXPECT_NE(top.out.find("serve"), std::string::npos);
+  for (const char* command : {"check", "compile", "run", "serve", "lsp", "fmt"}) {
     const CommandResult help = huddle(std::string(command) + " --help");
     EXPECT_EQ(help.exit_code, 0) << command;
     EXPECT_NE(help.out.find(std::string("usage: huddle ") + command), std::string::npos);
     EXPECT_NE(help.out.find("Exit status"), std::string::npos) << command;
+  }
+}
+
+// serve's exit codes (its --help): 2 for a usage error or a server that cannot start (the port
+// taken), and 0 after a clean stop by any of the signals it names, with the match log complete.
+TEST_F(CliTest, ServeExitsTwoOnABadFlagOrAPortInUse) {
+  const std::string logs = " --log-dir " + (dir_ / "logs").string();
+  const CommandResult unknown = huddle("serve --frobnicate" + logs, "timeout 60 ");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_EQ(unknown.err,
+            "huddle serve: unknown option `--frobnicate`\n(see `huddle serve --help`)\n");
+  const CommandResult port = huddle("serve --port 65536" + logs, "timeout 60 ");
+  EXPECT_EQ(port.exit_code, 2);
+  EXPECT_NE(port.err.find("`--port` needs a port number 0..65535, not `65536`"), std::string::npos)
+      << port.err;
+
+  const int taken = ::socket(AF_INET, SOCK_STREAM, 0);
+  ASSERT_GE(taken, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ASSERT_EQ(::bind(taken, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
+  ASSERT_EQ(::listen(taken, 1), 0);
+  socklen_t size = sizeof address;
+  ASSERT_EQ(::getsockname(taken, reinterpret_cast<sockaddr*>(&address), &size), 0);
+  const std::string number = std::to_string(ntohs(address.sin_port));
+  const CommandResult busy = huddle("serve --port " + number + logs, "timeout 60 ");
+  ::close(taken);
+  EXPECT_EQ(busy.exit_code, 2);
+  EXPECT_NE(busy.err.find("huddle serve: cannot listen on 127.0.0.1:" + number + ": "),
+            std::string::npos)
+      << busy.err;
+}
+
+TEST_F(CliTest, ServeStopsCleanlyOnEachSignalWithTheLogComplete) {
+  for (const int signal : {SIGTERM, SIGINT, SIGHUP}) {
+    const std::string name = ::strsignal(signal);
+    const fs::path logs = dir_ / ("logs-" + std::to_string(signal));
+    const fs::path out = dir_ / ("serve-" + std::to_string(signal) + ".out");
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      const int fd = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      ::dup2(fd, STDOUT_FILENO);
+      ::dup2(fd, STDERR_FILENO);
+      ::execl(kHuddle.c_str(), kHuddle.c_str(), "serve", "--port", "0", "--log-dir", logs.c_str(),
+              static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    // Signals are handled once it says it is serving; the limit only ends a hung test.
+    bool serving = false;
+    for (int wait = 0; wait < 1200 && !serving; ++wait) {
+      serving = read_text(out).find("Huddle serving http://127.0.0.1:") != std::string::npos;
+      if (!serving) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    if (!serving) ::kill(pid, SIGKILL);
+    ASSERT_TRUE(serving) << name << ": " << read_text(out);
+    ASSERT_EQ(::kill(pid, signal), 0);
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFEXITED(status)) << name << ": died of signal " << WTERMSIG(status);
+    EXPECT_EQ(WEXITSTATUS(status), 0) << name;
+    const std::string said = read_text(out);
+    const std::string stopping =
+        "huddle serve: signal " + std::to_string(signal) + ", stopping; the match log is ";
+    const std::size_t at = said.find(stopping);
+    ASSERT_NE(at, std::string::npos) << name << ": " << said;
+    const std::size_t from = at + stopping.size();
+    const fs::path path = said.substr(from, said.find('\n', from) - from);
+    EXPECT_EQ(path.parent_path(), logs) << name;
+    // The log's last line is its end record: the match was stopped, not finished.
+    std::string log = read_text(path);
+    ASSERT_TRUE(log.ends_with("\n")) << name << ": " << path;
+    log.pop_back();
+    const auto end = nlohmann::json::parse(log.substr(log.rfind('\n') + 1));
+    EXPECT_EQ(end["type"], "end") << name;
+    EXPECT_EQ(end["finished"], false) << name;
   }
 }
 
