@@ -53,4 +53,11 @@ inline CommandResult huddle(const std::string& args, const std::filesystem::path
 // A quick match for the command line: one-second halves and halftime.
 inline constexpr const char* kQuick = "--half-seconds 1 --halftime-seconds 0.5";
 
+// A match whose every figure `run` prints has something to count: halves long enough for role
+// changes, their intervals and oscillations (the away team's), and for the home team a penalty
+// (time off the field), a radio outage (fallback) and a leader crash (a leader change).
+inline constexpr const char* kEventful =
+    "--seed 5 --half-seconds 15 --halftime-seconds 1 --penalise home:3@4+6"
+    " --radio-out home@6-9 --crash-leader home@20";
+
 }  // namespace huddle::sim::match::testing_support

@@ -1,11 +1,16 @@
 // `huddle run` as a user runs it: its exit codes, its errors and its summary.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
+#include <regex>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "run_command_support.h"
 #include "sim/match/match_log.h"
+#include "sim/match/metrics.h"
 
 namespace huddle::sim::match {
 namespace {
@@ -155,6 +160,154 @@ TEST(RunCommandTest, FaultFlagsAndAFaultFileScriptTheSameMatch) {
                 .exit_code,
             0);
   EXPECT_TRUE(read_text(file_log) == read_text(flags_log));
+}
+
+// The summary's lines, one by one, each matched whole against what it must say.
+class SummaryReader {
+ public:
+  explicit SummaryReader(const std::string& text) {
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) lines_.push_back(line);
+  }
+  // The next line, which must match `pattern` whole; its groups (empty on a mismatch).
+  std::vector<std::string> next(const std::string& pattern) {
+    if (at_ >= lines_.size()) {
+      ADD_FAILURE() << "the summary ends before a line like " << pattern;
+      return {};
+    }
+    const std::string& line = lines_[at_++];
+    std::smatch match;
+    if (!std::regex_match(line, match, std::regex(pattern))) {
+      ADD_FAILURE() << "line " << at_ << " `" << line << "` is not like " << pattern;
+      return {};
+    }
+    return {match.begin() + 1, match.end()};
+  }
+  bool done() const { return at_ == lines_.size(); }
+
+ private:
+  std::vector<std::string> lines_;
+  std::size_t at_ = 0;
+};
+
+const std::string kNumber = "(-?[0-9]+(?:\\.[0-9]+)?)";
+
+// A figure printed with `decimals` decimals is the metric rounded.
+void expect_printed(const std::vector<std::string>& groups, std::size_t index, double value,
+                    int decimals, const std::string& what) {
+  ASSERT_LT(index, groups.size()) << what;
+  EXPECT_NEAR(std::stod(groups[index]), value, 0.5 * std::pow(10.0, -decimals) + 1e-9) << what;
+}
+
+std::string escaped(const std::string& text) {
+  return std::regex_replace(text, std::regex(R"([.()+*?\[\]{}|^$\\])"), R"(\$&)");
+}
+
+// Every figure of the text summary is the metrics of the match's own log, rounded as printed:
+// the score, the clocks, and per team every play, robot, role and count.
+TEST(RunCommandTest, TheSummarysFiguresAreTheMetricsOfItsLog) {
+  const auto dir = scratch_dir();
+  const auto log_path = dir / "match.jsonl";
+  const CommandResult run =
+      huddle(std::string("run ") + kEventful + " --log " + log_path.string(), dir);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  std::string error;
+  const auto log = read_match_log(read_text(log_path), error);
+  ASSERT_TRUE(log) << error;
+  const MatchMetrics m = compute_metrics(*log);
+  const auto& home = m.teams[0];
+  const auto& away = m.teams[1];
+
+  SummaryReader summary(run.out);
+  std::vector<std::string> g = summary.next(
+      escaped(home.name) + " \\(home\\) ([0-9]+) - ([0-9]+) " + escaped(away.name) + " \\(away\\)");
+  ASSERT_EQ(g.size(), 2u) << run.out;
+  EXPECT_EQ(std::stoi(g[0]), m.score[0]);
+  EXPECT_EQ(std::stoi(g[1]), m.score[1]);
+  g = summary.next("profile legged, 4 a side, seed 5: " + kNumber + " s of match time, " + kNumber +
+                   " s of play");
+  expect_printed(g, 0, m.match_seconds, 1, "match time");
+  expect_printed(g, 1, m.played_seconds, 1, "time of play");
+  for (const TeamMetrics& t : m.teams) {
+    const std::string side = t.team == 0 ? "home" : "away";
+    summary.next("");
+    g = summary.next(side + ": " + escaped(t.name) + ", coordination " + t.scheme + ", ([0-9]+) " +
+                     (t.goals == 1 ? "goal" : "goals"));
+    ASSERT_EQ(g.size(), 1u) << run.out;
+    EXPECT_EQ(std::stoi(g[0]), t.goals) << side;
+    summary.next("  time per play:");
+    for (const NamedTime& play : t.time_per_play) {
+      const std::string name = play.name.empty() ? std::string(kNoneName) : play.name;
+      g = summary.next("    " + escaped(name) + " +" + kNumber + " s +" + kNumber + " %");
+      expect_printed(g, 0, play.seconds, 1, side + " " + name);
+      expect_printed(g, 1, 100 * play.seconds / m.played_seconds, 1, side + " " + name + " %");
+    }
+    g = summary.next("  field players on the same play: " + kNumber + " % of the time of play");
+    expect_printed(g, 0, 100 * t.strategy_agreement, 1, side + " agreement");
+    summary.next("  time per role \\(s of play on the field\\):");
+    for (const RobotMetrics& r : t.robots) {
+      std::string roles;
+      for (const NamedTime& role : r.time_per_role) {
+        if (role.seconds <= 0) continue;
+        roles += std::string(roles.empty() ? "" : ",") + " " +
+                 escaped(role.name.empty() ? std::string(kNoneName) : role.name) + " " + kNumber;
+      }
+      if (roles.empty()) roles = " -";
+      const std::string off = r.off_seconds > 0 ? "; off the field " + kNumber : "";
+      const std::string robot = side + " robot " + std::to_string(r.number);
+      g = summary.next("    robot " + std::to_string(r.number) + ":" + roles + off);
+      std::size_t i = 0;
+      for (const NamedTime& role : r.time_per_role) {
+        if (role.seconds > 0) expect_printed(g, i++, role.seconds, 1, robot + " " + role.name);
+      }
+      if (r.off_seconds > 0) expect_printed(g, i, r.off_seconds, 1, robot + " off");
+    }
+    g = summary.next("  role changes: ([0-9]+) \\(" + kNumber + " per minute\\)");
+    ASSERT_EQ(g.size(), 2u) << run.out;
+    EXPECT_EQ(std::stoi(g[0]), t.role_changes) << side;
+    expect_printed(g, 1, t.role_switches_per_minute, 2, side + " per minute");
+    const Summary& b = t.between_role_changes;
+    if (b.count == 0) {
+      summary.next("  time between role changes: - \\(fewer than two changes per robot\\)");
+    } else {
+      g = summary.next("  time between role changes: " + kNumber + " \\+- " + kNumber +
+                       " s of play \\(([0-9]+) intervals?\\)");
+      ASSERT_EQ(g.size(), 3u) << run.out;
+      expect_printed(g, 0, b.mean, 2, side + " mean");
+      expect_printed(g, 1, b.stddev, 2, side + " stddev");
+      EXPECT_EQ(std::stoi(g[2]), b.count) << side;
+    }
+    g = summary.next("  oscillations \\(A -> B -> A within 2 s of play\\): ([0-9]+), " + kNumber +
+                     " % of ([0-9]+) changes after a change");
+    ASSERT_EQ(g.size(), 3u) << run.out;
+    EXPECT_EQ(std::stoi(g[0]), t.oscillations) << side;
+    expect_printed(g, 1, 100 * t.oscillation_share, 1, side + " oscillation share");
+    EXPECT_EQ(std::stoi(g[2]), b.count) << side;
+    g = summary.next("  fallback: " + kNumber + " robot-seconds of play, ([0-9]+) times? entered");
+    ASSERT_EQ(g.size(), 2u) << run.out;
+    expect_printed(g, 0, t.fallback_seconds, 1, side + " fallback");
+    EXPECT_EQ(std::stoi(g[1]), t.fallback_entries) << side;
+    g = summary.next("  leader changes: ([0-9]+)");
+    ASSERT_EQ(g.size(), 1u) << run.out;
+    EXPECT_EQ(std::stoi(g[0]), t.leader_changes) << side;
+    g = summary.next(
+        "  radio: ([0-9]+) sent, ([0-9]+) delivered, ([0-9]+) lost, ([0-9]+) blacked "
+        "out, mean latency " +
+        kNumber + " s");
+    ASSERT_EQ(g.size(), 5u) << run.out;
+    EXPECT_EQ(std::stoll(g[0]), t.network.sent) << side;
+    EXPECT_EQ(std::stoll(g[1]), t.network.delivered) << side;
+    EXPECT_EQ(std::stoll(g[2]), t.network.lost) << side;
+    EXPECT_EQ(std::stoll(g[3]), t.network.blacked_out) << side;
+    expect_printed(g, 4, t.network.mean_latency, 3, side + " latency");
+  }
+  EXPECT_TRUE(summary.done()) << run.out;
+  // The faults reached the figures: the summary is not checked on zeros alone.
+  EXPECT_GT(home.robots[2].off_seconds, 5.0);
+  EXPECT_GT(home.leader_changes, 0);
+  EXPECT_GT(home.fallback_entries, 0);
+  EXPECT_GT(away.between_role_changes.count, 1);
+  EXPECT_GT(away.oscillations, 0);
 }
 
 // A fault for a robot the playbooks do not field is caught once the TEAM is known.
