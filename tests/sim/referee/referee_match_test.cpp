@@ -33,60 +33,52 @@ constexpr double kPenaltyAt = 10;
 constexpr double kPenaltySeconds = 8;
 constexpr double kLeaderCrashAt = 30;
 
-class RefereeMatchTest : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
+// The match's log, played on first use.
+const MatchLog& log() {
+  static const MatchLog played = [] {
     MatchConfig config =
         short_config("cmpack_legged.play", "greedy_baseline.play", kHalf, "legged");
     config.seed = kSeed;
     config.faults.robot_faults.push_back(
         {physics::RobotId{physics::kHome, 2}, kPenaltyAt, kPenaltySeconds, false});
     config.faults.leader_crashes.push_back({physics::kAway, kLeaderCrashAt});
-    log_ = new MatchLog(read_log(play_to_log(std::move(config))));
+    return read_log(play_to_log(std::move(config)));
+  }();
+  return played;
+}
+
+const physics::FieldSpec& field() { return physics::find_profile("legged")->field; }
+
+// The first event of kind Event at or after `time`.
+template <class Event>
+std::optional<Timed<Event>> next_after(double time) {
+  for (const EventRecord& e : log().events) {
+    if (e.time < time - 1e-9) continue;
+    if (const Event* found = e.as<Event>()) return Timed<Event>{*found, e.time};
   }
-  static void TearDownTestSuite() {
-    delete log_;
-    log_ = nullptr;
+  return std::nullopt;
+}
+
+// The first state record after `time`.
+const StateRecord& state_after(double time) {
+  for (const StateRecord& s : log().states) {
+    if (s.time > time + 1e-9) return s;
   }
+  return log().states.back();
+}
 
-  static const MatchLog& log() { return *log_; }
-  static const physics::FieldSpec& field() { return physics::find_profile("legged")->field; }
-
-  // The first event of kind Event at or after `time`.
-  template <class Event>
-  static std::optional<Timed<Event>> next_after(double time) {
-    for (const EventRecord& e : log_->events) {
-      if (e.time < time - 1e-9) continue;
-      if (const Event* found = e.as<Event>()) return Timed<Event>{*found, e.time};
-    }
-    return std::nullopt;
+const RobotRecord& robot(const StateRecord& state, int team, int number) {
+  for (const RobotRecord& r : state.robots) {
+    if (r.team == team && r.number == number) return r;
   }
-
-  // The first state record after `time`.
-  static const StateRecord& state_after(double time) {
-    for (const StateRecord& s : log_->states) {
-      if (s.time > time + 1e-9) return s;
-    }
-    return log_->states.back();
-  }
-
-  static const RobotRecord& robot(const StateRecord& state, int team, int number) {
-    for (const RobotRecord& r : state.robots) {
-      if (r.team == team && r.number == number) return r;
-    }
-    ADD_FAILURE() << "no robot " << team << ":" << number;
-    return state.robots.front();
-  }
-
-  static MatchLog* log_;
-};
-
-MatchLog* RefereeMatchTest::log_ = nullptr;
+  ADD_FAILURE() << "no robot " << team << ":" << number;
+  return state.robots.front();
+}
 
 // The side of the field whose goal `team` defends: home defends negative x.
 double own_goal_side(int team) { return team == physics::kHome ? -1.0 : 1.0; }
 
-TEST_F(RefereeMatchTest, EachGoalCountsInTheScoreAndTheTeamThatConcededKicksOff) {
+void expect_each_goal_counts_in_the_score_and_the_team_that_conceded_kicks_off() {
   const auto goals = events_of<event::Goal>(log());
   ASSERT_FALSE(goals.empty()) << "seed " << kSeed << " should score";
   std::array<int, 2> score = {0, 0};
@@ -113,7 +105,7 @@ TEST_F(RefereeMatchTest, EachGoalCountsInTheScoreAndTheTeamThatConcededKicksOff)
 // referee.h's ball-out rules: over a touchline a throw-in for the team that did not touch it
 // last; over a goal line a goal kick for the defenders if the attackers touched it last (or
 // nobody did), a corner for the attackers if the defenders did; each from its spot.
-TEST_F(RefereeMatchTest, BallOutOfPlayIsRestartedByTheTeamAndFromTheSpotTheRulesSay) {
+void expect_ball_out_of_play_is_restarted_by_the_team_and_from_the_spot_the_rules_say() {
   const physics::FieldSpec& f = field();
   const double inset_x = 0.5 * f.length - f.restart_inset;
   const double inset_y = 0.5 * f.width - f.restart_inset;
@@ -193,7 +185,7 @@ TEST(RefereeStallTest, AStalledBallIsDroppedWhereItStoodForNobody) {
 
 // The scripted penalty: off at its time for its seconds of match time, then back on its own
 // half beside the halfway line, by the touchline.
-TEST_F(RefereeMatchTest, APenalisedRobotIsOffForItsSecondsAndReturnsOnItsOwnHalf) {
+void expect_a_penalised_robot_is_off_for_its_seconds_and_returns_on_its_own_half() {
   std::vector<Timed<event::Penalty>> penalties;
   for (const auto& p : events_of<event::Penalty>(log())) {
     if (p.reason == RemovalReason::Scripted) penalties.push_back(p);
@@ -233,7 +225,7 @@ TEST_F(RefereeMatchTest, APenalisedRobotIsOffForItsSecondsAndReturnsOnItsOwnHalf
 
 // "The leader crashes" under the greedy scheme, where nobody leads: the lowest-numbered robot
 // on the field, and it never comes back.
-TEST_F(RefereeMatchTest, TheCrashedLeaderLeavesForGood) {
+void expect_the_crashed_leader_leaves_for_good() {
   const auto crashes = events_of<event::LeaderCrash>(log());
   ASSERT_EQ(crashes.size(), 1u);
   const auto& leader = crashes[0];
@@ -270,7 +262,7 @@ TEST_F(RefereeMatchTest, TheCrashedLeaderLeavesForGood) {
 // Halftime after kHalf seconds of play; the second half kicks off after the break, by the team
 // that did not kick off the first, with both teams at the ends they defended; full time after
 // as much play again.
-TEST_F(RefereeMatchTest, TheSecondHalfIsKickedOffByTheOtherTeamAtTheSameEnds) {
+void expect_the_second_half_is_kicked_off_by_the_other_team_at_the_same_ends() {
   const auto halftimes = events_of<event::HalfTime>(log());
   const auto second_halves = events_of<event::SecondHalf>(log());
   const auto full_times = events_of<event::FullTime>(log());
@@ -315,6 +307,15 @@ TEST_F(RefereeMatchTest, TheSecondHalfIsKickedOffByTheOtherTeamAtTheSameEnds) {
   ASSERT_TRUE(log().end);
   EXPECT_TRUE(log().end->finished);
   EXPECT_EQ(log().events.back().kind(), EventKind::FullTime);
+}
+
+// One test, so that the match is played once: ctest runs each test in a process of its own.
+TEST(RefereeMatchTest, TheMatchFollowsEveryRuleTheRefereeHas) {
+  expect_each_goal_counts_in_the_score_and_the_team_that_conceded_kicks_off();
+  expect_ball_out_of_play_is_restarted_by_the_team_and_from_the_spot_the_rules_say();
+  expect_a_penalised_robot_is_off_for_its_seconds_and_returns_on_its_own_half();
+  expect_the_crashed_leader_leaves_for_good();
+  expect_the_second_half_is_kicked_off_by_the_other_team_at_the_same_ends();
 }
 
 }  // namespace
