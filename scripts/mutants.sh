@@ -87,7 +87,9 @@ for n in "${chosen[@]}"; do
   elif ctest --preset dev -R "$pattern" -j "$jobs" --no-tests=error >"$scratch/mutant-$n.log" 2>&1; then
     result="SURVIVED"
   else
-    failed="$(grep -o '[0-9]* - [^ ]*' "$scratch/mutant-$n.log" | head -1 | sed 's/^[0-9]* - //')"
+    # ctest lists the failed tests after this line as "<tab>NUMBER - NAME (Failed)".
+    failed="$(sed -n '/The following tests FAILED:/{n;p;q}' "$scratch/mutant-$n.log" |
+      sed -E 's/^[[:space:]]*[0-9]+ - //; s/ \(.*$//')"
     result="caught by ${failed:-a failing test}"
   fi
   mv "$file.unmutated" "$file"
