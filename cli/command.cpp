@@ -159,7 +159,9 @@ const std::array<Command, 6> kCommandTexts = {{
        "(docs/protocol.md). Each team's coach token is printed at start-up; a coach connects\n"
        "with it to call the team's timeout and, at halftime or during a timeout, force a play,\n"
        "change weights or upload a new playbook. After full time the final state stays on.\n"
-       "SIGINT, SIGTERM or SIGHUP stops the server, with the match log complete.\n"
+       "SIGINT, SIGTERM or SIGHUP stops the server, with the match log complete. Once it\n"
+       "listens it prints a line `Huddle serving URL` (with --port 0, the port it chose), for\n"
+       "a script to wait for.\n"
        "\n"
        HUDDLE_MATCH_FLAGS_HELP
        "  --port N                  the TCP port (default {port}; 0: any free port)\n"
