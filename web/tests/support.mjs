@@ -41,9 +41,14 @@ export function screenshotPath(name) {
 // What `huddle serve` prints once it listens (server/serve.cpp), naming the port it holds.
 const SERVING = /^Huddle serving http:\/\/127\.0\.0\.1:(\d+)\/$/m;
 
-/** One `huddle serve` process: the first start takes any free port, a restart the same one. */
+/**
+ * One `huddle serve` process: the first start takes any free port, a restart the same one. At
+ * twice real time: the coach's steps in a timeout (an upload, a forced play, a resume) must end
+ * before the timeout ends by itself, 120 s of match time later, and at 2x that is a minute of
+ * wall time, room for a loaded machine.
+ */
 export class HuddleServer {
-  constructor({ speed = 4 } = {}) {
+  constructor({ speed = 2 } = {}) {
     this.port = 0;
     this.speed = speed;
     this.child = null;

@@ -1,4 +1,4 @@
-// The viewer, checked as a user would use it: a real `huddle serve` (match at 4x speed, fixed
+// The viewer, checked as a user would use it: a real `huddle serve` (match at 2x speed, fixed
 // coach tokens) and the page in headless Chromium. The steps share one server and one page and
 // run in order, like one coach's session: watch, call a timeout, upload a broken playbook, force
 // a play and resume, survive a server restart, then replay the first server's recorded match.
@@ -215,7 +215,7 @@ test("the selected robot's region is drawn where it plays, turned for the away t
 test('the clock advances', { timeout: STEP_TIMEOUT }, async () => {
   const first = await page.textContent('#score-clock');
   assert.match(first, /^\d\d:\d\d$/);
-  // At 4x a second of wall time is four of match time; the kickoff set-up may stop the clock
+  // At 2x a second of wall time is two of match time; the kickoff set-up may stop the clock
   // for a moment, so allow for it.
   await page.waitForFunction((t) => document.getElementById('score-clock').textContent !== t, first, { timeout: 60000 });
   const later = await page.textContent('#score-clock');
