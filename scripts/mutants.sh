@@ -89,7 +89,7 @@ for n in "${chosen[@]}"; do
   else
     # ctest lists the failed tests after this line as "<tab>NUMBER - NAME (Failed)".
     failed="$(sed -n '/The following tests FAILED:/{n;p;q}' "$scratch/mutant-$n.log" |
-      sed -E 's/^[[:space:]]*[0-9]+ - //; s/ \(.*$//')"
+      sed -E 's/^[[:space:]]*[0-9]+ - //; s/ +# GetParam.*$//; s/ \([A-Za-z ]+\)$//')"
     result="caught by ${failed:-a failing test}"
   fi
   mv "$file.unmutated" "$file"
