@@ -250,8 +250,8 @@ std::string codes(const Outcome& outcome) {
 // ---------------------------------------------------------------------------------------------
 // Random inputs, bounded.
 
-// How many random inputs each test compiles (twice each): about a second of a Debug build's time
-// apiece on an idle machine. scripts/fuzz.sh is the place for long random runs.
+// How many random inputs each test compiles (twice each): enough to reach every phase of the
+// compiler, few enough for a quick suite; scripts/fuzz.sh is the place for long random runs.
 constexpr int kRandomBytesInputs = 250;
 constexpr int kTokenSoupInputs = 200;
 constexpr int kMutationsPerSample = 30;

@@ -118,6 +118,31 @@ struct CoachCallsAtFiveSeconds {
   }
 };
 
+// The header of a hand-made log (the metrics' tests write their logs record by record): both
+// teams of `team_size` robots under `scheme`, with `plays` (the first the default) and `roles`;
+// a tick of 0.01 s and one state record a second.
+inline LogHeader hand_made_header(const std::string& profile, int team_size, double half_seconds,
+                                  const std::string& scheme, std::vector<std::string> plays,
+                                  std::vector<std::string> roles) {
+  LogHeader h;
+  h.profile = profile;
+  h.team_size = team_size;
+  h.half_seconds = half_seconds;
+  h.step_seconds = 0.01;
+  h.state_rate = 1;
+  for (int t = 0; t < 2; ++t) {
+    LogTeam& team = h.teams[static_cast<std::size_t>(t)];
+    team.team = t;
+    team.name = t == 0 ? "home.play" : "away.play";
+    team.scheme = scheme;
+    team.team_size = team_size;
+    team.default_play = plays.front();
+    team.plays = plays;
+    team.roles = roles;
+  }
+  return h;
+}
+
 // An event of one kind with its time: its fields and `time` side by side.
 template <class Event>
 struct Timed : Event {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <string>
 
+#include "match_test_support.h"
 #include "sim/match/match_log.h"
 #include "sim/match/record_names.h"
 
@@ -34,24 +35,8 @@ struct Sample {
 std::string make_log() {
   StringLogSink sink;
   LogWriter writer(sink);
-  LogHeader h;
-  h.seed = 3;
-  h.profile = "legged";
-  h.team_size = 2;
-  h.half_seconds = 5;
-  h.step_seconds = 0.01;
-  h.state_rate = 1;
-  for (int t = 0; t < 2; ++t) {
-    LogTeam& team = h.teams[static_cast<std::size_t>(t)];
-    team.team = t;
-    team.name = t == 0 ? "ours.play" : "theirs.play";
-    team.scheme = "plays";
-    team.team_size = 2;
-    team.default_play = "P";
-    team.plays = {"P", "Q"};
-    team.roles = {"A", "B"};
-  }
-  writer.write_header(h);
+  writer.write_header(
+      testing_support::hand_made_header("legged", 2, 5, "plays", {"P", "Q"}, {"A", "B"}));
 
   const auto event = [&](double t, EventBody body) { writer.write_event({t, std::move(body)}); };
   const auto role = [&](double t, int number, std::string from, std::string to) {
@@ -302,24 +287,8 @@ TEST_F(MetricsTest, JsonNamesTheEmptyRole) {
 std::string make_halves_log() {
   StringLogSink sink;
   LogWriter writer(sink);
-  LogHeader h;
-  h.seed = 5;
-  h.profile = "midsize";
-  h.team_size = 2;
-  h.half_seconds = 4.5;
-  h.step_seconds = 0.01;
-  h.state_rate = 1;
-  for (int t = 0; t < 2; ++t) {
-    LogTeam& team = h.teams[static_cast<std::size_t>(t)];
-    team.team = t;
-    team.name = t == 0 ? "keeper.play" : "open.play";
-    team.scheme = "utility";
-    team.team_size = 2;
-    team.default_play = "P";
-    team.plays = {"P", "Q"};
-    team.roles = {"A", "B", "G"};
-  }
-  writer.write_header(h);
+  writer.write_header(
+      testing_support::hand_made_header("midsize", 2, 4.5, "utility", {"P", "Q"}, {"A", "B", "G"}));
   const auto role = [&](double t, const char* from, const char* to) {
     writer.write_event(
         {t, event::RoleChange{0, 2, from == nullptr ? "" : from, to, coord::Reason::Reassigned}});

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "match_test_support.h"
 #include "sim/match/match_log.h"
 #include "sim/match/metrics.h"
 
@@ -36,23 +37,8 @@ const std::vector<Change> kChanges = {
 MatchMetrics metrics_of_the_changes(double window) {
   StringLogSink sink;
   LogWriter writer(sink);
-  LogHeader h;
-  h.profile = "legged";
-  h.team_size = 4;
-  h.half_seconds = 10;
-  h.step_seconds = 0.01;
-  h.state_rate = 1;
-  for (int t = 0; t < 2; ++t) {
-    LogTeam& team = h.teams[static_cast<std::size_t>(t)];
-    team.team = t;
-    team.name = "test.play";
-    team.scheme = "plays";
-    team.team_size = 4;
-    team.default_play = "P";
-    team.plays = {"P"};
-    team.roles = {"A", "B", "C"};
-  }
-  writer.write_header(h);
+  writer.write_header(
+      testing_support::hand_made_header("legged", 4, 10, "plays", {"P"}, {"A", "B", "C"}));
   std::size_t next = 0;
   for (int second = 0; second <= 10; ++second) {
     StateRecord state;
