@@ -41,6 +41,7 @@ add_subdirectory(ir)
 add_subdirectory(compiler)
 add_subdirectory(lsp)
 add_subdirectory(sim)
+add_subdirectory(experiment)
 add_subdirectory(server)
 add_subdirectory(cli)
 
