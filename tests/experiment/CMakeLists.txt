@@ -1,0 +1,6 @@
+# The experiment library's tests: one source per file of experiment/ it tests; add a file to
+# the list.
+huddle_add_test(experiment_test
+  SOURCES
+    stats_test.cpp
+  LIBS huddle_experiment)
