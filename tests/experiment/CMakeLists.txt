@@ -3,4 +3,5 @@
 huddle_add_test(experiment_test
   SOURCES
     stats_test.cpp
+    summary_test.cpp
   LIBS huddle_experiment)
