@@ -2,6 +2,7 @@
 # the list.
 huddle_add_test(experiment_test
   SOURCES
+    report_test.cpp
     stats_test.cpp
     summary_test.cpp
-  LIBS huddle_experiment)
+  LIBS huddle_experiment nlohmann_json::nlohmann_json)

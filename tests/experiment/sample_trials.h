@@ -61,9 +61,13 @@ inline ExperimentInfo ball_advancement() {
   return info;
 }
 
+// Two of the switching trials name a play no other trial names, each a different one, so that the
+// breakdown's names come in the order of the trials' indices, not of their finishing.
 inline std::vector<TrialResult> ball_advancement_trials() {
-  const auto plays = [](double dsi, double dmi) {
-    return breakdown("time_per_play", {{"DSI", dsi}, {"DMI", dmi}});
+  const auto plays = [](double dsi, double dmi, const char* other = nullptr) {
+    std::vector<NamedValue> times{{"DSI", dsi}, {"DMI", dmi}};
+    if (other != nullptr) times.push_back({other, 0});
+    return breakdown("time_per_play", std::move(times));
   };
   return {
       trial("DSI", 0, "goal",
@@ -85,11 +89,12 @@ inline std::vector<TrialResult> ball_advancement_trials() {
       trial("switch", 0, "goal",
             {scalar("completion_seconds", 33), samples("between_role_changes", {5, 5}),
              plays(15, 18)}),
-      trial(
-          "switch", 1, "goal",
-          {scalar("completion_seconds", 34), samples("between_role_changes", {5}), plays(20, 14)}),
+      trial("switch", 1, "goal",
+            {scalar("completion_seconds", 34), samples("between_role_changes", {5}),
+             plays(20, 14, "Regroup")}),
       trial("switch", 2, "post",
-            {scalar("completion_seconds", 32), samples("between_role_changes", {}), plays(16, 16)}),
+            {scalar("completion_seconds", 32), samples("between_role_changes", {}),
+             plays(16, 16, "Kickoff")}),
   };
 }
 

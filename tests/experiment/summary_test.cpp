@@ -100,7 +100,9 @@ TEST(SummaryTest, BreakdownsAreTotalledWithTheirShares) {
   EXPECT_TRUE(plays.tests.empty());
   const ConfigurationMeasure& switching = plays.configurations[2];
   EXPECT_EQ(switching.configuration, "switch");
-  ASSERT_EQ(switching.breakdown.size(), 2u);
+  ASSERT_EQ(switching.breakdown.size(), 4u);
+  EXPECT_EQ(switching.breakdown[2].name, "Regroup");  // switch's trial 1, before its trial 2
+  EXPECT_EQ(switching.breakdown[3].name, "Kickoff");
   EXPECT_EQ(switching.breakdown[0].name, "DSI");
   EXPECT_DOUBLE_EQ(switching.breakdown[0].total, 51);
   EXPECT_DOUBLE_EQ(switching.breakdown[0].share, 51.0 / 99);
