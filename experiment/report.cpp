@@ -240,7 +240,7 @@ table{border-collapse:collapse;margin:1em 0;font-variant-numeric:tabular-nums}
 caption{text-align:left;font-weight:bold;padding:.3em 0}
 th,td{border-bottom:1px solid #ddd;padding:.25em .7em;text-align:right}
 th[scope=row],tr:first-child th:first-child{text-align:left}
-.note{color:#666;font-size:.9em}figure{margin:1.5em 0}figcaption{font-weight:bold}
+.note{color:#666;font-size:.9em}figure{margin:1.5em 0}
 svg{max-width:100%;height:auto})";
 
 }  // namespace
@@ -316,8 +316,8 @@ std::string html_report(const ExperimentSummary& summary) {
     // The SVG inline: its own document minus the XML declaration.
     std::string svg = plot.svg;
     if (svg.starts_with("<?xml")) svg.erase(0, svg.find('\n') + 1);
-    out += "<figure id=\"" + escape(plot.id) + "\">\n<figcaption>" + escape(plot.title) +
-           "</figcaption>\n" + svg + "</figure>\n";
+    // Its title is drawn in it: the figure needs no caption.
+    out += "<figure id=\"" + escape(plot.id) + "\">\n" + svg + "</figure>\n";
   }
   out += "</body>\n</html>\n";
   return out;
