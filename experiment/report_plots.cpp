@@ -40,7 +40,7 @@ std::string px(double value) { return fixed(value, 1); }
 // An SVG document being written: marks in user units, text escaped.
 class Svg {
  public:
-  Svg(double width, double height, const std::string& title) : width_(width) {
+  Svg(double width, double height, const std::string& title) {
     out_ = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
     out_ += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + px(width) + "\" height=\"" +
             px(height) + "\" viewBox=\"0 0 " + px(width) + " " + px(height) + "\">\n";
@@ -77,12 +77,9 @@ class Svg {
     out_ += ">" + escape(content) + "</text>\n";
   }
 
-  double width() const { return width_; }
-
   std::string finish() { return std::move(out_) + "</svg>\n"; }
 
  private:
-  double width_;
   std::string out_;
 };
 

@@ -18,7 +18,8 @@ double two_tailed_p(double t, double df) {
 
 double variance(const Description& sample) { return sample.stddev * sample.stddev; }
 
-// The degenerate answers of both tests, or nothing when the test is defined.
+// Whether a and b are a degenerate case of both tests (stats.h, TestStatus); if so, `out` is
+// the defined answer. df_if_constant: the test's df for two constant samples.
 bool degenerate(const Description& a, const Description& b, double df_if_constant, TTest& out) {
   if (a.n < 2 || b.n < 2) {
     out = TTest{TestStatus::TooFew, 0, 0, 1};

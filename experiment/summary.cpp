@@ -100,7 +100,7 @@ std::pair<std::vector<double>, int> collect(const MeasureInfo& measure,
   int missing = 0;
   for (const TrialResult* trial : trials) {
     const MeasureValue* value = find_value(*trial, measure.name);
-    std::size_t before = values.size();
+    const std::size_t before = values.size();
     if (value != nullptr && measure.kind == MeasureKind::Scalar) {
       if (value->scalar && std::isfinite(*value->scalar)) values.push_back(*value->scalar);
     } else if (value != nullptr) {
