@@ -251,6 +251,7 @@ function describe(e) {
     case 'half_time': return 'half time';
     case 'second_half': return 'second half';
     case 'full_time': return 'full time';
+    case 'trial_end': return `trial over: ${(e.ending || '').replace('_', ' ')}`;
     case 'coach':
       return `${team} coach: ${e.action}${e.accepted === false ? ` refused: ${e.reason}` : ''}`;
     default: return `${e.event}${who ? ` ${who}` : ''}`;

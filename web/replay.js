@@ -9,7 +9,7 @@
 import { el } from './model.js';
 
 // The log version whose records are the protocol's (docs/log.md, "Versions").
-const LOG_VERSION = 2;
+const LOG_VERSION = 3;
 
 /**
  * The match object of a log's header, shaped as the protocol's (hello's `match`) so the views

@@ -54,8 +54,10 @@ void await_change(const std::atomic<std::uint32_t>& counter, std::uint32_t seen)
 }  // namespace
 
 AgentPipeline::AgentPipeline(const MatchConfig& config, const physics::Profile& profile,
-                             const std::array<std::shared_ptr<const ir::Playbook>, 2>& playbooks)
+                             const std::array<std::shared_ptr<const ir::Playbook>, 2>& playbooks,
+                             std::array<int, 2> fielded)
     : team_size_(profile.team_size),
+      fielded_(fielded),
       camera_(config.camera ? *config.camera : profile_camera(config.profile)) {
   const int n = team_size_;
   for (int team = 0; team < 2; ++team) {
@@ -69,7 +71,7 @@ AgentPipeline::AgentPipeline(const MatchConfig& config, const physics::Profile& 
                                                                       std::array<int, 2>{n, n});
     active_numbers_[t].reserve(static_cast<std::size_t>(n));
   }
-  const std::size_t robots = static_cast<std::size_t>(2 * n);
+  const auto robots = static_cast<std::size_t>(fielded_[0] + fielded_[1]);
   agents_.reserve(robots);
   observations_.resize(robots);
   observations_ahead_.resize(robots);
@@ -79,7 +81,7 @@ AgentPipeline::AgentPipeline(const MatchConfig& config, const physics::Profile& 
   view_.field_size = Eigen::Vector2d(profile.field.length, profile.field.width);
   view_.robots.resize(robots);
   for (int team = 0; team < 2; ++team) {
-    for (int number = 1; number <= n; ++number) {
+    for (int number = 1; number <= fielded_[static_cast<std::size_t>(team)]; ++number) {
       agent::AgentConfig a;
       a.team = team;
       a.number = number;
@@ -245,7 +247,7 @@ void AgentPipeline::decide() {
   for (int team = 0; team < 2; ++team) {
     auto& numbers = active_numbers_[static_cast<std::size_t>(team)];
     numbers.clear();
-    for (int number = 1; number <= team_size_; ++number) {
+    for (int number = 1; number <= fielded_[static_cast<std::size_t>(team)]; ++number) {
       if (game.robots[index(RobotId{team, number})].active) numbers.push_back(number);
     }
   }

@@ -35,13 +35,17 @@ class AgentPipeline {
     const ir::Playbook* playbook = nullptr;  // the agent's; names status.play and status.role
   };
 
+  // One agent for each robot a team fields (`fielded`, the referee's: a trial's away team may
+  // field none, and then needs no playbook).
   AgentPipeline(const MatchConfig& config, const physics::Profile& profile,
-                const std::array<std::shared_ptr<const ir::Playbook>, 2>& playbooks);
+                const std::array<std::shared_ptr<const ir::Playbook>, 2>& playbooks,
+                std::array<int, 2> fielded);
   ~AgentPipeline();  // stops the agents' thread
   AgentPipeline(const AgentPipeline&) = delete;
   AgentPipeline& operator=(const AgentPipeline&) = delete;
 
-  // Robots in (team, number) order: index() and id_at() convert.
+  // Robots in (team, number) order: index() and id_at() convert. The home team's come first, so
+  // an away team that fields none leaves the home team's indices as they are.
   std::size_t index(physics::RobotId id) const {
     return static_cast<std::size_t>(id.team * team_size_ + id.number - 1);
   }
@@ -96,6 +100,7 @@ class AgentPipeline {
   void decide();
 
   int team_size_;
+  std::array<int, 2> fielded_;  // robots per team
   perception::CameraModel camera_;
   std::array<std::unique_ptr<net::Network<agent::TeamMessage>>, 2> networks_;
   std::vector<agent::Agent> agents_;  // (team, number) order

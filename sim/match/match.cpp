@@ -36,6 +36,14 @@ NetworkRecord network_record(const net::TeamNetworkStats& s) {
   return n;
 }
 
+event::Coach coach_call(int team, CoachAction action, bool scheduled = false) {
+  event::Coach call;
+  call.team = team;
+  call.action = action;
+  call.scheduled = scheduled;
+  return call;
+}
+
 }  // namespace
 
 std::string playbook_hash(const ir::Playbook& playbook) {
@@ -68,7 +76,7 @@ LogHeader match_log_header(const MatchConfig& config, const physics::Profile& pr
     const TeamSetup& setup = config.teams[static_cast<std::size_t>(team)];
     LogTeam& out = header.teams[static_cast<std::size_t>(team)];
     out.team = team;
-    if (!setup.playbook) continue;
+    if (!setup.playbook || fielded_robots(config, team, 1) == 0) continue;
     const ir::Playbook& playbook = *setup.playbook;
     out.name = playbook.source;
     out.ir_hash = playbook_hash(playbook);
@@ -92,10 +100,11 @@ struct Match::Impl {
       : config(std::move(c)),
         profile(checked_profile(config)),
         world(profile, body_observer),
-        referee(world, referee_config()),
+        referee(world, referee_config(), config.trial),
         faults(config.faults, profile.step_seconds),
-        playbooks{config.teams[0].playbook, config.teams[1].playbook},
-        agents(config, profile, playbooks),
+        playbooks{config.teams[0].playbook,
+                  referee.fielded(1) > 0 ? config.teams[1].playbook : nullptr},
+        agents(config, profile, playbooks, {referee.fielded(0), referee.fielded(1)}),
         log(sink != nullptr ? std::optional<LogWriter>(std::in_place, *sink) : std::nullopt) {
     state_interval =
         std::max<std::int64_t>(1, std::llround(1.0 / (config.state_rate * profile.step_seconds)));
@@ -103,6 +112,11 @@ struct Match::Impl {
     const double frame_step = agents.camera().frame_rate * profile.step_seconds;
     ticks_per_frame =
         std::isfinite(frame_step) && frame_step > 0 && frame_step < 1 ? 1.0 / frame_step : 1.0;
+    // The schedule by time, equal times in the order given.
+    schedule = config.coach_schedule;
+    std::stable_sort(
+        schedule.begin(), schedule.end(),
+        [](const ScheduledCoachAction& a, const ScheduledCoachAction& b) { return a.at < b.at; });
     if (log) {
       log->write_header(match_log_header(config, profile));
       capture_state();
@@ -127,6 +141,7 @@ struct Match::Impl {
   }
 
   std::size_t index(RobotId id) const { return agents.index(id); }
+  int fielded(int team) const { return referee.fielded(team); }
   RobotId id_at(std::size_t i) const { return agents.id_at(i); }
   double now() const { return referee.match_time(); }
 
@@ -165,7 +180,7 @@ struct Match::Impl {
   // The lowest-numbered robot of `team` on the field whose agent believes it leads; -1: none.
   int believed_leader(int team) const {
     const referee::GameState& game = referee.state();
-    for (int number = 1; number <= profile.team_size; ++number) {
+    for (int number = 1; number <= fielded(team); ++number) {
       const std::size_t i = index(RobotId{team, number});
       if (active(game, i) && agents.report(i).status.leader == number) return number;
     }
@@ -179,7 +194,7 @@ struct Match::Impl {
       if (number < 0) {
         rule = CrashRule::LowestActive;
         const referee::GameState& game = referee.state();
-        for (int n = 1; n <= profile.team_size; ++n) {
+        for (int n = 1; n <= fielded(team); ++n) {
           if (active(game, index(RobotId{team, n}))) {
             number = n;
             break;
@@ -201,8 +216,26 @@ struct Match::Impl {
     return static_cast<std::int64_t>(std::floor(static_cast<double>(k) * ticks_per_frame + 1e-9));
   }
 
+  // The schedule's actions due by the start of this tick: coach calls made between the ticks.
+  void apply_schedule() {
+    for (; next_scheduled < schedule.size(); ++next_scheduled) {
+      const ScheduledCoachAction& action = schedule[next_scheduled];
+      // The first tick starting at or after `at` (the slack keeps 5 s at tick 500).
+      if (static_cast<double>(referee.steps()) < action.at / profile.step_seconds - 1e-9) break;
+      switch (action.kind) {
+        case ScheduledCoachAction::Kind::ForcePlay:
+          force_play(action.team, action.play, action.hold_seconds, true);
+          break;
+        case ScheduledCoachAction::Kind::SetWeights:
+          set_weights(action.team, action.weights, true);
+          break;
+      }
+    }
+  }
+
   void tick() {
     if (referee.finished()) return;
+    apply_schedule();
     // The coach's calls since the last tick lead this tick's events; the log has them already.
     events.clear();
     for (EventRecord& e : coach_events) events.push_back(std::move(e));
@@ -287,7 +320,7 @@ struct Match::Impl {
     const referee::GameState& game = referee.state();
     std::vector<int>& leading = leading_scratch;
     leading.clear();
-    for (int number = 1; number <= profile.team_size; ++number) {
+    for (int number = 1; number <= fielded(team); ++number) {
       const std::size_t i = index(RobotId{team, number});
       if (active(game, i) && agents.report(i).status.leader == number) leading.push_back(number);
     }
@@ -363,7 +396,7 @@ struct Match::Impl {
       const auto t = static_cast<std::size_t>(team);
       TeamRecord& summary = out.teams[t];
       summary.team = team;
-      summary.playbook = playbooks[t]->source;
+      summary.playbook = playbooks[t] ? playbooks[t]->source : "";
       summary.leader = robot_or_none(believed_leader(team));
       summary.play.clear();
       summary.fallback.clear();
@@ -425,11 +458,84 @@ struct Match::Impl {
 
   static bool valid_team(int team) { return team == 0 || team == 1; }
 
+  // Why a call for `team` is refused whatever it asks: no such team, or a trial's absent
+  // opponents; nullopt when the team plays.
+  std::optional<CoachResult> team_refusal(int team) const {
+    if (!valid_team(team)) return refused(CoachRefusal::NotAllowed, "unknown team");
+    if (fielded(team) == 0) {
+      return refused(CoachRefusal::NotAllowed, "the team fields no robot in this trial");
+    }
+    return std::nullopt;
+  }
+
+  // The strategy changes (match.h), for the coach and, `scheduled`, for the schedule.
+  CoachResult force_play(int team, std::string_view play, double hold_seconds, bool scheduled) {
+    agents.await();
+    event::Coach call = coach_call(team, CoachAction::ForcePlay, scheduled);
+    call.play = clip_text(play);  // kept whole below when the playbook has it
+    if (std::isfinite(hold_seconds)) call.hold = hold_seconds;
+    if (auto refusal = strategy_refusal(team, scheduled)) return coach(std::move(call), *refusal);
+    if (!(hold_seconds >= 0)) {
+      return coach(std::move(call),
+                   refused(CoachRefusal::BadValue, "the hold must be a number of seconds >= 0"));
+    }
+    const ir::Playbook& playbook = *playbooks[static_cast<std::size_t>(team)];
+    const auto it = std::find_if(playbook.plays.begin(), playbook.plays.end(),
+                                 [&](const ir::Play& p) { return p.name == play; });
+    if (it == playbook.plays.end()) {
+      std::string reason = "no play `" + call.play + "` in " + playbook.source;
+      return coach(std::move(call), refused(CoachRefusal::UnknownPlay, std::move(reason)));
+    }
+    call.play = it->name;
+    const auto index = static_cast<std::int32_t>(it - playbook.plays.begin());
+    for (std::size_t i = 0; i < agents.size(); ++i) {
+      if (id_at(i).team == team) agents.agent(i).force_play(index, hold_seconds);
+    }
+    agents.refresh_reports();
+    return coach(std::move(call), accepted());
+  }
+
+  CoachResult set_weights(int team, std::span<const PlayWeight> weights, bool scheduled) {
+    agents.await();
+    event::Coach call = coach_call(team, CoachAction::SetWeights, scheduled);
+    if (auto refusal = team_refusal(team)) return coach(std::move(call), *refusal);
+    // The weights logged are the playbook's with the named ones applied, in playbook order.
+    const ir::Playbook& playbook = *playbooks[static_cast<std::size_t>(team)];
+    for (const ir::Play& play : playbook.plays) call.weights.push_back(play.weight);
+    std::optional<CoachResult> refusal = strategy_refusal(team, scheduled);
+    for (const PlayWeight& w : weights) {
+      const auto it = std::find_if(playbook.plays.begin(), playbook.plays.end(),
+                                   [&](const ir::Play& p) { return p.name == w.play; });
+      if (it == playbook.plays.end()) {
+        if (!refusal) {
+          refusal = refused(CoachRefusal::UnknownPlay,
+                            "no play `" + clip_text(w.play) + "` in " + playbook.source);
+        }
+        continue;
+      }
+      call.weights[static_cast<std::size_t>(it - playbook.plays.begin())] = w.weight;
+      if (!std::isfinite(w.weight) && !refusal) {
+        refusal = refused(CoachRefusal::BadValue, "every weight must be a finite number");
+      }
+    }
+    if (refusal) return coach(std::move(call), *refusal);
+    // One new playbook for the team, shared by its robots.
+    std::shared_ptr<const ir::Playbook> reweighted = agent::with_weights(playbook, call.weights);
+    for (std::size_t i = 0; i < agents.size(); ++i) {
+      if (id_at(i).team == team) agents.agent(i).set_weights(reweighted);
+    }
+    playbooks[static_cast<std::size_t>(team)] = std::move(reweighted);
+    // The agents' playbooks changed: the reports must not name the old ones.
+    agents.refresh_reports();
+    return coach(std::move(call), accepted());
+  }
+
   CoachPermissions permissions(int team) const {
     CoachPermissions p;
     if (!valid_team(team)) return p;
     const referee::GameState& game = referee.state();
     const bool over = game.phase == referee::GamePhase::FullTime;
+    if (fielded(team) == 0) return p;
     p.timeout = !over && game.phase != referee::GamePhase::HalfTime &&
                 game.phase != referee::GamePhase::Timeout &&
                 !game.timeout_used[static_cast<std::size_t>(team)];
@@ -439,10 +545,11 @@ struct Match::Impl {
     return p;
   }
 
-  // Why a strategy change is refused now; nullopt when it is allowed.
-  std::optional<CoachResult> strategy_refusal(int team) const {
-    if (!valid_team(team)) return refused(CoachRefusal::NotAllowed, "unknown team");
-    if (permissions(team).change_strategy) return std::nullopt;
+  // Why a strategy change is refused now; nullopt when it is allowed. The schedule's changes are
+  // allowed whatever the phase.
+  std::optional<CoachResult> strategy_refusal(int team, bool scheduled = false) const {
+    if (auto refusal = team_refusal(team)) return refusal;
+    if (scheduled || permissions(team).change_strategy) return std::nullopt;
     if (referee.state().phase == referee::GamePhase::FullTime) {
       return refused(CoachRefusal::NotAllowed, "the game is over");
     }
@@ -473,9 +580,11 @@ struct Match::Impl {
   std::array<bool, 2> split_leadership = {false, false};  // per team: two leaders or more now
   std::vector<int> leading_scratch;  // report_split_leadership's, kept to spare allocations
   std::vector<int> pending_leader_crashes;
-  EventList events;                       // this tick's
-  std::vector<EventRecord> coach_events;  // since the last tick
-  StateRecord state;                      // the log's, captured and not yet written
+  EventList events;                            // this tick's
+  std::vector<EventRecord> coach_events;       // since the last tick
+  std::vector<ScheduledCoachAction> schedule;  // the coach schedule, by time
+  std::size_t next_scheduled = 0;              // the first action not yet applied
+  StateRecord state;                           // the log's, captured and not yet written
   std::int64_t state_interval = 10;
   std::int64_t tick_count = 0;
   double ticks_per_frame = 1;        // physics ticks per camera frame, >= 1
@@ -515,96 +624,24 @@ StateRecord Match::state() const {
   return record;
 }
 
-namespace {
-
-event::Coach coach_call(int team, CoachAction action) {
-  event::Coach call;
-  call.team = team;
-  call.action = action;
-  return call;
-}
-
-}  // namespace
-
 CoachResult Match::request_timeout(int team) {
   const event::Coach call = coach_call(team, CoachAction::Timeout);
-  if (!Impl::valid_team(team)) {
-    return impl_->coach(call, Impl::refused(CoachRefusal::NotAllowed, "unknown team"));
-  }
+  if (auto refusal = impl_->team_refusal(team)) return impl_->coach(call, *refusal);
   return impl_->coach(call, Impl::ruled(impl_->referee.request_timeout(team)));
 }
 
 CoachResult Match::resume(int team) {
   const event::Coach call = coach_call(team, CoachAction::Resume);
-  if (!Impl::valid_team(team)) {
-    return impl_->coach(call, Impl::refused(CoachRefusal::NotAllowed, "unknown team"));
-  }
+  if (auto refusal = impl_->team_refusal(team)) return impl_->coach(call, *refusal);
   return impl_->coach(call, Impl::ruled(impl_->referee.resume(team)));
 }
 
 CoachResult Match::force_play(int team, std::string_view play, double hold_seconds) {
-  Impl& m = *impl_;
-  m.agents.await();
-  event::Coach call = coach_call(team, CoachAction::ForcePlay);
-  call.play = clip_text(play);  // kept whole below when the playbook has it
-  if (std::isfinite(hold_seconds)) call.hold = hold_seconds;
-  if (auto refusal = m.strategy_refusal(team)) return m.coach(std::move(call), *refusal);
-  if (!(hold_seconds >= 0)) {
-    return m.coach(std::move(call), Impl::refused(CoachRefusal::BadValue,
-                                                  "the hold must be a number of seconds >= 0"));
-  }
-  const ir::Playbook& playbook = *m.playbooks[static_cast<std::size_t>(team)];
-  const auto it = std::find_if(playbook.plays.begin(), playbook.plays.end(),
-                               [&](const ir::Play& p) { return p.name == play; });
-  if (it == playbook.plays.end()) {
-    std::string reason = "no play `" + call.play + "` in " + playbook.source;
-    return m.coach(std::move(call), Impl::refused(CoachRefusal::UnknownPlay, std::move(reason)));
-  }
-  call.play = it->name;
-  const auto index = static_cast<std::int32_t>(it - playbook.plays.begin());
-  for (std::size_t i = 0; i < m.agents.size(); ++i) {
-    if (m.id_at(i).team == team) m.agents.agent(i).force_play(index, hold_seconds);
-  }
-  m.agents.refresh_reports();
-  return m.coach(std::move(call), Impl::accepted());
+  return impl_->force_play(team, play, hold_seconds, false);
 }
 
 CoachResult Match::set_weights(int team, std::span<const PlayWeight> weights) {
-  Impl& m = *impl_;
-  m.agents.await();
-  event::Coach call = coach_call(team, CoachAction::SetWeights);
-  if (!Impl::valid_team(team)) {
-    return m.coach(std::move(call), Impl::refused(CoachRefusal::NotAllowed, "unknown team"));
-  }
-  // The weights logged are the playbook's with the named ones applied, in playbook order.
-  const ir::Playbook& playbook = *m.playbooks[static_cast<std::size_t>(team)];
-  for (const ir::Play& play : playbook.plays) call.weights.push_back(play.weight);
-  std::optional<CoachResult> refusal = m.strategy_refusal(team);
-  for (const PlayWeight& w : weights) {
-    const auto it = std::find_if(playbook.plays.begin(), playbook.plays.end(),
-                                 [&](const ir::Play& p) { return p.name == w.play; });
-    if (it == playbook.plays.end()) {
-      if (!refusal) {
-        refusal = Impl::refused(CoachRefusal::UnknownPlay,
-                                "no play `" + clip_text(w.play) + "` in " + playbook.source);
-      }
-      continue;
-    }
-    call.weights[static_cast<std::size_t>(it - playbook.plays.begin())] = w.weight;
-    if (!std::isfinite(w.weight) && !refusal) {
-      refusal = Impl::refused(CoachRefusal::BadValue, "every weight must be a finite number");
-    }
-  }
-  if (refusal) return m.coach(std::move(call), *refusal);
-  // One new playbook for the team, shared by its robots.
-  std::shared_ptr<const ir::Playbook> reweighted = agent::with_weights(playbook, call.weights);
-  for (std::size_t i = 0; i < m.agents.size(); ++i) {
-    if (m.id_at(i).team == team) m.agents.agent(i).set_weights(reweighted);
-  }
-  m.playbooks[static_cast<std::size_t>(team)] = std::move(reweighted);
-  // The agents' playbooks changed: the reports must not name the old ones.
-  m.agents.refresh_reports();
-  return m.coach(std::move(call), Impl::accepted());
+  return impl_->set_weights(team, weights, false);
 }
 
 CoachResult Match::replace_playbook(int team, std::shared_ptr<const ir::Playbook> playbook) {
@@ -650,10 +687,14 @@ CoachPermissions Match::coach_permissions(int team) const { return impl_->permis
 const MatchConfig& Match::config() const { return impl_->config; }
 const physics::Profile& Match::profile() const { return impl_->profile; }
 const ir::Playbook& Match::playbook(int team) const {
-  return *impl_->playbooks.at(static_cast<std::size_t>(team));
+  const std::shared_ptr<const ir::Playbook>& playbook =
+      impl_->playbooks.at(static_cast<std::size_t>(team));
+  if (!playbook) throw std::out_of_range("the team fields no robot in this trial");
+  return *playbook;
 }
+std::optional<TrialEnding> Match::trial_ending() const { return impl_->referee.trial_ending(); }
 const agent::Agent& Match::agent(physics::RobotId id) const {
-  if (id.team < 0 || id.team > 1 || id.number < 1 || id.number > impl_->profile.team_size) {
+  if (id.team < 0 || id.team > 1 || id.number < 1 || id.number > impl_->fielded(id.team)) {
     throw std::out_of_range("no robot " + std::to_string(id.number) + " in team " +
                             std::to_string(id.team));
   }

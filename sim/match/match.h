@@ -51,7 +51,14 @@
 //      events go to the log, then a state record if one is due (every 1/state_rate seconds of match
 //      time, whatever the frame rate).
 // The coach's calls between ticks (request_timeout, resume, force_play, set_weights,
-// replace_playbook) act at once and are logged as `coach` events at the current match time.
+// replace_playbook) act at once and are logged as `coach` events at the current match time. So do
+// the coach schedule's actions (MatchConfig::coach_schedule), each before the first tick that
+// starts at or after its time, whatever the phase of play, marked `scheduled`.
+//
+// A trial (MatchConfig::trial, the rules in sim/referee/referee.h) starts in play at tick 0 and
+// finishes at its ending, which the referee reports in the tick's step events (`trial_end`);
+// the away team of a trial without opponents has no robot: no agent, no state record's robot,
+// no coach (its calls are refused), and its TeamRecord names no playbook.
 //
 // Where each part lives: the tick order, the leaders' bookkeeping, the state records and the
 // coach's calls here (match.cpp); steps 4a-4f and the hand-off to the agents' thread in
@@ -94,12 +101,6 @@ struct CoachResult {
   std::string reason;                               // when refused: why, in words; else ""
 };
 
-// A play's new weight in a coach's set_weights.
-struct PlayWeight {
-  std::string play;
-  double weight = 0;
-};
-
 // What a team's coach may do now (the server greys out the rest).
 struct CoachPermissions {
   bool timeout = false;          // request_timeout
@@ -123,14 +124,16 @@ class Match {
 
   // One tick (see the header comment). Does nothing once finished.
   void tick();
-  // Ticks until full time, then writes the end record.
+  // Ticks until full time (a trial: its end), then writes the end record.
   void run();
   // Writes the end record (once; later calls do nothing). run() calls it at full time; a server
   // stopping a match early calls it so that the log is complete.
   void finish();
 
-  bool finished() const;  // full time reached
-  double time() const;    // s, match time
+  bool finished() const;  // full time reached, or the trial ended
+  // How the trial ended; nullopt while it runs, or when the match is not a trial.
+  std::optional<TrialEnding> trial_ending() const;
+  double time() const;  // s, match time
   std::int64_t ticks() const;
   std::int64_t physics_steps() const;  // ticks in which physics stepped
   std::int64_t decisions() const;      // camera-frame ticks: those at which the agents decided
@@ -166,8 +169,10 @@ class Match {
   const MatchConfig& config() const;
   // The profile as played (half_seconds and team_size applied).
   const physics::Profile& profile() const;
-  const ir::Playbook& playbook(int team) const;  // the team's current playbook
-  // A robot's agent, read-only (tests, the viewer's debug view).
+  // The team's current playbook; std::out_of_range for a team that fields no robot.
+  const ir::Playbook& playbook(int team) const;
+  // A robot's agent, read-only (tests, the viewer's debug view); std::out_of_range for a robot
+  // the match does not field.
   const agent::Agent& agent(physics::RobotId id) const;
 
  private:

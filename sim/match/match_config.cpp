@@ -1,5 +1,6 @@
 #include "sim/match/match_config.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -24,7 +25,108 @@ std::string number(double value) {
 
 bool positive_finite(double value) { return std::isfinite(value) && value > 0; }
 
+std::string point(double x, double y) { return "(" + number(x) + ", " + number(y) + ")"; }
+
+bool on_field(const physics::Profile& profile, double x, double y) {
+  return std::isfinite(x) && std::isfinite(y) && std::abs(x) <= 0.5 * profile.field.length &&
+         std::abs(y) <= 0.5 * profile.field.width;
+}
+
+// The trial's set-up, against the profile's field (when known) and the home team's size (when
+// known, > 0).
+void trial_problems(const TrialSetup& trial, const physics::Profile* profile, int size,
+                    std::vector<std::string>& problems) {
+  if (!positive_finite(trial.time_limit)) {
+    problems.push_back("trial: the time limit must be a number of seconds > 0, not " +
+                       number(trial.time_limit));
+  }
+  std::vector<int> seen;
+  for (const StartPose& start : trial.start) {
+    const std::string robot = "trial: home robot " + std::to_string(start.number);
+    if (start.number < 1 || (size > 0 && start.number > size)) {
+      problems.push_back("trial: no home robot " + std::to_string(start.number) + " to place" +
+                         (size > 0 ? " (TEAM " + std::to_string(size) + ")" : std::string()));
+      continue;
+    }
+    if (std::find(seen.begin(), seen.end(), start.number) != seen.end()) {
+      problems.push_back(robot + " has two start poses");
+    }
+    seen.push_back(start.number);
+    const physics::Pose& pose = start.pose;
+    if (profile != nullptr && !on_field(*profile, pose.position.x(), pose.position.y())) {
+      problems.push_back(robot + "'s start " + point(pose.position.x(), pose.position.y()) +
+                         " is off the " + number(profile->field.length) + " m x " +
+                         number(profile->field.width) + " m field");
+    }
+    if (!std::isfinite(pose.heading)) {
+      problems.push_back(robot + "'s start heading must be a finite number of radians");
+    }
+  }
+  if (trial.ball && profile != nullptr && !on_field(*profile, trial.ball->x(), trial.ball->y())) {
+    problems.push_back("trial: the ball's start " + point(trial.ball->x(), trial.ball->y()) +
+                       " is off the " + number(profile->field.length) + " m x " +
+                       number(profile->field.width) + " m field");
+  }
+  if (!std::isfinite(trial.ball_velocity.x()) || !std::isfinite(trial.ball_velocity.y())) {
+    problems.push_back("trial: the ball's start velocity must be finite");
+  }
+}
+
+bool has_play(const ir::Playbook& playbook, std::string_view play) {
+  return std::any_of(playbook.plays.begin(), playbook.plays.end(),
+                     [&](const ir::Play& p) { return p.name == play; });
+}
+
+// The coach schedule: each action's time, team and what it asks of the team's playbook.
+void schedule_problems(const MatchConfig& config, std::vector<std::string>& problems) {
+  for (std::size_t i = 0; i < config.coach_schedule.size(); ++i) {
+    const ScheduledCoachAction& action = config.coach_schedule[i];
+    const std::string what =
+        "coach schedule: action " + std::to_string(i + 1) + " (at " + number(action.at) + " s)";
+    if (!std::isfinite(action.at) || action.at < 0) {
+      problems.push_back(what + ": its time must be a number of seconds >= 0");
+    }
+    if (action.team != 0 && action.team != 1) {
+      problems.push_back(what + ": the team must be 0 or 1, not " + std::to_string(action.team));
+      continue;
+    }
+    if (fielded_robots(config, action.team, 1) == 0) {
+      problems.push_back(what + ": the away team fields no robot in this trial");
+      continue;
+    }
+    const std::shared_ptr<const ir::Playbook>& playbook =
+        config.teams[static_cast<std::size_t>(action.team)].playbook;
+    if (!playbook) continue;  // reported above
+    const std::string in =
+        " in the " + std::string(side(action.team)) + " team's playbook `" + playbook->source + "`";
+    switch (action.kind) {
+      case ScheduledCoachAction::Kind::ForcePlay:
+        if (!has_play(*playbook, action.play)) {
+          problems.push_back(what + ": no play `" + action.play + "`" + in);
+        }
+        if (!(action.hold_seconds >= 0)) {
+          problems.push_back(what + ": the hold must be a number of seconds >= 0");
+        }
+        break;
+      case ScheduledCoachAction::Kind::SetWeights:
+        if (action.weights.empty()) problems.push_back(what + ": no weights to set");
+        for (const PlayWeight& w : action.weights) {
+          if (!has_play(*playbook, w.play)) {
+            problems.push_back(what + ": no play `" + w.play + "`" + in);
+          } else if (!std::isfinite(w.weight)) {
+            problems.push_back(what + ": the weight of `" + w.play + "` must be a finite number");
+          }
+        }
+        break;
+    }
+  }
+}
+
 }  // namespace
+
+int fielded_robots(const MatchConfig& config, int team, int team_size) {
+  return team == 1 && config.trial && !config.trial->opponents ? 0 : team_size;
+}
 
 MatchConfig default_match_config(std::string_view profile) {
   MatchConfig config;
@@ -67,6 +169,7 @@ std::vector<std::string> match_config_problems(const MatchConfig& config) {
   std::array<int, 2> sizes = {0, 0};
   for (int team = 0; team < 2; ++team) {
     const TeamSetup& setup = config.teams[static_cast<std::size_t>(team)];
+    if (fielded_robots(config, team, 1) == 0) continue;  // no robot, no playbook needed
     if (!setup.playbook) {
       problems.push_back(std::string("the ") + side(team) + " team has no playbook");
       continue;
@@ -117,14 +220,21 @@ std::vector<std::string> match_config_problems(const MatchConfig& config) {
     problems.push_back("camera: " + problem);
   }
 
+  if (config.trial) trial_problems(*config.trial, profile, size, problems);
+  schedule_problems(config, problems);
+
   const FaultScript& faults = config.faults;
   for (const RobotFault& fault : faults.robot_faults) {
-    if ((fault.robot.team != 0 && fault.robot.team != 1) || fault.robot.number < 1 ||
-        (size > 0 && fault.robot.number > size)) {
-      std::string team = fault.robot.team == 0 || fault.robot.team == 1
-                             ? std::string("the ") + side(fault.robot.team) + " team"
-                             : "team " + std::to_string(fault.robot.team);
-      if (size > 0) team += " (TEAM " + std::to_string(size) + ")";
+    const bool known_team = fault.robot.team == 0 || fault.robot.team == 1;
+    const int robots = known_team ? fielded_robots(config, fault.robot.team, size) : 0;
+    if (!known_team || fault.robot.number < 1 || (size > 0 && fault.robot.number > robots)) {
+      std::string team = known_team ? std::string("the ") + side(fault.robot.team) + " team"
+                                    : "team " + std::to_string(fault.robot.team);
+      if (known_team && robots == 0 && size > 0) {
+        team += " (it fields no robot in this trial)";
+      } else if (size > 0) {
+        team += " (TEAM " + std::to_string(size) + ")";
+      }
       problems.push_back("fault script: no robot " + std::to_string(fault.robot.number) + " in " +
                          team);
     }

@@ -1,6 +1,7 @@
 // What a match is: the league profile, both playbooks, the seed, the halves, each team's radio,
-// the cameras, the referee's rules and the scripted faults. Plain data with defaults and units,
-// like Box2D's b2DefaultWorldDef(): default_match_config() fills everything but the playbooks.
+// the cameras, the referee's rules, the scripted faults and coach, and whether it is a trial. Plain
+// data with defaults and units, like Box2D's b2DefaultWorldDef(): default_match_config() fills
+// everything but the playbooks.
 #pragma once
 
 #include <array>
@@ -13,6 +14,7 @@
 
 #include "ir/ir.h"
 #include "sim/match/fault_script.h"
+#include "sim/match/trial.h"
 #include "sim/net/network.h"
 #include "sim/perception/camera.h"
 #include "sim/referee/referee.h"
@@ -33,7 +35,9 @@ struct MatchConfig {
   // match uses the profile with two changes: `half_seconds` below, and team_size set to the
   // playbooks' TEAM (both must agree), so a TEAM 3 playbook plays three a side on the same field.
   std::string profile = "legged";
-  std::array<TeamSetup, 2> teams;  // [0] home (defends negative x), [1] away
+  // [0] home (defends negative x), [1] away. A trial without opponents needs no away playbook
+  // and ignores one given.
+  std::array<TeamSetup, 2> teams;
   // The match seed. Every random stream derives from it: the referee's (RefereeConfig::seed is
   // replaced by a value derived from it), each team's radio (NetworkConfig::seed likewise) and
   // each robot's camera (Random::stream(seed, "perception", robot index)).
@@ -50,6 +54,12 @@ struct MatchConfig {
   std::optional<perception::CameraModel> camera;
   referee::RefereeConfig referee = referee::default_referee_config();
   FaultScript faults;  // the experiment's scripted faults (fault_script.h)
+  // Set: the match is a trial (trial.h, the rules in sim/referee/referee.h): it starts in play
+  // from the set-up's poses and ends at the first of its endings, not at full time.
+  std::optional<TrialSetup> trial;
+  // The experiment's coach (trial.h), in a trial or a match: applied at its times whatever the
+  // phase (equal times in the order given). The live coach's calls keep their rules.
+  std::vector<ScheduledCoachAction> coach_schedule;
   // Hz of match time: how often the log records the full state (docs/log.md). At most one per
   // tick; 10 Hz resolves role changes to a tenth of a second, and events carry exact times.
   double state_rate = 10.0;
@@ -60,6 +70,10 @@ struct MatchConfig {
   // server, pacing matches in real time, does not. Not part of the log's configuration.
   bool agents_thread = false;
 };
+
+// Robots the team fields: the playbooks' TEAM, but 0 for the away team of a trial without
+// opponents.
+int fielded_robots(const MatchConfig& config, int team, int team_size);
 
 // Every field at its default for `profile` (the camera left to the profile).
 MatchConfig default_match_config(std::string_view profile = "legged");

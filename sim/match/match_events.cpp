@@ -125,6 +125,9 @@ void add_referee_event(EventList& events, const referee::RefereeEvent& r,
     case K::FullTime:
       events.add<event::FullTime>(t);
       break;
+    case K::TrialEnd:
+      events.add<event::TrialEnd>(t).ending = r.ending;
+      break;
   }
 }
 

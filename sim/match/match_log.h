@@ -28,7 +28,7 @@ namespace huddle::sim::match {
 // Bump on any change of a record's meaning or shape, and say what changed in docs/log.md. A key
 // added to a record stays within the version (readers skip keys they do not know), and the
 // reader accepts the record without it: docs/log.md lists those.
-inline constexpr int kLogVersion = 2;
+inline constexpr int kLogVersion = 3;
 
 // A role's REGION as the IR has it: field-relative, in the team's own frame (-1..1 each way,
 // x towards the opponents' goal; docs/log.md).

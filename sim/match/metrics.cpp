@@ -266,7 +266,9 @@ MatchMetrics compute_metrics(const MatchLog& log, const MetricsOptions& options)
     out.time_per_play = plays[t].take();
     out.strategy_agreement = fielded_seconds[t] > 0 ? agreed_seconds[t] / fielded_seconds[t] : 0;
     std::vector<double> pooled;
-    for (int number = 1; number <= team_size; ++number) {
+    // A team of TEAM 0 in the header fields no robot (a trial's absent opponents).
+    const int fielded = header.teams[t].team_size == 0 ? 0 : team_size;
+    for (int number = 1; number <= fielded; ++number) {
       const auto index = static_cast<std::size_t>(robot_index(team, number));
       RobotMetrics robot;
       robot.number = number;

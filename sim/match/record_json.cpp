@@ -37,6 +37,61 @@ void write_outage(JsonWriter& out, const net::Outage& o) {
   out.end_object();
 }
 
+// A trial's set-up (docs/log.md, the header's `configuration.trial`).
+void write_trial(JsonWriter& out, const TrialSetup& t) {
+  out.begin_object();
+  out.key("opponents").boolean(t.opponents);
+  out.key("start").begin_array();
+  for (const StartPose& s : t.start) {
+    out.begin_object();
+    out.key("number").integer(s.number);
+    out.key("pose").begin_array();
+    out.number(s.pose.position.x()).number(s.pose.position.y()).number(s.pose.heading);
+    out.end_array();
+    out.end_object();
+  }
+  out.end_array();
+  out.key("ball");
+  if (t.ball) {
+    out.begin_array().number(t.ball->x()).number(t.ball->y()).end_array();
+  } else {
+    out.null();
+  }
+  out.key("ball_velocity").begin_array();
+  out.number(t.ball_velocity.x()).number(t.ball_velocity.y()).end_array();
+  out.key("end_on_goal").boolean(t.end_on_goal);
+  out.key("end_on_back_line").boolean(t.end_on_back_line);
+  out.key("end_on_post").boolean(t.end_on_post);
+  out.key("time_limit").number(t.time_limit);
+  out.end_object();
+}
+
+// One action of the coach schedule, in the shape of the coach event it makes.
+void write_scheduled(JsonWriter& out, const ScheduledCoachAction& a) {
+  out.begin_object();
+  out.key("at").number(a.at);
+  out.key("team").integer(a.team);
+  switch (a.kind) {
+    case ScheduledCoachAction::Kind::ForcePlay:
+      out.key("action").string(name(CoachAction::ForcePlay));
+      out.key("play").string(a.play);
+      out.key("hold").number(a.hold_seconds);  // null: until another forced play
+      break;
+    case ScheduledCoachAction::Kind::SetWeights:
+      out.key("action").string(name(CoachAction::SetWeights));
+      out.key("weights").begin_array();
+      for (const PlayWeight& w : a.weights) {
+        out.begin_object();
+        out.key("play").string(w.play);
+        out.key("weight").number(w.weight);
+        out.end_object();
+      }
+      out.end_array();
+      break;
+  }
+  out.end_object();
+}
+
 void write_network(JsonWriter& out, const net::NetworkConfig& n) {
   out.begin_object();
   out.key("latency").number(n.latency);
@@ -543,6 +598,15 @@ std::string match_config_json(const MatchConfig& c) {
   }
   out.end_array();
   out.end_object();
+  out.key("trial");
+  if (c.trial) {
+    write_trial(out, *c.trial);
+  } else {
+    out.null();
+  }
+  out.key("coach_schedule").begin_array();
+  for (const ScheduledCoachAction& a : c.coach_schedule) write_scheduled(out, a);
+  out.end_array();
   out.end_object();
   out.finish();
   return text;

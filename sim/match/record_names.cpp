@@ -8,7 +8,7 @@ namespace {
 
 using ir::in_order;
 
-constexpr std::array<Named<EventKind>, 25> kEventKinds = {{
+constexpr std::array<Named<EventKind>, 26> kEventKinds = {{
     {EventKind::PlayChange, "play_change"},
     {EventKind::RoleChange, "role_change"},
     {EventKind::LeaderChange, "leader_change"},
@@ -34,8 +34,9 @@ constexpr std::array<Named<EventKind>, 25> kEventKinds = {{
     {EventKind::FullTime, "full_time"},
     {EventKind::NetworkOutageStart, "network_outage_start"},
     {EventKind::NetworkOutageEnd, "network_outage_end"},
+    {EventKind::TrialEnd, "trial_end"},
 }};
-static_assert(in_order(kEventKinds) && kEventKinds.back().value == EventKind::NetworkOutageEnd);
+static_assert(in_order(kEventKinds) && kEventKinds.back().value == EventKind::TrialEnd);
 static_assert(kEventKinds.size() == std::variant_size_v<EventBody>);
 
 using referee::GamePhase;
@@ -121,6 +122,15 @@ constexpr std::array<Named<CoachRefusal>, 4> kCoachRefusals = {{
 }};
 static_assert(in_order(kCoachRefusals) && kCoachRefusals.back().value == CoachRefusal::BadPlaybook);
 
+using referee::TrialEndingKind;
+constexpr std::array<Named<TrialEndingKind>, 4> kTrialEndings = {{
+    {TrialEndingKind::Goal, "goal"},
+    {TrialEndingKind::BackLine, "back_line"},
+    {TrialEndingKind::Post, "post"},
+    {TrialEndingKind::TimeLimit, "time_limit"},
+}};
+static_assert(in_order(kTrialEndings) && kTrialEndings.back().value == TrialEndingKind::TimeLimit);
+
 }  // namespace
 
 template <>
@@ -159,6 +169,11 @@ std::span<const Named<CrashRule>> all_names() {
 template <>
 std::span<const Named<CoachRefusal>> all_names() {
   return kCoachRefusals;
+}
+
+template <>
+std::span<const Named<TrialEndingKind>> all_names() {
+  return kTrialEndings;
 }
 
 }  // namespace huddle::sim::match

@@ -21,8 +21,9 @@ using ir::Named;
 // "random_penalty", "scripted", "random_crash", "requested"), coord::Reason ("selected",
 // "no-longer-applicable", …), behavior::ActionType ("turn", "move", "dribble", "shoot", "seek",
 // "chase", "stand"), CoachAction ("timeout", "resume", "force_play", "set_weights",
-// "replace_playbook"), CrashRule ("believed_leader", "lowest_active") and CoachRefusal
-// ("not_allowed", "unknown_play", "bad_value", "bad_playbook": the protocol's error codes too).
+// "replace_playbook"), CrashRule ("believed_leader", "lowest_active"), CoachRefusal
+// ("not_allowed", "unknown_play", "bad_value", "bad_playbook": the protocol's error codes too)
+// and referee::TrialEndingKind ("goal", "back_line", "post", "time_limit").
 template <class Enum>
 std::span<const Named<Enum>> all_names();
 template <>
@@ -43,6 +44,8 @@ template <>
 std::span<const Named<CrashRule>> all_names();
 template <>
 std::span<const Named<CoachRefusal>> all_names();
+template <>
+std::span<const Named<referee::TrialEndingKind>> all_names();
 
 // The name of `value`; "?" for a value outside its enumeration.
 template <class Enum>

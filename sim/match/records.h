@@ -189,6 +189,7 @@ enum class EventKind : std::uint8_t {
   FullTime,
   NetworkOutageStart,
   NetworkOutageEnd,
+  TrialEnd,
 };
 
 // What a coach's call asked for.
@@ -323,6 +324,7 @@ struct Coach {
   std::vector<double> weights;  // SetWeights: one per play, in playbook order
   std::string playbook;         // ReplacePlaybook: its file name ("": none given)
   std::string ir_hash;          // ReplacePlaybook: playbook_hash()
+  bool scheduled = false;       // the experiment's coach schedule, not a live coach, made it
   bool accepted = false;
   std::optional<CoachRefusal> refusal;
   std::string reason;
@@ -347,6 +349,7 @@ struct Coach {
       case CoachAction::Resume:
         break;
     }
+    io("scheduled", r.scheduled);
     io("accepted", r.accepted);
     io("refusal", r.refusal);
     io("reason", r.reason);
@@ -477,6 +480,18 @@ using HalfTime = GameEvent<EventKind::HalfTime>;
 using SecondHalf = GameEvent<EventKind::SecondHalf>;
 using FullTime = GameEvent<EventKind::FullTime>;
 
+// A trial ended (MatchConfig::trial), at the event's time: the match is over, and no
+// `full_time` follows.
+struct TrialEnd {
+  static constexpr EventKind kind = EventKind::TrialEnd;
+  referee::TrialEndingKind ending = referee::TrialEndingKind::TimeLimit;
+
+  template <class R, class Io>
+  static void fields(R& r, Io& io) {
+    io("ending", r.ending);
+  }
+};
+
 }  // namespace event
 
 // One event's kind and fields: the alternative of index k is the kind EventKind(k).
@@ -487,7 +502,7 @@ using EventBody =
                  event::Goal, event::OutOfPlay, event::Restart, event::BallDropped, event::Penalty,
                  event::Return, event::Crash, event::Timeout, event::Resume, event::HalfTime,
                  event::SecondHalf, event::FullTime, event::NetworkOutageStart,
-                 event::NetworkOutageEnd>;
+                 event::NetworkOutageEnd, event::TrialEnd>;
 
 struct EventRecord {
   double time = 0;  // s, match time

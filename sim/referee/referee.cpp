@@ -102,6 +102,32 @@ void check_config(const RefereeConfig& c, const Profile& p) {
   if (!(p.half_seconds > 0)) throw std::invalid_argument("referee: half_seconds must be > 0");
 }
 
+bool on_field(const Profile& p, const Vector2d& at) {
+  return std::isfinite(at.x()) && std::isfinite(at.y()) &&
+         std::abs(at.x()) <= 0.5 * p.field.length && std::abs(at.y()) <= 0.5 * p.field.width;
+}
+
+void check_trial(const TrialSetup& t, const Profile& p) {
+  if (!(t.time_limit > 0) || !std::isfinite(t.time_limit)) {
+    throw std::invalid_argument("trial: the time limit must be a finite number of seconds > 0");
+  }
+  for (const StartPose& s : t.start) {
+    if (s.number < 1 || s.number > p.team_size) {
+      throw std::invalid_argument("trial: no home robot " + std::to_string(s.number));
+    }
+    if (!on_field(p, s.pose.position) || !std::isfinite(s.pose.heading)) {
+      throw std::invalid_argument("trial: robot " + std::to_string(s.number) +
+                                  "'s start is not on the field");
+    }
+  }
+  if (t.ball && !on_field(p, *t.ball)) {
+    throw std::invalid_argument("trial: the ball's start is not on the field");
+  }
+  if (!std::isfinite(t.ball_velocity.x()) || !std::isfinite(t.ball_velocity.y())) {
+    throw std::invalid_argument("trial: the ball's start velocity must be finite");
+  }
+}
+
 }  // namespace
 
 RefereeConfig default_referee_config() { return RefereeConfig{}; }
@@ -143,16 +169,18 @@ Pose kickoff_pose(const Profile& profile, RobotId id, int kickoff_team) {
 // ---------------------------------------------------------------------------------------------
 
 struct Referee::Impl {
-  Impl(PhysicsWorld& w, const RefereeConfig& c)
-      : world(w), profile(w.profile()), config(c), dt(profile.step_seconds) {
+  Impl(PhysicsWorld& w, const RefereeConfig& c, std::optional<TrialSetup> t)
+      : world(w), profile(w.profile()), config(c), trial(std::move(t)), dt(profile.step_seconds) {
     check_config(config, profile);
+    if (trial) check_trial(*trial, profile);
     if (!world.robots().empty()) {
       throw std::invalid_argument("referee: the world must have no robots; the referee adds them");
     }
     half_steps = steps_for(profile.half_seconds);
+    fielded = {profile.team_size, trial && !trial->opponents ? 0 : profile.team_size};
     records.reserve(static_cast<std::size_t>(2 * profile.team_size));
     for (int team : {kHome, kAway}) {
-      for (int number = 1; number <= profile.team_size; ++number) {
+      for (int number = 1; number <= fielded[static_cast<std::size_t>(team)]; ++number) {
         const RobotId id{team, number};
         world.add_robot(id, kickoff_pose(profile, id, config.first_kickoff_team));
         records.emplace_back(id, config.seed, records.size());
@@ -161,7 +189,11 @@ struct Referee::Impl {
     pending.reserve(32);
     polled.reserve(32);
     state.robots.resize(records.size());
-    start_kickoff(config.first_kickoff_team);
+    if (trial) {
+      start_trial();
+    } else {
+      start_kickoff(config.first_kickoff_team);
+    }
     refresh_state();
   }
 
@@ -210,8 +242,63 @@ struct Referee::Impl {
     emit(e);
   }
 
-  // The ball back in play at `spot`, taken by `taker` (-1: nobody; every robot is kept away).
+  // A trial's start (referee.h): in play at once, the robots and the ball where the set-up says.
+  void start_trial() {
+    phase = GamePhase::Playing;
+    pause_left = 0;
+    kickoff_team = kHome;
+    trial_limit_step = first_step_reaching(trial->time_limit, dt);
+    for (RobotRecord& r : records) {
+      Pose pose = kickoff_pose(profile, r.id, kHome);
+      for (const StartPose& s : trial->start) {
+        if (r.id.team == kHome && s.number == r.id.number) pose = s.pose;
+      }
+      world.place_robot(r.id, pose);
+    }
+    const Vector2d ball = trial->ball ? *trial->ball : Vector2d::Zero();
+    world.place_ball(ball, trial->ball_velocity);
+    last_touch_team = -1;
+    reset_stall(ball);
+    keep_away_left = 0;
+  }
+
+  void end_trial(TrialEndingKind kind) {
+    phase = GamePhase::FullTime;
+    pause_left = 0;
+    keep_away_left = 0;
+    ending = TrialEnding{kind, now()};
+    RefereeEvent e;
+    e.kind = RefereeEventKind::TrialEnd;
+    e.ending = kind;
+    emit(e);
+  }
+
+  // Whether a physics event of this step ends the trial: one of the away team's goal, goal line
+  // or posts, with its ending on.
+  std::optional<TrialEndingKind> trial_ending_of(const PhysicsEvent& e) const {
+    if (!trial || e.goal_team != kAway) return std::nullopt;
+    switch (e.kind) {
+      case PhysicsEventKind::BallInGoal:
+        if (trial->end_on_goal) return TrialEndingKind::Goal;
+        break;
+      case PhysicsEventKind::BallOut:
+        if (e.line == BoundaryLine::GoalLine && trial->end_on_back_line) {
+          return TrialEndingKind::BackLine;
+        }
+        break;
+      case PhysicsEventKind::BallHitPost:
+        if (trial->end_on_post) return TrialEndingKind::Post;
+        break;
+      default:
+        break;
+    }
+    return std::nullopt;
+  }
+
+  // The ball back in play at `spot`, taken by `taker` (-1: nobody; every robot is kept away). A
+  // restart owed to a team that fields no robot (a trial's absent opponents) goes to the other.
   void restart_ball(RestartKind kind, int taker, const Vector2d& spot) {
+    if (taker >= 0 && fielded[static_cast<std::size_t>(taker)] == 0) taker = other_team(taker);
     world.place_ball(spot);
     keep_away(taker < 0 ? -1 : other_team(taker), taker);
     push_restricted_robots();  // none may stand on the ball as it is put down
@@ -331,7 +418,8 @@ struct Referee::Impl {
     const std::int64_t limit = steps_for(config.illegal_defender_seconds);
     for (int team : {kHome, kAway}) {
       const std::size_t first = static_cast<std::size_t>(team * profile.team_size);
-      const std::size_t last = first + static_cast<std::size_t>(profile.team_size);
+      const std::size_t last =
+          first + static_cast<std::size_t>(fielded[static_cast<std::size_t>(team)]);
       std::size_t keeper = last;  // none
       for (std::size_t i = first; i < last; ++i) {
         RobotRecord& r = records[i];
@@ -377,7 +465,11 @@ struct Referee::Impl {
     ++half_played;
     bool restarted = false;
     for (const PhysicsEvent& e : events) {
-      if (phase != GamePhase::Playing) break;  // a goal ended this step's play
+      if (phase != GamePhase::Playing) break;  // a goal or the trial's end ended this step's play
+      if (const std::optional<TrialEndingKind> kind = trial_ending_of(e)) {
+        end_trial(*kind);
+        break;
+      }
       switch (e.kind) {
         case PhysicsEventKind::BallTouched:
         case PhysicsEventKind::BallKicked:
@@ -401,7 +493,7 @@ struct Referee::Impl {
       check_goal_areas();
       random_removals();
     }
-    if (half_played >= half_steps) end_half();
+    if (!trial && half_played >= half_steps) end_half();
   }
 
   void end_half() {
@@ -516,7 +608,7 @@ struct Referee::Impl {
 
   bool valid(RobotId id) const {
     return (id.team == kHome || id.team == kAway) && id.number >= 1 &&
-           id.number <= profile.team_size;
+           id.number <= fielded[static_cast<std::size_t>(id.team)];
   }
 
   void apply_removals(std::span<const ScriptedRemoval> removals) {
@@ -557,6 +649,9 @@ struct Referee::Impl {
         break;
     }
     return_penalised();
+    if (trial && phase != GamePhase::FullTime && match_step >= trial_limit_step) {
+      end_trial(TrialEndingKind::TimeLimit);
+    }
     refresh_state();
   }
 
@@ -612,9 +707,15 @@ struct Referee::Impl {
     state.phase = phase;
     state.half = half;
     state.match_time = now();
-    state.half_time_left = static_cast<double>(half_steps - half_played) * dt;
-    state.game_time_left =
-        static_cast<double>((half == 1 ? 2 * half_steps : half_steps) - half_played) * dt;
+    if (trial) {  // one period: the trial's time left
+      state.half_time_left =
+          static_cast<double>(std::max<std::int64_t>(0, trial_limit_step - match_step)) * dt;
+      state.game_time_left = state.half_time_left;
+    } else {
+      state.half_time_left = static_cast<double>(half_steps - half_played) * dt;
+      state.game_time_left =
+          static_cast<double>((half == 1 ? 2 * half_steps : half_steps) - half_played) * dt;
+    }
     const bool paused = phase != GamePhase::Playing && phase != GamePhase::FullTime;
     state.pause_time_left =
         paused ? static_cast<double>(std::max<std::int64_t>(0, pause_left)) * dt : 0;
@@ -636,7 +737,11 @@ struct Referee::Impl {
   PhysicsWorld& world;
   const Profile& profile;  // the world's own copy
   RefereeConfig config;
+  std::optional<TrialSetup> trial;
   double dt;
+  std::array<int, 2> fielded = {0, 0};  // robots per team (fielded())
+  std::int64_t trial_limit_step = 0;    // the step at which the trial's time limit is reached
+  std::optional<TrialEnding> ending;    // how the trial ended
 
   std::int64_t match_step = 0;
   std::int64_t half_steps = 0;
@@ -667,8 +772,8 @@ struct Referee::Impl {
   GameState state;
 };
 
-Referee::Referee(PhysicsWorld& world, const RefereeConfig& config)
-    : impl_(std::make_unique<Impl>(world, config)) {}
+Referee::Referee(PhysicsWorld& world, const RefereeConfig& config, std::optional<TrialSetup> trial)
+    : impl_(std::make_unique<Impl>(world, config, std::move(trial))) {}
 
 Referee::~Referee() = default;
 
@@ -694,8 +799,7 @@ RequestResult Referee::request_timeout(int team) { return impl_->request_timeout
 RequestResult Referee::resume(int team) { return impl_->resume(team); }
 
 void Referee::crash_robot(RobotId id, RemovalReason reason) {
-  if ((id.team != kHome && id.team != kAway) || id.number < 1 ||
-      id.number > impl_->profile.team_size) {
+  if (!impl_->valid(id)) {
     throw std::invalid_argument("crash_robot: no such robot");
   }
   impl_->crash_record(impl_->record(id), reason);
@@ -703,5 +807,11 @@ void Referee::crash_robot(RobotId id, RemovalReason reason) {
 }
 
 const RefereeConfig& Referee::config() const { return impl_->config; }
+
+int Referee::fielded(int team) const {
+  return team == kHome || team == kAway ? impl_->fielded[static_cast<std::size_t>(team)] : 0;
+}
+
+std::optional<TrialEnding> Referee::trial_ending() const { return impl_->ending; }
 
 }  // namespace huddle::sim::referee

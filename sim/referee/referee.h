@@ -34,6 +34,14 @@
 // - One timeout per team per game, requested by the team's coach; the game is paused until the
 //   team resumes or timeout_max_seconds pass, then continues where it stopped.
 // - Halftime ends every penalty; penalised robots are back for the second-half kickoff.
+// - A trial (TrialSetup, McMillen & Veloso's ball-advancement experiment) replaces the game's
+//   start and end: play starts at once, without a kickoff's wait or keep-away, with the robots
+//   and the ball where the set-up puts them; it ends at the first of its endings (the ball in the
+//   away team's goal, over its goal line outside the goal, touching one of its posts, the time
+//   limit in match time), with a TrialEnd event and the phase FullTime. Halves play no part.
+//   Everything else follows the rules above (a goal that is not an ending is followed by a
+//   kickoff, a ball over a touchline by a throw-in). The away team may field no robot at all; a
+//   restart owed to a team that fields none goes to the other team, so nobody waits for it.
 //
 // Not thread-safe: the match runner calls step(), the requests and the polls from one thread.
 #pragma once
@@ -44,6 +52,7 @@
 #include <cmath>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -97,6 +106,39 @@ RefereeConfig default_referee_config();
 inline std::int64_t first_step_reaching(double t, double step_seconds) {
   return std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(t / step_seconds - 1e-9)));
 }
+
+// How a trial ended (TrialSetup): the home team's success, or the time limit.
+enum class TrialEndingKind : std::uint8_t {
+  Goal,       // the ball in the away team's goal
+  BackLine,   // the ball over the away team's goal line outside the goal
+  Post,       // the ball began touching a post of the away team's goal
+  TimeLimit,  // TrialSetup::time_limit of match time passed first
+};
+
+struct TrialEnding {
+  TrialEndingKind kind = TrialEndingKind::TimeLimit;
+  double time = 0;  // s, match time at the end of the step in which it happened
+};
+
+// A home robot's pose at the start of a trial.
+struct StartPose {
+  int number = 1;
+  Pose pose;  // world coordinates
+};
+
+// A match played as a trial (referee.h's header comment has the rules). Start poses and the
+// ball must be on the field, numbers 1..team size, and the time limit > 0; the referee throws
+// std::invalid_argument otherwise (sim/match's match_config_problems says so in words first).
+struct TrialSetup {
+  bool opponents = false;               // false: the away team fields no robot
+  std::vector<StartPose> start;         // home robots not listed: their pose for a home kickoff
+  std::optional<Eigen::Vector2d> ball;  // m, the ball's start; unset: the centre spot
+  Eigen::Vector2d ball_velocity = Eigen::Vector2d::Zero();  // m/s at the start (a rolled ball)
+  bool end_on_goal = true;                                  // the ball in the away team's goal
+  bool end_on_back_line = true;  // the ball over its goal line outside the goal
+  bool end_on_post = true;       // the ball touching one of its posts
+  double time_limit = 120;       // s of match time; the trial ends there at the latest
+};
 
 // A robot the match's fault script takes off in a step (sim/match/fault_script.h): penalised for
 // `seconds`, or for good. The referee applies it by its rules, with RemovalReason::Scripted.
@@ -165,6 +207,7 @@ enum class RefereeEventKind : std::uint8_t {
   TimeoutStart,  // team
   TimeoutEnd,    // team
   FullTime,
+  TrialEnd,  // ending: how the trial ended (the phase is FullTime from then on)
 };
 
 struct RefereeEvent {
@@ -174,8 +217,9 @@ struct RefereeEvent {
   RobotId robot;
   RestartKind restart = RestartKind::Kickoff;
   RemovalReason reason = RemovalReason::Scripted;
-  double until = 0;                                    // s, match time (PenaltyStart)
-  Eigen::Vector2d position = Eigen::Vector2d::Zero();  // m
+  double until = 0;                                     // s, match time (PenaltyStart)
+  TrialEndingKind ending = TrialEndingKind::TimeLimit;  // TrialEnd
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();   // m
 };
 
 // The answer to a coach's request: refused requests say why, for the coach's screen.
@@ -198,9 +242,11 @@ Pose kickoff_pose(const Profile& profile, RobotId id, int kickoff_team);
 class Referee {
  public:
   // Adds both teams' robots to `world` (which must have none; std::invalid_argument otherwise, or
-  // for a team size outside 1..kMaxTeamSize, or a bad configuration) and sets up the first
-  // kickoff. The world must outlive the referee.
-  Referee(PhysicsWorld& world, const RefereeConfig& config = {});
+  // for a team size outside 1..kMaxTeamSize, or a bad configuration or trial) and sets up the
+  // first kickoff, or with a `trial` its start (the away team's robots only if it has
+  // opponents). The world must outlive the referee.
+  Referee(PhysicsWorld& world, const RefereeConfig& config = {},
+          std::optional<TrialSetup> trial = std::nullopt);
   Referee(const Referee&) = delete;
   Referee& operator=(const Referee&) = delete;
   ~Referee();
@@ -232,6 +278,11 @@ class Referee {
   void crash_robot(RobotId id, RemovalReason reason = RemovalReason::Requested);
 
   const RefereeConfig& config() const;
+  // Robots each team fields: the team size, or 0 for the away team of a trial without
+  // opponents. Robots are numbered 1..fielded(team) and GameState::robots lists only these.
+  int fielded(int team) const;
+  // How the trial ended; nullopt while it runs, or in a match that is not a trial.
+  std::optional<TrialEnding> trial_ending() const;
 
  private:
   struct Impl;

@@ -104,6 +104,7 @@ std::vector<EventRecord> every_kind_of_event() {
   force.action = CoachAction::ForcePlay;
   force.play = "Q";
   force.hold = 12.5;
+  force.scheduled = true;
   force.accepted = true;
   add(force);
   event::Coach weights;
@@ -132,6 +133,7 @@ std::vector<EventRecord> every_kind_of_event() {
   add(event::FullTime{});
   add(event::NetworkOutageStart{0});
   add(event::NetworkOutageEnd{0});
+  add(event::TrialEnd{referee::TrialEndingKind::BackLine});
   return events;
 }
 
@@ -216,11 +218,13 @@ TEST(MatchLogTest, EventsHaveTheDocumentedShape) {
             std::string::npos)
       << text;
   EXPECT_NE(text.find(R"("event":"coach","team":1,"action":"force_play","play":"Q","hold":12.5,)"
-                      R"("accepted":true,"refusal":null,"reason":null})"),
+                      R"("scheduled":true,"accepted":true,"refusal":null,"reason":null})"),
             std::string::npos);
   EXPECT_NE(text.find(R"("event":"coach","team":0,"action":"set_weights","weights":[1,2.5],)"
-                      R"("accepted":false,"refusal":"not_allowed","reason":"strategy changes)"),
+                      R"("scheduled":false,"accepted":false,"refusal":"not_allowed",)"
+                      R"("reason":"strategy changes)"),
             std::string::npos);
+  EXPECT_NE(text.find(R"("event":"trial_end","ending":"back_line"})"), std::string::npos);
   EXPECT_NE(text.find(R"("event":"leaders_split","team":0,"leaders":[1,3]})"), std::string::npos);
   EXPECT_NE(text.find(R"("event":"leader_crash","team":0,"number":null,"rule":null})"),
             std::string::npos);
@@ -308,7 +312,7 @@ TEST(MatchLogTest, ACutOffLogReadsWithoutItsEnd) {
   EXPECT_EQ(log->states.size(), 1u);
 }
 
-TEST(MatchLogTest, RefusesWhatIsNotAVersionTwoLog) {
+TEST(MatchLogTest, RefusesWhatIsNotAVersionThreeLog) {
   StringLogSink sink;
   LogWriter writer(sink);
   writer.write_header(sample_header());
@@ -323,10 +327,10 @@ TEST(MatchLogTest, RefusesWhatIsNotAVersionTwoLog) {
   EXPECT_FALSE(read_match_log(state_only.text(), error));
   EXPECT_EQ(error, "line 1: the first record must be the header");
 
-  std::string v1 = header;
-  v1.replace(v1.find("\"log_version\":2"), 15, "\"log_version\":1");
-  EXPECT_FALSE(read_match_log(v1, error));
-  EXPECT_NE(error.find("log_version 1 is not supported"), std::string::npos) << error;
+  std::string v2 = header;
+  v2.replace(v2.find("\"log_version\":3"), 15, "\"log_version\":2");
+  EXPECT_FALSE(read_match_log(v2, error));
+  EXPECT_NE(error.find("log_version 2 is not supported"), std::string::npos) << error;
 
   EXPECT_FALSE(read_match_log(header + "{\"type\":\"state\",\"t\":1}\n", error));
   EXPECT_EQ(error, "line 2: missing `phase`");

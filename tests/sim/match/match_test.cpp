@@ -180,7 +180,7 @@ TEST(MatchPhysicsReplayTest, ReplayReproducesTheMatchBodiesAndContacts) {
 TEST(MatchLogShapeTest, HeaderNamesAndHashesThePlaybooks) {
   const MatchConfig config = golden_config();
   const MatchLog log = read_log(golden_log());
-  EXPECT_EQ(log.header.log_version, 2);
+  EXPECT_EQ(log.header.log_version, kLogVersion);
   EXPECT_EQ(log.header.seed, 2005u);
   EXPECT_EQ(log.header.teams[0].name, "cmpack_legged.play");
   EXPECT_EQ(log.header.teams[0].ir_hash, fnv1a64_hex(ir::to_json_text(*config.teams[0].playbook)));

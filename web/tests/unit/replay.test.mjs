@@ -9,7 +9,7 @@ import { Replay, matchFromHeader } from '../../replay.js';
 import { stateRecord } from './figures.mjs';
 
 const header = {
-  type: 'header', log_version: 2, profile: 'midsize', state_rate: 10,
+  type: 'header', log_version: 3, profile: 'midsize', state_rate: 10,
   teams: [
     { team: 0, name: 'cmpack_legged.play', scheme: 'play_based', plays: ['Attack'],
       roles: ['Striker'], regions: [{ x0: 0, y0: -1, x1: 1, y1: 1 }] },
@@ -73,7 +73,7 @@ test('the feed shows the events at or before the slider\'s time', () => {
 });
 
 /** The text of a log: the header, two state records, an event record and the end record. */
-function logText(version = 2) {
+function logText(version = 3) {
   const first = stateRecord();
   const second = { ...stateRecord(), t: 61.35, ball: [0.6, -0.3] };
   const event = { type: 'event', t: 61.3, event: 'half_time' };
@@ -112,9 +112,9 @@ test('a loaded log\'s state and event records reach the views as they were read'
 
 test('a log of another version is refused', async () => {
   const r = replay();
-  const shown = await load(r, logText(1));
+  const shown = await load(r, logText(2));
   assert.equal(r.loaded, false);
   assert.equal(shown.length, 0);
-  assert.equal(r.$('replay-status').textContent, 'match-1.jsonl: not a version 2 match log');
+  assert.equal(r.$('replay-status').textContent, 'match-1.jsonl: not a version 3 match log');
   assert.equal(r.$('replay-status').dataset.ok, 'false');
 });
