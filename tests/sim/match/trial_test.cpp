@@ -291,5 +291,40 @@ TEST(TrialTest, TheAwayTeamsCoachIsRefusedWhenItFieldsNoRobot) {
   EXPECT_THROW(match.playbook(1), std::out_of_range);
 }
 
+// Fig. 4 of McMillen & Veloso: three robots of the legged profile in our half, each facing the
+// ball, which lies in our defence area (x = -0.55 x half the length, y = 0.3 x half the width).
+// Facing it matters: a robot that starts with the ball behind it seeks until the stalled ball
+// is dropped, 10 s later, which then dominates the trial's time.
+TrialSetup fig4_trial() {
+  const Vector2d ball(-0.55 * 3.0, 0.3 * 2.0);
+  const auto facing = [&](int number, double x, double y) {
+    return StartPose{number, physics::Pose{Vector2d(x, y), std::atan2(ball.y() - y, ball.x() - x)}};
+  };
+  TrialSetup trial;
+  trial.start = {facing(1, -2.4, 0.0), facing(2, -1.2, -0.9), facing(3, -0.3, 0.9)};
+  trial.ball = ball;
+  trial.time_limit = 120;
+  return trial;
+}
+
+TEST(TrialTest, TheBallAdvancementPlaysCompleteFigureFoursTrialWithinTwoMinutes) {
+  for (const char* playbook : {"ball_advancement_dsi.play", "ball_advancement_dmi.play"}) {
+    for (std::uint64_t seed : {1u, 2u, 3u}) {
+      MatchConfig config = default_match_config("legged");
+      config.teams[0].playbook = compile_play(playbook);
+      config.seed = seed;
+      config.trial = fig4_trial();
+      Match match(std::move(config));
+      match.run();
+      ASSERT_TRUE(match.trial_ending().has_value());
+      const TrialEnding ending = *match.trial_ending();
+      EXPECT_NE(ending.kind, TrialEndingKind::TimeLimit) << playbook << " seed " << seed;
+      // The ball has 4.6 m to go at a robot's 0.35 m/s at most, pushed or kicked.
+      EXPECT_GT(ending.time, 5.0) << playbook << " seed " << seed;
+      EXPECT_LT(ending.time, 120.0) << playbook << " seed " << seed;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace huddle::sim::match
