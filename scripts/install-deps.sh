@@ -1,19 +1,23 @@
 #!/usr/bin/env bash
 # Installs what Huddle needs on a Debian 12 machine, and only what is missing.
-# Usage: scripts/install-deps.sh [--browser] [--fuzz] [--format]
+# Usage: scripts/install-deps.sh [--browser] [--fuzz] [--format] [--slurm]
 #   --browser  adds Chromium, Node and the npm test tools (the viewer's and the editor's tests)
 #   --fuzz     adds clang 14 and its runtime (the libFuzzer targets)
 #   --format   adds clang-format 14 (scripts/format.sh)
+#   --slurm    adds Slurm's controller, node daemon and clients, and munge (the one-node cluster
+#              of scripts/slurm-cluster.sh that the Slurm test runs an experiment on)
 set -euo pipefail
 
 want_browser=0
 want_fuzz=0
 want_format=0
+want_slurm=0
 for arg in "$@"; do
   case "$arg" in
     --browser) want_browser=1 ;;
     --fuzz) want_fuzz=1 ;;
     --format) want_format=1 ;;
+    --slurm) want_slurm=1 ;;
     *) echo "install-deps.sh: unknown option $arg" >&2; exit 2 ;;
   esac
 done
@@ -30,6 +34,8 @@ if [ "$want_browser" = 1 ]; then
 fi
 [ "$want_fuzz" = 1 ] && packages+=(clang-14 libclang-rt-14-dev)
 [ "$want_format" = 1 ] && packages+=(clang-format-14)
+# scripts/slurm-cluster.sh runs these daemons itself, with its own key and configuration.
+[ "$want_slurm" = 1 ] && packages+=(slurmctld slurmd slurm-client munge)
 
 missing=()
 for p in "${packages[@]}"; do
