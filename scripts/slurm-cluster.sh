@@ -82,10 +82,12 @@ stop_daemon() {
 cluster_dir() {
   local dir=${HUDDLE_SLURM_CLUSTER:-}
   if [ -n "$record" ]; then
-    [ -f "$record" ] || die "no cluster recorded in $record (start one with: start --record $record)"
+    [ -f "$record" ] ||
+      die "no cluster recorded in $record (start one with: start --record $record)"
     dir=$(cat "$record")
   fi
-  [ -n "$dir" ] || die "which cluster? set HUDDLE_SLURM_CLUSTER (start prints it) or pass --record FILE"
+  [ -n "$dir" ] ||
+    die "which cluster? set HUDDLE_SLURM_CLUSTER (start prints it) or pass --record FILE"
   [ -f "$dir/pids" ] || die "$dir is not a cluster this script started (no $dir/pids)"
   echo "$dir"
 }
@@ -124,7 +126,7 @@ stop_cluster() {
 port_in_use() {
   local hex
   hex=$(printf '%04X' "$1")
-  awk -v port="$hex" 'NR > 1 { split($2, local_address, ":"); if (local_address[2] == port) found = 1 }
+  awk -v port="$hex" 'NR > 1 { split($2, local, ":"); if (local[2] == port) found = 1 }
                       END { exit !found }' /proc/net/tcp /proc/net/tcp6 2>/dev/null
 }
 
@@ -135,7 +137,8 @@ spawn() {
   shift
   setsid "$@" </dev/null >"$dir/log/$name.out" 2>&1 &
   pid=$!
-  started=$(start_time_of "$pid") || fail_start "$name exited at once: $(tail -n 5 "$dir/log/$name.out")"
+  started=$(start_time_of "$pid") ||
+    fail_start "$name exited at once: $(tail -n 5 "$dir/log/$name.out")"
   echo "$name $pid $started" >>"$dir/pids"
 }
 
@@ -162,7 +165,7 @@ wait_for() {
 }
 
 node_idle() {
-  [ "$(sinfo -h -n "$node" -o %T 2>/dev/null)" = idle ]
+  [ "$(timeout 5 sinfo -h -n "$node" -o %T 2>/dev/null)" = idle ]
 }
 
 daemons_alive() {
@@ -248,7 +251,7 @@ MailProg=/bin/true
 ReturnToService=2
 # The node may offer more CPUs than the machine has.
 SlurmdParameters=config_overrides
-NodeName=$node NodeAddr=127.0.0.1 CPUs=${HUDDLE_SLURM_CPUS:-8} RealMemory=${memory:-1000} State=UNKNOWN
+NodeName=$node NodeAddr=127.0.0.1 CPUs=${HUDDLE_SLURM_CPUS:-8} RealMemory=${memory:-1000}
 PartitionName=huddle Nodes=$node Default=YES MaxTime=INFINITE State=UP
 EOF
   # slurmd 22.05 always loads a cgroup plugin; autodetection kills it on a cgroup2-only or
@@ -266,7 +269,8 @@ EOF
     fail_start "munged did not answer on $dir/munge/munge.socket within 10 s"
 
   spawn slurmctld slurmctld -D -f "$SLURM_CONF"
-  wait_for 100 scontrol ping || fail_start "slurmctld did not answer on port $ctld_port within 10 s"
+  wait_for 100 timeout 5 scontrol ping ||
+    fail_start "slurmctld did not answer on port $ctld_port within 10 s"
   spawn slurmd slurmd -D -f "$SLURM_CONF"
   local dead
   if ! wait_for 300 node_idle; then
@@ -282,5 +286,8 @@ EOF
 case "$action" in
   start) start_cluster ;;
   env) print_env "$(cluster_dir)" ;;
-  stop) stop_cluster "$(cluster_dir)" ;;
+  stop)
+    stop_cluster "$(cluster_dir)"
+    [ -z "$record" ] || rm -f "$record"
+    ;;
 esac
