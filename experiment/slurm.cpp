@@ -253,6 +253,9 @@ std::string merge_script(const SlurmJob& job) {
       "# --slurm`: submit it with `sbatch --dependency=afterok:ID merge.sbatch`, ID the job id\n"
       "# of run.sbatch's array, so that it runs once every shard has finished.\n";
   text += directives(job.job_name + "-merge", 1, job.time_limit);
+  // A failed shard makes the dependency one that can never be met: end the merge then, instead
+  // of leaving it pending for ever.
+  text += "#SBATCH --kill-on-invalid-dep=yes\n";
   text += "set -euo pipefail\n";
   text += "huddle=" + quoted_path(job.huddle) + "\n";
   text += "out=" + quoted_path(job.out_dir) + "\n";

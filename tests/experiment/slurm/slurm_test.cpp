@@ -166,8 +166,11 @@ TEST_F(SlurmTest, MergeCombinesEveryShardInIndexOrder) {
   }
   expected.insert(expected.end(), {"--out", job_.out_dir.string()});
   EXPECT_EQ(args, expected);
-  EXPECT_EQ(lines_starting(merge_script(job_), "#SBATCH --job-name"),
-            std::vector<std::string>{"#SBATCH --job-name=huddle-small-merge"});
+  EXPECT_EQ(lines_starting(merge_script(job_), "#SBATCH"),
+            (std::vector<std::string>{"#SBATCH --job-name=huddle-small-merge",
+                                      "#SBATCH --cpus-per-task=1", "#SBATCH --time=1:00:00",
+                                      "#SBATCH --output=/dev/null",
+                                      "#SBATCH --kill-on-invalid-dep=yes"}));
 }
 
 TEST_F(SlurmTest, ShellQuoteGivesBashBackEveryString) {
