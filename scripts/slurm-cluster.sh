@@ -88,8 +88,13 @@ cluster_dir() {
   fi
   [ -n "$dir" ] ||
     die "which cluster? set HUDDLE_SLURM_CLUSTER (start prints it) or pass --record FILE"
-  [ -f "$dir/pids" ] || die "$dir is not a cluster this script started (no $dir/pids)"
+  is_cluster_dir "$dir" || die "$dir is not a cluster this script started"
   echo "$dir"
+}
+
+# What start makes, and so the only folders stop removes.
+is_cluster_dir() {
+  case "$1" in /tmp/huddle-slurm.*) [ -f "$1/pids" ] ;; *) return 1 ;; esac
 }
 
 print_env() {
@@ -186,7 +191,7 @@ start_cluster() {
   if [ -n "$record" ] && [ -f "$record" ]; then
     local old
     old=$(cat "$record")
-    if [ -f "$old/pids" ]; then
+    if is_cluster_dir "$old"; then
       echo "slurm-cluster.sh: stopping the cluster an earlier start left in $old" >&2
       stop_cluster "$old"
     fi
@@ -283,11 +288,22 @@ EOF
   print_env "$dir"
 }
 
+# The folder is assigned before use: a `die` inside "$(cluster_dir)" given straight to a command
+# would only end the substitution's subshell and leave an empty folder name.
 case "$action" in
   start) start_cluster ;;
-  env) print_env "$(cluster_dir)" ;;
+  env)
+    dir=$(cluster_dir)
+    print_env "$dir"
+    ;;
   stop)
-    stop_cluster "$(cluster_dir)"
+    # Idempotent: CTest's cleanup runs this after a start that failed, too.
+    if [ -n "$record" ] && [ ! -f "$record" ]; then
+      echo "slurm-cluster.sh: no cluster recorded in $record: nothing to stop"
+      exit 0
+    fi
+    dir=$(cluster_dir)
+    stop_cluster "$dir"
     [ -z "$record" ] || rm -f "$record"
     ;;
 esac

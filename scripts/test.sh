@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # The README's second command, and what CI runs (.ci/run). It installs what is missing (Chromium
-# and the npm test tools too, for the viewer's browser tests; clang 14 for the fuzz targets), then:
+# and the npm test tools too, for the viewer's browser tests; clang 14 for the fuzz targets; Slurm
+# and munge, for the tests labelled `slurm` on the one-node cluster of scripts/slurm-cluster.sh,
+# which needs root), then:
 # 1. checks the C++ layout against .clang-format (scripts/format.sh; HUDDLE_FORMAT_CHECK=0: not);
 # 2. builds the fuzz preset and runs each fuzz target for HUDDLE_FUZZ_SECONDS (default 60 each;
 #    0 skips the fuzzing; longer runs: scripts/fuzz.sh's header);
@@ -25,7 +27,7 @@ fuzz_seconds="${HUDDLE_FUZZ_SECONDS:-60}"
 format_check="${HUDDLE_FORMAT_CHECK:-1}"
 tsan="${HUDDLE_TSAN:-1}"
 
-deps=(--browser)
+deps=(--browser --slurm)
 [ "$fuzz_seconds" -gt 0 ] && deps+=(--fuzz)
 [ "$format_check" = 1 ] && deps+=(--format)
 scripts/install-deps.sh "${deps[@]}"
