@@ -165,6 +165,19 @@ std::optional<std::string> sbatch_one(const std::string& sbatch, std::vector<std
 
 }  // namespace
 
+SlurmJob slurm_job_for(const fs::path& experiment_file, const fs::path& out_dir,
+                       std::string_view experiment_name, int shards, int cpus_per_task) {
+  SlurmJob job;
+  std::error_code ec;
+  job.huddle = fs::read_symlink("/proc/self/exe", ec);  // empty if unreadable: an error below
+  job.experiment_file = fs::absolute(experiment_file, ec).lexically_normal();
+  job.out_dir = fs::absolute(out_dir, ec).lexically_normal();
+  job.shards = shards;
+  job.cpus_per_task = cpus_per_task;
+  job.job_name = slurm_job_name(experiment_name);
+  return job;
+}
+
 std::string slurm_job_name(std::string_view experiment_name) {
   std::string name = "huddle-";
   for (char c : experiment_name) name += is_job_name_char(c) ? c : '_';
@@ -179,7 +192,11 @@ std::vector<std::string> slurm_job_errors(const SlurmJob& job) {
                        "`");
     }
   };
-  check_absolute(job.huddle, "the huddle executable");
+  if (job.huddle.empty()) {
+    errors.emplace_back("cannot tell where the huddle executable is (/proc/self/exe)");
+  } else {
+    check_absolute(job.huddle, "the huddle executable");
+  }
   check_absolute(job.experiment_file, "the experiment file");
   check_absolute(job.out_dir, "the output folder");
   if (job.shards < 1) {

@@ -26,6 +26,13 @@ struct SlurmJob {
                                           // partition's default
 };
 
+// The job `huddle experiment FILE --slurm` writes: the running executable's own path
+// (/proc/self/exe), FILE and OUT made absolute against the current folder, the job name from
+// the experiment's name, no time limit. Check it with slurm_job_errors().
+SlurmJob slurm_job_for(const std::filesystem::path& experiment_file,
+                       const std::filesystem::path& out_dir, std::string_view experiment_name,
+                       int shards, int cpus_per_task);
+
 // "huddle-" and the experiment's name, with every character Slurm's directives or squeue's
 // columns would trip on made `_`: "ball advancement" gives "huddle-ball_advancement".
 std::string slurm_job_name(std::string_view experiment_name);

@@ -185,6 +185,18 @@ TEST_F(SlurmTest, ShellQuoteGivesBashBackEveryString) {
   EXPECT_EQ(shell_quote("it's"), "'it'\\''s'");
 }
 
+TEST_F(SlurmTest, TheCommandsJobRunsThisVeryExecutableOnAbsolutePaths) {
+  const fs::path here = fs::current_path();
+  const SlurmJob job = slurm_job_for("experiments/../experiments/x.exp", "results/x", "x", 4, 2);
+  EXPECT_EQ(job.huddle, fs::canonical("/proc/self/exe"));
+  EXPECT_EQ(job.experiment_file, here / "experiments" / "x.exp");
+  EXPECT_EQ(job.out_dir, here / "results" / "x");
+  EXPECT_EQ(job.shards, 4);
+  EXPECT_EQ(job.cpus_per_task, 2);
+  EXPECT_EQ(job.job_name, "huddle-x");
+  EXPECT_TRUE(slurm_job_errors(job).empty());
+}
+
 TEST_F(SlurmTest, JobNamesKeepOnlyWhatSlurmReadsSafely) {
   EXPECT_EQ(slurm_job_name("ball_advancement"), "huddle-ball_advancement");
   EXPECT_EQ(slurm_job_name("my sweep#2 (v1)"), "huddle-my_sweep_2__v1_");
@@ -213,8 +225,11 @@ TEST_F(SlurmTest, ErrorsNameEachProblem) {
                 "the time limit `1 hour` must be Slurm's [DAYS-]HOURS:MINUTES:SECONDS (digits, "
                 "`:` and `-`)"}));
   bad.job_name.clear();
-  EXPECT_EQ(slurm_job_errors(bad)[5],
-            "the job name `` must be letters, digits, `.`, `_` and `-` only");
+  bad.huddle.clear();
+  const std::vector<std::string> errors = slurm_job_errors(bad);
+  ASSERT_EQ(errors.size(), 7u);
+  EXPECT_EQ(errors[0], "cannot tell where the huddle executable is (/proc/self/exe)");
+  EXPECT_EQ(errors[5], "the job name `` must be letters, digits, `.`, `_` and `-` only");
 }
 
 TEST_F(SlurmTest, WritesBothScriptsIntoTheOutputFolder) {
