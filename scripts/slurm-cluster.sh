@@ -15,8 +15,8 @@
 # `--record FILE`, the one whose folder FILE names: start writes it there (stopping first a
 # cluster an earlier start left in FILE), env and stop read it. CTest's fixture uses that.
 # Needs root (slurmd starts jobs as their users), and scripts/install-deps.sh --slurm.
-# Figures: HUDDLE_SLURM_CPUS (default 8) is how many CPUs the node offers, whatever the machine
-# has, so that a small array starts in one wave.
+# HUDDLE_SLURM_CPUS (default 8) is how many CPUs the node offers, whatever the machine has, so
+# that a small array starts in one wave.
 set -euo pipefail
 
 usage() {
@@ -112,7 +112,7 @@ stop_cluster() {
       timeout 10 scancel $(sort -u "$dir/jobs") 2>/dev/null || true
       # A job killed with its slurmd gone would leave its slurmstepd and processes behind.
       for i in $(seq 100); do
-        timeout 5 squeue -h -o %A 2>/dev/null | grep -q . || break
+        [ -n "$(timeout 5 squeue -h -o %A 2>/dev/null)" ] || break
         sleep 0.1
       done
     fi
@@ -155,18 +155,21 @@ fail_start() {
     [ -s "$log" ] && { echo "--- $(basename "$log"), last lines:" >&2; tail -n 15 "$log" >&2; }
   done
   stop_cluster "$dir"
+  [ -z "$record" ] || rm -f "$record"
   exit 1
 }
 
-# Waits up to $1 tenths of a second for the command after it to succeed.
-wait_for() {
-  local tenths=$1 i
-  shift
+# Waits up to $2 tenths of a second for the command after them to succeed; fails the start,
+# saying what did not happen ($1), when it does not or when a daemon stops meanwhile.
+wait_until() {
+  local what=$1 tenths=$2 i dead
+  shift 2
   for i in $(seq "$tenths"); do
     "$@" >/dev/null 2>&1 && return 0
+    dead=$(daemons_alive) || fail_start "$dead stopped (waiting until $what)"
     sleep 0.1
   done
-  return 1
+  fail_start "not $what within $((tenths / 10)) s"
 }
 
 node_idle() {
@@ -203,6 +206,8 @@ start_cluster() {
   # everyone may enter.
   dir=$(mktemp -d /tmp/huddle-slurm.XXXXXX)
   chmod 0755 "$dir"
+  # Recorded at once, so that a start killed half-way (CTest's timeout) can still be stopped.
+  [ -z "$record" ] || echo "$dir" >"$record"
   mkdir -p "$dir/etc" "$dir/log" "$dir/state" "$dir/spool" "$dir/munge"
   chmod 0711 "$dir/munge"
   : >"$dir/pids"
@@ -222,7 +227,7 @@ start_cluster() {
 
   node=$(hostname -s)
   local memory
-  memory=$(slurmd -C | sed -n 's/.*RealMemory=\([0-9]*\).*/\1/p')
+  memory=$(slurmd -C 2>/dev/null | sed -n 's/.*RealMemory=\([0-9]*\).*/\1/p') || memory=""
   cat >"$dir/etc/slurm.conf" <<EOF
 # Written by scripts/slurm-cluster.sh: one node, everything in $dir.
 ClusterName=huddle
@@ -270,21 +275,14 @@ EOF
   spawn munged munged --foreground --socket="$dir/munge/munge.socket" \
     --key-file="$dir/munge/munge.key" --pid-file="$dir/munge/munged.pid" \
     --log-file="$dir/log/munged.log" --seed-file="$dir/munge/munged.seed"
-  wait_for 100 munge -n --socket="$dir/munge/munge.socket" ||
-    fail_start "munged did not answer on $dir/munge/munge.socket within 10 s"
+  wait_until "munged answers on $dir/munge/munge.socket" 100 \
+    munge -n --socket="$dir/munge/munge.socket"
 
   spawn slurmctld slurmctld -D -f "$SLURM_CONF"
-  wait_for 100 timeout 5 scontrol ping ||
-    fail_start "slurmctld did not answer on port $ctld_port within 10 s"
+  wait_until "slurmctld answers on port $ctld_port" 100 timeout 5 scontrol ping
   spawn slurmd slurmd -D -f "$SLURM_CONF"
-  local dead
-  if ! wait_for 300 node_idle; then
-    dead=$(daemons_alive) || fail_start "$dead stopped while the node came up"
-    fail_start "node $node not idle within 30 s: $(sinfo -h -n "$node" -o %T 2>&1)"
-  fi
-  dead=$(daemons_alive) || fail_start "$dead stopped while the node came up"
+  wait_until "node $node is idle" 300 node_idle
 
-  [ -z "$record" ] || echo "$dir" >"$record"
   print_env "$dir"
 }
 
