@@ -169,7 +169,8 @@ SlurmJob slurm_job_for(const fs::path& experiment_file, const fs::path& out_dir,
                        std::string_view experiment_name, int shards, int cpus_per_task) {
   SlurmJob job;
   std::error_code ec;
-  job.huddle = fs::read_symlink("/proc/self/exe", ec);  // empty if unreadable: an error below
+  // Empty if unreadable, which slurm_job_errors() reports.
+  job.huddle = fs::read_symlink("/proc/self/exe", ec);
   job.experiment_file = fs::absolute(experiment_file, ec).lexically_normal();
   job.out_dir = fs::absolute(out_dir, ec).lexically_normal();
   job.shards = shards;
@@ -312,6 +313,8 @@ WrittenScripts write_slurm_scripts(const SlurmJob& job) {
       written.error = "cannot write " + path.string() + ": " + std::strerror(errno);
       return written;
     }
+    // Only for running one by hand (`./run.sbatch` fails without an index anyway): sbatch
+    // needs no execute bit, so a file system without one is no error.
     fs::permissions(path, fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
                     fs::perm_options::add, ec);
   }

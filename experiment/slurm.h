@@ -66,7 +66,7 @@ WrittenScripts write_slurm_scripts(const SlurmJob& job);
 
 struct SubmittedJobs {
   std::string array_job;  // the array's job id, as sbatch printed it
-  std::string merge_job;  // the merge's, which runs once every task succeeded
+  std::string merge_job;  // the merge's: it runs once every task succeeded, or is ended
 };
 
 struct Submission {
@@ -74,11 +74,11 @@ struct Submission {
   std::string error;
 };
 
-// Submits the array with `SBATCH --parsable ARRAY`, then the merge with
-// `SBATCH --parsable --dependency=afterok:ID MERGE`. SBATCH is looked up on PATH unless it holds
-// a `/`. Errors: SBATCH not found, SBATCH exiting non-zero (with what it wrote on stderr), output
-// that is not a job id; a merge that fails after the array was submitted names the array's job,
-// which is left queued (`scancel ID` removes it).
+// Submits the array with `sbatch --parsable ARRAY`, then the merge with
+// `sbatch --parsable --dependency=afterok:ID MERGE`; `sbatch` names the program, looked up on
+// PATH unless it holds a `/` (the tests give a stand-in). Errors: the program not found, its
+// exiting non-zero (with what it wrote on stderr), output that is not a job id; when only the
+// merge's submission fails, the message names the array's job, left queued (`scancel ID`).
 Submission submit_slurm_jobs(const SlurmScripts& scripts, const std::string& sbatch = "sbatch");
 
 }  // namespace huddle::experiment
