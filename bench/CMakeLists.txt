@@ -31,3 +31,9 @@ target_compile_definitions(attack_bench PRIVATE HUDDLE_SOURCE_DIR="${PROJECT_SOU
 add_executable(lsp_bench lsp_bench.cpp)
 target_link_libraries(lsp_bench PRIVATE huddle_lsp huddle_warnings)
 target_compile_definitions(lsp_bench PRIVATE HUDDLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# What `huddle experiment` costs over the same matches played bare, and its speed-up from one
+# core to two (targets: under 5 %, at least 1.8x).
+add_executable(experiment_bench experiment_bench.cpp)
+target_link_libraries(experiment_bench PRIVATE huddle_experiment huddle_warnings)
+target_compile_definitions(experiment_bench PRIVATE HUDDLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

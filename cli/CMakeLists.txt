@@ -2,7 +2,8 @@
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(cli_sources)
   add_executable(huddle ${cli_sources})
-  target_link_libraries(huddle PRIVATE huddle_compiler huddle_lsp huddle_match huddle_warnings)
+  target_link_libraries(huddle PRIVATE huddle_compiler huddle_lsp huddle_match huddle_experiment
+                                huddle_warnings)
   set_target_properties(huddle PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
   # The source tree, where a build tree's huddle finds the viewer and the example playbooks
   # (install_paths.h); the version for --version and the man pages.

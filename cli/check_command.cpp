@@ -11,7 +11,7 @@ namespace huddle::cli {
 
 int run_check(std::span<const std::string_view> args) {
   if (wants_help(args)) {
-    std::fputs(commands()[0].usage.data(), stdout);
+    std::fputs(command_named("check").usage.data(), stdout);
     return kExitOk;
   }
   OutputFormat format = OutputFormat::Text;

@@ -1,11 +1,9 @@
 #include "cli/command.h"
 
 #include <array>
-#include <cerrno>
 #include <charconv>
 #include <cstdio>
-#include <cstring>
-#include <fstream>
+#include <cstdlib>
 #include <string>
 #include <utility>
 
@@ -100,7 +98,7 @@ std::string with_defaults(std::string_view text) {
 }  // namespace
 
 namespace {
-const std::array<Command, 6> kCommandTexts = {{
+const std::array<Command, 7> kCommandTexts = {{
       {"check", "check playbooks and report their diagnostics",
        "usage: huddle check [--format=text|json] [-Wno-CODE]... [-Werror] FILE...\n"
        "\n"
@@ -145,6 +143,35 @@ const std::array<Command, 6> kCommandTexts = {{
        "Exit status: 0 after a match, 1 when a playbook has errors (its diagnostics are\n"
        "printed), 2 on a usage or I/O error.\n",
        run_run},
+      {"experiment", "run an experiment's trials on every core, or on a Slurm cluster",
+       "usage: huddle experiment FILE [-j N] [--out DIR] [--shard I/N] [--list]\n"
+       "       huddle experiment FILE --slurm [--shards N] [--submit] [--out DIR]\n"
+       "       huddle experiment merge DIR... [--out DIR]\n"
+       "\n"
+       "Plays the trials an experiment file declares (docs/experiments.md: its configurations,\n"
+       "the number of trials, the seed and the measures) and writes into DIR (default\n"
+       "results/NAME, NAME the file's stem) each trial's result as it finishes (trials.jsonl),\n"
+       "then, once every trial is there, the summary: a table on the terminal, results.json,\n"
+       "results.csv, report.html and the plots. The results are the same whatever -j or shard:\n"
+       "each trial's seed derives from the experiment's seed and the trial's index. A rerun\n"
+       "into the same DIR continues where it stopped; Ctrl-C stops at once and keeps every\n"
+       "finished trial.\n"
+       "\n"
+       "  -j N, --jobs N            trials played at once (default: every core)\n"
+       "  --out DIR                 the output folder\n"
+       "  --shard I/N               play only part I (0 to N-1) of N, for a cluster's task:\n"
+       "                            the trials whose number modulo N is I\n"
+       "  --list                    check the file and list its configurations; play nothing\n"
+       "  --slurm                   write DIR/slurm/run.sbatch, a job array of --shards tasks\n"
+       "                            (default 4) each playing its shard, and merge.sbatch, which\n"
+       "                            merges them; with --submit, submit both (sbatch)\n"
+       "  merge DIR...              combine shards' folders into --out: exactly the results\n"
+       "                            of a single run\n"
+       "\n"
+       "Exit status: 0 when every trial asked for is done, 1 when the file has errors (they are\n"
+       "printed as `huddle check` prints a playbook's), 2 on a usage or I/O error, 130 when\n"
+       "interrupted (the finished trials are kept).\n",
+       run_experiment},
       {"serve", "serve a live match to browsers, with coach controls",
        "usage: huddle serve [--home FILE] [--away FILE] [--port N] [--bind ADDR] [--speed X]\n"
        "                    [--seed N] [--profile legged|midsize] [--latency S] [--jitter S]\n"
@@ -230,9 +257,9 @@ const std::array<Command, 6> kCommandTexts = {{
 }  // namespace
 
 std::span<const Command> commands() {
-  static const std::array<Command, 6> kCommands = [] {
-    std::array<Command, 6> commands = kCommandTexts;
-    static std::array<std::string, 6> usages;
+  static const std::array<Command, 7> kCommands = [] {
+    std::array<Command, 7> commands = kCommandTexts;
+    static std::array<std::string, 7> usages;
     for (std::size_t i = 0; i < commands.size(); ++i) {
       usages[i] = with_defaults(commands[i].usage);
       commands[i].usage = usages[i];
@@ -248,6 +275,13 @@ std::span<const Command> commands() {
 #undef HUDDLE_MATCH_FLAGS_HELP
 #undef HUDDLE_WARNING_FLAGS_HELP
 
+const Command& command_named(std::string_view name) {
+  for (const Command& command : commands()) {
+    if (command.name == name) return command;
+  }
+  std::abort();  // a command's own name is always in the table
+}
+
 bool wants_help(std::span<const std::string_view> args) {
   for (std::string_view arg : args) {
     if (arg == "--help" || arg == "-h") return true;
@@ -260,29 +294,6 @@ int usage_error(std::string_view command, std::string_view message) {
                static_cast<int>(command.size()), command.data(), static_cast<int>(message.size()),
                message.data(), static_cast<int>(command.size()), command.data());
   return kExitUsage;
-}
-
-bool write_file_atomically(const std::string& path, std::string_view text, std::string& error) {
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) {
-      error = std::strerror(errno);
-      return false;
-    }
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    if (!out.flush()) {
-      error = "write failed";
-      std::remove(temporary.c_str());
-      return false;
-    }
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    error = std::strerror(errno);
-    std::remove(temporary.c_str());
-    return false;
-  }
-  return true;
 }
 
 }  // namespace huddle::cli

@@ -22,10 +22,13 @@ struct Command {
 };
 
 std::span<const Command> commands();
+// The entry of commands() named `name` (which must be one: a command asks for its own).
+const Command& command_named(std::string_view name);
 
 int run_check(std::span<const std::string_view> args);
 int run_compile(std::span<const std::string_view> args);
 int run_run(std::span<const std::string_view> args);
+int run_experiment(std::span<const std::string_view> args);
 int run_serve(std::span<const std::string_view> args);
 int run_lsp(std::span<const std::string_view> args);
 int run_fmt(std::span<const std::string_view> args);
@@ -34,8 +37,5 @@ int run_fmt(std::span<const std::string_view> args);
 bool wants_help(std::span<const std::string_view> args);
 // Prints `huddle NAME: message` and a pointer to --help on stderr; returns kExitUsage.
 int usage_error(std::string_view command, std::string_view message);
-// Writes through a temporary file and a rename, so that a failed write never leaves half a
-// file where a good one was.
-bool write_file_atomically(const std::string& path, std::string_view text, std::string& error);
 
 }  // namespace huddle::cli

@@ -11,7 +11,7 @@ namespace huddle::cli {
 
 int run_compile(std::span<const std::string_view> args) {
   if (wants_help(args)) {
-    std::fputs(commands()[1].usage.data(), stdout);
+    std::fputs(command_named("compile").usage.data(), stdout);
     return kExitOk;
   }
   OutputFormat format = OutputFormat::Text;
@@ -59,7 +59,7 @@ int run_compile(std::span<const std::string_view> args) {
     return kExitOk;
   }
   std::string error;
-  if (!write_file_atomically(out_path, ir_text, error)) {
+  if (!diag::write_file_atomically(out_path, ir_text, error)) {
     std::fprintf(stderr, "huddle compile: cannot write %s: %s\n", out_path.c_str(), error.c_str());
     return kExitUsage;
   }

@@ -7,6 +7,7 @@
 
 #include "cli/command.h"
 #include "cli/diagnostic_output.h"
+#include "compiler/diag/source.h"
 #include "compiler/syntax/format.h"
 
 namespace huddle::cli {
@@ -24,7 +25,7 @@ std::string read_stdin() {
 
 int run_fmt(std::span<const std::string_view> args) {
   if (wants_help(args)) {
-    std::fputs(commands()[5].usage.data(), stdout);
+    std::fputs(command_named("fmt").usage.data(), stdout);
     return kExitOk;
   }
   bool check = false;
@@ -67,7 +68,7 @@ int run_fmt(std::span<const std::string_view> args) {
       would_change = would_change || changed;
     } else if (from_stdin) {
       std::fwrite(formatted->data(), 1, formatted->size(), stdout);
-    } else if (changed && !write_file_atomically(path, *formatted, error)) {
+    } else if (changed && !diag::write_file_atomically(path, *formatted, error)) {
       std::fprintf(stderr, "huddle fmt: cannot write %s: %s\n", path.c_str(), error.c_str());
       io_error = true;
     }

@@ -13,7 +13,7 @@ namespace huddle::cli {
 
 int run_lsp(std::span<const std::string_view> args) {
   if (wants_help(args)) {
-    std::fputs(commands()[4].usage.data(), stdout);
+    std::fputs(command_named("lsp").usage.data(), stdout);
     return kExitOk;
   }
   const char* tmpdir = std::getenv("TMPDIR");

@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <string_view>
 
+#include "compiler/diag/source.h"
+
 namespace huddle::cli {
 namespace {
 
@@ -88,10 +90,10 @@ bool write_man_pages(const std::string& dir, std::string& error) {
     error = "cannot create " + dir + ": " + ec.message();
     return false;
   }
-  if (!write_file_atomically(dir + "/huddle.1", main_man_page(), error)) return false;
+  if (!diag::write_file_atomically(dir + "/huddle.1", main_man_page(), error)) return false;
   for (const Command& command : commands()) {
     const std::string path = dir + "/huddle-" + std::string(command.name) + ".1";
-    if (!write_file_atomically(path, command_man_page(command), error)) return false;
+    if (!diag::write_file_atomically(path, command_man_page(command), error)) return false;
   }
   return true;
 }

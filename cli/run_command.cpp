@@ -150,18 +150,11 @@ void print_summary(const sim::match::MatchMetrics& m) {
   }
 }
 
-const Command& this_command() {
-  for (const Command& command : commands()) {
-    if (command.name == kName) return command;
-  }
-  std::abort();  // the table always lists `run`
-}
-
 }  // namespace
 
 int run_run(std::span<const std::string_view> args) {
   if (wants_help(args)) {
-    std::fputs(this_command().usage.data(), stdout);
+    std::fputs(command_named(kName).usage.data(), stdout);
     return kExitOk;
   }
   std::optional<Options> options = parse(args);
@@ -197,7 +190,8 @@ int run_run(std::span<const std::string_view> args) {
                  error.c_str());
     return kExitUsage;
   }
-  if (!options->log_path.empty() && !write_file_atomically(options->log_path, log.text(), error)) {
+  if (!options->log_path.empty() &&
+      !diag::write_file_atomically(options->log_path, log.text(), error)) {
     std::fprintf(stderr, "huddle run: cannot write %s: %s\n", options->log_path.c_str(),
                  error.c_str());
     return kExitUsage;

@@ -168,9 +168,7 @@ std::optional<server::ServeOptions> parse(std::span<const std::string_view> args
 
 int run_serve(std::span<const std::string_view> args) {
   if (wants_help(args)) {
-    for (const Command& command : commands()) {
-      if (command.name == kName) std::fwrite(command.usage.data(), 1, command.usage.size(), stdout);
-    }
+    std::fputs(command_named(kName).usage.data(), stdout);
     return kExitOk;
   }
   const std::optional<server::ServeOptions> options = parse(args);

@@ -39,6 +39,10 @@ struct SourceFile {
 // file or directory") when it cannot be read.
 std::optional<std::string> read_file(const std::string& path, std::string& error);
 
+// Writes `text` to `path` through a temporary file and a rename, so that a failed write never
+// leaves half a file where a good one was. False with `error` set to a readable reason.
+bool write_file_atomically(const std::string& path, std::string_view text, std::string& error);
+
 // Owns the text of every file a compilation reads, so that diagnostics can quote lines.
 class SourceManager {
  public:

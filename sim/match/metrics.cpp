@@ -286,6 +286,7 @@ MatchMetrics compute_metrics(const MatchLog& log, const MetricsOptions& options)
       out.robots.push_back(std::move(robot));
     }
     out.between_role_changes = summarise(pooled);
+    out.role_change_intervals = std::move(pooled);
     out.oscillation_share = share(out.oscillations, out.between_role_changes.count);
     out.role_switches_per_minute =
         metrics.match_seconds > 0 ? out.role_changes / (metrics.match_seconds / 60.0) : 0;

@@ -104,6 +104,9 @@ struct TeamMetrics {
   std::vector<RoleActions> time_per_action;  // roles as in RobotMetrics::time_per_role
   int role_changes = 0;
   Summary between_role_changes;  // pooled over the robots
+  // Those intervals themselves (s of play), robot by robot in number order, each robot's in
+  // time order: what an experiment pools over many matches.
+  std::vector<double> role_change_intervals;
   double role_switches_per_minute = 0;
   int oscillations = 0;
   double oscillation_share = 0;  // oscillations / between_role_changes.count; 0 when no interval

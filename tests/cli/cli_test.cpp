@@ -77,7 +77,7 @@ const char* kUnknownRole =
 
 // The help states each default as the code defines it: every {name} in the texts is filled in.
 TEST_F(CliTest, HelpTextsStateTheDefaultsTheCodeUses) {
-  for (const char* command : {"check", "compile", "run", "serve", "lsp", "fmt"}) {
+  for (const char* command : {"check", "compile", "run", "experiment", "serve", "lsp", "fmt"}) {
     const CommandResult help = huddle(std::string(command) + " --help");
     EXPECT_EQ(help.exit_code, 0) << command;
     EXPECT_EQ(help.out.find("{"), std::string::npos) << command << ":\n" << help.out;
@@ -450,10 +450,12 @@ TEST_F(CliTest, EverySubcommandHasHelp) {
   EXPECT_NE(top.out.find("fmt"), std::string::npos);
   EXPECT_NE(top.out.find("run"), std::string::npos);
   EXPECT_NE(top.out.find("serve"), std::string::npos);
-  for (const char* command : {"check", "compile", "run", "serve", "lsp", "fmt"}) {
+  EXPECT_NE(top.out.find("experiment"), std::string::npos);
+  for (const char* command : {"check", "compile", "run", "experiment", "serve", "lsp", "fmt"}) {
     const CommandResult help = huddle(std::string(command) + " --help");
     EXPECT_EQ(help.exit_code, 0) << command;
-    EXPECT_NE(help.out.find(std::string("usage: huddle ") + command), std::string::npos);
+    EXPECT_NE(help.out.find(std::string("usage: huddle ") + command + " "), std::string::npos)
+        << command << " --help shows another command's usage";
     EXPECT_NE(help.out.find("Exit status"), std::string::npos) << command;
   }
 }

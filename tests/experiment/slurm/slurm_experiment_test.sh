@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # `huddle experiment --slurm` on a real one-node Slurm cluster (scripts/slurm-cluster.sh):
 # 1. a plain 4-task array, which proves the cluster schedules and runs jobs;
-# 2. the small experiment (tests/experiment/testdata/slurm_small.exp) played once on this
+# 2. the small experiment (tests/experiment/testdata/slurm_small.toml) played once on this
 #    machine (-j 2) and once as a 4-task array submitted by `--slurm --shards 4 --submit` with
 #    its dependent merge; the merged results must equal the single run's, byte for byte.
 # Every step that waits on Slurm runs under `timeout`: sbatch --wait retries for ever when
@@ -18,7 +18,7 @@ huddle=$(realpath "$1")
 record=${2:-}
 source_dir=$(cd "$(dirname "$0")/../../.." && pwd)
 cluster="$source_dir/scripts/slurm-cluster.sh"
-experiment="$source_dir/tests/experiment/testdata/slurm_small.exp"
+experiment="$source_dir/tests/experiment/testdata/slurm_small.toml"
 
 work=$(mktemp -d "${TMPDIR:-/tmp}/huddle-slurm-test.XXXXXX")
 own_cluster=0

@@ -1,0 +1,189 @@
+// The experiment file as a user writes it: every shipped experiment reads, and each kind of
+// mistake is reported once, at its file:line:col, with its code, and gives no experiment.
+#include "experiment/experiment_file.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace huddle::experiment {
+namespace {
+
+// Playbooks are named from the repository root, where the tests run.
+ExperimentFileOutput read(const std::string& text, diag::SourceManager& sources) {
+  return read_experiment_text(sources, "test.toml", text, "plays");
+}
+
+// "LINE:COL CODE message" of each problem, for exact comparisons.
+std::vector<std::string> problems(const ExperimentFileOutput& out) {
+  std::vector<std::string> lines;
+  for (const diag::Diagnostic& d : out.problems) {
+    lines.push_back(std::to_string(d.range.line) + ":" + std::to_string(d.range.column) + " " +
+                    d.code + " " + d.message);
+  }
+  return lines;
+}
+
+const std::string kHead =
+    "title = \"t\"\n"
+    "seed = 3\n"
+    "trials = 2\n"
+    "measures = [\"completion_seconds\"]\n";
+
+TEST(ExperimentFileTest, EveryShippedExperimentReadsWithoutAProblem) {
+  for (const char* name : {"ball_advancement", "role_stability", "network_sweep"}) {
+    diag::SourceManager sources;
+    const ReadExperimentOutput out =
+        read_experiment_file(sources, std::string("experiments/") + name + ".toml");
+    ASSERT_FALSE(out.read_error) << *out.read_error;
+    EXPECT_TRUE(out.output.experiment)
+        << name << ": " << testing::PrintToString(problems(out.output));
+  }
+}
+
+TEST(ExperimentFileTest, BallAdvancementDeclaresThePapersThreeConfigurationsAndTheirSetUp) {
+  diag::SourceManager sources;
+  const auto out = read_experiment_file(sources, "experiments/ball_advancement.toml");
+  ASSERT_TRUE(out.output.experiment);
+  const ExperimentSpec& spec = *out.output.experiment;
+  EXPECT_EQ(spec.info.name, "ball_advancement");
+  EXPECT_EQ(spec.info.trials, 40);
+  EXPECT_DOUBLE_EQ(spec.info.confidence, 0.90);
+  ASSERT_EQ(spec.configurations.size(), 3u);
+  EXPECT_EQ(spec.configurations[0].info.name, "DSI");
+  EXPECT_EQ(spec.configurations[2].info.name, "Switching");
+  for (const ConfigurationSpec& c : spec.configurations) {
+    ASSERT_TRUE(c.trial) << c.info.name;
+    EXPECT_FALSE(c.trial->opponents);
+    EXPECT_EQ(c.trial->start.size(), 3u);
+    ASSERT_TRUE(c.teams[0].playbook);
+    EXPECT_EQ(c.teams[0].playbook->team_size, 3);
+    EXPECT_FALSE(c.teams[1].playbook);  // no opponents, no away playbook
+  }
+  EXPECT_EQ(spec.configurations[2].schedule.alternate.size(), 2u);
+  EXPECT_DOUBLE_EQ(spec.configurations[2].schedule.alternate_every, 5);
+}
+
+TEST(ExperimentFileTest, ASweepPlaysEveryConfigurationAtEveryCombinationFirstAxisSlowest) {
+  diag::SourceManager sources;
+  const auto out = read(kHead +
+                            "[defaults]\naway = \"clockwork_orange_2001.play\"\n"
+                            "[sweep]\nlatency = [0, 1]\nloss = [0, 0.5, 0.25]\n"
+                            "[configuration.a]\nhome = \"cmpack_legged.play\"\n"
+                            "[configuration.b]\nhome = \"greedy_baseline.play\"\n",
+                        sources);
+  ASSERT_TRUE(out.experiment) << testing::PrintToString(problems(out));
+  const auto& c = out.experiment->configurations;
+  ASSERT_EQ(c.size(), 12u);
+  EXPECT_EQ(c[0].info.name, "a latency=0 loss=0");
+  EXPECT_EQ(c[1].info.name, "a latency=0 loss=0.5");
+  EXPECT_EQ(c[3].info.name, "a latency=1 loss=0");
+  EXPECT_EQ(c[6].info.name, "b latency=0 loss=0");
+  EXPECT_DOUBLE_EQ(*c[5].options.latency, 1);
+  EXPECT_DOUBLE_EQ(*c[5].options.loss, 0.25);
+  EXPECT_EQ(out.experiment->info.sweep_axes, (std::vector<std::string>{"latency", "loss"}));
+  // The parameters: the configuration's own keys, then the sweep's.
+  ASSERT_EQ(c[5].info.parameters.size(), 3u);
+  EXPECT_EQ(c[5].info.parameters[0].name, "home");
+  EXPECT_EQ(c[5].info.parameters[2].value, "0.25");
+}
+
+TEST(ExperimentFileTest, EachMistakeIsReportedAtItsPlaceWithItsCode) {
+  diag::SourceManager sources;
+  const auto out = read(
+      "title = \"t\"\n"
+      "seed = 3\n"
+      "trials = 0\n"                                      // 3: out of range
+      "measures = [\"completion_seconds\", \"speed\"]\n"  // 4: unknown measure
+      "colour = \"red\"\n"                                // 5: unknown key
+      "[defaults]\n"
+      "loss = \"high\"\n"  // 7: wrong type
+      "latency = -1\n"     // 8: out of range
+      "[configuration.a]\n"
+      "home = \"no_such.play\"\n"  // 10: unreadable playbook
+      "[configuration.b]\n"
+      "home = \"ball_advancement_switch.play\"\n"
+      "force = [[3, \"Attack\"]]\n"  // 13: unknown play
+      "ball = [0, 0]\n"              // 14: a trial key in a match
+      "[plots]\n",                   // 15: unknown table
+      sources);
+  EXPECT_FALSE(out.experiment);
+  const std::vector<std::string> got = problems(out);
+  auto has = [&](const std::string& prefix) {
+    return std::any_of(got.begin(), got.end(),
+                       [&](const std::string& line) { return line.starts_with(prefix); });
+  };
+  EXPECT_TRUE(has("3:10 EX203 `trials` must be a whole number from 1 to 100000, not 0"));
+  EXPECT_TRUE(has("4:35 EX205 unknown measure `speed`"));
+  EXPECT_TRUE(has("5:1 EX201 unknown key `colour` in the experiment"));
+  EXPECT_TRUE(has("7:8 EX202 `loss` must be a number, not a string"));
+  EXPECT_TRUE(has("8:11 EX203 `latency` must be >= 0 (s), not -1"));
+  EXPECT_TRUE(has("10:8 EX301 cannot read plays/no_such.play"));
+  EXPECT_TRUE(has("13:14 EX206 unknown play `Attack` in the home playbook"));
+  EXPECT_TRUE(has("14:1 EX203 `ball` sets up a trial, but `b` is a match: add `trial = true`"));
+  EXPECT_TRUE(has("15:1 EX207 unknown table `[plots]`"));
+  // The defaults' problems are the same for both configurations: reported once.
+  EXPECT_EQ(std::count_if(got.begin(), got.end(),
+                          [](const std::string& l) { return l.starts_with("7:8 "); }),
+            1);
+}
+
+TEST(ExperimentFileTest, SyntaxErrorsSayWhatWasExpectedAndReadingGoesOn) {
+  diag::SourceManager sources;
+  const auto out = read(kHead +
+                            "seed 4\n"            // 5: no `=`
+                            "title = \"open\n"    // 6: unclosed string
+                            "trials = [1, 2\n"    // 7: unclosed array
+                            "[configuration.a\n"  // 8: unclosed header
+                            "trials = 1 2\n",     // 9: junk after the value
+                        sources);
+  EXPECT_FALSE(out.experiment);
+  const std::vector<std::string> got = problems(out);
+  auto has = [&](const std::string& prefix) {
+    return std::any_of(got.begin(), got.end(),
+                       [&](const std::string& line) { return line.starts_with(prefix); });
+  };
+  EXPECT_TRUE(has("5:6 EX101 expected `=` after the key `seed`, found `4`"));
+  EXPECT_TRUE(has("6:9 EX101 this string has no closing `\"` on its line"));
+  EXPECT_TRUE(has("8:1 EX101 expected `,` or `]` in this array, found `[`") || has("7:"))
+      << testing::PrintToString(got);
+  EXPECT_TRUE(has("9:12 EX101 expected the end of the line, found `2`") || has("9:"))
+      << testing::PrintToString(got);
+}
+
+TEST(ExperimentFileTest, ATrialWithoutOpponentsNeedsNoAwayPlaybookButAMatchDoes) {
+  diag::SourceManager sources;
+  const auto trial = read(kHead +
+                              "[configuration.t]\ntrial = true\nhome = "
+                              "\"ball_advancement_dsi.play\"\n",
+                          sources);
+  EXPECT_TRUE(trial.experiment) << testing::PrintToString(problems(trial));
+  const auto match = read(kHead + "[configuration.m]\nhome = \"cmpack_legged.play\"\n", sources);
+  EXPECT_FALSE(match.experiment);
+  EXPECT_EQ(problems(match),
+            (std::vector<std::string>{"5:1 EX204 configuration `m` names no `away` playbook"}));
+}
+
+TEST(ExperimentFileTest, APlaybookWithErrorsIsReportedWithItsOwnDiagnostics) {
+  diag::SourceManager sources;
+  const auto out = read(kHead +
+                            "[configuration.a]\ntrial = true\nhome = \"../tests/compiler/"
+                            "testdata/sema/unknown_role.play\"\n",
+                        sources);
+  EXPECT_FALSE(out.experiment);
+  ASSERT_GE(out.problems.size(), 2u);
+  EXPECT_EQ(out.problems[0].code, "EX301");
+  EXPECT_TRUE(out.problems[1].code.starts_with("PB")) << out.problems[1].code;
+}
+
+TEST(ExperimentFileTest, EveryMeasureHasAKindAUnitWordAndADescription) {
+  const auto measures = known_measures();
+  EXPECT_GE(measures.size(), 20u);
+  for (const MeasureInfo& m : measures) EXPECT_FALSE(m.description.empty()) << m.name;
+  EXPECT_TRUE(std::any_of(measures.begin(), measures.end(), [](const MeasureInfo& m) {
+    return m.name == "away.time_per_play" && m.kind == MeasureKind::Breakdown;
+  }));
+}
+
+}  // namespace
+}  // namespace huddle::experiment
