@@ -27,11 +27,6 @@ bool positive_finite(double value) { return std::isfinite(value) && value > 0; }
 
 std::string point(double x, double y) { return "(" + number(x) + ", " + number(y) + ")"; }
 
-bool on_field(const physics::Profile& profile, double x, double y) {
-  return std::isfinite(x) && std::isfinite(y) && std::abs(x) <= 0.5 * profile.field.length &&
-         std::abs(y) <= 0.5 * profile.field.width;
-}
-
 // The trial's set-up, against the profile's field (when known) and the home team's size (when
 // known, > 0).
 void trial_problems(const TrialSetup& trial, const physics::Profile* profile, int size,
@@ -53,7 +48,7 @@ void trial_problems(const TrialSetup& trial, const physics::Profile* profile, in
     }
     seen.push_back(start.number);
     const physics::Pose& pose = start.pose;
-    if (profile != nullptr && !on_field(*profile, pose.position.x(), pose.position.y())) {
+    if (profile != nullptr && !referee::on_field(*profile, pose.position)) {
       problems.push_back(robot + "'s start " + point(pose.position.x(), pose.position.y()) +
                          " is off the " + number(profile->field.length) + " m x " +
                          number(profile->field.width) + " m field");
@@ -62,7 +57,7 @@ void trial_problems(const TrialSetup& trial, const physics::Profile* profile, in
       problems.push_back(robot + "'s start heading must be a finite number of radians");
     }
   }
-  if (trial.ball && profile != nullptr && !on_field(*profile, trial.ball->x(), trial.ball->y())) {
+  if (trial.ball && profile != nullptr && !referee::on_field(*profile, *trial.ball)) {
     problems.push_back("trial: the ball's start " + point(trial.ball->x(), trial.ball->y()) +
                        " is off the " + number(profile->field.length) + " m x " +
                        number(profile->field.width) + " m field");

@@ -102,11 +102,6 @@ void check_config(const RefereeConfig& c, const Profile& p) {
   if (!(p.half_seconds > 0)) throw std::invalid_argument("referee: half_seconds must be > 0");
 }
 
-bool on_field(const Profile& p, const Vector2d& at) {
-  return std::isfinite(at.x()) && std::isfinite(at.y()) &&
-         std::abs(at.x()) <= 0.5 * p.field.length && std::abs(at.y()) <= 0.5 * p.field.width;
-}
-
 void check_trial(const TrialSetup& t, const Profile& p) {
   if (!(t.time_limit > 0) || !std::isfinite(t.time_limit)) {
     throw std::invalid_argument("trial: the time limit must be a finite number of seconds > 0");
@@ -131,6 +126,12 @@ void check_trial(const TrialSetup& t, const Profile& p) {
 }  // namespace
 
 RefereeConfig default_referee_config() { return RefereeConfig{}; }
+
+bool on_field(const Profile& profile, const Eigen::Vector2d& at) {
+  return std::isfinite(at.x()) && std::isfinite(at.y()) &&
+         std::abs(at.x()) <= 0.5 * profile.field.length &&
+         std::abs(at.y()) <= 0.5 * profile.field.width;
+}
 
 int active_robots(const GameState& state, int team) {
   return static_cast<int>(

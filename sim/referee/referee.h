@@ -126,6 +126,9 @@ struct StartPose {
   Pose pose;  // world coordinates
 };
 
+// Whether `at` is on the field, its lines included (a trial's start poses and ball).
+bool on_field(const Profile& profile, const Eigen::Vector2d& at);
+
 // A match played as a trial (referee.h's header comment has the rules). Start poses and the
 // ball must be on the field, numbers 1..team size, and the time limit > 0; the referee throws
 // std::invalid_argument otherwise (sim/match's match_config_problems says so in words first).

@@ -107,9 +107,12 @@ TEST(TrialTest, BallRolledOverTheBackLineBesideTheGoalEndsWithBackLine) {
 }
 
 TEST(TrialTest, ATeamThatCannotReachTheBallEndsAtExactlyTheTimeLimit) {
-  const Played p =
-      play_trial(trial_config("ball_advancement_dsi.play", far_back(), Vector2d(2.0, 0.0), 2.5));
+  MatchConfig config =
+      trial_config("ball_advancement_dsi.play", far_back(), Vector2d(2.0, 0.0), 2.5);
+  config.half_seconds = 1.0;  // halves play no part in a trial
+  const Played p = play_trial(std::move(config));
   EXPECT_EQ(p.ending.kind, TrialEndingKind::TimeLimit);
+  EXPECT_EQ(events_of<event::HalfTime>(p.log).size(), 0u);
   EXPECT_DOUBLE_EQ(p.ending.time, 2.5);
   ASSERT_TRUE(p.log.end.has_value());
   EXPECT_DOUBLE_EQ(p.log.end->time, 2.5);
