@@ -5,7 +5,8 @@ huddle_add_test(sim_match_test
   LIBS huddle_match huddle_compiler huddle_physics_bench nlohmann_json::nlohmann_json
   # The agents deciding on their own thread while physics steps, in-process and in `huddle run`.
   TSAN MatchDeterminismTest.TheAgentsThreadPlaysTheSameMatch
-       RunCommandTest.PlaysTheDefaultMatchAndWritesItsLog)
+       RunCommandTest.PlaysTheDefaultMatchAndWritesItsLog
+       TrialTest.TheSameTrialGivesTheSameLogOnOneThreadOrTwo)
 # The command-line tests run the built executable.
 if(TARGET huddle)
   add_dependencies(sim_match_test huddle)

@@ -592,5 +592,59 @@ TEST(RefereeTest, RefusesAWorldThatAlreadyHasRobots) {
   EXPECT_THROW(Referee(world, quick_config()), std::invalid_argument);
 }
 
+// A trial without opponents: only the home team's robots, in play at the first step, no half
+// ending it (halves of 1 s), the time limit ending it at its step with one trial_end.
+TEST(RefereeTrialTest, ATrialWithoutOpponentsPlaysTheHomeTeamAloneUntilItsTimeLimit) {
+  physics::Profile profile = physics::legged_profile();
+  profile.half_seconds = 1.0;
+  PhysicsWorld world(profile);
+  TrialSetup trial;
+  trial.start = {{2, Pose{Vector2d(-1.0, 0.5), 0.3}}};
+  trial.ball = Vector2d(-1.65, 0.6);
+  trial.time_limit = 1.5;
+  Referee referee(world, quick_config(), trial);
+  EXPECT_EQ(referee.fielded(kHome), profile.team_size);
+  EXPECT_EQ(referee.fielded(kAway), 0);
+  EXPECT_EQ(world.robots().size(), static_cast<std::size_t>(profile.team_size));
+  EXPECT_EQ(referee.state().robots.size(), static_cast<std::size_t>(profile.team_size));
+  EXPECT_EQ(referee.state().phase, GamePhase::Playing);
+  // Box2D keeps positions in floats.
+  EXPECT_LT((world.robot_state({kHome, 2}).pose.position - Vector2d(-1.0, 0.5)).norm(), 1e-6);
+  EXPECT_LT((world.ball_state().position - Vector2d(-1.65, 0.6)).norm(), 1e-6);
+  EXPECT_THROW(referee.crash_robot({kAway, 1}), std::invalid_argument);
+
+  std::vector<RefereeEvent> events;
+  while (!referee.finished()) {
+    referee.step();
+    const auto& polled = referee.poll_events();
+    events.insert(events.end(), polled.begin(), polled.end());
+  }
+  EXPECT_EQ(referee.steps(), 150);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].kind, RefereeEventKind::TrialEnd);
+  EXPECT_EQ(events[0].ending, TrialEndingKind::TimeLimit);
+  ASSERT_TRUE(referee.trial_ending().has_value());
+  EXPECT_EQ(referee.trial_ending()->kind, TrialEndingKind::TimeLimit);
+  EXPECT_DOUBLE_EQ(referee.trial_ending()->time, 1.5);
+  EXPECT_EQ(referee.state().phase, GamePhase::FullTime);
+}
+
+TEST(RefereeTrialTest, ABadTrialIsRefused) {
+  const physics::Profile profile = physics::legged_profile();
+  const auto refused = [&](TrialSetup trial) {
+    PhysicsWorld world(profile);
+    EXPECT_THROW(Referee(world, quick_config(), trial), std::invalid_argument);
+  };
+  TrialSetup no_time;
+  no_time.time_limit = 0;
+  refused(no_time);
+  TrialSetup off_field;
+  off_field.ball = Vector2d(3.5, 0);
+  refused(off_field);
+  TrialSetup no_robot;
+  no_robot.start = {{profile.team_size + 1, Pose{}}};
+  refused(no_robot);
+}
+
 }  // namespace
 }  // namespace huddle::sim::referee
