@@ -25,7 +25,11 @@ std::string number(double value) {
 
 bool positive_finite(double value) { return std::isfinite(value) && value > 0; }
 
-std::string point(double x, double y) { return "(" + number(x) + ", " + number(y) + ")"; }
+// "(x, y) is off the L m x W m field", for a trial's start that is.
+std::string off_field(const Eigen::Vector2d& at, const physics::Profile& profile) {
+  return "(" + number(at.x()) + ", " + number(at.y()) + ") is off the " +
+         number(profile.field.length) + " m x " + number(profile.field.width) + " m field";
+}
 
 // The trial's set-up, against the profile's field (when known) and the home team's size (when
 // known, > 0).
@@ -49,18 +53,14 @@ void trial_problems(const TrialSetup& trial, const physics::Profile* profile, in
     seen.push_back(start.number);
     const physics::Pose& pose = start.pose;
     if (profile != nullptr && !referee::on_field(*profile, pose.position)) {
-      problems.push_back(robot + "'s start " + point(pose.position.x(), pose.position.y()) +
-                         " is off the " + number(profile->field.length) + " m x " +
-                         number(profile->field.width) + " m field");
+      problems.push_back(robot + "'s start " + off_field(pose.position, *profile));
     }
     if (!std::isfinite(pose.heading)) {
       problems.push_back(robot + "'s start heading must be a finite number of radians");
     }
   }
   if (trial.ball && profile != nullptr && !referee::on_field(*profile, *trial.ball)) {
-    problems.push_back("trial: the ball's start " + point(trial.ball->x(), trial.ball->y()) +
-                       " is off the " + number(profile->field.length) + " m x " +
-                       number(profile->field.width) + " m field");
+    problems.push_back("trial: the ball's start " + off_field(*trial.ball, *profile));
   }
   if (!std::isfinite(trial.ball_velocity.x()) || !std::isfinite(trial.ball_velocity.y())) {
     problems.push_back("trial: the ball's start velocity must be finite");
