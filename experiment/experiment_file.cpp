@@ -84,6 +84,7 @@ std::string join_names(const std::vector<std::string>& names) {
   return out;
 }
 
+// A value as the results name it: as written, arrays as [a, b], strings without quotes.
 std::string spelling(const Value& v) {
   switch (v.kind) {
     case Value::Kind::String:
@@ -92,8 +93,13 @@ std::string spelling(const Value& v) {
       return v.text;
     case Value::Kind::Boolean:
       return v.boolean ? "true" : "false";
-    case Value::Kind::Array:
-      return "[...]";
+    case Value::Kind::Array: {
+      std::string out = "[";
+      for (std::size_t i = 0; i < v.items.size(); ++i) {
+        out += (i == 0 ? "" : ", ") + spelling(v.items[i]);
+      }
+      return out + "]";
+    }
   }
   return "";
 }

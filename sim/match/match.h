@@ -182,7 +182,7 @@ class Match {
 
 // The header a match with `config` writes: profile, seed, halves, the teams' names, schemes,
 // plays, roles and IR hashes, and the configuration. Exposed for tools that write logs of
-// their own (the experiment runner).
+// their own.
 LogHeader match_log_header(const MatchConfig& config, const physics::Profile& profile);
 
 // FNV-1a 64 of ir::to_json_text(playbook), hex: the header's ir_hash.
