@@ -1,5 +1,6 @@
-// The viewer's entry point: wires the connection to the views, and switches the views between
-// the live match and a replayed log.
+// The viewer's entry point: wires the connection to the views, and switches the page between
+// the live match, a replayed log and an experiment's results (results.js, which take the live
+// layout's place until "Back to live").
 //
 // Live and replayed records are one shape (docs/protocol.md: the server's `state` message is the
 // log's state record with `seq` and `sent_at` added, its `events` carry the log's event records),
@@ -18,6 +19,7 @@ import { History, TimelineView, sample } from './timeline.js';
 import { Stats, TablesView } from './tables.js';
 import { CoachPanel } from './coach.js';
 import { Replay } from './replay.js';
+import { ResultsView } from './results.js';
 import { el, leads, profileLook, registerNames, teamColour } from './model.js';
 
 const $ = (id) => document.getElementById(id);
@@ -32,6 +34,7 @@ const timeline = new TimelineView($('timeline'), $('timeline-legend'));
 const tables = new TablesView($('tables'), $('tables-scope'));
 const coach = new CoachPanel(conn);
 const replay = new Replay();
+const results = new ResultsView();
 
 // `profiles`: hello's figures of every profile, for drawing a replayed log of any of them.
 // `events`: the newest EVENTS_KEPT event records, oldest first.
@@ -43,7 +46,7 @@ const live = {
 const rep = {
   look: null, match: null, samples: [], stats: new Stats(), frame: null, eventsShown: -1,
 };
-let mode = 'live';
+let mode = 'live'; // 'live', 'replay' or 'results'; draw() draws only the first two
 let drawPending = false;
 let tablesDrawnAt = 0;
 
@@ -75,7 +78,7 @@ function requestDraw() {
 
 function draw() {
   const frame = mode === 'live' ? live.frame : rep.frame;
-  if (!frame) return;
+  if (!frame || mode === 'results') return;
   field.draw(frame);
   scoreboard.update(frame);
   teams.update(frame);
@@ -131,9 +134,7 @@ replay.addEventListener('loaded', (e) => {
   rep.samples = replay.frames.map((f) => sample(f, rep.look));
   rep.stats.reset();
   rep.eventsShown = -1;
-  mode = 'replay';
-  $('mode-banner').hidden = false;
-  $('mode-banner-name').textContent = name;
+  showMode('replay', 'Replay', name);
   field.setLook(rep.look);
   // As live: the roles' regions, from the header (none from an older log; replay.js matchAt).
   field.setMatch(replay.matchAt(replay.frames[0].t));
@@ -162,10 +163,27 @@ replay.addEventListener('frame', (e) => {
   requestDraw();
 });
 
+// ---- an experiment's results ---------------------------------------------------------------
+
+results.addEventListener('opened', (e) => {
+  replay.close();
+  showMode('results', 'Results', e.detail.name);
+  window.scrollTo(0, 0);
+});
+
+/** Puts the page in `next` mode, the banner saying `kind: name`, or in none for live. */
+function showMode(next, kind, name) {
+  mode = next;
+  $('mode-banner').hidden = next === 'live';
+  $('mode-banner-kind').textContent = kind;
+  $('mode-banner-name').textContent = name;
+  $('live-view').hidden = next === 'results';
+  $('results-view').hidden = next !== 'results';
+}
+
 $('back-to-live').addEventListener('click', () => {
   replay.close();
-  mode = 'live';
-  $('mode-banner').hidden = true;
+  showMode('live', '', '');
   showLiveMatch();
   showEvents(live.events, 'live');
   tablesDrawnAt = 0;
