@@ -324,9 +324,10 @@ export const parametersText = (configuration) =>
 
 /**
  * The results view (index.html's #results-view) and the "Open results…" file input beside the
- * replay (#results-file, its status line #results-status). A file that is not a results file
- * changes nothing but the status line; a good one fires `opened` ({ results, name }) once the
- * view is built, for main.js to show it in place of the live view.
+ * replay (#results-file, its status line #results-status); a file dropped anywhere on the page
+ * is opened the same way. A file that is not a results file changes nothing but the status
+ * line; a good one fires `opened` ({ results, name }) once the view is built, for main.js to
+ * show it in place of the live view.
  */
 export class ResultsView extends EventTarget {
   constructor(doc = document) {
@@ -339,6 +340,18 @@ export class ResultsView extends EventTarget {
     input.addEventListener('change', async () => {
       const file = input.files && input.files[0];
       input.value = ''; // so that choosing the same file again opens it again
+      if (file) this.open(file.name, await file.text());
+    });
+    // Only drags that carry files: a text dragged into the editor stays the editor's. Without
+    // this a dropped file would replace the page.
+    const carriesFiles = (e) => !!e.dataTransfer && [...e.dataTransfer.types].includes('Files');
+    doc.addEventListener('dragover', (e) => {
+      if (carriesFiles(e)) e.preventDefault();
+    });
+    doc.addEventListener('drop', async (e) => {
+      if (!carriesFiles(e)) return;
+      e.preventDefault();
+      const file = e.dataTransfer.files[0];
       if (file) this.open(file.name, await file.text());
     });
   }
