@@ -46,7 +46,7 @@ const live = {
 const rep = {
   look: null, match: null, samples: [], stats: new Stats(), frame: null, eventsShown: -1,
 };
-let mode = 'live'; // 'live', 'replay' or 'results'; draw() draws only the first two
+let mode = 'live'; // 'live', 'replay' or 'results'
 let drawPending = false;
 let tablesDrawnAt = 0;
 
@@ -77,8 +77,9 @@ function requestDraw() {
 }
 
 function draw() {
+  if (mode === 'results') return; // the field and the panels are hidden
   const frame = mode === 'live' ? live.frame : rep.frame;
-  if (!frame || mode === 'results') return;
+  if (!frame) return;
   field.draw(frame);
   scoreboard.update(frame);
   teams.update(frame);
