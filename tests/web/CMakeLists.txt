@@ -49,6 +49,6 @@ else()
                    "-DWHY=the browser tests need node and ${HUDDLE_CHROMIUM}: run scripts/install-deps.sh --browser"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/fail.cmake)
 endif()
-# A match at 2x speed, a restart and a replay take about a minute; the margin is for a loaded
-# machine running the rest of the suite beside it.
+# A match at 2x speed, a restart, a replay and a small experiment's results take under a minute;
+# the margin is for a loaded machine running the rest of the suite beside it.
 set_tests_properties(WebViewerBrowserTest PROPERTIES TIMEOUT 400 LABELS browser)

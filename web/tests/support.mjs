@@ -1,7 +1,7 @@
 // What the browser tests need around the page: a real `huddle serve` on a loopback port it
 // chooses itself (`--port 0`; stopped and started again on that port for the reconnect test),
-// and Debian's Chromium driven by playwright-core on a fresh profile, everything written under
-// the build tree.
+// an experiment's results file made by a real `huddle experiment`, and Debian's Chromium driven
+// by playwright-core on a fresh profile, everything written under the build tree.
 //
 // Environment:
 //   HUDDLE_BIN        the huddle executable (default: build/dev/huddle from the repository root)
@@ -105,6 +105,32 @@ export class HuddleServer {
     clearTimeout(timer);
     this.child = null;
   }
+}
+
+// A small experiment of the experiment library's tests: a few short trials, seconds to run.
+const SMALL_EXPERIMENT = 'tests/experiment/testdata/small_trials.toml';
+
+/**
+ * Runs `huddle experiment` on SMALL_EXPERIMENT into <artefacts>/results (its output beside it,
+ * in experiment.log); resolves to the path of the results.json it wrote. Started once, at the
+ * session's start, it runs while the match plays.
+ */
+export function makeResults() {
+  const out = path.join(ARTIFACTS, 'results');
+  const logName = 'experiment.log';
+  const log = fs.openSync(path.join(ARTIFACTS, logName), 'w');
+  // One trial at a time: the other core is the match's and the browser's.
+  const child = spawn(HUDDLE_BIN, ['experiment', SMALL_EXPERIMENT, '--out', out, '-j', '1'],
+    { cwd: REPO_ROOT, stdio: ['ignore', log, log] });
+  return new Promise((resolve, reject) => {
+    child.once('error', reject);
+    child.once('exit', (code, signal) => {
+      fs.closeSync(log);
+      const how = JSON.stringify({ code, signal });
+      if (code === 0) resolve(path.join(out, 'results.json'));
+      else reject(new Error(`huddle experiment ${SMALL_EXPERIMENT} failed (${how}); see ${logName}`));
+    });
+  });
 }
 
 /** Chromium on a fresh profile folder under the artefacts; resolves to the browser context. */

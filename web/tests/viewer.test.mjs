@@ -1,9 +1,10 @@
 // The viewer, checked as a user would use it: a real `huddle serve` (match at 2x speed, fixed
 // coach tokens) and the page in headless Chromium. The steps share one server and one page and
 // run in order, like one coach's session: watch, call a timeout, upload a broken playbook, force
-// a play and resume, survive a server restart, then replay the first server's recorded match.
-// What the page shows (its text, the field's and the timeline's pixels) is compared with the
-// WebSocket frames it received, or in the replay with the log's records. Script errors,
+// a play and resume, survive a server restart, replay the first server's recorded match, then
+// open an experiment's results file. What the page shows (its text, the field's and the
+// timeline's pixels) is compared with the WebSocket frames it received, in the replay with the
+// log's records, and in the results view with the file `huddle experiment` wrote. Script errors,
 // console.error messages, failed requests and HTTP errors the steps did not cause fail the run.
 // Screenshots go to <artefacts>/screenshots (support.mjs).
 //
@@ -16,7 +17,9 @@ import { after, before, test } from 'node:test';
 import { isDeepStrictEqual as isDeepEqual } from 'node:util';
 
 import { Stats } from '../tables.js';
-import { ARTIFACTS, HuddleServer, TOKENS, launchBrowser, prepareArtifacts, screenshotPath } from './support.mjs';
+import {
+  ARTIFACTS, HuddleServer, TOKENS, launchBrowser, makeResults, prepareArtifacts, screenshotPath,
+} from './support.mjs';
 import { assertFieldDrawn, comparable, expectedText, readPage, shows } from './shown.mjs';
 
 const STEP_TIMEOUT = 90000;
@@ -24,6 +27,7 @@ let server;
 let context;
 let page;
 let match; // /api/match: the field's figures
+let resultsFile; // makeResults(): the path of a results.json, once the experiment has run
 // What the page's WebSockets received, in order: the state frames, and every record (state
 // frames and the events messages' event records) as the page's statistics take them.
 const received = { states: [], records: [] };
@@ -59,6 +63,8 @@ function watchPage(p) {
 
 before(async () => {
   prepareArtifacts();
+  resultsFile = makeResults(); // runs beside the match; awaited where it is opened
+  resultsFile.catch(() => {}); // its failure is reported there, not as an unhandled rejection
   server = new HuddleServer();
   await server.start();
   match = await (await fetch(`${server.url}api/match`)).json();
@@ -542,6 +548,132 @@ test('replaying a recorded log moves the ball when the slider moves', { timeout:
   await page.click('#replay-play');
   await page.click('#back-to-live');
   await page.waitForSelector('#mode-banner[hidden]', { state: 'attached' });
+});
+
+/** Whether the page shows the live layout, the results view and the banner, read at once. */
+const views = () => page.evaluate(() => ({
+  live: !document.getElementById('live-view').hidden,
+  results: !document.getElementById('results-view').hidden,
+  banner: (({ hidden, textContent }) => (hidden ? null : textContent.replace(/\s+/g, ' ').trim()))(
+    document.getElementById('mode-banner')),
+}));
+
+/**
+ * Opens a file named `name` holding `text` as a user does: with the "Open results…" input, or
+ * (`drop`) dropped on the field as from a file manager. Waits for the status line's answer.
+ */
+async function openResults(name, text, { drop = false } = {}) {
+  const before = await page.textContent('#results-status');
+  if (drop) {
+    const dataTransfer = await page.evaluateHandle(([n, body]) => {
+      const transfer = new DataTransfer();
+      transfer.items.add(new File([body], n, { type: 'application/json' }));
+      return transfer;
+    }, [name, text]);
+    await page.dispatchEvent('#field', 'drop', { dataTransfer });
+  } else {
+    await page.setInputFiles('#results-file', { name, mimeType: 'application/json', buffer: Buffer.from(text) });
+  }
+  await page.waitForFunction((t) => document.getElementById('results-status').textContent !== t, before);
+  return {
+    ok: await page.getAttribute('#results-status', 'data-ok'),
+    text: await page.textContent('#results-status'),
+  };
+}
+
+/** A cell the page shows holds `value` of the file, to the digits shown; "-" where it is null. */
+function assertShows(text, value, what) {
+  if (value === null) {
+    assert.equal(text, '-', what);
+    return;
+  }
+  if (text === '<0.0001') {
+    assert.ok(value < 0.0001, `${what}: ${value} shown as ${text}`);
+    return;
+  }
+  const decimals = (text.split('.')[1] || '').length;
+  assert.ok(/^-?\d+(\.\d+)?$/.test(text) && Math.abs(Number(text) - value) <= 0.5 * 10 ** -decimals + 1e-12,
+    `${what}: ${value} shown as ${text}`);
+}
+
+test("an experiment's results file shows its title, figures, tests and plots", { timeout: STEP_TIMEOUT }, async () => {
+  const file = await resultsFile;
+  const text = fs.readFileSync(file, 'utf8');
+  const results = JSON.parse(text);
+  assert.ok(results.plots.length > 0, 'the experiment has plots to show');
+
+  // Files that are not results files: a message, and the live view stays as it was.
+  const logs = path.join(ARTIFACTS, 'logs');
+  const refusals = [
+    ['broken.json', text.slice(0, text.length / 2), /^broken\.json is not JSON /],
+    ['match.jsonl', fs.readFileSync(path.join(logs, fs.readdirSync(logs)[0]), 'utf8'),
+      /^match\.jsonl is a match log, not a results file/],
+    ['no-plots.json', JSON.stringify({ ...results, plots: undefined }),
+      /^no-plots\.json is not a complete results file: the file has no "plots"$/],
+  ];
+  for (const [name, body, message] of refusals) {
+    const answer = await openResults(name, body);
+    assert.equal(answer.ok, 'false', `${name} is refused`);
+    assert.match(answer.text, message);
+    assert.deepEqual(await views(), { live: true, results: false, banner: null }, `${name} changes no view`);
+  }
+
+  // The good file dropped on the page.
+  const answer = await openResults('results.json', text, { drop: true });
+  assert.equal(answer.ok, 'true', answer.text);
+  assert.deepEqual(await views(), { live: false, results: true, banner: 'Results: results.json Back to live' });
+  assert.equal(await page.textContent('#results-title'), results.experiment.title || results.experiment.name);
+
+  // Per Scalar and Samples measure a row per configuration: its name, n and mean as the file
+  // has them; between every pair Student's and Welch's p.
+  for (const measure of results.measures.filter((m) => m.kind !== 'breakdown')) {
+    const table = await page.evaluate((name) => {
+      const rows = (kind) => {
+        const t = document.querySelector(`#results-tables table[data-kind="${kind}"][data-measure="${name}"]`);
+        return t && [...t.querySelectorAll('tr')].map((tr) => [...tr.children].map((c) => c.textContent));
+      };
+      return { figures: rows('figures'), tests: rows('tests') };
+    }, measure.name);
+    assert.ok(table.figures, `a table of ${measure.name}`);
+    const [header, ...rows] = table.figures;
+    const column = (name) => header.indexOf(name);
+    assert.deepEqual(rows.map((r) => r[0]), measure.configurations.map((c) => c.configuration));
+    measure.configurations.forEach((c, i) => {
+      assert.equal(rows[i][column(measure.kind === 'samples' ? 'samples' : 'n')], String(c.n));
+      assertShows(rows[i][column('mean')], c.mean, `${measure.name} ${c.configuration} mean`);
+    });
+    const tests = measure.tests.slice(0, 45); // the first pairs, which the report lists too
+    assert.equal((table.tests || [null]).length - 1, tests.length, `${measure.name}'s tests`);
+    tests.forEach((t, i) => {
+      const row = table.tests[i + 1];
+      assert.equal(row[0], `${t.first} vs ${t.second}`);
+      assertShows(row[3], t.student.p, `${measure.name} ${row[0]} Student's p`);
+      assertShows(row[6], t.welch.p, `${measure.name} ${row[0]} Welch's p`);
+    });
+  }
+
+  // Every plot, each drawn: its image decoded at a size and laid out at one.
+  await page.waitForFunction(() => [...document.querySelectorAll('#results-plots img')].every((i) => i.complete));
+  const plots = await page.$$eval('#results-plots figure', (figures) => figures.map((f) => {
+    const img = f.querySelector('img');
+    const box = img ? img.getBoundingClientRect() : null;
+    return {
+      id: f.dataset.plot, alt: img && img.alt, decoded: !!img && img.complete && img.naturalWidth > 0,
+      width: box ? box.width : 0, height: box ? box.height : 0,
+    };
+  }));
+  assert.deepEqual(plots.map((p) => [p.id, p.alt]), results.plots.map((p) => [p.id, p.title]));
+  for (const p of plots) {
+    assert.ok(p.decoded && p.width > 0 && p.height > 0, `plot ${p.id} drawn: ${JSON.stringify(p)}`);
+  }
+  await page.screenshot({ path: screenshotPath('06-results'), fullPage: true });
+
+  // Back to live: the live match is on the field again.
+  const framesBefore = received.states.length;
+  await page.click('#back-to-live');
+  assert.deepEqual(await views(), { live: true, results: false, banner: null });
+  const { seen, frame } = await shownFrame(framesBefore);
+  assertFieldDrawn(seen, frame);
 });
 
 test('the page raised no script error, console error or failed request', () => {
