@@ -187,8 +187,9 @@ function fixed(x, decimals) {
 export function readable(x) {
   if (!Number.isFinite(x) || x === 0) return '0.00';
   const magnitude = Math.floor(Math.log10(Math.abs(x)));
-  const decimals = Math.min(Math.min(Math.max(2 - magnitude, 2), 6), Math.max(5 - magnitude, 0));
-  return fixed(x, decimals);
+  const reportDecimals = Math.min(Math.max(2 - magnitude, 2), 6);
+  const fileDecimals = Math.max(5 - magnitude, 0); // to the sixth significant digit
+  return fixed(x, Math.min(reportDecimals, fileDecimals));
 }
 
 /** A p-value: four decimals, or "<0.0001". */
