@@ -1,13 +1,12 @@
 #include "cli/flags.h"
 
-#include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdlib>
 
 #include "cli/command.h"
 #include "cli/install_paths.h"
 #include "compiler/diag/source.h"
+#include "sim/match/fault_words.h"
 #include "sim/physics/profile.h"
 
 namespace huddle::cli {
@@ -53,100 +52,9 @@ void bad_value(std::string_view command, std::string_view flag, std::string_view
                            std::string(text) + "`");
 }
 
-namespace {
-
-// The fault flags' words, as flags (`--crash`) and as a fault file's first word (`crash`).
-constexpr std::array<std::string_view, 6> kFaultWords = {
-    "penalise", "crash", "crash-leader", "radio-out", "penalty-rate", "crash-rate"};
-
-bool is_fault_word(std::string_view word) {
-  return std::find(kFaultWords.begin(), kFaultWords.end(), word) != kFaultWords.end();
-}
-
-// "home" or "away" as the team index; nullopt otherwise.
-std::optional<int> parse_team(std::string_view text) {
-  if (text == "home") return sim::physics::kHome;
-  if (text == "away") return sim::physics::kAway;
-  return std::nullopt;
-}
-
-// Seconds >= 0.
-std::optional<double> parse_seconds(std::string_view text) {
-  const auto s = parse_number(text);
-  if (!s || *s < 0) return std::nullopt;
-  return s;
-}
-
-}  // namespace
-
-std::optional<std::string> add_fault(std::string_view word, std::string_view value,
-                                     MatchFlags& match) {
-  if (word == "penalty-rate" || word == "crash-rate") {
-    const auto rate = parse_number(value);
-    if (!rate || *rate < 0) return "a rate per robot per minute of play >= 0";
-    (word == "penalty-rate" ? match.options.penalty_rate : match.options.crash_rate) = *rate;
-    return std::nullopt;
-  }
-  const std::size_t at = value.find('@');
-  const std::optional<int> team = parse_team(value.substr(0, std::min(at, value.find(':'))));
-  if (word == "crash-leader" || word == "radio-out") {
-    const char* form =
-        word == "crash-leader"
-            ? "TEAM@SECONDS, TEAM home or away (e.g. home@200)"
-            : "TEAM@FROM-TO, TEAM home or away, FROM < TO seconds (e.g. away@100-130)";
-    if (at == value.npos || !team || value.substr(0, at).find(':') != value.npos) return form;
-    const std::string_view time = value.substr(at + 1);
-    if (word == "crash-leader") {
-      const auto t = parse_seconds(time);
-      if (!t) return form;
-      match.options.faults.leader_crashes.push_back({*team, *t});
-      return std::nullopt;
-    }
-    const std::size_t dash = time.find('-');
-    if (dash == time.npos) return form;
-    const auto from = parse_seconds(time.substr(0, dash));
-    const auto to = parse_seconds(time.substr(dash + 1));
-    if (!from || !to || *to <= *from) return form;
-    match.options.faults.network_outages.push_back({*team, *from, *to, {}});  // the whole radio
-    return std::nullopt;
-  }
-  // penalise and crash: TEAM:NUMBER@SECONDS, a penalty with an optional +SECONDS off.
-  // NUMBER up to the largest team a match fields (referee.h); one beyond the match's TEAM is
-  // caught by match_config_problems, which knows the playbooks.
-  const bool crash = word == "crash";
-  const std::string numbers =
-      "TEAM home or away, NUMBER 1 to " + std::to_string(sim::referee::kMaxTeamSize);
-  const std::string form =
-      crash ? "TEAM:NUMBER@SECONDS, " + numbers + " (e.g. away:3@120)"
-            : "TEAM:NUMBER@SECONDS[+SECONDS], " + numbers + " (e.g. home:2@60+30)";
-  const std::size_t colon = value.find(':');
-  if (colon == value.npos || at == value.npos || colon > at || !team) return form;
-  const auto number = parse_whole<int>(value.substr(colon + 1, at - colon - 1));
-  if (!number || *number < 1 || *number > sim::referee::kMaxTeamSize) return form;
-  std::string_view time = value.substr(at + 1);
-  // Unless given, a scripted penalty lasts as long as the referee's own.
-  double duration = sim::referee::default_referee_config().penalty_seconds;
-  if (const std::size_t plus = time.find('+'); plus != time.npos) {
-    if (crash) return form;
-    const auto d = parse_seconds(time.substr(plus + 1));
-    if (!d || *d <= 0) return form;
-    duration = *d;
-    time = time.substr(0, plus);
-  }
-  const auto t = parse_seconds(time);
-  if (!t) return form;
-  sim::match::RobotFault fault;
-  fault.robot = {*team, *number};
-  fault.at = *t;
-  fault.duration = crash ? 0 : duration;
-  fault.for_good = crash;
-  match.options.faults.robot_faults.push_back(fault);
-  return std::nullopt;
-}
-
 std::optional<std::string> add_fault_file(std::string_view name, std::string_view text,
                                           MatchFlags& match) {
-  MatchFlags scratch = match;  // nothing of a bad file is added
+  sim::match::MatchOptions scratch = match.options;  // nothing of a bad file is added
   int line_number = 0;
   std::size_t start = 0;
   while (start < text.size()) {
@@ -156,29 +64,12 @@ std::optional<std::string> add_fault_file(std::string_view name, std::string_vie
     std::string_view line = text.substr(start, end - start);
     start = end + 1;
     if (const std::size_t hash = line.find('#'); hash != line.npos) line = line.substr(0, hash);
-    const auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
-    while (!line.empty() && blank(line.front())) line.remove_prefix(1);
-    while (!line.empty() && blank(line.back())) line.remove_suffix(1);
-    if (line.empty()) continue;
-    const std::string where = std::string(name) + ":" + std::to_string(line_number) + ": ";
-    std::size_t gap = 0;
-    while (gap < line.size() && !blank(line[gap])) ++gap;
-    const std::string_view word = line.substr(0, gap);
-    std::string_view value = line.substr(gap);
-    while (!value.empty() && blank(value.front())) value.remove_prefix(1);
-    if (!is_fault_word(word)) {
-      return where + "unknown fault `" + std::string(word) +
-             "` (the faults: penalise, crash, crash-leader, radio-out, penalty-rate, crash-rate)";
-    }
-    if (value.empty() || value.find_first_of(" \t") != value.npos) {
-      return where + "`" + std::string(word) + "` needs one value";
-    }
-    if (const auto what = add_fault(word, value, scratch)) {
-      return where + "`" + std::string(word) + "` needs " + *what + ", not `" + std::string(value) +
-             "`";
+    if (line.find_first_not_of(" \t\r") == line.npos) continue;
+    if (const auto problem = sim::match::add_fault_line(line, scratch)) {
+      return std::string(name) + ":" + std::to_string(line_number) + ": " + *problem;
     }
   }
-  match = std::move(scratch);
+  match.options = std::move(scratch);
   return std::nullopt;
 }
 
@@ -211,7 +102,7 @@ MatchFlagResult read_match_flag(std::string_view command, const FlagArgument& ar
                      flag == "--seed" || flag == "--half-seconds" || flag == "--halftime-seconds" ||
                      flag == "--latency" || flag == "--jitter" || flag == "--loss" ||
                      flag == "--faults" ||
-                     (flag.starts_with("--") && is_fault_word(flag.substr(2)));
+                     (flag.starts_with("--") && sim::match::is_fault_word(flag.substr(2)));
   if (!known) return MatchFlagResult::NotMatchFlag;
   const std::optional<std::string_view> value = flag_value(command, argument, args, i);
   if (!value) return MatchFlagResult::Bad;
@@ -240,8 +131,10 @@ MatchFlagResult read_match_flag(std::string_view command, const FlagArgument& ar
       usage_error(command, *problem);
       return MatchFlagResult::Bad;
     }
-  } else if (is_fault_word(flag.substr(2))) {
-    if (const auto what = add_fault(flag.substr(2), text, match)) return bad(what->c_str());
+  } else if (sim::match::is_fault_word(flag.substr(2))) {
+    if (const auto what = sim::match::add_fault(flag.substr(2), text, match.options)) {
+      return bad(what->c_str());
+    }
   } else if (flag == "--home") {
     match.home = text;
   } else if (flag == "--away") {

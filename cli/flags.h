@@ -59,14 +59,9 @@ struct MatchFlags {
   diag::WarningPolicy warnings;  // -Wno-CODE, -Werror: how both playbooks are compiled
 };
 
-// Adds one fault, in the words of the fault flags without their `--` (`crash`, `home:2@120`),
-// to `match`. On a bad fault, what it needs ("TEAM:NUMBER@SECONDS ...") and nothing is added.
-std::optional<std::string> add_fault(std::string_view word, std::string_view value,
-                                     MatchFlags& match);
-
 // Adds every fault of a fault file (`text`, read from `name`): one fault per line, the flag's
-// word and its value (`crash away:3@120`), `#` to the end of a line a comment. On the first bad
-// line, "NAME:LINE: what is wrong", and nothing of the file is added.
+// word and its value (`crash away:3@120`, sim/match/fault_words.h), `#` to the end of a line a
+// comment. On the first bad line, "NAME:LINE: what is wrong", and nothing of the file is added.
 std::optional<std::string> add_fault_file(std::string_view name, std::string_view text,
                                           MatchFlags& match);
 
