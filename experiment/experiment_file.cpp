@@ -13,6 +13,7 @@
 #include "compiler/compile.h"
 #include "experiment/toml_subset.h"
 #include "ir/names.h"
+#include "sim/match/fault_words.h"
 #include "sim/physics/profile.h"
 
 namespace huddle::experiment {
@@ -214,6 +215,9 @@ struct Draft {
   // The trial set-up keys given (checked against `trial`): key and where.
   std::vector<std::pair<std::string, diag::SourceRange>> trial_keys;
   std::vector<std::pair<std::string, diag::SourceRange>> scheduled_plays;
+  // Where each of the options' robot faults was written (an item of `faults`), in their order:
+  // a robot beyond its team is known only once the playbooks are.
+  std::vector<diag::SourceRange> robot_fault_items;
 };
 
 const std::vector<std::string>& configuration_keys() {
@@ -231,6 +235,7 @@ const std::vector<std::string>& configuration_keys() {
                                                 "loss",
                                                 "penalty_rate",
                                                 "crash_rate",
+                                                "faults",
                                                 "trial",
                                                 "opponents",
                                                 "ball",
@@ -300,6 +305,22 @@ bool apply(const Entry& e, Draft& draft, Reader& r) {
     if (auto f = r.number(e, 0, kInf, ">= 0 (per robot per minute of play)")) {
       (k == "penalty_rate" ? o.penalty_rate : o.crash_rate) = *f;
     }
+  } else if (k == "faults") {
+    // A configuration's faults replace its defaults' (a rate among them sets that rate, as
+    // `penalty_rate` does); each item is a fault file's line (sim/match/fault_words.h).
+    o.faults = {};
+    draft.robot_fault_items.clear();
+    r.array<bool>(e, "an array of faults, each \"WORD VALUE\" (e.g. \"crash away:3@120\")",
+                  [&](const Value& v) -> std::optional<bool> {
+                    auto line = r.string(e, v);
+                    if (!line) return std::nullopt;
+                    if (auto problem = sim::match::add_fault_line(*line, o)) {
+                      r.problems().add(kBadValue, v.range, "`faults`: " + *problem);
+                      return std::nullopt;
+                    }
+                    draft.robot_fault_items.resize(o.faults.robot_faults.size(), v.range);
+                    return true;
+                  });
   } else if (k == "trial") {
     if (auto b = r.boolean(e)) draft.trial = *b;
   } else if (k == "opponents") {
@@ -481,6 +502,21 @@ void finish(Draft& draft, const std::string& folder, const diag::SourceRange& wh
       }
     }
   }
+  const std::vector<sim::match::RobotFault>& robot_faults = c.options.faults.robot_faults;
+  for (std::size_t i = 0; i < robot_faults.size(); ++i) {
+    const auto robot = robot_faults[i].robot;
+    const char* side = robot.team == 0 ? "home" : "away";
+    const auto& playbook = c.teams[robot.team].playbook;
+    if (robot.team == 1 && !needs_away) {
+      problems.add(kBadValue, draft.robot_fault_items[i],
+                   "`faults`: the away team fields no robot in a trial without opponents");
+    } else if (playbook && robot.number > playbook->team_size) {
+      problems.add(kBadValue, draft.robot_fault_items[i],
+                   "`faults`: no robot " + std::to_string(robot.number) + " in the " + side +
+                       " team: `" + playbook->source + "` fields TEAM " +
+                       std::to_string(playbook->team_size));
+    }
+  }
   if (!c.schedule.alternate.empty() && c.schedule.alternate_every <= 0) {
     problems.add(kMissingKey, where,
                  "configuration `" + c.info.name +
@@ -585,6 +621,11 @@ ExperimentFileOutput read_experiment_text(diag::SourceManager& sources, const st
         if (std::find(configuration_keys().begin(), configuration_keys().end(), e.key) ==
             configuration_keys().end()) {
           unknown_key(e, "[sweep]", configuration_keys(), problems);
+        } else if (e.key == "faults") {
+          // A sweep's values are single values, and a configuration's faults are a list.
+          problems.add(kBadValue, e.key_range,
+                       "`faults` cannot be swept: give each set of faults its own "
+                       "`[configuration.NAME]`");
         } else if (e.value.kind != Value::Kind::Array || e.value.items.empty()) {
           problems.add(kWrongType, e.value.range,
                        "a sweep's `" + e.key + "` must be a non-empty array of its values");

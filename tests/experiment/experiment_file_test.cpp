@@ -6,6 +6,8 @@
 
 #include <string>
 
+#include "experiment/trial.h"
+
 namespace huddle::experiment {
 namespace {
 
@@ -183,6 +185,140 @@ TEST(ExperimentFileTest, EveryMeasureHasAKindAUnitWordAndADescription) {
   EXPECT_TRUE(std::any_of(measures.begin(), measures.end(), [](const MeasureInfo& m) {
     return m.name == "away.time_per_play" && m.kind == MeasureKind::Breakdown;
   }));
+}
+
+// A match between the two example playbooks (TEAM 4 each), its faults as the test gives them.
+const std::string kFaultsMatch = kHead +
+                                 "[defaults]\n"
+                                 "home = \"cmpack_legged.play\"\n"
+                                 "away = \"clockwork_orange_2001.play\"\n"
+                                 "[configuration.a]\n";
+
+TEST(ExperimentFileTest, FaultsAreAFaultFilesLinesAndAConfigurationsReplaceTheDefaults) {
+  diag::SourceManager sources;
+  const auto out = read(kHead +
+                            "[defaults]\n"
+                            "home = \"cmpack_legged.play\"\n"
+                            "away = \"clockwork_orange_2001.play\"\n"
+                            "faults = [\"crash home:1@5\"]\n"
+                            "[configuration.a]\n"
+                            "faults = [\"crash away:3@120\", \"radio-out home@30-60\",\n"
+                            "          \"penalise home:2@60+30\", \"crash-leader away@200\",\n"
+                            "          \"penalty-rate 0.5\"]\n"
+                            "[configuration.b]\n",
+                        sources);
+  ASSERT_TRUE(out.experiment) << testing::PrintToString(problems(out));
+  const auto& a = out.experiment->configurations[0].options;
+  ASSERT_EQ(a.faults.robot_faults.size(), 2u);  // the defaults' crash replaced
+  EXPECT_EQ(a.faults.robot_faults[0].robot, (sim::physics::RobotId{1, 3}));
+  EXPECT_DOUBLE_EQ(a.faults.robot_faults[0].at, 120);
+  EXPECT_TRUE(a.faults.robot_faults[0].for_good);
+  EXPECT_EQ(a.faults.robot_faults[1].robot, (sim::physics::RobotId{0, 2}));
+  EXPECT_DOUBLE_EQ(a.faults.robot_faults[1].duration, 30);
+  EXPECT_FALSE(a.faults.robot_faults[1].for_good);
+  ASSERT_EQ(a.faults.network_outages.size(), 1u);
+  EXPECT_EQ(a.faults.network_outages[0].team, 0);
+  EXPECT_DOUBLE_EQ(a.faults.network_outages[0].start, 30);
+  EXPECT_DOUBLE_EQ(a.faults.network_outages[0].end, 60);
+  ASSERT_EQ(a.faults.leader_crashes.size(), 1u);
+  EXPECT_EQ(a.faults.leader_crashes[0].team, 1);
+  EXPECT_EQ(a.penalty_rate, 0.5);
+  const auto& b = out.experiment->configurations[1].options;  // the defaults' alone
+  ASSERT_EQ(b.faults.robot_faults.size(), 1u);
+  EXPECT_EQ(b.faults.robot_faults[0].robot, (sim::physics::RobotId{0, 1}));
+  EXPECT_FALSE(b.penalty_rate);
+}
+
+TEST(ExperimentFileTest, EachBadFaultIsReportedAtItsItemWithTheFormItNeeds) {
+  diag::SourceManager sources;
+  const auto out =
+      read(kFaultsMatch +
+               "faults = [\"crash away:3@120\", \"crash away:3\", \"explode home:1@3\",\n"  // 9
+               "  \"crash home:2@10 away:1@5\", \"radio-out home@60-30\", \"\", 3,\n"       // 10
+               "  \"penalty-rate often\"]\n"                                                // 11
+               "[configuration.b]\n"
+               "faults = \"crash away:3@120\"\n",  // 13: not an array
+           sources);
+  EXPECT_FALSE(out.experiment);
+  const std::string numbers = "TEAM home or away, NUMBER 1 to 6";
+  EXPECT_EQ(problems(out),
+            (std::vector<std::string>{
+                "9:31 EX203 `faults`: `crash` needs TEAM:NUMBER@SECONDS, " + numbers +
+                    " (e.g. away:3@120), not `away:3`",
+                "9:47 EX203 `faults`: unknown fault `explode` (the faults: penalise, crash, "
+                "crash-leader, radio-out, penalty-rate, crash-rate)",
+                "10:3 EX203 `faults`: `crash` needs one value",
+                "10:31 EX203 `faults`: `radio-out` needs TEAM@FROM-TO, TEAM home or away, FROM < "
+                "TO seconds (e.g. away@100-130), not `home@60-30`",
+                "10:55 EX203 `faults`: no fault: a fault is its word and its value (the faults: "
+                "penalise, crash, crash-leader, radio-out, penalty-rate, crash-rate)",
+                "10:59 EX202 `faults` must be a string, not a number",
+                "11:3 EX203 `faults`: `penalty-rate` needs a rate per robot per minute of play "
+                ">= 0, not `often`",
+                "13:10 EX202 `faults` must be an array of faults, each \"WORD VALUE\" (e.g. "
+                "\"crash away:3@120\"), not a string",
+            }));
+}
+
+TEST(ExperimentFileTest, AFaultOnARobotBeyondItsTeamIsReportedAtItsItem) {
+  diag::SourceManager sources;
+  const auto match =
+      read(kFaultsMatch + "faults = [\"crash home:1@3\", \"penalise away:5@10\"]\n", sources);
+  EXPECT_FALSE(match.experiment);
+  EXPECT_EQ(problems(match),
+            (std::vector<std::string>{"9:29 EX203 `faults`: no robot 5 in the away team: "
+                                      "`clockwork_orange_2001.play` fields TEAM 4"}));
+  const auto trial = read(kHead +
+                              "[configuration.t]\n"
+                              "trial = true\n"
+                              "home = \"ball_advancement_dsi.play\"\n"
+                              "faults = [\"crash away:1@3\"]\n",
+                          sources);
+  EXPECT_FALSE(trial.experiment);
+  EXPECT_EQ(problems(trial), (std::vector<std::string>{
+                                 "8:11 EX203 `faults`: the away team fields no robot in a trial "
+                                 "without opponents"}));
+}
+
+TEST(ExperimentFileTest, FaultsCannotBeSwept) {
+  diag::SourceManager sources;
+  const auto out =
+      read(kFaultsMatch + "[sweep]\nfaults = [\"crash home:1@3\", \"crash home:2@3\"]\n", sources);
+  EXPECT_FALSE(out.experiment);
+  EXPECT_EQ(problems(out),
+            (std::vector<std::string>{"10:1 EX203 `faults` cannot be swept: give each set of "
+                                      "faults its own `[configuration.NAME]`"}));
+}
+
+// The file's crash reaches the trial: a robot crashed at 1 s plays no more, so the team's
+// robot-seconds of play (the sum of its time per role) fall by what the crash took.
+TEST(ExperimentFileTest, ACrashInTheFileTakesItsRobotOutOfTheTrial) {
+  diag::SourceManager sources;
+  const auto out = read(
+      "title = \"t\"\nseed = 3\ntrials = 1\n"
+      "measures = [\"home.time_per_role\"]\n"
+      "[defaults]\n"
+      "trial = true\n"
+      "home = \"ball_advancement_dsi.play\"\n"
+      "ball = [-0.55, 0.3]\n"
+      "start = [[1, -0.85, 0.0, 0.0], [2, -0.6, -0.5, 0.0], [3, -0.3, 0.55, 0]]\n"
+      "time_limit = 3\n"
+      "[configuration.whole]\n"
+      "[configuration.crash]\n"
+      "faults = [\"crash home:2@1\"]\n",
+      sources);
+  ASSERT_TRUE(out.experiment) << testing::PrintToString(problems(out));
+  std::vector<double> robot_seconds;
+  for (std::size_t configuration = 0; configuration < 2; ++configuration) {
+    const auto trial = run_trial(*out.experiment, configuration, 0);
+    ASSERT_TRUE(trial);
+    ASSERT_EQ(trial->ending, "time_limit");
+    double sum = 0;
+    for (const NamedValue& role : trial->values.at(0).breakdown) sum += role.value;
+    robot_seconds.push_back(sum);
+  }
+  EXPECT_NEAR(robot_seconds[0], 3 * 3.0, 0.2);
+  EXPECT_NEAR(robot_seconds[1], 3 * 3.0 - 2.0, 0.2);  // robot 2 out for the last 2 s
 }
 
 }  // namespace
