@@ -1,7 +1,7 @@
 huddle_add_test(sim_match_test
   SOURCES match_log_test.cpp metrics_test.cpp match_test.cpp run_command_test.cpp
           run_command_json_test.cpp match_trace_test.cpp fault_script_test.cpp oscillation_test.cpp
-          trial_test.cpp
+          trial_test.cpp fault_words_test.cpp
   LIBS huddle_match huddle_compiler huddle_physics_bench nlohmann_json::nlohmann_json
   # The agents deciding on their own thread while physics steps, in-process and in `huddle run`.
   TSAN MatchDeterminismTest.TheAgentsThreadPlaysTheSameMatch
