@@ -152,6 +152,30 @@ std::vector<int> histogram(const Bins& bins, const std::vector<double>& values) 
   return counts;
 }
 
+// Whether a pair of configurations is tested. Without a sweep, every pair. With one, the pairs
+// that differ in one thing only: the configuration (its own keys) at the same sweep values, or
+// one sweep axis with everything else the same; the other pairs of a sweep confound two
+// differences, and there are too many of them (a 4 x 4 x 4 sweep has 2016 pairs, 288 of these).
+bool compared(const ExperimentInfo& info, std::size_t a, std::size_t b) {
+  const std::size_t axes = info.sweep_axes.size();
+  if (axes == 0) return true;
+  const auto& pa = info.configurations[a].parameters;
+  const auto& pb = info.configurations[b].parameters;
+  if (pa.size() < axes || pb.size() < axes) return true;
+  const auto same = [](const Parameter& x, const Parameter& y) {
+    return x.name == y.name && x.value == y.value;
+  };
+  // The sweep's values are a configuration's last parameters, in the axes' order.
+  const bool own_keys_equal =
+      pa.size() == pb.size() &&
+      std::equal(pa.begin(), pa.end() - static_cast<std::ptrdiff_t>(axes), pb.begin(), same);
+  int axes_differing = 0;
+  for (std::size_t i = 0; i < axes; ++i) {
+    if (!same(pa[pa.size() - axes + i], pb[pb.size() - axes + i])) ++axes_differing;
+  }
+  return own_keys_equal ? axes_differing == 1 : axes_differing == 0;
+}
+
 MeasureSummary summarise_values(const ExperimentInfo& info, const MeasureInfo& measure,
                                 const TrialsByConfiguration& grouped) {
   MeasureSummary summary{measure, {}, {}, {}};
@@ -174,6 +198,7 @@ MeasureSummary summarise_values(const ExperimentInfo& info, const MeasureInfo& m
   }
   for (std::size_t a = 0; a < summary.configurations.size(); ++a) {
     for (std::size_t b = a + 1; b < summary.configurations.size(); ++b) {
+      if (!compared(info, a, b)) continue;
       const Description& first = summary.configurations[a].stats.description;
       const Description& second = summary.configurations[b].stats.description;
       summary.tests.push_back({summary.configurations[a].configuration,

@@ -149,6 +149,26 @@ TEST(SummaryTest, EveryPairIsTestedInTheExperimentsOrder) {
   EXPECT_EQ(measure(summary, "between_role_changes").tests.size(), 3u);
 }
 
+TEST(SummaryTest, ASweepTestsOnlyThePairsThatDifferInOneThing) {
+  const ExperimentInfo info = testing::network_sweep();
+  std::vector<TrialResult> trials;
+  for (std::size_t c = 0; c < info.configurations.size(); ++c) {
+    trials.push_back(testing::trial(info.configurations[c].name, 0, "full_time",
+                                    {testing::scalar("goals", static_cast<double>(c))}));
+  }
+  const ExperimentSummary summary = summarise(info, trials);
+  std::vector<std::string> pairs;
+  for (const PairwiseTest& t : summary.measures[0].tests) pairs.push_back(t.first + " " + t.second);
+  // Two schemes on a 2 x 2 grid: per scheme the grid's four edges, and per cell the two schemes.
+  EXPECT_EQ(
+      pairs,
+      (std::vector<std::string>{
+          "plays/0/0 plays/0/0.5", "plays/0/0 plays/2/0", "plays/0/0 utility/0/0",
+          "plays/0/0.5 plays/2/0.5", "plays/0/0.5 utility/0/0.5", "plays/2/0 plays/2/0.5",
+          "plays/2/0 utility/2/0", "plays/2/0.5 utility/2/0.5", "utility/0/0 utility/0/0.5",
+          "utility/0/0 utility/2/0", "utility/0/0.5 utility/2/0.5", "utility/2/0 utility/2/0.5"}));
+}
+
 TEST(SummaryTest, TheOrderTheTrialsFinishedInDoesNotMatter) {
   std::vector<TrialResult> shuffled = ball_advancement_trials();
   std::reverse(shuffled.begin(), shuffled.end());
