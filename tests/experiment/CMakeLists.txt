@@ -2,6 +2,7 @@
 # the list.
 huddle_add_test(experiment_test
   SOURCES
+    ball_advancement_test.cpp
     experiment_file_test.cpp
     report_test.cpp
     stats_test.cpp
