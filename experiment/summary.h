@@ -1,9 +1,9 @@
 // An experiment's trials summarised: per configuration and measure the figures of stats.h, the
 // histograms of the Samples measures on bins shared by every configuration, the shares of the
 // Breakdown measures, how the trials ended, and Student's and Welch's tests between every pair
-// of configurations (in a sweep, every pair that differs in one thing only). The tables, CSV, JSON, plots and HTML of report.h are made from this
-// alone, and it depends on the trials only, not on the order they finished in: the same trials,
-// however shuffled or sharded, give the same summary.
+// of configurations (in a sweep, every pair that differs in one thing only). The tables, CSV, JSON,
+// plots and HTML of report.h are made from this alone, and it depends on the trials only, not on
+// the order they finished in: the same trials, however shuffled or sharded, give the same summary.
 #pragma once
 
 #include <string>
