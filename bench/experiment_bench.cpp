@@ -6,9 +6,10 @@
 // (default 3) so that a machine's slow spell hits all three alike; each figure is the best run:
 //   bare    the matches alone, one after another: each MatchConfig the runner would build
 //           (trial_match_config), Match::run with no log, no metrics, no files;
-//   -j 1    run_experiment on one thread into a fresh folder: each match with its log, the
-//           log read back, the metrics, each trial appended to trials.jsonl, and at the end the
-//           summary, the tables, JSON, CSV, plots and report;
+//   -j 1    run_experiment on one thread into a fresh folder: each match with its records
+//           kept (sim/match/match_log.h's MatchRecorder), the metrics computed from them, each
+//           trial appended to trials.jsonl, and at the end the summary, the tables, JSON, CSV,
+//           plots and report;
 //   -j 2    the same on two threads.
 // The -j 1 and -j 2 folders must hold the same trials.jsonl and results.json, byte for byte;
 // the bench checks it. Targets (issue 12): -j 2 at least 1.8x the trials per second of -j 1

@@ -197,10 +197,11 @@ std::optional<TrialResult> run_trial(const ExperimentSpec& spec, std::size_t con
 
   sim::match::MatchConfig config = trial_match_config(c, result.seed);
   if (const auto why = sim::match::unplayable(config)) throw std::invalid_argument(*why);
-  sim::match::StringLogSink log;
+  // The records typed, straight from the match: the log's text would cost more than the match.
+  sim::match::MatchRecorder records;
   std::optional<sim::match::TrialEnding> ending;
   {
-    sim::match::Match match(std::move(config), &log);
+    sim::match::Match match(std::move(config), records);
     while (!match.finished()) {
       if (stop && stop->load(std::memory_order_relaxed)) return std::nullopt;
       match.tick();
@@ -208,10 +209,7 @@ std::optional<TrialResult> run_trial(const ExperimentSpec& spec, std::size_t con
     match.finish();
     ending = match.trial_ending();
   }
-  std::string error;
-  const auto parsed = sim::match::read_match_log(log.text(), error);
-  if (!parsed) throw std::logic_error("the match's own log does not read: " + error);
-  const MatchMetrics metrics = sim::match::compute_metrics(*parsed);
+  const MatchMetrics metrics = sim::match::compute_metrics(records.log());
   result.seconds = metrics.match_seconds;
   result.ending = ending ? std::string(ending_name(ending->kind)) : "full_time";
   for (const MeasureInfo& m : spec.info.measures) {

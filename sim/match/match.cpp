@@ -96,7 +96,7 @@ LogHeader match_log_header(const MatchConfig& config, const physics::Profile& pr
 // ---------------------------------------------------------------------------------------------
 
 struct Match::Impl {
-  Impl(MatchConfig c, LogSink* sink, physics::BodyObserver* body_observer)
+  Impl(MatchConfig c, LogSink* sink, RecordSink* records, physics::BodyObserver* body_observer)
       : config(std::move(c)),
         profile(checked_profile(config)),
         world(profile, body_observer),
@@ -105,7 +105,10 @@ struct Match::Impl {
         playbooks{config.teams[0].playbook,
                   referee.fielded(1) > 0 ? config.teams[1].playbook : nullptr},
         agents(config, profile, playbooks, {referee.fielded(0), referee.fielded(1)}),
-        log(sink != nullptr ? std::optional<LogWriter>(std::in_place, *sink) : std::nullopt) {
+        writer(sink != nullptr ? std::optional<LogWriter>(std::in_place, *sink) : std::nullopt),
+        log(records != nullptr ? records
+            : writer           ? &*writer
+                               : nullptr) {
     state_interval =
         std::max<std::int64_t>(1, std::llround(1.0 / (config.state_rate * profile.step_seconds)));
     // A camera faster than the physics step sees every tick.
@@ -572,8 +575,9 @@ struct Match::Impl {
   referee::Referee referee;
   FaultSchedule faults;  // the match's fault script, step by step
   std::array<std::shared_ptr<const ir::Playbook>, 2> playbooks;  // each team's, as now
-  AgentPipeline agents;          // declared after the world: its thread stops before the world goes
-  std::optional<LogWriter> log;  // empty: no log
+  AgentPipeline agents;  // declared after the world: its thread stops before the world goes
+  std::optional<LogWriter> writer;  // the log's, when the match writes one
+  RecordSink* log = nullptr;        // where the records go: the writer, a recorder, or nowhere
   mutable physics::WorldSnapshot state_truth;  // capture()'s, kept to spare allocations
   bool state_pending = false;                  // `state` is captured and not yet written
   std::array<int, 2> leaders = {-1, -1};
@@ -595,7 +599,10 @@ struct Match::Impl {
 };
 
 Match::Match(MatchConfig config, LogSink* log, physics::BodyObserver* body_observer)
-    : impl_(std::make_unique<Impl>(std::move(config), log, body_observer)) {}
+    : impl_(std::make_unique<Impl>(std::move(config), log, nullptr, body_observer)) {}
+
+Match::Match(MatchConfig config, RecordSink& records)
+    : impl_(std::make_unique<Impl>(std::move(config), nullptr, &records, nullptr)) {}
 
 Match::~Match() = default;
 

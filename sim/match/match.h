@@ -118,6 +118,9 @@ class Match {
   // same.
   explicit Match(MatchConfig config, LogSink* log = nullptr,
                  physics::BodyObserver* body_observer = nullptr);
+  // The same match with its records handed to `records` (which must outlive the match) as they
+  // would be written, typed: a MatchRecorder keeps them for the metrics without the log's text.
+  Match(MatchConfig config, RecordSink& records);
   ~Match();
   Match(const Match&) = delete;
   Match& operator=(const Match&) = delete;

@@ -120,22 +120,50 @@ class CountingLogSink final : public LogSink {
   std::uint64_t lines_ = 0;
 };
 
+// Where a match's records go, in the order the match makes them: its log's writer (LogWriter,
+// JSON lines) or a recorder that keeps them typed (MatchRecorder).
+class RecordSink {
+ public:
+  virtual ~RecordSink() = default;
+  virtual void write_header(const LogHeader& header) = 0;
+  virtual void write_state(const StateRecord& state) = 0;
+  virtual void write_event(const EventRecord& event) = 0;
+  virtual void write_end(const LogEnd& end) = 0;
+};
+
 // Formats records as JSON lines into a sink. Reuses one buffer: writing a state record
 // allocates nothing once the buffer has grown.
-class LogWriter {
+class LogWriter final : public RecordSink {
  public:
   explicit LogWriter(LogSink& sink) : sink_(&sink) {}
 
   // The header's `configuration_json` must be one JSON object (a match writes its MatchConfig
   // there, see match_config_json in match_config.h); it is embedded as given.
-  void write_header(const LogHeader& header);
-  void write_state(const StateRecord& state);
-  void write_event(const EventRecord& event);
-  void write_end(const LogEnd& end);
+  void write_header(const LogHeader& header) override;
+  void write_state(const StateRecord& state) override;
+  void write_event(const EventRecord& event) override;
+  void write_end(const LogEnd& end) override;
 
  private:
   LogSink* sink_;
   std::string buffer_;
+};
+
+// Keeps a match's records typed, as a MatchLog: what read_match_log gives of the match's log,
+// without the text in between (an experiment's trials compute their metrics from it). The values
+// are the match's own, not rounded as the log writes them (records.h), so metrics computed from
+// it may differ from the log's in their last digits; and the header's configuration_json is the
+// match's, as written, not re-serialised.
+class MatchRecorder final : public RecordSink {
+ public:
+  void write_header(const LogHeader& header) override { log_.header = header; }
+  void write_state(const StateRecord& state) override { log_.states.push_back(state); }
+  void write_event(const EventRecord& event) override { log_.events.push_back(event); }
+  void write_end(const LogEnd& end) override { log_.end = end; }
+  const MatchLog& log() const { return log_; }
+
+ private:
+  MatchLog log_;
 };
 
 // Reads a log back. Returns nullopt with `error` ("line 3: ...") on a line that is not JSON, a

@@ -381,5 +381,42 @@ TEST_F(MetricsTest, OscillationShareOfTheChangesAfterAChange) {
   EXPECT_DOUBLE_EQ(metrics_.teams[0].oscillation_share, 0.5);  // robot 2 has no interval
 }
 
+// An experiment computes its metrics from the records a MatchRecorder keeps, not from the log's
+// text: the same match gives the same records (written the same, so the log's rounding is all
+// that differs) and the same metrics, within that rounding.
+TEST(MatchRecorderTest, KeepsTheRecordsTheLogWritesAndGivesTheSameMetrics) {
+  const MatchConfig config = testing_support::every_fault_config();
+  const MatchLog from_text = testing_support::read_log(testing_support::play_to_log(config));
+  MatchRecorder recorder;
+  {
+    Match match(config, recorder);
+    match.run();
+  }
+  const MatchLog& typed = recorder.log();
+  ASSERT_EQ(typed.states.size(), from_text.states.size());
+  ASSERT_EQ(typed.events.size(), from_text.events.size());
+  ASSERT_TRUE(typed.end.has_value());
+  StringLogSink rewritten;
+  LogWriter writer(rewritten);
+  for (const StateRecord& s : typed.states) writer.write_state(s);
+  for (const EventRecord& e : typed.events) writer.write_event(e);
+  StringLogSink original;
+  LogWriter original_writer(original);
+  for (const StateRecord& s : from_text.states) original_writer.write_state(s);
+  for (const EventRecord& e : from_text.events) original_writer.write_event(e);
+  EXPECT_TRUE(rewritten.text() == original.text()) << "the recorder keeps other records";
+
+  const MatchMetrics a = compute_metrics(typed);
+  const MatchMetrics b = compute_metrics(from_text);
+  EXPECT_EQ(a.score, b.score);
+  for (int t = 0; t < 2; ++t) {
+    EXPECT_EQ(a.teams[t].role_changes, b.teams[t].role_changes);
+    EXPECT_EQ(a.teams[t].leader_changes, b.teams[t].leader_changes);
+    EXPECT_EQ(a.teams[t].oscillations, b.teams[t].oscillations);
+    EXPECT_NEAR(a.teams[t].between_role_changes.mean, b.teams[t].between_role_changes.mean, 1e-4);
+    EXPECT_NEAR(a.teams[t].fallback_seconds, b.teams[t].fallback_seconds, 1e-3);
+  }
+}
+
 }  // namespace
 }  // namespace huddle::sim::match
