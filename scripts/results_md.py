@@ -18,7 +18,7 @@ template's directives, each alone on its line:
   @about EXPERIMENT              the experiment's title, trials, seed and confidence
 
 and, anywhere in a line, {{EXPERIMENT | CONFIGURATION | MEASURE | FIELD}} for one figure (FIELD:
-n, mean, stddev, ci_low, ci_high, min, max). Needs Python 3 only.
+n, mean, stddev, ci_low, ci_high, min, max; for a breakdown, share:NAME). Needs Python 3 only.
 """
 import json
 import pathlib
@@ -150,8 +150,14 @@ def about(results, name):
 def figure(results, match):
     name, configuration, measure, field = (part.strip() for part in match.group(1).split("|"))
     for c in results.measure(name, measure)["configurations"]:
-        if c["configuration"] == configuration:
-            return fmt(c.get(field))
+        if c["configuration"] != configuration:
+            continue
+        if field.startswith("share:"):
+            for s in c["shares"]:
+                if s["name"] == field[len("share:"):]:
+                    return f"{100 * s['share']:.1f} %"
+            sys.exit(f"results_md.py: `{name}` `{measure}` has no `{field}`")
+        return fmt(c.get(field))
     sys.exit(f"results_md.py: `{name}` has no configuration `{configuration}`")
 
 
