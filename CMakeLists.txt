@@ -52,7 +52,7 @@ set(HUDDLE_SHARE_DIR ${CMAKE_INSTALL_DATADIR}/huddle)
 install(TARGETS huddle RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY web/ DESTINATION ${HUDDLE_SHARE_DIR}/web
         PATTERN tests EXCLUDE PATTERN node_modules EXCLUDE)
-install(DIRECTORY plays docs editors DESTINATION ${HUDDLE_SHARE_DIR}
+install(DIRECTORY plays experiments docs editors DESTINATION ${HUDDLE_SHARE_DIR}
         PATTERN node_modules EXCLUDE REGEX "editors/tests" EXCLUDE)
 install(FILES README.md ARCHITECTURE.md DESTINATION ${HUDDLE_SHARE_DIR})
 # The man pages, written by the huddle just built from its own --help texts.

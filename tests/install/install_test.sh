@@ -14,6 +14,7 @@ trap 'rm -rf "$scratch"' EXIT
 
 cmake --install "$build" --prefix "$scratch/prefix" >/dev/null
 for f in bin/huddle share/huddle/web/index.html share/huddle/plays/cmpack_legged.play \
+         share/huddle/experiments/ball_advancement.toml \
          share/huddle/docs/language.md share/huddle/editors/vscode/package.json \
          share/man/man1/huddle.1 share/man/man1/huddle-serve.1 share/man/man1/huddle-check.1; do
   [ -e "$scratch/prefix/$f" ] || { echo "not installed: $f"; exit 1; }
@@ -27,6 +28,10 @@ grep -q 'max\\-viewers' "$scratch/prefix/share/man/man1/huddle-serve.1" ||
 mkdir "$scratch/elsewhere"
 serve_from "$scratch/elsewhere" "$scratch/prefix/bin/huddle" --half-seconds 5
 (cd "$scratch/elsewhere" && "$scratch/prefix/bin/huddle" run --half-seconds 5 >/dev/null)
+# The shipped experiments name their playbooks relative to themselves: they read where installed.
+(cd "$scratch/elsewhere" &&
+  "$scratch/prefix/bin/huddle" experiment "$scratch/prefix/share/huddle/experiments/ball_advancement.toml" --list >/dev/null) ||
+  { echo "the installed ball_advancement experiment does not read"; exit 1; }
 
 # Moved: the same tree under another name still finds its share folder.
 mv "$scratch/prefix" "$scratch/moved"
