@@ -193,7 +193,6 @@ class Reader {
     return true;
   }
 
-  template <class T = double>
   std::nullopt_t wrong_type(const Entry& e, const Value& v, std::string_view wanted) {
     problems_.add(kWrongType, v.range,
                   "`" + e.key + "` must be " + std::string(wanted) + ", not " +

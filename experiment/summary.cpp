@@ -250,18 +250,6 @@ MeasureSummary summarise_breakdown(const ExperimentInfo& info, const MeasureInfo
 
 }  // namespace
 
-const char* measure_kind_name(MeasureKind kind) {
-  switch (kind) {
-    case MeasureKind::Scalar:
-      return "scalar";
-    case MeasureKind::Samples:
-      return "samples";
-    case MeasureKind::Breakdown:
-      return "breakdown";
-  }
-  return "scalar";
-}
-
 ExperimentSummary summarise(const ExperimentInfo& info, std::vector<TrialResult> trials) {
   const TrialsByConfiguration grouped = group(info, trials);
   ExperimentSummary summary{info, count_endings(info, grouped), {}};

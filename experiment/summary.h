@@ -83,9 +83,6 @@ struct ExperimentSummary {
   std::vector<MeasureSummary> measures;       // in the experiment's order
 };
 
-// The name the outputs give a kind: "scalar", "samples", "breakdown".
-const char* measure_kind_name(MeasureKind kind);
-
 // Sorts the trials by their configuration's place in `info` and their index, then summarises
 // them. A trial of a configuration `info` does not name, or two trials with the same
 // configuration and index, are the caller's bug (the runner and the merge check the trials they

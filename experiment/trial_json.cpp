@@ -8,21 +8,9 @@ namespace {
 
 using nlohmann::json;
 
-std::string_view kind_name(MeasureKind kind) {
-  switch (kind) {
-    case MeasureKind::Scalar:
-      return "scalar";
-    case MeasureKind::Samples:
-      return "samples";
-    case MeasureKind::Breakdown:
-      return "breakdown";
-  }
-  return "scalar";
-}
-
 std::optional<MeasureKind> find_kind(std::string_view name) {
   for (MeasureKind kind : {MeasureKind::Scalar, MeasureKind::Samples, MeasureKind::Breakdown}) {
-    if (kind_name(kind) == name) return kind;
+    if (measure_kind_name(kind) == name) return kind;
   }
   return std::nullopt;
 }
@@ -98,7 +86,7 @@ std::string experiment_json(const ExperimentInfo& info, std::string_view fingerp
   json measures = json::array();
   for (const MeasureInfo& m : info.measures) {
     measures.push_back({{"name", m.name},
-                        {"kind", kind_name(m.kind)},
+                        {"kind", measure_kind_name(m.kind)},
                         {"unit", m.unit},
                         {"description", m.description}});
   }

@@ -31,6 +31,19 @@ enum class MeasureKind : std::uint8_t {
               // over the trials
 };
 
+// How a kind is named in the files: "scalar", "samples", "breakdown".
+inline const char* measure_kind_name(MeasureKind kind) {
+  switch (kind) {
+    case MeasureKind::Scalar:
+      return "scalar";
+    case MeasureKind::Samples:
+      return "samples";
+    case MeasureKind::Breakdown:
+      return "breakdown";
+  }
+  return "scalar";
+}
+
 struct MeasureInfo {
   std::string name;  // e.g. "completion_seconds", "home.between_role_changes"
   MeasureKind kind = MeasureKind::Scalar;

@@ -26,6 +26,11 @@ std::vector<std::string> problems(const ExperimentFileOutput& out) {
   return lines;
 }
 
+bool has_problem(const std::vector<std::string>& problems, const std::string& prefix) {
+  return std::any_of(problems.begin(), problems.end(),
+                     [&](const std::string& line) { return line.starts_with(prefix); });
+}
+
 const std::string kHead =
     "title = \"t\"\n"
     "seed = 3\n"
@@ -111,10 +116,7 @@ TEST(ExperimentFileTest, EachMistakeIsReportedAtItsPlaceWithItsCode) {
       sources);
   EXPECT_FALSE(out.experiment);
   const std::vector<std::string> got = problems(out);
-  auto has = [&](const std::string& prefix) {
-    return std::any_of(got.begin(), got.end(),
-                       [&](const std::string& line) { return line.starts_with(prefix); });
-  };
+  auto has = [&](const std::string& prefix) { return has_problem(got, prefix); };
   EXPECT_TRUE(has("3:10 EX203 `trials` must be a whole number from 1 to 100000, not 0"));
   EXPECT_TRUE(has("4:35 EX205 unknown measure `speed`"));
   EXPECT_TRUE(has("5:1 EX201 unknown key `colour` in the experiment"));
@@ -136,21 +138,19 @@ TEST(ExperimentFileTest, SyntaxErrorsSayWhatWasExpectedAndReadingGoesOn) {
                             "seed 4\n"            // 5: no `=`
                             "title = \"open\n"    // 6: unclosed string
                             "trials = [1, 2\n"    // 7: unclosed array
-                            "[configuration.a\n"  // 8: unclosed header
+                            "[configuration.a\n"  // 8: read as the array's next item
                             "trials = 1 2\n",     // 9: junk after the value
                         sources);
   EXPECT_FALSE(out.experiment);
   const std::vector<std::string> got = problems(out);
-  auto has = [&](const std::string& prefix) {
-    return std::any_of(got.begin(), got.end(),
-                       [&](const std::string& line) { return line.starts_with(prefix); });
-  };
-  EXPECT_TRUE(has("5:6 EX101 expected `=` after the key `seed`, found `4`"));
-  EXPECT_TRUE(has("6:9 EX101 this string has no closing `\"` on its line"));
-  EXPECT_TRUE(has("8:1 EX101 expected `,` or `]` in this array, found `[`") || has("7:"))
-      << testing::PrintToString(got);
-  EXPECT_TRUE(has("9:12 EX101 expected the end of the line, found `2`") || has("9:"))
-      << testing::PrintToString(got);
+  // Line 7's array is not closed, so it runs on into line 8, where `[` is no value.
+  EXPECT_EQ(got,
+            (std::vector<std::string>{"5:6 EX101 expected `=` after the key `seed`, found `4`",
+                                      "6:9 EX101 this string has no closing `\"` on its line",
+                                      "8:1 EX101 expected `,` or `]` in this array, found `[`",
+                                      "9:1 EX102 key `trials` is given twice",
+                                      "9:12 EX101 expected the end of the line, found `2`",
+                                      "1:1 EX204 the experiment has no `[configuration.NAME]`"}));
 }
 
 TEST(ExperimentFileTest, ATrialWithoutOpponentsNeedsNoAwayPlaybookButAMatchDoes) {
@@ -319,6 +319,30 @@ TEST(ExperimentFileTest, ACrashInTheFileTakesItsRobotOutOfTheTrial) {
   }
   EXPECT_NEAR(robot_seconds[0], 3 * 3.0, 0.2);
   EXPECT_NEAR(robot_seconds[1], 3 * 3.0 - 2.0, 0.2);  // robot 2 out for the last 2 s
+}
+
+// Whatever the bytes, the file is read without a crash or a throw: every prefix of a real
+// experiment file, and copies with bytes replaced (a fixed seed), give problems or an experiment.
+TEST(ExperimentFileTest, AnyBytesGiveProblemsNeverACrash) {
+  std::string error;
+  const std::string text = *diag::read_file("experiments/network_sweep.toml", error) +
+                           "\n[x]\ny = [[[[[[[[[1]]]]]]]]]\n";
+  std::uint64_t state = 12345;
+  auto next = [&] {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return state >> 33;
+  };
+  const std::string alphabet = "[]=\"\\,.#\n \t-+e0123456789abcxyz\xff\xc3";
+  for (int round = 0; round < 300; ++round) {
+    std::string variant = text.substr(0, next() % (text.size() + 1));
+    for (int k = 0; k < 4 && !variant.empty(); ++k) {
+      variant[next() % variant.size()] = alphabet[next() % alphabet.size()];
+    }
+    diag::SourceManager sources;
+    ExperimentFileOutput out;
+    EXPECT_NO_THROW(out = read_experiment_text(sources, "fuzz.toml", variant, "experiments"));
+    EXPECT_TRUE(out.experiment.has_value() || !out.problems.empty());
+  }
 }
 
 }  // namespace
