@@ -113,6 +113,8 @@ std::pair<std::vector<double>, int> collect(const MeasureInfo& measure,
   return {std::move(values), missing};
 }
 
+constexpr double kHistogramQuantile = 0.99;
+
 Bins choose_bins(const std::vector<std::vector<double>>& per_configuration) {
   Bins bins;
   std::size_t largest = 0;
@@ -128,6 +130,17 @@ Bins choose_bins(const std::vector<std::vector<double>>& per_configuration) {
     }
   }
   if (!any) return bins;
+  // The bins reach the 99th percentile of all the samples, and the last also holds the rest: a
+  // long tail (one robot keeping its role for minutes among thousands of short spells) would
+  // otherwise squeeze every other sample into the first bin.
+  std::vector<double> all;
+  for (const std::vector<double>& values : per_configuration) {
+    all.insert(all.end(), values.begin(), values.end());
+  }
+  const auto at = all.begin() + static_cast<std::ptrdiff_t>(std::ceil(
+                                    kHistogramQuantile * static_cast<double>(all.size() - 1)));
+  std::nth_element(all.begin(), at, all.end());
+  if (*at > low) high = *at;
   if (high == low) {
     bins.width = 1;
     bins.low = std::floor(low);

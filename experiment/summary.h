@@ -24,8 +24,9 @@ struct MeasureStats {
 };
 
 // The bins of a Samples measure's histograms, shared by every configuration so that they
-// compare: bin i holds [low + i * width, low + (i + 1) * width), the last bin also its upper
-// edge. No samples anywhere: count = 0.
+// compare: bin i holds [low + i * width, low + (i + 1) * width); they reach the 99th percentile
+// of all the samples, and the last bin also holds every sample above it (a long tail). No
+// samples anywhere: count = 0.
 struct Bins {
   double low = 0;
   double width = 1;

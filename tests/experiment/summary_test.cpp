@@ -94,6 +94,22 @@ TEST(SummaryTest, TheTopEdgeFallsInTheLastBin) {
   EXPECT_EQ(between.configurations[1].histogram, (std::vector<int>(5, 0)));
 }
 
+TEST(SummaryTest, ALongTailGoesInTheLastBinInsteadOfSqueezingTheRest) {
+  std::vector<TrialResult> trials = ball_advancement_trials();
+  // 300 samples from 0 to 2.99 s and one of 500 s: the bins reach the 99th percentile.
+  std::vector<double> spells;
+  for (int i = 0; i < 300; ++i) spells.push_back(i / 100.0);
+  spells.push_back(500);
+  trials[0].values[1].samples = spells;
+  const ExperimentSummary summary = summarise(ball_advancement(), trials);
+  const MeasureSummary& between = measure(summary, "between_role_changes");
+  EXPECT_LE(between.bins.low + between.bins.width * between.bins.count, 10);
+  const std::vector<int>& dsi = between.configurations[0].histogram;
+  EXPECT_GE(dsi.size(), 5u);
+  EXPECT_LT(dsi.front(), 150) << "most samples squeezed into the first bin";
+  EXPECT_GE(dsi.back(), 1) << "the 500 s spell is in the last bin";
+}
+
 TEST(SummaryTest, BreakdownsAreTotalledWithTheirShares) {
   const ExperimentSummary summary = summarise(ball_advancement(), ball_advancement_trials());
   const MeasureSummary& plays = measure(summary, "time_per_play");
