@@ -79,10 +79,7 @@ done
 echo "a 4-task array: $(seconds_since "$started")"
 
 # --- 2. The experiment, on this machine and as an array; the same results.
-if [ ! -f "$experiment" ]; then
-  echo "no $experiment yet: the experiment part is skipped, the cluster part passed"
-  exit 0
-fi
+[ -f "$experiment" ] || fail "no $experiment: the experiment this test plays is missing"
 started=$(now)
 timeout 300 "$huddle" experiment "$experiment" -j 2 --out "$work/local" >"$work/local.log" 2>&1 ||
   { cat "$work/local.log"; fail "the experiment on this machine failed"; }
@@ -100,12 +97,10 @@ for shard in 0 1 2 3; do
 done
 [ -f "$work/slurm/results.json" ] || fail "the merge wrote no results.json"
 
-# The results are the contract, byte for byte. A run appends each trial as it finishes, in an
-# order that depends on -j, so of trials.jsonl only its set of lines is compared.
-for file in results.json results.csv; do
-  [ -f "$work/local/$file" ] || continue
+# The results are the contract, byte for byte: a complete run rewrites trials.jsonl in trial
+# order, so it too is the same whatever -j or the shards.
+for file in trials.jsonl results.json results.csv results.txt report.html; do
+  [ -f "$work/local/$file" ] || fail "the single run wrote no $file"
   cmp "$work/local/$file" "$work/slurm/$file" || fail "$file differs from the single run's"
 done
-cmp <(sort "$work/local/trials.jsonl") <(sort "$work/slurm/trials.jsonl") ||
-  fail "trials.jsonl holds other trials than the single run's"
 echo "the merged results equal the single run's"
