@@ -148,6 +148,9 @@ struct Play {
   // roles_for_count[k-1]: the k roles (role indices, in priority order) for k assignable robots,
   // k = 1..assignable robots (TEAM minus FIXED). Filled for both forms (Order: its prefixes).
   std::vector<std::vector<std::int32_t>> roles_for_count;
+  // s, DURATION: the play ends once it has run this long (outcome Timeout; under weighted
+  // selection the leader then draws again). 0: no limit.
+  double duration = 0;
 };
 
 struct Fixed {
@@ -165,6 +168,51 @@ enum class Scheme : std::uint8_t {
   Greedy,        // the baseline: attacker/defender/supporter recomputed continuously
 };
 
+// How the leader chooses among the applicable plays (SELECTION).
+enum class Selection : std::uint8_t {
+  Best,      // Fig. 3: the heaviest applicable play, re-selected every tick (the default)
+  Weighted,  // a draw with probability proportional to weight, again whenever the play ends
+};
+
+// What can happen to the play being run, for ADAPT's weight update (OUTCOME lines). Each
+// ends the play it happens to.
+enum class OutcomeKind : std::uint8_t {
+  GoalFor,         // we scored (the game controller's score)
+  GoalAgainst,     // they scored
+  TheirHalf,       // the ball crossed the centre line into their half (the leader's belief)
+  PossessionWon,   // the team's possession belief became ours
+  PossessionLost,  // it became theirs, from ours
+  Timeout,         // the play ran its DURATION
+  Predicate,       // a predicate of the playbook became true
+};
+
+struct Outcome {
+  OutcomeKind kind = OutcomeKind::GoalFor;
+  std::int32_t predicate = -1;  // Predicate: index into Playbook::predicates; -1 otherwise
+  double reward = 0;            // signed; what the update multiplies in, scaled by the rate
+};
+
+// The weight update rule (ADAPT), after Bowling, Browning & Veloso's experts-style selection:
+// on an outcome of reward r while play p runs,
+//   Hedge: w_p <- w_p * exp(rate * r)
+//   Exp3:  w_p <- w_p * exp(rate * r / P(p)), P(p) the probability p had when it was drawn
+// each clamped to [min_weight, max_weight].
+enum class UpdateRule : std::uint8_t { Hedge, Exp3 };
+
+// The largest number of plays an adaptive playbook may have: the leader broadcasts every
+// play's weight with the play, in a fixed-size message.
+inline constexpr int kMaxAdaptivePlays = 16;
+
+struct Adaptation {
+  bool enabled = false;  // ADAPT given
+  UpdateRule rule = UpdateRule::Hedge;
+  double rate = 0.1;  // RATE, 0 < rate <= 1
+  // BOUNDS min max, 0 < min < max; every play's WEIGHT lies within them.
+  double min_weight = 0.01;
+  double max_weight = 100;
+  std::vector<Outcome> outcomes;  // in source order, at most one per kind (per predicate)
+};
+
 // The largest TEAM the language allows and the IR describes: a human football team's eleven,
 // well above both leagues' four. A match fields fewer (referee::kMaxTeamSize, the formations).
 inline constexpr int kMaxTeamSize = 11;
@@ -180,8 +228,11 @@ struct Playbook {
   std::int32_t fixed_leader = 0;
   Scheme scheme = Scheme::PlayBased;  // COORDINATION
   double greedy_hysteresis = 0;       // s of time-to-ball advantage a greedy switch needs
-  std::vector<Fixed> fixed;           // sorted by robot
-  std::vector<Forbid> forbidden;      // sorted by (from, to)
+  // Play-based scheme only (the compiler refuses both under the others).
+  Selection selection = Selection::Best;  // SELECTION
+  Adaptation adaptation;                  // ADAPT and its OUTCOME lines
+  std::vector<Fixed> fixed;               // sorted by robot
+  std::vector<Forbid> forbidden;          // sorted by (from, to)
   // Every predicate and role of the prelude and the playbook (a playbook's declaration replaces
   // the prelude's of the same name), prelude first, then in source order; predicates in an order
   // where each refers only to earlier ones.
