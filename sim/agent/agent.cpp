@@ -358,6 +358,7 @@ AgentOutput Agent::tick(double now, const perception::Observation& observation,
   a.apply_forced_play(now, playing);
   coord::CoordinationInput input;
   input.now = now;
+  input.playing = playing;
   input.active = game.our_active;
   input.team = team;
   input.self.position = {self.position.x(), self.position.y()};
@@ -412,6 +413,13 @@ AgentOutput Agent::tick(double now, const perception::Observation& observation,
   result.action = decision.action;
   result.message = a.message(now, out, decision.action, time_to_ball);
   if (!out.events.empty()) result.events.assign(out.events.begin(), out.events.end());
+  if (a.playbook->adaptation.enabled &&
+      std::any_of(out.events.begin(), out.events.end(), [](const coord::CoordinationEvent& e) {
+        return e.kind == coord::EventKind::OutcomeSeen;
+      })) {
+    const std::span<const double> weights = a.coordinator->weights().values();
+    result.weights.assign(weights.begin(), weights.end());
+  }
 
   AgentStatus& s = a.status;
   s.time = now;
@@ -427,6 +435,12 @@ AgentOutput Agent::tick(double now, const perception::Observation& observation,
   s.has_ball = input.self.has_ball;
   s.target = a.frame.point(decision.target);
   s.playbook_epoch = a.epoch;
+  if (a.playbook->adaptation.enabled) {
+    const coord::PlayWeights& weights = a.coordinator->weights();
+    std::copy(weights.values().begin(), weights.values().end(), s.weights.begin());
+    s.weights_version = weights.version();
+    s.weights_frozen = weights.frozen();
+  }
   return result;
 }
 
@@ -476,6 +490,19 @@ void Agent::set_weights(std::shared_ptr<const ir::Playbook> reweighted) {
   // coach override waiting or running) and messages in the air stay readable: no new epoch.
   a.coordinator->set_weights(reweighted);
   a.playbook = std::move(reweighted);
+}
+
+void Agent::freeze_weights(bool frozen) { impl_->coordinator->freeze_weights(frozen); }
+
+void Agent::reset_weights() { impl_->coordinator->reset_weights(); }
+
+void Agent::start_from_weights(std::span<const double> weights) {
+  const ir::Playbook& playbook = *impl_->playbook;
+  if (weights.size() != playbook.plays.size()) {
+    throw std::invalid_argument("agent: start_from_weights: " + std::to_string(weights.size()) +
+                                " weights for " + std::to_string(playbook.plays.size()) + " plays");
+  }
+  impl_->coordinator->start_from_weights(weights);
 }
 
 void Agent::replace_playbook(std::shared_ptr<const ir::Playbook> playbook) {

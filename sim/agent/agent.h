@@ -145,8 +145,11 @@ struct AgentOutput {
   std::optional<TeamMessage> message;  // to broadcast now (rate-limited to message_rate)
   ActionType action = ActionType::Stand;
   // What the coordinator reports changed this tick (play, role, leader, fallback, FORBID
-  // blocks), in order. Usually empty.
+  // blocks, outcomes), in order. Usually empty.
   std::vector<coord::CoordinationEvent> events;
+  // ADAPT, at a tick with an outcome among the events: the weights after it, one per play;
+  // empty otherwise.
+  std::vector<double> weights;
 };
 
 // The agent's state for the match log and the viewer. World coordinates.
@@ -164,6 +167,11 @@ struct AgentStatus {
   bool has_ball = false;
   Eigen::Vector2d target = Eigen::Vector2d::Zero();  // m, where the behaviour is heading
   std::uint32_t playbook_epoch = 0;
+  // ADAPT (zero otherwise): the weights this robot selects with or would (coord::PlayWeights),
+  // one per play, their version and the coach's freeze.
+  std::array<double, ir::kMaxAdaptivePlays> weights{};
+  std::uint32_t weights_version = 0;
+  bool weights_frozen = false;
 };
 
 // `playbook` with the play weights `weights` (one per play, in playbook order), and nothing else
@@ -214,6 +222,13 @@ class Agent {
   // a coach override waiting or running) and the predicates. Throws std::invalid_argument for a
   // null playbook or one whose plays differ from the current one's in number.
   void set_weights(std::shared_ptr<const ir::Playbook> reweighted);
+  // The coach's freeze and reset of ADAPT's weights (coord::Coordinator's; give them to every
+  // robot of the team).
+  void freeze_weights(bool frozen);
+  void reset_weights();
+  // Weights learnt in an earlier match, one per play, to start from (before the first tick).
+  // Throws std::invalid_argument for a count other than the number of plays.
+  void start_from_weights(std::span<const double> weights);
 
   // The coach's new playbook (compiled and validated by the server; give it to every robot of
   // the team at the same stoppage). The belief, the message schedule and the behaviour's memory

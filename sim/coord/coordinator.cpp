@@ -64,7 +64,10 @@ Coordinator::Coordinator(std::shared_ptr<const ir::Playbook> playbook, int self,
       self_(self),
       scheme_(scheme),
       options_(options),
-      selector_(*playbook_) {
+      selector_(*playbook_),
+      weights_(*playbook_),
+      outcomes_(*playbook_),
+      draws_(options.seed) {
   fixed_role_.fill(-1);
   for (const ir::Fixed& fixed : playbook_->fixed) {
     fixed_role_[static_cast<std::size_t>(fixed.robot)] = fixed.role;
@@ -128,6 +131,14 @@ void Coordinator::release_play() { forced_play_ = -1; }
 
 void Coordinator::set_weights(std::shared_ptr<const ir::Playbook> reweighted) {
   playbook_ = std::move(reweighted);
+  reset_weights();
+}
+
+void Coordinator::reset_weights() {
+  std::vector<double> declared;
+  declared.reserve(playbook_->plays.size());
+  for (const ir::Play& play : playbook_->plays) declared.push_back(play.weight);
+  weights_.set(declared);
 }
 
 const ir::RobotFeatures* Coordinator::features_of(int number) const {
@@ -167,13 +178,24 @@ void Coordinator::set_fallback(bool fallback, Reason reason, std::int32_t play) 
   fallback_ = fallback;
 }
 
-Selection Coordinator::select_play(const ir::PredicateEvaluator& evaluator, std::int32_t current) {
+Selection Coordinator::select_play(const ir::PredicateEvaluator& evaluator, std::int32_t current,
+                                   bool ended) {
   Selection selection;
   if (forced_play_ >= 0) {
     selection.play = forced_play_;
     selection.reason = Reason::Forced;
+  } else if (playbook_->selection == ir::Selection::Weighted) {
+    const bool stale = current >= 0 && current != playbook_->default_play &&
+                       !evaluator.applicable(playbook_->plays[static_cast<std::size_t>(current)]);
+    if (current < 0 || ended || stale) {
+      selection =
+          selector_.draw(*playbook_, weights_.values(), evaluator, current, draws_.uniform());
+      if (stale) selection.reason = Reason::NoLongerApplicable;
+    } else {
+      selection.play = current;
+    }
   } else {
-    selection = selector_.select(*playbook_, evaluator, current);
+    selection = selector_.select(*playbook_, weights_.values(), evaluator, current);
   }
   if (selection.blocked >= 0 && selection.blocked != forbid_blocked_) {
     add_event(EventKind::ForbidHeld, Reason::Forbidden, current, selection.blocked);

@@ -32,8 +32,11 @@
 
 #include "ir/eval.h"
 #include "ir/ir.h"
+#include "sim/common/random.h"
 #include "sim/coord/events.h"
+#include "sim/coord/outcome_watch.h"
 #include "sim/coord/play_selector.h"
+#include "sim/coord/play_weights.h"
 #include "sim/coord/robot_set.h"
 
 namespace huddle::sim::coord {
@@ -57,8 +60,8 @@ struct TeammateView {
   std::span<const double> utilities;
 };
 
-// The leader's play broadcast (play-based scheme). Trivially copyable and small (about 48 bytes),
-// so the network can copy it into every receiver's inbox.
+// The leader's play broadcast (play-based scheme). Trivially copyable and small (about 180
+// bytes), so the network can copy it into every receiver's inbox.
 struct PlayBroadcast {
   int leader = 0;          // the sender, which believed itself the leader
   std::int32_t play = -1;  // index into the playbook's plays
@@ -70,11 +73,18 @@ struct PlayBroadcast {
   // continues from the highest epoch it has seen, so epochs keep growing across takeovers.
   std::uint32_t epoch = 0;
   double sent_at = 0;  // s, match clock, when the leader produced it
+  // ADAPT: the leader's weights (PlayWeights), one per play, and their version; unused (0)
+  // for a playbook that does not adapt.
+  std::array<double, ir::kMaxAdaptivePlays> weights{};
+  std::uint32_t weights_version = 0;
   friend bool operator==(const PlayBroadcast&, const PlayBroadcast&) = default;
 };
 
 struct CoordinationInput {
   double now = 0;  // s, match clock; must not run backwards
+  // The game controller's phase is Playing: outcomes other than goals are watched, and a play's
+  // DURATION runs, only then.
+  bool playing = true;
   // Robot numbers of this team on the field (not penalised, not crashed), from the game
   // controller: robots know who is penalised, as real ones do. May include this robot.
   std::span<const int> active;
@@ -119,6 +129,9 @@ struct CoordinatorOptions {
   double broadcast_period = 0.25;
   // s, the greedy attacker's hysteresis; unset: the playbook's greedy_hysteresis.
   std::optional<double> greedy_hysteresis;
+  // The seed of this robot's stream for SELECTION weighted's draws (the match derives one per
+  // robot from its own seed); only a leader draws.
+  std::uint64_t seed = 0;
 };
 
 class Coordinator {
@@ -164,7 +177,19 @@ class Coordinator {
   // nothing else changed (the caller checks it). Selection uses them from the next step, and
   // everything else carries on as it was, the leader, the assignment and a coach override
   // included.
+  // With ADAPT, the learnt weights become the reweighted playbook's too (a new version).
   void set_weights(std::shared_ptr<const ir::Playbook> reweighted);
+  // The coach's freeze (ADAPT stops updating the weights; selection goes on with them) and
+  // reset (the weights go back to the playbook's, what was learnt is forgotten). Give them to
+  // every robot of the team, as set_weights.
+  void freeze_weights(bool frozen) { weights_.freeze(frozen); }
+  void reset_weights();
+  // Weights learnt in an earlier match, one per play, to start this one from (before the first
+  // step; the caller checks them against the playbook's bounds).
+  void start_from_weights(std::span<const double> weights) { weights_.set(weights); }
+  // The weights this robot selects with, or would if it led: its own as leader, its leader's
+  // as last heard otherwise.
+  const PlayWeights& weights() const { return weights_; }
 
   ir::Scheme scheme() const { return scheme_; }
   int self() const { return self_; }
@@ -198,8 +223,13 @@ class Coordinator {
   void set_fallback(bool fallback, Reason reason, std::int32_t play);
   void add_event(EventKind kind, Reason reason, std::int32_t from, std::int32_t to);
   // This step's play, from `current`: the coach's override while one is in force, else the
-  // selection of Fig. 3. Reports a FORBID block once when it starts, not every tick.
-  Selection select_play(const ir::PredicateEvaluator& evaluator, std::int32_t current);
+  // playbook's SELECTION: Fig. 3 every step, or, weighted, a draw when `current` has `ended`
+  // (an outcome, its DURATION), is no longer applicable or is none yet. Reports a FORBID block
+  // once when it starts, not every tick.
+  Selection select_play(const ir::PredicateEvaluator& evaluator, std::int32_t current,
+                        bool ended = false);
+  // Whether the coach's override decides this step's play.
+  bool current_forced() const { return forced_play_ >= 0; }
   std::int32_t play_ = -1;
   std::int32_t role_ = -1;
   int leader_ = -1;
@@ -217,7 +247,10 @@ class Coordinator {
   const ir::Scheme scheme_;
   const CoordinatorOptions options_;
   const PlaySelector selector_;
-  RobotSet fixed_;  // FIXED robots
+  PlayWeights weights_;    // what selection reads (play_weights.h)
+  OutcomeWatch outcomes_;  // what the play-based leader learns from
+  Random draws_;           // SELECTION weighted's draws
+  RobotSet fixed_;         // FIXED robots
 
  private:
   std::array<std::int32_t, kMaxRobots + 1> fixed_role_{};

@@ -17,6 +17,10 @@ enum class EventKind : std::uint8_t {
   // one), to = the play Fig. 3 alone would have chosen. Reported once when the block starts,
   // not every tick it lasts.
   ForbidHeld,
+  // The leader saw one of the playbook's OUTCOME lines happen to the play it runs, which ends
+  // it (ADAPT: and updated the play's weight, unless the coach froze them): from = the play,
+  // to = the outcome's index in ir::Adaptation::outcomes.
+  OutcomeSeen,
 };
 
 enum class Reason : std::uint8_t {
@@ -30,6 +34,8 @@ enum class Reason : std::uint8_t {
   Takeover,            // this robot became the leader and now decides
   TeamChanged,         // the set of active assignable robots changed (penalty, return, crash)
   Reassigned,          // the utility or greedy scheme's per-tick recomputation moved the role
+  Drawn,               // SELECTION weighted drew the play when the last one ended
+  Outcome,             // an OUTCOME line happened (OutcomeSeen)
 };
 
 struct CoordinationEvent {

@@ -46,9 +46,18 @@ void PlayBasedCoordinator::run(const CoordinationInput& input, ir::PredicateEval
       epoch_seen_ = std::max(epoch_seen_, broadcast.epoch);
     }
   }
+  if (input.playing && last_step_ != kNever) playing_time_ += now_ - last_step_;
+  last_step_ = now_;
+  bool timed_out = false;
+  if (leads && leading_ && own_.play >= 0) {
+    const double duration = playbook_->plays[static_cast<std::size_t>(own_.play)].duration;
+    timed_out = duration > 0 && playing_time_ - play_began_at_ >= duration - kTimeSlack;
+  }
+  const std::span<const std::int32_t> outcomes =
+      outcomes_.step(*playbook_, input.team, evaluator, input.playing, timed_out);
   // A leader ignores other broadcasts: they come from robots that have not heard it yet.
   if (leads) {
-    lead(input, evaluator);
+    lead(input, evaluator, outcomes);
   } else {
     take_broadcasts(input.broadcasts, elected);
     // The leader this robot followed is gone and another is in sight: give the successor, which
@@ -64,7 +73,8 @@ void PlayBasedCoordinator::run(const CoordinationInput& input, ir::PredicateEval
   was_active_ = self_active;
 }
 
-void PlayBasedCoordinator::lead(const CoordinationInput& input, ir::PredicateEvaluator& evaluator) {
+void PlayBasedCoordinator::lead(const CoordinationInput& input, ir::PredicateEvaluator& evaluator,
+                                std::span<const std::int32_t> outcomes) {
   bool changed = false;
   if (!leading_) {
     // Takeover, from what this robot was running a moment ago. A new leader's assignment is a
@@ -73,10 +83,17 @@ void PlayBasedCoordinator::lead(const CoordinationInput& input, ir::PredicateEva
     own_.leader = self_;
     leading_ = true;
     changed = true;
+    play_began_at_ = playing_time_;
+    drawn_with_ = 1;
   }
 
   const std::int32_t current = own_.play;
-  const Selection selection = select_play(evaluator, current);
+  const bool ended = learn(outcomes, current);
+  const Selection selection = select_play(evaluator, current, ended);
+  if (selection.play != current || ended) {
+    play_began_at_ = playing_time_;
+    drawn_with_ = selection.probability;
+  }
 
   // Why the assignment changes this step; Takeover when only the leader does.
   Reason reason = Reason::Takeover;
@@ -94,6 +111,12 @@ void PlayBasedCoordinator::lead(const CoordinationInput& input, ir::PredicateEva
     own_.epoch = std::max(own_.epoch, epoch_seen_) + 1;
     epoch_seen_ = own_.epoch;
   }
+  if (playbook_->adaptation.enabled && own_.weights_version != weights_.version()) {
+    const std::span<const double> weights = weights_.values();
+    std::copy(weights.begin(), weights.end(), own_.weights.begin());
+    own_.weights_version = weights_.version();
+    changed = true;  // followers, and whoever leads next, learn the new weights at once
+  }
   if (changed || now_ - last_sent_ >= options_.broadcast_period - kTimeSlack) {
     own_.sent_at = now_;
     broadcast_ = own_;
@@ -106,6 +129,20 @@ void PlayBasedCoordinator::lead(const CoordinationInput& input, ir::PredicateEva
   set_fallback(false, Reason::Takeover, own_.play);
   set_play(own_.play, reason);
   set_role(own_role_in(own_, input.team, evaluator), was_active_ ? reason : Reason::TeamChanged);
+}
+
+bool PlayBasedCoordinator::learn(std::span<const std::int32_t> outcomes, std::int32_t play) {
+  if (outcomes.empty() || play < 0) return false;
+  const bool forced = current_forced();
+  for (std::int32_t index : outcomes) {
+    add_event(EventKind::OutcomeSeen, Reason::Outcome, play, index);
+    // The coach chose a forced play: the team's selection earns nothing from it.
+    if (!forced) {
+      const ir::Outcome& outcome = playbook_->adaptation.outcomes[static_cast<std::size_t>(index)];
+      weights_.update(playbook_->adaptation, play, outcome.reward, drawn_with_);
+    }
+  }
+  return true;
 }
 
 void PlayBasedCoordinator::follow(bool connected, const CoordinationInput& input,
@@ -165,6 +202,10 @@ void PlayBasedCoordinator::take_broadcasts(std::span<const PlayBroadcast> broadc
     if (adopt) {
       known_ = broadcast;
       known_heard_at_ = now_;
+      if (playbook_->adaptation.enabled) {
+        weights_.adopt(std::span<const double>(broadcast.weights.data(), playbook_->plays.size()),
+                       broadcast.weights_version);
+      }
     }
   }
 }
@@ -182,6 +223,13 @@ bool PlayBasedCoordinator::valid(const PlayBroadcast& broadcast) const {
     return false;
   }
   const auto roles = static_cast<std::int32_t>(playbook_->roles.size());
+  if (playbook_->adaptation.enabled) {
+    const ir::Adaptation& adaptation = playbook_->adaptation;
+    for (std::size_t p = 0; p < playbook_->plays.size(); ++p) {
+      const double weight = broadcast.weights[p];
+      if (!(weight >= adaptation.min_weight && weight <= adaptation.max_weight)) return false;
+    }
+  }
   return std::all_of(broadcast.role_of_robot.begin(), broadcast.role_of_robot.end(),
                      [&](std::int16_t role) { return role >= -1 && role < roles; });
 }

@@ -62,6 +62,16 @@
 // electing a second leader. Everything else is as for the election.
 //
 // FIXED robots always hold their role and are never assigned; a robot off the field holds none.
+//
+// Weighted selection and adaptation (SELECTION weighted, ADAPT, OUTCOME; docs/language.md). Only
+// the leader draws and learns. Every robot watches the playbook's outcomes every step
+// (outcome_watch.h); when one happens to the play the leader runs, the play ends: with ADAPT the
+// leader updates its weight (play_weights.h), and under SELECTION weighted it draws the next
+// play from its own seeded stream (Fig. 3's rule otherwise, every step, on the current weights).
+// A play's DURATION counts the time of play since the leader selected it (or took over). The
+// leader broadcasts its weights with the play, at once when they change; a follower takes them
+// from the broadcast it adopts, so a new leader continues from the weights it last heard, and a
+// robot in fallback keeps them while it runs the default play.
 #pragma once
 
 #include <array>
@@ -81,7 +91,11 @@ class PlayBasedCoordinator final : public Coordinator {
  private:
   void run(const CoordinationInput& input, ir::PredicateEvaluator& evaluator) override;
 
-  void lead(const CoordinationInput& input, ir::PredicateEvaluator& evaluator);
+  void lead(const CoordinationInput& input, ir::PredicateEvaluator& evaluator,
+            std::span<const std::int32_t> outcomes);
+  // The leader's lesson from this step's outcomes for the play it runs: events, weight updates.
+  // Returns whether the play ended.
+  bool learn(std::span<const std::int32_t> outcomes, std::int32_t play);
   void follow(bool connected, const CoordinationInput& input, ir::PredicateEvaluator& evaluator);
   void take_broadcasts(std::span<const PlayBroadcast> broadcasts, int elected);
   bool valid(const PlayBroadcast& broadcast) const;
@@ -110,6 +124,11 @@ class PlayBasedCoordinator final : public Coordinator {
   int elected_ = -1;              // the leader this robot would have elected at the previous step
   std::uint32_t epoch_seen_ = 0;  // the highest epoch of any assignment seen or made
   double last_sent_ = kNever;     // s
+  // Outcomes and DURATION (see the header comment), s.
+  double playing_time_ = 0;    // of play (the game controller's Playing) this robot has seen
+  double last_step_ = kNever;  // the previous step's now
+  double play_began_at_ = 0;   // playing_time_ when the leader's current play began
+  double drawn_with_ = 1;      // the probability the leader's current play was drawn with
 
   // Allocation scratch, sized for the largest team.
   std::array<std::int32_t, kMaxRobots> robots_{};

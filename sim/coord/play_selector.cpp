@@ -20,13 +20,11 @@ bool PlaySelector::forbidden(std::int32_t from, std::int32_t to) const {
   return forbidden_[static_cast<std::size_t>(from) * plays_ + static_cast<std::size_t>(to)] != 0;
 }
 
-Selection PlaySelector::select(const ir::Playbook& playbook,
+Selection PlaySelector::select(const ir::Playbook& playbook, std::span<const double> weights,
                                const ir::PredicateEvaluator& predicates,
                                std::int32_t current) const {
   const std::int32_t fallback = playbook.default_play;
-  const auto weight = [&](std::int32_t play) {
-    return playbook.plays[static_cast<std::size_t>(play)].weight;
-  };
+  const auto weight = [&](std::int32_t play) { return weights[static_cast<std::size_t>(play)]; };
 
   // Fig. 3 as printed, and Fig. 3 with the current play's FORBIDs, in one pass.
   std::int32_t plain = fallback;
@@ -34,19 +32,19 @@ Selection PlaySelector::select(const ir::Playbook& playbook,
   std::int32_t best = forbidden(current, fallback) ? current : fallback;
   double best_weight = weight(best);
   for (std::size_t p = 0; p < plays_; ++p) {
-    const ir::Play& play = playbook.plays[p];
-    const bool beats_plain = play.weight > plain_weight;
-    const bool beats_best = play.weight > best_weight;
+    const double play_weight = weights[p];
+    const bool beats_plain = play_weight > plain_weight;
+    const bool beats_best = play_weight > best_weight;
     if (!beats_plain && !beats_best) continue;
-    if (!predicates.applicable(play)) continue;
+    if (!predicates.applicable(playbook.plays[p])) continue;
     const auto index = static_cast<std::int32_t>(p);
     if (beats_plain) {
       plain = index;
-      plain_weight = play.weight;
+      plain_weight = play_weight;
     }
     if (beats_best && !forbidden(current, index)) {
       best = index;
-      best_weight = play.weight;
+      best_weight = play_weight;
     }
   }
 
@@ -56,6 +54,38 @@ Selection PlaySelector::select(const ir::Playbook& playbook,
   if (best != current && current >= 0 && current != fallback &&
       !predicates.applicable(playbook.plays[static_cast<std::size_t>(current)])) {
     selection.reason = Reason::NoLongerApplicable;
+  }
+  return selection;
+}
+
+Selection PlaySelector::draw(const ir::Playbook& playbook, std::span<const double> weights,
+                             const ir::PredicateEvaluator& predicates, std::int32_t current,
+                             double u) const {
+  const std::int32_t start =
+      forbidden(current, playbook.default_play) ? current : playbook.default_play;
+  const auto candidate = [&](std::size_t p) {
+    const auto index = static_cast<std::int32_t>(p);
+    if (index == start) return true;
+    return index != playbook.default_play && !forbidden(current, index) &&
+           predicates.applicable(playbook.plays[p]);
+  };
+  // Two passes over the plays, the total then the choice, so the draw needs no memory.
+  double total = 0;
+  for (std::size_t p = 0; p < plays_; ++p) {
+    if (weights[p] > 0 && candidate(p)) total += weights[p];
+  }
+  Selection selection;
+  selection.play = start;
+  selection.reason = Reason::Drawn;
+  if (total <= 0) return selection;
+  const double target = u * total;
+  double cumulative = 0;
+  for (std::size_t p = 0; p < plays_; ++p) {
+    if (weights[p] <= 0 || !candidate(p)) continue;
+    cumulative += weights[p];
+    selection.play = static_cast<std::int32_t>(p);
+    selection.probability = weights[p] / total;
+    if (target < cumulative) break;  // rounding can leave u * total at the very end: the last
   }
   return selection;
 }

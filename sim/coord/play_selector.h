@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "ir/eval.h"
@@ -21,6 +22,8 @@ struct Selection {
   // When FORBID changed the outcome: the play Fig. 3 alone would have returned, which the
   // current play may not switch to directly. -1 otherwise.
   std::int32_t blocked = -1;
+  // SELECTION weighted: the probability `play` had in the draw that chose it; 1 otherwise.
+  double probability = 1;
 };
 
 class PlaySelector {
@@ -32,7 +35,9 @@ class PlaySelector {
   bool forbidden(std::int32_t from, std::int32_t to) const;
 
   // SELECT_PLAY of Fig. 3 for a team currently running `current` (-1: none yet), on `predicates`
-  // (updated by the agent for this tick); `playbook` is the one given to the constructor.
+  // (updated by the agent for this tick); `playbook` is the one given to the constructor and
+  // `weights` the plays' weights now (its WEIGHT lines, or what ADAPT or a coach made of them;
+  // one per play).
   //
   //   BEST_PLAY <- D; BEST_WEIGHT <- WEIGHT(D)
   //   for each PLAY in P: if WEIGHT(PLAY) > BEST_WEIGHT and some APPLICABLE conjunction of PLAY
@@ -48,8 +53,16 @@ class PlaySelector {
   // 2002's FORBID Defend -> Intercept the team leaves Defend only for an applicable play heavier
   // than Defend (Attack, on winning the ball), exactly the paper's "the team can only leave the
   // defensive team strategy by obtaining control over the ball".
-  Selection select(const ir::Playbook& playbook, const ir::PredicateEvaluator& predicates,
-                   std::int32_t current) const;
+  Selection select(const ir::Playbook& playbook, std::span<const double> weights,
+                   const ir::PredicateEvaluator& predicates, std::int32_t current) const;
+
+  // SELECTION weighted's draw, for a team whose play `current` has ended (-1: none yet): one of
+  // the candidates with probability proportional to its weight, `u` uniform in [0, 1) choosing.
+  // The candidates are Fig. 3's: the default play (or, when FORBID keeps `current` from it,
+  // `current` itself) and every applicable play that `current` may switch to; a play of weight
+  // <= 0 is never drawn, and when every candidate weighs <= 0 the starting one is returned.
+  Selection draw(const ir::Playbook& playbook, std::span<const double> weights,
+                 const ir::PredicateEvaluator& predicates, std::int32_t current, double u) const;
 
  private:
   std::size_t plays_ = 0;

@@ -88,8 +88,11 @@ AgentPipeline::AgentPipeline(const MatchConfig& config, const physics::Profile& 
       a.robot = physics::robot_spec(profile, number);
       a.field = profile.field;
       a.ball = profile.ball;
-      a.coordination.scheme = config.teams[static_cast<std::size_t>(team)].scheme;
+      const TeamSetup& setup = config.teams[static_cast<std::size_t>(team)];
+      a.coordination.scheme = setup.scheme;
+      a.coordination.seed = Random::stream(config.seed, "selection", agents_.size()).next_u64();
       agents_.emplace_back(a, playbooks[static_cast<std::size_t>(team)]);
+      if (setup.start_weights) agents_.back().start_from_weights(*setup.start_weights);
       cameras_.push_back(Random::stream(config.seed, "perception", cameras_.size()));
     }
   }

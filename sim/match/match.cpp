@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <utility>
 
@@ -16,6 +17,13 @@
 namespace huddle::sim::match {
 
 namespace {
+
+// A number in a refusal's words: 0.05, 100.
+std::string number_text(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
 
 using physics::RobotId;
 
@@ -300,7 +308,8 @@ struct Match::Impl {
     const std::span<const agent::AgentOutput> decisions = agents.decisions();
     for (std::size_t i = 0; agents.any_event() && i < decisions.size(); ++i) {
       for (const coord::CoordinationEvent& c : decisions[i].events) {
-        add_coordination_event(events, id_at(i), c, agents.agent(i).playbook(), t);
+        add_coordination_event(events, id_at(i), c, agents.agent(i).playbook(),
+                               decisions[i].weights, t);
       }
     }
     for (int team = 0; team < 2; ++team) {
@@ -418,7 +427,53 @@ struct Match::Impl {
       }
       summary.timeout_used = game.timeout_used[t];
       summary.network = network_record(agents.network_stats(team));
+      capture_adaptation(team, summary);
     }
+  }
+
+  // The robot whose weights are the team's under ADAPT: its leader, with nobody leading the
+  // first robot on the field (whose play the state shows then), else its first robot.
+  std::optional<std::size_t> weights_robot(int team) const {
+    const int leader = believed_leader(team);
+    const referee::GameState& game = referee.state();
+    std::optional<std::size_t> chosen;
+    for (std::size_t i = 0; i < agents.size(); ++i) {
+      if (id_at(i).team != team) continue;
+      if (!chosen) chosen = i;
+      if (game.robots[i].active && (leader < 1 || id_at(i).number == leader)) return i;
+    }
+    return chosen;
+  }
+
+  // The weights the team selects with now: its robot's (weights_robot) under ADAPT, else the
+  // playbook's.
+  std::vector<double> team_weights(int team) const {
+    const ir::Playbook& playbook = *playbooks[static_cast<std::size_t>(team)];
+    std::vector<double> weights;
+    const std::optional<std::size_t> robot = weights_robot(team);
+    if (playbook.adaptation.enabled && robot) {
+      const agent::AgentStatus& s = agents.report(*robot).status;
+      weights.assign(s.weights.begin(), s.weights.begin() + playbook.plays.size());
+    } else {
+      for (const ir::Play& play : playbook.plays) weights.push_back(play.weight);
+    }
+    return weights;
+  }
+
+  void capture_adaptation(int team, TeamRecord& summary) const {
+    const ir::Playbook* playbook = playbooks[static_cast<std::size_t>(team)].get();
+    const std::optional<std::size_t> robot =
+        playbook != nullptr && playbook->adaptation.enabled ? weights_robot(team) : std::nullopt;
+    if (!robot) {
+      summary.adaptation.reset();
+      return;
+    }
+    const agent::AgentStatus& s = agents.report(*robot).status;
+    if (!summary.adaptation) summary.adaptation.emplace();  // reused: a capture allocates nothing
+    AdaptationRecord& record = *summary.adaptation;
+    record.weights.assign(s.weights.begin(), s.weights.begin() + playbook->plays.size());
+    record.version = static_cast<int>(s.weights_version);
+    record.frozen = s.weights_frozen;
   }
 
   void finish() {
@@ -502,10 +557,12 @@ struct Match::Impl {
     agents.await();
     event::Coach call = coach_call(team, CoachAction::SetWeights, scheduled);
     if (auto refusal = team_refusal(team)) return coach(std::move(call), *refusal);
-    // The weights logged are the playbook's with the named ones applied, in playbook order.
+    // The weights logged are the team's (the playbook's, or under ADAPT the learnt ones) with
+    // the named ones applied, in playbook order.
     const ir::Playbook& playbook = *playbooks[static_cast<std::size_t>(team)];
-    for (const ir::Play& play : playbook.plays) call.weights.push_back(play.weight);
+    call.weights = team_weights(team);
     std::optional<CoachResult> refusal = strategy_refusal(team, scheduled);
+    const ir::Adaptation& adaptation = playbook.adaptation;
     for (const PlayWeight& w : weights) {
       const auto it = std::find_if(playbook.plays.begin(), playbook.plays.end(),
                                    [&](const ir::Play& p) { return p.name == w.play; });
@@ -520,6 +577,12 @@ struct Match::Impl {
       if (!std::isfinite(w.weight) && !refusal) {
         refusal = refused(CoachRefusal::BadValue, "every weight must be a finite number");
       }
+      if (adaptation.enabled &&
+          !(w.weight >= adaptation.min_weight && w.weight <= adaptation.max_weight) && !refusal) {
+        refusal = refused(CoachRefusal::BadValue, "every weight must lie within the BOUNDS " +
+                                                      number_text(adaptation.min_weight) + " " +
+                                                      number_text(adaptation.max_weight));
+      }
     }
     if (refusal) return coach(std::move(call), *refusal);
     // One new playbook for the team, shared by its robots.
@@ -529,6 +592,29 @@ struct Match::Impl {
     }
     playbooks[static_cast<std::size_t>(team)] = std::move(reweighted);
     // The agents' playbooks changed: the reports must not name the old ones.
+    agents.refresh_reports();
+    return coach(std::move(call), accepted());
+  }
+
+  // ADAPT's freeze and reset (match.h), for the coach and the schedule.
+  CoachResult adapt_call(int team, CoachAction action, bool frozen, bool scheduled) {
+    agents.await();
+    event::Coach call = coach_call(team, action, scheduled);
+    call.frozen = frozen;
+    if (auto refusal = strategy_refusal(team, scheduled)) return coach(std::move(call), *refusal);
+    const ir::Playbook& playbook = *playbooks[static_cast<std::size_t>(team)];
+    if (!playbook.adaptation.enabled) {
+      return coach(std::move(call), refused(CoachRefusal::NotAllowed,
+                                            playbook.source + " does not adapt (no ADAPT line)"));
+    }
+    for (std::size_t i = 0; i < agents.size(); ++i) {
+      if (id_at(i).team != team) continue;
+      if (action == CoachAction::FreezeWeights) {
+        agents.agent(i).freeze_weights(frozen);
+      } else {
+        agents.agent(i).reset_weights();
+      }
+    }
     agents.refresh_reports();
     return coach(std::move(call), accepted());
   }
@@ -649,6 +735,21 @@ CoachResult Match::force_play(int team, std::string_view play, double hold_secon
 
 CoachResult Match::set_weights(int team, std::span<const PlayWeight> weights) {
   return impl_->set_weights(team, weights, false);
+}
+
+CoachResult Match::freeze_weights(int team, bool frozen) {
+  return impl_->adapt_call(team, CoachAction::FreezeWeights, frozen, false);
+}
+
+CoachResult Match::reset_weights(int team) {
+  return impl_->adapt_call(team, CoachAction::ResetWeights, false, false);
+}
+
+std::vector<double> Match::team_weights(int team) const {
+  if (!Impl::valid_team(team) || impl_->fielded(team) == 0) {
+    throw std::out_of_range("team_weights: the match fields no team " + std::to_string(team));
+  }
+  return impl_->team_weights(team);
 }
 
 CoachResult Match::replace_playbook(int team, std::shared_ptr<const ir::Playbook> playbook) {

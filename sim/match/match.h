@@ -161,9 +161,21 @@ class Match {
   // starting from it (agent::Agent::force_play).
   CoachResult force_play(int team, std::string_view play,
                          double hold_seconds = std::numeric_limits<double>::infinity());
-  // At halftime or during a timeout: new weights for the plays named (the others keep theirs).
-  // The team's one playbook is replaced by a copy with the new weights, shared by its robots.
+  // At halftime or during a timeout: new weights for the plays named (the others keep theirs:
+  // under ADAPT, what was learnt). The team's one playbook is replaced by a copy with the new
+  // weights, shared by its robots; under ADAPT they must lie within the BOUNDS, and the robots
+  // continue learning from them.
   CoachResult set_weights(int team, std::span<const PlayWeight> weights);
+  // ADAPT, at halftime or during a timeout: freeze the weights (selection goes on with them,
+  // outcomes no longer change them) or thaw them; reset them to the playbook's (its WEIGHT
+  // lines, or the coach's last set_weights), forgetting what was learnt. Refused for a playbook
+  // without ADAPT.
+  CoachResult freeze_weights(int team, bool frozen);
+  CoachResult reset_weights(int team);
+  // The weights the team selects with now, one per play: under ADAPT its leader's (with nobody
+  // leading, the first robot's on the field), else the playbook's. What `huddle run` carries to
+  // the next match. std::out_of_range for a team that fields no robot.
+  std::vector<double> team_weights(int team) const;
   // At halftime or during a timeout: a new playbook for the team (valid, same TEAM). The log
   // records its name and IR hash; names in later records come from it.
   CoachResult replace_playbook(int team, std::shared_ptr<const ir::Playbook> playbook);

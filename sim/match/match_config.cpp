@@ -180,6 +180,27 @@ std::vector<std::string> match_config_problems(const MatchConfig& config) {
     if (setup.scheme && !ir::is_valid(*setup.scheme)) {
       problems.push_back(std::string("the ") + side(team) + " team's scheme override is unknown");
     }
+    if (setup.start_weights) {
+      const ir::Playbook& playbook = *setup.playbook;
+      const ir::Adaptation& adaptation = playbook.adaptation;
+      const std::string whose = std::string("the ") + side(team) + " team's learnt weights";
+      if (!adaptation.enabled) {
+        problems.push_back(whose + " are for a playbook that adapts, and `" + playbook.source +
+                           "` has no ADAPT");
+      } else if (setup.start_weights->size() != playbook.plays.size()) {
+        problems.push_back(whose + ": " + std::to_string(setup.start_weights->size()) +
+                           " weights for " + std::to_string(playbook.plays.size()) + " plays");
+      } else {
+        for (std::size_t p = 0; p < playbook.plays.size(); ++p) {
+          const double w = (*setup.start_weights)[p];
+          if (!(w >= adaptation.min_weight && w <= adaptation.max_weight)) {
+            problems.push_back(whose + ": `" + playbook.plays[p].name + "` " + number(w) +
+                               " is outside the BOUNDS " + number(adaptation.min_weight) + " " +
+                               number(adaptation.max_weight));
+          }
+        }
+      }
+    }
   }
   const int size = sizes[0] != 0 ? sizes[0] : sizes[1];
   if (sizes[0] != 0 && sizes[1] != 0 && sizes[0] != sizes[1]) {

@@ -28,6 +28,10 @@ struct TeamSetup {
   // Runs this scheme instead of the playbook's COORDINATION (to compare schemes on one
   // playbook); unset: the playbook's own.
   std::optional<ir::Scheme> scheme;
+  // ADAPT: the weights the team learnt in an earlier match, one per play in playbook order, to
+  // start from instead of its WEIGHT lines (`huddle run --home-weights`, an experiment's
+  // league); each within the playbook's BOUNDS. Unset: the WEIGHT lines.
+  std::optional<std::vector<double>> start_weights;
 };
 
 struct MatchConfig {

@@ -28,6 +28,27 @@ void add_change(EventList& events, double time, RobotId robot, const coord::Coor
   e.reason = c.reason;
 }
 
+// An outcome as the playbook writes it: the OUTCOME line's word, or its predicate's name.
+std::string outcome_word(const ir::Playbook& playbook, const ir::Outcome& outcome) {
+  switch (outcome.kind) {
+    case ir::OutcomeKind::GoalFor:
+      return "goalFor";
+    case ir::OutcomeKind::GoalAgainst:
+      return "goalAgainst";
+    case ir::OutcomeKind::TheirHalf:
+      return "theirHalf";
+    case ir::OutcomeKind::PossessionWon:
+      return "possessionWon";
+    case ir::OutcomeKind::PossessionLost:
+      return "possessionLost";
+    case ir::OutcomeKind::Timeout:
+      return "timeout";
+    case ir::OutcomeKind::Predicate:
+      return std::string(name_at(playbook.predicates, outcome.predicate));
+  }
+  return {};
+}
+
 }  // namespace
 
 void EventList::push_back(EventRecord event) {
@@ -36,7 +57,8 @@ void EventList::push_back(EventRecord event) {
 }
 
 void add_coordination_event(EventList& events, RobotId robot, const coord::CoordinationEvent& c,
-                            const ir::Playbook& playbook, double time) {
+                            const ir::Playbook& playbook, std::span<const double> weights,
+                            double time) {
   switch (c.kind) {
     case coord::EventKind::PlayChanged:
       return add_change<event::PlayChange>(events, time, robot, c, playbook.plays);
@@ -48,6 +70,18 @@ void add_coordination_event(EventList& events, RobotId robot, const coord::Coord
       return add_change<event::FallbackLeft>(events, time, robot, c, playbook.plays);
     case coord::EventKind::ForbidHeld:
       return add_change<event::ForbidHeld>(events, time, robot, c, playbook.plays);
+    case coord::EventKind::OutcomeSeen: {
+      auto& e = events.add<event::Outcome>(time);
+      e.team = robot.team;
+      e.number = robot.number;
+      e.play.assign(name_at(playbook.plays, c.from));
+      const ir::Outcome& outcome = playbook.adaptation.outcomes.at(static_cast<std::size_t>(c.to));
+      e.outcome = outcome_word(playbook, outcome);
+      e.reward = outcome.reward;
+      e.weights.clear();
+      if (playbook.adaptation.enabled) e.weights.assign(weights.begin(), weights.end());
+      return;
+    }
     case coord::EventKind::LeaderChanged: {
       auto& e = events.add<event::LeaderChange>(time);
       e.team = robot.team;

@@ -56,11 +56,12 @@ inline std::optional<int> robot_or_none(int number) {
   return number;
 }
 
-// A robot's play, role or leader change, fallback or held FORBID, its indices named by the
-// robot's playbook.
+// A robot's play, role or leader change, fallback, held FORBID or outcome, its indices named by
+// the robot's playbook; `weights`, the robot's weights after the step (AgentOutput::weights),
+// for an outcome's record.
 void add_coordination_event(EventList& events, physics::RobotId robot,
                             const coord::CoordinationEvent& event, const ir::Playbook& playbook,
-                            double time);
+                            std::span<const double> weights, double time);
 
 // What the referee reports, `score` the score after it.
 void add_referee_event(EventList& events, const referee::RefereeEvent& event,

@@ -173,6 +173,11 @@ class FieldWriter {
 
 using Json = nlohmann::ordered_json;
 
+// Keys added to a record within the log's version, which a log written before them lacks.
+bool added_within_version(std::string_view key) {
+  return key == "adaptation";  // the team state's, with ADAPT
+}
+
 // A shape error in a record: caught per line and reported with its line number.
 struct ShapeError : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -278,14 +283,19 @@ LogHeader read_header(const Json& j) {
   return h;
 }
 
-// Reads a record's members back, walking the same fields() list: every key is required, and
-// keys the list does not name are skipped.
+// Reads a record's members back, walking the same fields() list: every key is required but the
+// ones added within the log's version (docs/log.md lists them), and keys the list does not name
+// are skipped.
 class FieldReader {
  public:
   explicit FieldReader(const Json& object) : object_(object) {}
 
   template <class T>
   void operator()(const char* key, T& value) {
+    if (added_within_version(key) && !object_.contains(key)) {
+      value = T{};
+      return;
+    }
     read(member(object_, key), key, value);
   }
 
@@ -541,6 +551,11 @@ std::string match_config_json(const MatchConfig& c) {
       out.string(ir::name(*team.scheme));
     } else {
       out.null();
+    }
+    if (team.start_weights) {  // only then, so that other matches' logs stay as they were
+      out.key("start_weights").begin_array();
+      for (double w : *team.start_weights) out.number(w);
+      out.end_array();
     }
     out.end_object();
   }

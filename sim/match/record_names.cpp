@@ -8,13 +8,14 @@ namespace {
 
 using ir::in_order;
 
-constexpr std::array<Named<EventKind>, 26> kEventKinds = {{
+constexpr std::array<Named<EventKind>, 27> kEventKinds = {{
     {EventKind::PlayChange, "play_change"},
     {EventKind::RoleChange, "role_change"},
     {EventKind::LeaderChange, "leader_change"},
     {EventKind::FallbackEntered, "fallback_entered"},
     {EventKind::FallbackLeft, "fallback_left"},
     {EventKind::ForbidHeld, "forbid_held"},
+    {EventKind::Outcome, "outcome"},
     {EventKind::TeamLeaderChange, "team_leader_change"},
     {EventKind::LeadersSplit, "leaders_split"},
     {EventKind::LeadersMerged, "leaders_merged"},
@@ -72,7 +73,7 @@ static_assert(in_order(kRemovalReasons) &&
               kRemovalReasons.back().value == RemovalReason::Requested);
 
 using coord::Reason;
-constexpr std::array<Named<Reason>, 10> kReasons = {{
+constexpr std::array<Named<Reason>, 12> kReasons = {{
     {Reason::Selected, "selected"},
     {Reason::NoLongerApplicable, "no-longer-applicable"},
     {Reason::Forbidden, "forbidden"},
@@ -83,8 +84,10 @@ constexpr std::array<Named<Reason>, 10> kReasons = {{
     {Reason::Takeover, "takeover"},
     {Reason::TeamChanged, "team-changed"},
     {Reason::Reassigned, "reassigned"},
+    {Reason::Drawn, "drawn"},
+    {Reason::Outcome, "outcome"},
 }};
-static_assert(in_order(kReasons) && kReasons.back().value == Reason::Reassigned);
+static_assert(in_order(kReasons) && kReasons.back().value == Reason::Outcome);
 
 using behavior::ActionType;
 constexpr std::array<Named<ActionType>, behavior::kActionTypes> kActions = {{
@@ -98,15 +101,16 @@ constexpr std::array<Named<ActionType>, behavior::kActionTypes> kActions = {{
 }};
 static_assert(in_order(kActions) && kActions.back().value == ActionType::Stand);
 
-constexpr std::array<Named<CoachAction>, 5> kCoachActions = {{
+constexpr std::array<Named<CoachAction>, 7> kCoachActions = {{
     {CoachAction::Timeout, "timeout"},
     {CoachAction::Resume, "resume"},
     {CoachAction::ForcePlay, "force_play"},
     {CoachAction::SetWeights, "set_weights"},
     {CoachAction::ReplacePlaybook, "replace_playbook"},
+    {CoachAction::FreezeWeights, "freeze_weights"},
+    {CoachAction::ResetWeights, "reset_weights"},
 }};
-static_assert(in_order(kCoachActions) &&
-              kCoachActions.back().value == CoachAction::ReplacePlaybook);
+static_assert(in_order(kCoachActions) && kCoachActions.back().value == CoachAction::ResetWeights);
 
 constexpr std::array<Named<CrashRule>, 2> kCrashRules = {{
     {CrashRule::BelievedLeader, "believed_leader"},

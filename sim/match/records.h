@@ -102,6 +102,21 @@ struct RobotRecord {
   }
 };
 
+// A team's play weights under ADAPT, as its leader holds them (with nobody leading, the first
+// robot's on the field; coord::PlayWeights).
+struct AdaptationRecord {
+  std::vector<double> weights;  // one per play, in playbook order
+  int version = 0;              // how many times they changed (updates, the coach's calls)
+  bool frozen = false;          // the coach froze them
+
+  template <class R, class Io>
+  static void fields(R& r, Io& io) {
+    io("weights", r.weights);
+    io("version", r.version);
+    io("frozen", r.frozen);
+  }
+};
+
 // One team as the viewers' scoreboard shows it, computed once here from its robots.
 struct TeamRecord {
   int team = 0;
@@ -114,6 +129,8 @@ struct TeamRecord {
                               // broadcast, in number order
   bool timeout_used = false;  // the team's one timeout of the game
   NetworkRecord network;
+  // ADAPT: the weights the team selects with (AdaptationRecord); none for a playbook without.
+  std::optional<AdaptationRecord> adaptation;
 
   template <class R, class Io>
   static void fields(R& r, Io& io) {
@@ -124,6 +141,7 @@ struct TeamRecord {
     io("fallback", r.fallback);
     io("timeout_used", r.timeout_used);
     io("network", r.network);
+    io("adaptation", r.adaptation);
   }
 };
 
@@ -168,6 +186,7 @@ enum class EventKind : std::uint8_t {
   FallbackEntered,
   FallbackLeft,
   ForbidHeld,
+  Outcome,
   // From the match.
   TeamLeaderChange,
   LeadersSplit,
@@ -193,7 +212,15 @@ enum class EventKind : std::uint8_t {
 };
 
 // What a coach's call asked for.
-enum class CoachAction : std::uint8_t { Timeout, Resume, ForcePlay, SetWeights, ReplacePlaybook };
+enum class CoachAction : std::uint8_t {
+  Timeout,
+  Resume,
+  ForcePlay,
+  SetWeights,
+  ReplacePlaybook,
+  FreezeWeights,
+  ResetWeights,
+};
 
 // Why a coach's call was refused: the log's `refusal`, and the protocol's error code.
 enum class CoachRefusal : std::uint8_t {
@@ -236,6 +263,28 @@ using RoleChange = AgentChange<EventKind::RoleChange>;
 using FallbackEntered = AgentChange<EventKind::FallbackEntered>;
 using FallbackLeft = AgentChange<EventKind::FallbackLeft>;
 using ForbidHeld = AgentChange<EventKind::ForbidHeld>;
+
+// The leader saw one of its playbook's OUTCOME lines happen to the play it runs, which ends the
+// play; with ADAPT it updated the play's weight (unless the coach froze them or forced the play).
+struct Outcome {
+  static constexpr EventKind kind = EventKind::Outcome;
+  int team = 0;
+  int number = 1;               // the leader
+  std::string play;             // the play it happened to
+  std::string outcome;          // as the playbook writes it: goalFor, ..., timeout, a predicate
+  double reward = 0;            // the OUTCOME line's
+  std::vector<double> weights;  // ADAPT: every play's weight after it; empty without ADAPT
+
+  template <class R, class Io>
+  static void fields(R& r, Io& io) {
+    io("team", r.team);
+    io("number", r.number);
+    io("play", r.play);
+    io("outcome", r.outcome);
+    io("reward", r.reward);
+    io("weights", r.weights);
+  }
+};
 
 // Whose assignment a robot runs changed: robot numbers, none for nobody's.
 struct LeaderChange {
@@ -324,6 +373,7 @@ struct Coach {
   std::vector<double> weights;  // SetWeights: one per play, in playbook order
   std::string playbook;         // ReplacePlaybook: its file name ("": none given)
   std::string ir_hash;          // ReplacePlaybook: playbook_hash()
+  bool frozen = false;          // FreezeWeights: frozen (true) or thawed (false)
   bool scheduled = false;       // the experiment's coach schedule, not a live coach, made it
   bool accepted = false;
   std::optional<CoachRefusal> refusal;
@@ -345,8 +395,12 @@ struct Coach {
         io("playbook", r.playbook);
         io("ir_hash", r.ir_hash);
         break;
+      case CoachAction::FreezeWeights:
+        io("frozen", r.frozen);
+        break;
       case CoachAction::Timeout:
       case CoachAction::Resume:
+      case CoachAction::ResetWeights:
         break;
     }
     io("scheduled", r.scheduled);
@@ -497,7 +551,7 @@ struct TrialEnd {
 // One event's kind and fields: the alternative of index k is the kind EventKind(k).
 using EventBody =
     std::variant<event::PlayChange, event::RoleChange, event::LeaderChange, event::FallbackEntered,
-                 event::FallbackLeft, event::ForbidHeld, event::TeamLeaderChange,
+                 event::FallbackLeft, event::ForbidHeld, event::Outcome, event::TeamLeaderChange,
                  event::LeadersSplit, event::LeadersMerged, event::LeaderCrash, event::Coach,
                  event::Goal, event::OutOfPlay, event::Restart, event::BallDropped, event::Penalty,
                  event::Return, event::Crash, event::Timeout, event::Resume, event::HalfTime,

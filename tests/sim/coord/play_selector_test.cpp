@@ -23,7 +23,9 @@ ir::TeamFeatures with_possession(ir::PossessionValue possession) {
 Selection select(const ir::Playbook& playbook, const ir::TeamFeatures& team, std::int32_t current) {
   ir::PredicateEvaluator evaluator(playbook);
   evaluator.update(team, 0);
-  return PlaySelector(playbook).select(playbook, evaluator, current);
+  std::vector<double> weights;
+  for (const ir::Play& play : playbook.plays) weights.push_back(play.weight);
+  return PlaySelector(playbook).select(playbook, weights, evaluator, current);
 }
 
 // Default D (weight 1) and an always-applicable play E of weight `e`.

@@ -275,7 +275,9 @@ TEST(MatchLogTest, HeaderTeamsCarryTheirRolesRegions) {
 TEST(MatchLogTest, StateRecordsHaveTheDocumentedShape) {
   StringLogSink sink;
   LogWriter writer(sink);
-  writer.write_state(sample_state());
+  StateRecord state = sample_state();
+  state.teams[0].adaptation = AdaptationRecord{{1, 2.5}, 3, true};
+  writer.write_state(state);
   const std::string network_0 =
       R"({"sent":0,"rate_capped":0,"delivered":7,"lost":0,"blacked_out":0,"overflowed":0,)"
       R"("mean_latency":0,"last_delivery":1.2})";
@@ -295,9 +297,10 @@ TEST(MatchLogTest, StateRecordsHaveTheDocumentedShape) {
             R"("teams":[{"team":0,"playbook":"a.play","play":"P","leader":1,"fallback":[2],)"
             R"("timeout_used":false,"network":)" +
                 network_0 +
-                R"(},{"team":1,"playbook":"b.play","play":null,"leader":null,"fallback":[],)"
+                R"(,"adaptation":{"weights":[1,2.5],"version":3,"frozen":true}},)"
+                R"({"team":1,"playbook":"b.play","play":null,"leader":null,"fallback":[],)"
                 R"("timeout_used":true,"network":)" +
-                network_1 + "}]}\n");
+                network_1 + R"(,"adaptation":null}]})" + "\n");
 }
 
 TEST(MatchLogTest, ACutOffLogReadsWithoutItsEnd) {
