@@ -20,6 +20,9 @@ declaration
     | forbidDecl
     | fixedDecl
     | coordinationDecl
+    | selectionDecl
+    | adaptDecl
+    | outcomeDecl
     | predicateDecl
     | roleDecl
     ;
@@ -31,6 +34,7 @@ playDirective
     | ROLES NUMBER NAME*           # rolesDirective
     | ORDER NAME+                  # orderDirective
     | WEIGHT signedNumber          # weightDirective
+    | DURATION NUMBER              # durationDirective
     ;
 
 literal : BANG? NAME ;
@@ -42,6 +46,14 @@ leaderDecl       : LEADER (NAME | NUMBER) ;
 forbidDecl       : FORBID NAME ARROW NAME ;
 fixedDecl        : FIXED NUMBER NAME ;
 coordinationDecl : COORDINATION NAME (HYSTERESIS NUMBER)? ;
+selectionDecl    : SELECTION NAME ;
+adaptDecl        : ADAPT NAME adaptOption* ;
+outcomeDecl      : OUTCOME NAME signedNumber ;
+
+adaptOption
+    : RATE NUMBER                  # rateOption
+    | BOUNDS NUMBER NUMBER         # boundsOption
+    ;
 
 predicateDecl : PREDICATE NAME ASSIGN expr predicateOption* ;
 predicateOption
@@ -81,7 +93,8 @@ primary
     ;
 
 // ---------------------------------------------------------------------------------------------
-// Tokens
+// Tokens. The upper-case keywords come first, PLAY to DURATION, one run: error recovery
+// (compiler/syntax/parse.cpp) treats that run as the places it resumes at.
 
 PLAY         : 'PLAY' ;
 APPLICABLE   : 'APPLICABLE' ;
@@ -102,6 +115,12 @@ ROLE         : 'ROLE' ;
 BEHAVIOR     : 'BEHAVIOR' ;
 REGION       : 'REGION' ;
 UTILITY      : 'UTILITY' ;
+SELECTION    : 'SELECTION' ;
+ADAPT        : 'ADAPT' ;
+RATE         : 'RATE' ;
+BOUNDS       : 'BOUNDS' ;
+OUTCOME      : 'OUTCOME' ;
+DURATION     : 'DURATION' ;
 
 AND   : 'and' ;
 OR    : 'or' ;

@@ -10,7 +10,7 @@
 
 namespace huddle::ir {
 
-inline constexpr int kIrVersion = 2;
+inline constexpr int kIrVersion = 3;
 
 // ---------------------------------------------------------------------------------------------
 // Expressions, lowered to a tape: nodes in evaluation order, each reading only earlier nodes,

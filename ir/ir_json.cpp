@@ -89,6 +89,7 @@ void to_json(ordered_json& j, const Play& play) {
   j = ordered_json::object();
   j["name"] = play.name;
   j["weight"] = play.weight;
+  j["duration"] = play.duration;
   j["applicable"] = play.applicable;
   j["form"] = name(play.form);
   j["order"] = play.order;
@@ -103,6 +104,28 @@ void to_json(ordered_json& j, const Forbid& forbid) {
   j = ordered_json{{"from", forbid.from}, {"to", forbid.to}};
 }
 
+void to_json(ordered_json& j, const Outcome& outcome) {
+  j = ordered_json::object();
+  j["kind"] = name(outcome.kind);
+  // A predicate index, as literals and nodes refer to predicates; null for the other kinds.
+  if (outcome.kind == OutcomeKind::Predicate) {
+    j["predicate"] = outcome.predicate;
+  } else {
+    j["predicate"] = nullptr;
+  }
+  j["reward"] = outcome.reward;
+}
+
+void to_json(ordered_json& j, const Adaptation& adaptation) {
+  j = ordered_json::object();
+  j["enabled"] = adaptation.enabled;
+  j["rule"] = name(adaptation.rule);
+  j["rate"] = adaptation.rate;
+  j["min_weight"] = adaptation.min_weight;
+  j["max_weight"] = adaptation.max_weight;
+  j["outcomes"] = adaptation.outcomes;
+}
+
 void to_json(ordered_json& j, const Playbook& playbook) {
   j = ordered_json::object();
   j["ir_version"] = playbook.ir_version;
@@ -113,6 +136,8 @@ void to_json(ordered_json& j, const Playbook& playbook) {
   j["comm_timeout"] = playbook.comm_timeout;
   j["fixed_leader"] = playbook.fixed_leader;
   j["greedy_hysteresis"] = playbook.greedy_hysteresis;
+  j["selection"] = name(playbook.selection);
+  j["adaptation"] = playbook.adaptation;
   j["fixed"] = playbook.fixed;
   j["forbidden"] = playbook.forbidden;
   j["predicates"] = playbook.predicates;
@@ -543,13 +568,15 @@ class Reader {
 
   void read(const json& value, const std::string& pointer, Play& play) {
     if (!object(value, pointer,
-                {"name", "weight", "applicable", "form", "order", "roles_for_count"})) {
+                {"name", "weight", "duration", "applicable", "form", "order", "roles_for_count"})) {
       return;
     }
     field(value, pointer, "name",
           [&](const json& v, const std::string& p) { read(v, p, play.name); });
     field(value, pointer, "weight",
           [&](const json& v, const std::string& p) { read(v, p, play.weight); });
+    field(value, pointer, "duration",
+          [&](const json& v, const std::string& p) { read(v, p, play.duration); });
     field(value, pointer, "applicable",
           [&](const json& v, const std::string& p) { read_array(v, p, play.applicable); });
     field(value, pointer, "form", [&](const json& v, const std::string& p) {
@@ -559,6 +586,45 @@ class Reader {
           [&](const json& v, const std::string& p) { read_array(v, p, play.order); });
     field(value, pointer, "roles_for_count",
           [&](const json& v, const std::string& p) { read_array(v, p, play.roles_for_count); });
+  }
+
+  void read(const json& value, const std::string& pointer, Outcome& outcome) {
+    if (!object(value, pointer, {"kind", "predicate", "reward"})) return;
+    field(value, pointer, "kind", [&](const json& v, const std::string& p) {
+      read_enum(v, p, outcome.kind, find_outcome_kind, all_outcomes(), "outcome kind");
+    });
+    // An index for a `predicate` outcome, null for the others (validate checks which is which).
+    field(value, pointer, "predicate", [&](const json& v, const std::string& p) {
+      if (v.is_null()) {
+        outcome.predicate = -1;
+      } else if (v.is_number_integer()) {
+        read(v, p, outcome.predicate);
+      } else {
+        error(p, "expected a predicate index or null, found " + describe(v));
+      }
+    });
+    field(value, pointer, "reward",
+          [&](const json& v, const std::string& p) { read(v, p, outcome.reward); });
+  }
+
+  void read(const json& value, const std::string& pointer, Adaptation& adaptation) {
+    if (!object(value, pointer,
+                {"enabled", "rule", "rate", "min_weight", "max_weight", "outcomes"})) {
+      return;
+    }
+    field(value, pointer, "enabled",
+          [&](const json& v, const std::string& p) { read(v, p, adaptation.enabled); });
+    field(value, pointer, "rule", [&](const json& v, const std::string& p) {
+      read_enum(v, p, adaptation.rule, find_update_rule, all_update_rules(), "update rule");
+    });
+    field(value, pointer, "rate",
+          [&](const json& v, const std::string& p) { read(v, p, adaptation.rate); });
+    field(value, pointer, "min_weight",
+          [&](const json& v, const std::string& p) { read(v, p, adaptation.min_weight); });
+    field(value, pointer, "max_weight",
+          [&](const json& v, const std::string& p) { read(v, p, adaptation.max_weight); });
+    field(value, pointer, "outcomes",
+          [&](const json& v, const std::string& p) { read_array(v, p, adaptation.outcomes); });
   }
 
   void read(const json& value, const std::string& pointer, Fixed& fixed) {
@@ -605,8 +671,8 @@ class Reader {
     const std::string root;
     if (!object(value, root,
                 {"ir_version", "source", "team_size", "scheme", "default_play", "comm_timeout",
-                 "fixed_leader", "greedy_hysteresis", "fixed", "forbidden", "predicates", "roles",
-                 "plays"})) {
+                 "fixed_leader", "greedy_hysteresis", "selection", "adaptation", "fixed",
+                 "forbidden", "predicates", "roles", "plays"})) {
       return;
     }
     field(value, root, "source",
@@ -627,6 +693,11 @@ class Reader {
           [&](const json& v, const std::string& p) { read(v, p, playbook.fixed_leader); });
     field(value, root, "greedy_hysteresis",
           [&](const json& v, const std::string& p) { read(v, p, playbook.greedy_hysteresis); });
+    field(value, root, "selection", [&](const json& v, const std::string& p) {
+      read_enum(v, p, playbook.selection, find_selection, all_selections(), "selection");
+    });
+    field(value, root, "adaptation",
+          [&](const json& v, const std::string& p) { read(v, p, playbook.adaptation); });
     field(value, root, "fixed",
           [&](const json& v, const std::string& p) { read_array(v, p, playbook.fixed); });
     field(value, root, "forbidden",

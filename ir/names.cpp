@@ -39,6 +39,38 @@ constexpr std::array<Named<Scheme>, 3> kSchemes = {{
 }};
 static_assert(in_order(kSchemes) && kSchemes.back().value == Scheme::Greedy);
 
+constexpr std::array<Named<Selection>, 2> kSelections = {{
+    {Selection::Best, "best"},
+    {Selection::Weighted, "weighted"},
+}};
+static_assert(in_order(kSelections) && kSelections.back().value == Selection::Weighted);
+
+constexpr std::array<Named<UpdateRule>, 2> kUpdateRules = {{
+    {UpdateRule::Hedge, "hedge"},
+    {UpdateRule::Exp3, "exp3"},
+}};
+static_assert(in_order(kUpdateRules) && kUpdateRules.back().value == UpdateRule::Exp3);
+
+constexpr std::array<OutcomeInfo, 7> kOutcomes = {{
+    {OutcomeKind::GoalFor, "goal_for", "goalFor", "we scored"},
+    {OutcomeKind::GoalAgainst, "goal_against", "goalAgainst", "they scored"},
+    {OutcomeKind::TheirHalf, "their_half", "theirHalf",
+     "the ball crossed the centre line into their half"},
+    {OutcomeKind::PossessionWon, "possession_won", "possessionWon",
+     "the team's possession belief became ours"},
+    {OutcomeKind::PossessionLost, "possession_lost", "possessionLost",
+     "the team's possession belief became theirs, from ours"},
+    {OutcomeKind::Timeout, "timeout", "timeout", "the play ran its DURATION"},
+    {OutcomeKind::Predicate, "predicate", "", "a predicate became true"},
+}};
+constexpr bool outcomes_in_order() {
+  for (std::size_t i = 0; i < kOutcomes.size(); ++i) {
+    if (static_cast<std::size_t>(kOutcomes[i].kind) != i) return false;
+  }
+  return kOutcomes.back().kind == OutcomeKind::Predicate;
+}
+static_assert(outcomes_in_order());
+
 constexpr std::array<Named<ValueType>, 4> kValueTypes = {{
     {ValueType::Number, "number"},
     {ValueType::Boolean, "boolean"},
@@ -119,6 +151,39 @@ std::span<const Named<Scheme>> all_schemes() { return kSchemes; }
 std::optional<Scheme> find_scheme(std::string_view name) { return find_in(kSchemes, name); }
 std::string_view name(Scheme scheme) { return name_in(kSchemes, scheme); }
 bool is_valid(Scheme scheme) { return valid_in(kSchemes, scheme); }
+
+std::span<const Named<Selection>> all_selections() { return kSelections; }
+std::optional<Selection> find_selection(std::string_view name) {
+  return find_in(kSelections, name);
+}
+std::string_view name(Selection selection) { return name_in(kSelections, selection); }
+bool is_valid(Selection selection) { return valid_in(kSelections, selection); }
+
+std::span<const Named<UpdateRule>> all_update_rules() { return kUpdateRules; }
+std::optional<UpdateRule> find_update_rule(std::string_view name) {
+  return find_in(kUpdateRules, name);
+}
+std::string_view name(UpdateRule rule) { return name_in(kUpdateRules, rule); }
+bool is_valid(UpdateRule rule) { return valid_in(kUpdateRules, rule); }
+
+std::span<const OutcomeInfo> all_outcomes() { return kOutcomes; }
+std::optional<OutcomeKind> find_outcome_kind(std::string_view name) {
+  for (const OutcomeInfo& outcome : kOutcomes) {
+    if (outcome.name == name) return outcome.kind;
+  }
+  return std::nullopt;
+}
+const OutcomeInfo* find_outcome_word(std::string_view word) {
+  if (word.empty()) return nullptr;
+  for (const OutcomeInfo& outcome : kOutcomes) {
+    if (outcome.word == word) return &outcome;
+  }
+  return nullptr;
+}
+std::string_view name(OutcomeKind kind) {
+  return is_valid(kind) ? kOutcomes[static_cast<std::size_t>(kind)].name : "?";
+}
+bool is_valid(OutcomeKind kind) { return static_cast<std::size_t>(kind) < kOutcomes.size(); }
 
 std::span<const Named<ValueType>> all_value_types() { return kValueTypes; }
 std::optional<ValueType> find_value_type(std::string_view name) {

@@ -1,5 +1,6 @@
 // The names of the IR's enumerations other than features (ir/features.h): one table per
-// enumeration, shared by the semantic phase (BEHAVIOR and COORDINATION names), the JSON writer
+// enumeration, shared by the semantic phase (BEHAVIOR, COORDINATION, SELECTION, ADAPT and
+// OUTCOME words), the JSON writer
 // and loader, and docs/ir.md. No JSON here.
 #pragma once
 
@@ -41,6 +42,31 @@ std::span<const Named<Scheme>> all_schemes();
 std::optional<Scheme> find_scheme(std::string_view name);
 std::string_view name(Scheme scheme);
 
+// Selection modes as `SELECTION best|weighted` spells them (and the JSON).
+std::span<const Named<Selection>> all_selections();
+std::optional<Selection> find_selection(std::string_view name);
+std::string_view name(Selection selection);
+
+// Update rules as `ADAPT hedge|exp3` spells them (and the JSON).
+std::span<const Named<UpdateRule>> all_update_rules();
+std::optional<UpdateRule> find_update_rule(std::string_view name);
+std::string_view name(UpdateRule rule);
+
+// An outcome kind's two spellings: the JSON's (`goal_for`, as every IR enumeration) and the
+// word an OUTCOME line uses (`goalFor`, camelCase like a predicate; empty for Predicate, which
+// an OUTCOME line names by the predicate's own name).
+struct OutcomeInfo {
+  OutcomeKind kind;
+  std::string_view name;  // JSON
+  std::string_view word;  // playbook language; "" for Predicate
+  std::string_view meaning;
+};
+// Every kind, in the order of the enumeration.
+std::span<const OutcomeInfo> all_outcomes();
+std::optional<OutcomeKind> find_outcome_kind(std::string_view name);  // by JSON name
+const OutcomeInfo* find_outcome_word(std::string_view word);          // by language word
+std::string_view name(OutcomeKind kind);
+
 // "number", "boolean", "possession", "point".
 std::span<const Named<ValueType>> all_value_types();
 std::optional<ValueType> find_value_type(std::string_view name);
@@ -67,6 +93,9 @@ std::string_view name(Op op);
 // False for a value outside its enumeration (only possible by casting an integer).
 bool is_valid(Behavior behavior);
 bool is_valid(Scheme scheme);
+bool is_valid(Selection selection);
+bool is_valid(UpdateRule rule);
+bool is_valid(OutcomeKind kind);
 bool is_valid(ValueType type);
 bool is_valid(RoleForm form);
 bool is_valid(Op op);

@@ -85,6 +85,7 @@ class Validator {
     check_fixed();
     check_plays();
     check_forbidden();
+    check_adaptation();
     return std::move(errors_);
   }
 
@@ -239,6 +240,7 @@ class Validator {
       const std::string pointer = at("/plays", i);
       check_name(at(pointer, "name"), play.name, names, "play", i);
       check_finite(at(pointer, "weight"), play.weight, "weight");
+      check_non_negative(at(pointer, "duration"), play.duration, "duration");
       check_applicable(at(pointer, "applicable"), play.applicable);
       check_roles_of(pointer, play, assignable_known, assignable);
     }
@@ -323,6 +325,74 @@ class Validator {
                            std::to_string(previous->to) + ")");
       }
       if (from_ok && to_ok) previous = &forbid;
+    }
+  }
+
+  // Selection and adaptation: what the leader's draw and weight update assume.
+  void check_adaptation() {
+    const Adaptation& adaptation = playbook_.adaptation;
+    if (!is_valid(playbook_.selection)) error("/selection", "unknown selection");
+    const bool weighted = playbook_.selection == Selection::Weighted;
+    if ((weighted || adaptation.enabled) && playbook_.scheme != Scheme::PlayBased) {
+      error(weighted ? "/selection" : "/adaptation/enabled",
+            std::string(weighted ? "weighted selection" : "adaptation") +
+                " needs the play-based scheme (`plays`), found " + ticked(name(playbook_.scheme)));
+    }
+    const std::string pointer = "/adaptation";
+    if (!is_valid(adaptation.rule)) error(at(pointer, "rule"), "unknown update rule");
+    if (!(adaptation.rate > 0 && adaptation.rate <= 1)) {  // false for NaN too
+      error(at(pointer, "rate"),
+            "rate must be a number > 0 and <= 1, found " + number_text(adaptation.rate));
+    }
+    const bool bounds_valid = std::isfinite(adaptation.max_weight) && adaptation.min_weight > 0 &&
+                              adaptation.min_weight < adaptation.max_weight;
+    if (!bounds_valid) {
+      error(at(pointer, "min_weight"), "bounds need 0 < min_weight < max_weight (finite), found " +
+                                           number_text(adaptation.min_weight) + " and " +
+                                           number_text(adaptation.max_weight));
+    }
+    if (adaptation.enabled) {
+      if (playbook_.plays.size() > static_cast<std::size_t>(kMaxAdaptivePlays)) {
+        error("/plays", std::to_string(playbook_.plays.size()) +
+                            " plays; adaptation allows at most " +
+                            std::to_string(kMaxAdaptivePlays));
+      }
+      for (std::size_t i = 0; bounds_valid && i < playbook_.plays.size(); ++i) {
+        const double weight = playbook_.plays[i].weight;
+        if (weight >= adaptation.min_weight && weight <= adaptation.max_weight) continue;
+        error(at(at("/plays", i), "weight"),
+              "weight " + number_text(weight) + " outside the adaptation's bounds " +
+                  number_text(adaptation.min_weight) + ".." + number_text(adaptation.max_weight));
+      }
+    }
+    const std::string outcomes = at(pointer, "outcomes");
+    std::vector<std::pair<OutcomeKind, std::int32_t>> seen;
+    for (std::size_t i = 0; i < adaptation.outcomes.size(); ++i) {
+      const Outcome& outcome = adaptation.outcomes[i];
+      const std::string here = at(outcomes, i);
+      if (!is_valid(outcome.kind)) {
+        error(at(here, "kind"), "unknown outcome kind");
+        continue;
+      }
+      if (outcome.kind == OutcomeKind::Predicate) {
+        if (!check_index(at(here, "predicate"), outcome.predicate, playbook_.predicates.size(),
+                         "predicate", "predicates")) {
+          continue;
+        }
+      } else if (outcome.predicate != -1) {
+        error(at(here, "predicate"), "only a `predicate` outcome names a predicate (null here)");
+        continue;
+      }
+      check_finite(at(here, "reward"), outcome.reward, "reward");
+      const std::pair key(outcome.kind, outcome.predicate);
+      if (std::find(seen.begin(), seen.end(), key) != seen.end()) {
+        error(here, "outcome " + ticked(name(outcome.kind)) +
+                        (outcome.kind == OutcomeKind::Predicate
+                             ? " of predicate " + std::to_string(outcome.predicate)
+                             : std::string()) +
+                        " listed twice");
+      }
+      seen.push_back(key);
     }
   }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <span>
 
 #include "compiler/sema/types.h"
 #include "compiler/syntax/keywords.h"
@@ -22,7 +23,11 @@ using syntax::Token;
 constexpr const auto& kDeclarations = syntax::kDeclarationKeywords;
 constexpr const auto& kPlayDirectives = syntax::kPlayDirectiveKeywords;
 constexpr const auto& kRoleClauses = syntax::kRoleClauseKeywords;
-constexpr const auto& kPredicateOptions = syntax::kOptionKeywords;
+// The options: HYSTERESIS and HOLD on a PREDICATE (HYSTERESIS alone on COORDINATION), RATE and
+// BOUNDS on ADAPT (keywords.h lists them in that order).
+constexpr auto kPredicateOptions = std::span(syntax::kOptionKeywords).first<2>();
+constexpr auto kAdaptOptions = std::span(syntax::kOptionKeywords).subspan<2>();
+static_assert(kPredicateOptions[1] == "HOLD" && kAdaptOptions[0] == "RATE");
 
 bool is_declaration(std::string_view word) {
   return std::find(kDeclarations.begin(), kDeclarations.end(), word) != kDeclarations.end();
@@ -93,6 +98,7 @@ CompletionContext completion_context(std::string_view text, Place place) {
                      : word == "ROLE"         ? Within::Role
                      : word == "PREDICATE"    ? Within::Predicate
                      : word == "COORDINATION" ? Within::Coordination
+                     : word == "ADAPT"        ? Within::Adapt
                                               : Within::Top;
     break;
   }
@@ -119,15 +125,16 @@ CompletionContext completion_context(std::string_view text, Place place) {
     if (k == "BEHAVIOR") return n == 0 ? Kind::Behaviors : Kind::Keywords;
     if (k == "COORDINATION") return n == 0 ? Kind::Schemes : Kind::Keywords;
     if (k == "LEADER") return n == 0 ? Kind::Nothing : Kind::Keywords;  // `lowest` or a number
-    if (k == "REGION") {
-      const auto numbers = std::count_if(
-          args.begin(), args.end(), [](const Token* t) { return t->kind == Token::Kind::Number; });
-      return numbers < 4 ? Kind::Nothing : Kind::Keywords;
-    }
-    // TEAM, COMM_TIMEOUT, WEIGHT, HYSTERESIS, HOLD: one number (WEIGHT's may have a sign).
-    const bool number_seen = std::any_of(
+    if (k == "SELECTION") return n == 0 ? Kind::Selections : Kind::Keywords;
+    if (k == "ADAPT") return n == 0 ? Kind::UpdateRules : Kind::Keywords;
+    const auto numbers = std::count_if(
         args.begin(), args.end(), [](const Token* t) { return t->kind == Token::Kind::Number; });
-    return number_seen ? Kind::Keywords : Kind::Nothing;
+    if (k == "REGION") return numbers < 4 ? Kind::Nothing : Kind::Keywords;
+    if (k == "BOUNDS") return numbers < 2 ? Kind::Nothing : Kind::Keywords;
+    if (k == "OUTCOME" && n == 0) return Kind::Outcomes;
+    // TEAM, COMM_TIMEOUT, WEIGHT, DURATION, HYSTERESIS, HOLD, RATE, and OUTCOME after its name:
+    // one number (WEIGHT's and OUTCOME's may have a sign).
+    return numbers > 0 ? Kind::Keywords : Kind::Nothing;
   };
   context.kind = kind();
   return context;
@@ -159,6 +166,7 @@ std::vector<CompletionItem> complete(const compiler::Analysis& analysis,
       if (context.within == Within::Role) keywords(kRoleClauses);
       if (context.within == Within::Predicate) keywords(kPredicateOptions);
       if (context.within == Within::Coordination) keywords(std::array{kPredicateOptions[0]});
+      if (context.within == Within::Adapt) keywords(kAdaptOptions);
       keywords(kDeclarations);
       break;
     case Kind::Roles:
@@ -183,6 +191,23 @@ std::vector<CompletionItem> complete(const compiler::Analysis& analysis,
     case Kind::Schemes:
       for (const auto& scheme : ir::all_schemes())
         add(scheme.name, CompletionItem::Kind::Scheme, {});
+      break;
+    case Kind::Selections:
+      for (const auto& selection : ir::all_selections()) {
+        add(selection.name, CompletionItem::Kind::Scheme, {});
+      }
+      break;
+    case Kind::UpdateRules:
+      for (const auto& rule : ir::all_update_rules()) {
+        add(rule.name, CompletionItem::Kind::Scheme, {});
+      }
+      break;
+    case Kind::Outcomes:
+      for (const ir::OutcomeInfo& outcome : ir::all_outcomes()) {
+        if (outcome.word.empty()) continue;  // a predicate outcome: the predicates follow
+        add(outcome.word, CompletionItem::Kind::Constant, std::string(outcome.meaning));
+      }
+      predicates();
       break;
     case Kind::Expression: {
       predicates();

@@ -1,8 +1,9 @@
 // Completion: what may be written at a position, from the compiler's own tokens before it, and
 // the names of the file's analysis that fit. Only roles after `ROLES k`, only plays after
-// `FORBID` or `DEFAULT`, only predicates after `APPLICABLE`, expression names in a PREDICATE's
-// or UTILITY's expression, members after `ball.`, keywords where a directive or declaration
-// may start.
+// `FORBID` or `DEFAULT`, only predicates after `APPLICABLE`, the outcome words and predicates
+// after `OUTCOME`, the words of `SELECTION` and `ADAPT` after them, expression names in a
+// PREDICATE's or UTILITY's expression, members after `ball.`, keywords where a directive or
+// declaration may start.
 #pragma once
 
 #include <cstdint>
@@ -17,18 +18,21 @@ namespace huddle::lsp {
 
 struct CompletionContext {
   enum class Kind : std::uint8_t {
-    Nothing,     // a new name (after PLAY, ROLE, PREDICATE) or a number is expected
-    Keywords,    // a declaration, or a directive or clause of `within`
-    Roles,       // ROLES k …, ORDER …, FIXED n …
-    Plays,       // DEFAULT …, FORBID … -> …
-    Predicates,  // APPLICABLE …
-    Behaviors,   // BEHAVIOR …
-    Schemes,     // COORDINATION …
-    Expression,  // an operand of an expression: predicates, features, functions, constants
-    Member,      // after `object.`: the members of `object`
+    Nothing,      // a new name (after PLAY, ROLE, PREDICATE) or a number is expected
+    Keywords,     // a declaration, or a directive or clause of `within`
+    Roles,        // ROLES k …, ORDER …, FIXED n …
+    Plays,        // DEFAULT …, FORBID … -> …
+    Predicates,   // APPLICABLE …
+    Behaviors,    // BEHAVIOR …
+    Schemes,      // COORDINATION …
+    Selections,   // SELECTION …
+    UpdateRules,  // ADAPT …
+    Outcomes,     // OUTCOME …: the built-in outcome words and the predicates
+    Expression,   // an operand of an expression: predicates, features, functions, constants
+    Member,       // after `object.`: the members of `object`
   };
   // The declaration the position is in, for which directives or clauses come next.
-  enum class Within : std::uint8_t { Top, Play, Role, Predicate, Coordination };
+  enum class Within : std::uint8_t { Top, Play, Role, Predicate, Coordination, Adapt };
 
   Kind kind = Kind::Keywords;
   Within within = Within::Top;
@@ -46,7 +50,7 @@ struct CompletionItem {
     Role,
     Play,
     Behavior,
-    Scheme,
+    Scheme,  // a word of COORDINATION, SELECTION or ADAPT
     Feature,
     Function,
     Constant

@@ -38,6 +38,13 @@ class Lowerer {
     out.fixed_leader = settings.fixed_leader;
     out.scheme = settings.scheme;
     out.greedy_hysteresis = settings.greedy_hysteresis;
+    out.selection = settings.selection;
+    out.adaptation = settings.adaptation;
+    for (ir::Outcome& outcome : out.adaptation.outcomes) {
+      if (outcome.kind == ir::OutcomeKind::Predicate) {
+        outcome.predicate = ir_predicate_[static_cast<std::size_t>(outcome.predicate)];
+      }
+    }
 
     out.fixed = settings.fixed;
     std::stable_sort(out.fixed.begin(), out.fixed.end(),
@@ -155,6 +162,7 @@ class Lowerer {
     ir::Play out;
     out.name = decl.name.text;
     out.weight = info.weight;
+    out.duration = info.duration;
     out.applicable.reserve(decl.applicable.size());
     for (const ast::Applicable& line : decl.applicable) {
       std::vector<ir::Literal> conjunction;

@@ -21,6 +21,7 @@ SemanticModel analyze(const ast::Playbook& prelude, const ast::Playbook& playboo
   order_predicates(model, diagnostics);
   check_roles(model, diagnostics);
   check_plays(model, diagnostics);
+  check_adaptation(model, diagnostics);
   report_warnings(model, diagnostics);
   model.references = collect_references(model);
   return model;

@@ -1,9 +1,11 @@
 #include "compiler/sema/checks.h"
 
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <cstddef>
 #include <string>
+#include <unordered_map>
 
 #include "compiler/sema/types.h"
 #include "ir/names.h"
@@ -170,6 +172,126 @@ void check_leader(SemanticModel& model, diag::Diagnostics& diagnostics) {
     return;
   }
   settings.fixed_leader = static_cast<int>(robot.value);
+}
+
+// SELECTION weighted and ADAPT need a leader that selects plays, the play-based scheme's.
+void require_play_scheme(const Settings& settings, std::string_view what, diag::SourceRange range,
+                         diag::Diagnostics& diagnostics) {
+  std::string reason;
+  switch (settings.scheme) {
+    case ir::Scheme::PlayBased:
+      return;
+    case ir::Scheme::Greedy:
+      reason = "the `greedy` scheme has no plays to select";
+      break;
+    case ir::Scheme::UtilityBased:
+      reason = "under `utility` every robot selects for itself, so no leader draws and adapts";
+      break;
+  }
+  diagnostics.report(DiagKind::NeedsPlayScheme, range, {std::string(what), reason});
+}
+
+// selectionDecl : SELECTION NAME. After COORDINATION, which it is checked against.
+void check_selection(SemanticModel& model, diag::Diagnostics& diagnostics) {
+  const ast::SelectionSetting* selection =
+      first_setting(model.playbook->selections, "SELECTION", diagnostics);
+  if (selection == nullptr) return;
+  const auto mode = ir::find_selection(selection->mode.text);
+  if (!mode) {
+    diagnostics.report(DiagKind::UnknownSelection, selection->mode.range,
+                       {selection->mode.text, quoted_names(ir::all_selections())});
+    return;
+  }
+  model.settings.selection = *mode;
+  if (*mode == ir::Selection::Weighted) {
+    require_play_scheme(model.settings, "SELECTION weighted", selection->range, diagnostics);
+  }
+}
+
+// adaptDecl : ADAPT NAME adaptOption*. After COORDINATION, which it is checked against.
+void check_adapt(SemanticModel& model, diag::Diagnostics& diagnostics) {
+  Settings& settings = model.settings;
+  const ast::AdaptSetting* adapt = first_setting(model.playbook->adapts, "ADAPT", diagnostics);
+  if (adapt == nullptr) return;
+  settings.adapt = adapt;
+  ir::Adaptation& adaptation = settings.adaptation;
+  adaptation.enabled = true;
+  if (const auto rule = ir::find_update_rule(adapt->rule.text)) {
+    adaptation.rule = *rule;
+  } else {
+    diagnostics.report(DiagKind::UnknownUpdateRule, adapt->rule.range,
+                       {adapt->rule.text, quoted_names(ir::all_update_rules())});
+  }
+
+  // adaptOption : RATE NUMBER
+  for (std::size_t i = 1; i < adapt->rates.size(); ++i) {
+    report_repeat(diagnostics, DiagKind::DuplicateSetting, adapt->rates[i].range,
+                  adapt->rates[0].range, {"RATE"});
+  }
+  if (!adapt->rates.empty() && readable(adapt->rates.front().rate)) {
+    const ast::Number& rate = adapt->rates.front().rate;
+    if (rate.value > 0 && rate.value <= 1) {
+      adaptation.rate = rate.value;
+    } else {
+      diagnostics.report(DiagKind::SettingOutOfRange, rate.range,
+                         {"RATE", "greater than 0 and at most 1", rate.text});
+    }
+  }
+
+  // adaptOption : BOUNDS NUMBER NUMBER
+  for (std::size_t i = 1; i < adapt->bounds.size(); ++i) {
+    report_repeat(diagnostics, DiagKind::DuplicateSetting, adapt->bounds[i].range,
+                  adapt->bounds[0].range, {"BOUNDS"});
+  }
+  if (!adapt->bounds.empty()) {
+    const ast::BoundsOption& bounds = adapt->bounds.front();
+    settings.bounds_known = false;
+    if (readable(bounds.min) && readable(bounds.max)) {
+      if (bounds.min.value > 0 && bounds.min.value < bounds.max.value) {
+        adaptation.min_weight = bounds.min.value;
+        adaptation.max_weight = bounds.max.value;
+        settings.bounds = &bounds;
+        settings.bounds_known = true;
+      } else {
+        diagnostics.report(DiagKind::BadBounds, bounds.range, {bounds.min.text, bounds.max.text});
+      }
+    }
+  }
+  require_play_scheme(settings, "ADAPT", adapt->range, diagnostics);
+}
+
+// outcomeDecl : OUTCOME NAME signedNumber. A built-in outcome word wins over a predicate of the
+// same name.
+void check_outcomes(SemanticModel& model, diag::Diagnostics& diagnostics) {
+  std::unordered_map<std::string_view, const ast::OutcomeLine*> first_by_name;
+  for (const ast::OutcomeLine& line : model.playbook->outcomes) {
+    ir::Outcome outcome;
+    outcome.reward = line.reward.value;
+    if (const ir::OutcomeInfo* builtin = ir::find_outcome_word(line.outcome.text)) {
+      outcome.kind = builtin->kind;
+    } else if (const std::int32_t p = model.scope.find_predicate(line.outcome.text); p >= 0) {
+      outcome.kind = ir::OutcomeKind::Predicate;
+      outcome.predicate = p;
+    } else {
+      diag::Diagnostic& d =
+          diagnostics.report(DiagKind::UnknownOutcome, line.outcome.range, {line.outcome.text});
+      std::string words;
+      for (const ir::OutcomeInfo& info : ir::all_outcomes()) {
+        if (info.word.empty()) continue;
+        if (!words.empty()) words += ", ";
+        words += "`" + std::string(info.word) + "`";
+      }
+      diag::Diagnostics::add_note(d, DiagKind::BuiltinOutcomes, {}, {words + ", or a predicate"});
+      continue;
+    }
+    const auto [first, inserted] = first_by_name.emplace(line.outcome.text, &line);
+    if (!inserted) {
+      report_repeat(diagnostics, DiagKind::OutcomeGivenTwice, line.range, first->second->range,
+                    {line.outcome.text});
+      continue;
+    }
+    model.settings.adaptation.outcomes.push_back(outcome);
+  }
 }
 
 // defaultDecl : DEFAULT NAME
@@ -409,6 +531,21 @@ void check_play(const SemanticModel& model, const ast::Play& play, PlayInfo& inf
                   play.weights[0].range, {"WEIGHT", play.name.text});
   }
 
+  // playDirective : DURATION NUMBER
+  if (!play.durations.empty() && readable(play.durations.front().seconds)) {
+    const ast::Number& seconds = play.durations.front().seconds;
+    if (seconds.value > 0) {
+      info.duration = seconds.value;
+    } else {
+      diagnostics.report(DiagKind::SettingOutOfRange, seconds.range,
+                         {"DURATION", "greater than 0", seconds.text});
+    }
+  }
+  for (std::size_t i = 1; i < play.durations.size(); ++i) {
+    report_repeat(diagnostics, DiagKind::DirectiveGivenTwice, play.durations[i].range,
+                  play.durations[0].range, {"DURATION", play.name.text});
+  }
+
   // playDirective : APPLICABLE literal+ ;  literal : BANG? NAME
   for (const ast::Applicable& line : play.applicable) {
     for (const ast::Literal& literal : line.literals) {
@@ -463,6 +600,9 @@ void check_settings(SemanticModel& model, diag::Diagnostics& diagnostics) {
   check_comm_timeout(model, diagnostics);
   check_coordination(model, diagnostics);
   check_leader(model, diagnostics);
+  check_selection(model, diagnostics);
+  check_adapt(model, diagnostics);
+  check_outcomes(model, diagnostics);
   check_default(model, diagnostics);
   check_fixed(model, diagnostics);
   check_forbids(model, diagnostics);
@@ -501,6 +641,45 @@ void check_plays(SemanticModel& model, diag::Diagnostics& diagnostics) {
     PlayInfo scratch;
     check_play(model, play, slot >= 0 ? model.plays[static_cast<std::size_t>(slot)] : scratch,
                diagnostics);
+  }
+}
+
+void check_adaptation(const SemanticModel& model, diag::Diagnostics& diagnostics) {
+  const Settings& settings = model.settings;
+  const ast::AdaptSetting* adapt = settings.adapt;
+  if (adapt == nullptr) return;
+  // The leader broadcasts every play's weight with the play, in a message of fixed size.
+  if (model.scope.plays.size() > static_cast<std::size_t>(ir::kMaxAdaptivePlays)) {
+    diagnostics.report(
+        DiagKind::TooManyAdaptivePlays, adapt->range,
+        {std::to_string(ir::kMaxAdaptivePlays), std::to_string(model.scope.plays.size())});
+  }
+  if (!settings.bounds_known) return;
+  const double low = settings.adaptation.min_weight;
+  const double high = settings.adaptation.max_weight;
+  // As written, or the IR's defaults in their shortest form.
+  const auto shortest = [](double value) {
+    std::array<char, 32> buffer{};
+    const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+    return std::string(buffer.data(), result.ptr);
+  };
+  const std::string low_text =
+      settings.bounds != nullptr ? settings.bounds->min.text : shortest(low);
+  const std::string high_text =
+      settings.bounds != nullptr ? settings.bounds->max.text : shortest(high);
+  for (std::size_t i = 0; i < model.scope.plays.size(); ++i) {
+    const double weight = model.plays[i].weight;
+    if (weight >= low && weight <= high) continue;
+    const ast::Play& play = *model.scope.plays[i];
+    const bool written = !play.weights.empty();
+    diag::Diagnostic& d = diagnostics.report(
+        DiagKind::WeightOutsideBounds, written ? play.weights.front().range : play.name.range,
+        {play.name.text, written ? play.weights.front().weight.text : "1", low_text, high_text});
+    if (settings.bounds != nullptr) {
+      diag::Diagnostics::add_note(d, DiagKind::BoundsGivenHere, settings.bounds->range);
+    } else {
+      diag::Diagnostics::add_note(d, DiagKind::DefaultBounds, adapt->range, {low_text, high_text});
+    }
   }
 }
 

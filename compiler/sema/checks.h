@@ -8,7 +8,8 @@
 
 namespace huddle::sema {
 
-// TEAM, COMM_TIMEOUT, COORDINATION, DEFAULT, FIXED and FORBID: fills model.settings.
+// TEAM, COMM_TIMEOUT, COORDINATION, LEADER, SELECTION, ADAPT, OUTCOME, DEFAULT, FIXED and
+// FORBID: fills model.settings.
 // Needs model.scope; runs before the plays are checked (they need the team size).
 void check_settings(SemanticModel& model, diag::Diagnostics& diagnostics);
 
@@ -19,7 +20,11 @@ void check_predicates(SemanticModel& model, diag::Diagnostics& diagnostics);
 // Every role in scope and every repeated one: BEHAVIOR, REGION, UTILITY. Fills model.roles.
 void check_roles(SemanticModel& model, diag::Diagnostics& diagnostics);
 
-// Every play: WEIGHT, APPLICABLE, ROLES, ORDER. Fills model.plays.
+// Every play: WEIGHT, DURATION, APPLICABLE, ROLES, ORDER. Fills model.plays.
 void check_plays(SemanticModel& model, diag::Diagnostics& diagnostics);
+
+// ADAPT against the plays: how many there are, and every WEIGHT within the BOUNDS.
+// Runs after check_plays.
+void check_adaptation(const SemanticModel& model, diag::Diagnostics& diagnostics);
 
 }  // namespace huddle::sema

@@ -55,6 +55,10 @@ class Collector {
       play(forbid.to);
     }
     for (const ast::Fixed& fixed : file.fixeds) role(fixed.role);
+    // An OUTCOME names a predicate unless the word is a built-in outcome's.
+    for (const ast::OutcomeLine& line : file.outcomes) {
+      if (ir::find_outcome_word(line.outcome.text) == nullptr) predicate(line.outcome);
+    }
   }
 
   // The expression nodes the type checker resolved to a predicate or a feature.

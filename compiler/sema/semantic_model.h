@@ -79,6 +79,7 @@ struct PlayInfo {
   // the first directive of each count, nullptr when absent.
   std::array<const ast::RolesDirective*, ir::kMaxTeamSize + 1> roles_by_count{};
   const ast::OrderDirective* order = nullptr;  // the first ORDER, nullptr when absent
+  double duration = 0;                         // s, DURATION; 0 when absent (or invalid)
 };
 
 // The playbook-level settings with their defaults applied.
@@ -95,6 +96,13 @@ struct Settings {
   bool default_implicit = false;    // no DEFAULT: the first play is the default
   std::vector<ir::Fixed> fixed;     // the valid FIXED lines, role = index into Scope::roles
   std::vector<ir::Forbid> forbids;  // the valid FORBID lines, as written (duplicates kept)
+  ir::Selection selection = ir::Selection::Best;  // SELECTION
+  // ADAPT (enabled when given) and the valid OUTCOME lines, in source order. A Predicate
+  // outcome's index is into Scope::predicates here; lowering renumbers it to the IR's order.
+  ir::Adaptation adaptation;
+  const ast::AdaptSetting* adapt = nullptr;   // the first ADAPT, nullptr when absent
+  const ast::BoundsOption* bounds = nullptr;  // its first BOUNDS when valid, else nullptr
+  bool bounds_known = true;  // false after an invalid BOUNDS: the weights' check stays silent
 };
 
 // What a name can stand for, for the tools that follow names (the language server).

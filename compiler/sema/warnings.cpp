@@ -6,6 +6,7 @@
 
 #include "compiler/sema/conditions.h"
 #include "compiler/sema/postorder.h"
+#include "ir/names.h"
 
 namespace huddle::sema {
 namespace {
@@ -42,10 +43,14 @@ void check_stability(const SemanticModel& model, std::size_t slot, diag::Diagnos
   }
 }
 
-// playDirective : WEIGHT signedNumber  (PB501, against the default play's)
+// playDirective : WEIGHT signedNumber  (PB501, against the default play's). Only Fig. 3's
+// ladder: a weighted draw picks lighter plays too, and ADAPT moves the weights.
 void check_selectable(const SemanticModel& model, diag::Diagnostics& diagnostics) {
   const std::int32_t default_index = model.settings.default_play;
   if (default_index < 0) return;
+  if (model.settings.selection == ir::Selection::Weighted || model.settings.adapt != nullptr) {
+    return;
+  }
   const auto weight_text = [](const ast::Play& play) {
     return play.weights.empty() ? std::string("1") : play.weights.front().weight.text;
   };
@@ -89,6 +94,43 @@ void check_way_out(const SemanticModel& model, diag::Diagnostics& diagnostics) {
   }
 }
 
+// playDirective : WEIGHT signedNumber under SELECTION weighted  (PB510)
+void check_drawable(const SemanticModel& model, diag::Diagnostics& diagnostics) {
+  // Under ADAPT such a weight is outside its BOUNDS, an error already (PB316).
+  if (model.settings.selection != ir::Selection::Weighted || model.settings.adapt != nullptr) {
+    return;
+  }
+  for (std::size_t i = 0; i < model.scope.plays.size(); ++i) {
+    // The default play still runs when nothing else can be drawn, and in fallback.
+    if (static_cast<std::int32_t>(i) == model.settings.default_play) continue;
+    if (model.plays[i].weight > 0) continue;
+    const ast::Play& play = *model.scope.plays[i];
+    diagnostics.report(DiagKind::NeverDrawn, play.weights.front().range,
+                       {play.name.text, play.weights.front().weight.text});
+  }
+}
+
+// outcomeDecl : OUTCOME NAME signedNumber  (PB508, PB509)
+void check_outcomes_used(const SemanticModel& model, diag::Diagnostics& diagnostics) {
+  const std::vector<ast::OutcomeLine>& lines = model.playbook->outcomes;
+  if (lines.empty()) return;
+  const Settings& settings = model.settings;
+  if (settings.adapt == nullptr && settings.selection != ir::Selection::Weighted) {
+    diagnostics.report(DiagKind::OutcomesUnused, lines.front().range);
+  }
+  const bool any_duration =
+      std::any_of(model.scope.plays.begin(), model.scope.plays.end(),
+                  [](const ast::Play* play) { return !play->durations.empty(); });
+  if (any_duration) return;
+  for (const ast::OutcomeLine& line : lines) {
+    const ir::OutcomeInfo* builtin = ir::find_outcome_word(line.outcome.text);
+    if (builtin != nullptr && builtin->kind == ir::OutcomeKind::Timeout) {
+      diagnostics.report(DiagKind::TimeoutNeverHappens, line.range);
+      return;  // the same line twice is PB218 already
+    }
+  }
+}
+
 }  // namespace
 
 void report_warnings(const SemanticModel& model, diag::Diagnostics& diagnostics) {
@@ -96,6 +138,8 @@ void report_warnings(const SemanticModel& model, diag::Diagnostics& diagnostics)
     check_stability(model, slot, diagnostics);
   }
   check_selectable(model, diagnostics);
+  check_drawable(model, diagnostics);
+  check_outcomes_used(model, diagnostics);
   check_conditions(model, diagnostics);
   check_way_out(model, diagnostics);
 }

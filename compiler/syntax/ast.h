@@ -83,6 +83,12 @@ struct WeightDirective {
   SourceRange range;
 };
 
+// DURATION s
+struct DurationDirective {
+  Number seconds;
+  SourceRange range;
+};
+
 // PLAY name directives…  Directives are kept as written, duplicates included, so that sema can
 // point at the second one.
 struct Play {
@@ -91,6 +97,7 @@ struct Play {
   std::vector<RolesDirective> roles;
   std::vector<OrderDirective> orders;
   std::vector<WeightDirective> weights;
+  std::vector<DurationDirective> durations;
   SourceRange range;  // the keyword through the last directive
 };
 
@@ -138,9 +145,27 @@ struct CoordinationSetting {                                        // COORDINAT
   std::optional<Number> hysteresis;
   SourceRange range;
 };
+struct SelectionSetting { Name mode; SourceRange range; };          // SELECTION best|weighted
 struct Forbid { Name from, to; SourceRange range; };                // FORBID a -> b
 struct Fixed { Number robot; Name role; SourceRange range; };       // FIXED robot role
+struct OutcomeLine { Name outcome; Number reward; SourceRange range; };  // OUTCOME name reward
 // clang-format on
+
+// ADAPT rule [RATE r] [BOUNDS min max], the options in any order, repeats kept for diagnostics.
+struct RateOption {
+  Number rate;
+  SourceRange range;
+};
+struct BoundsOption {
+  Number min, max;
+  SourceRange range;
+};
+struct AdaptSetting {
+  Name rule;
+  std::vector<RateOption> rates;
+  std::vector<BoundsOption> bounds;
+  SourceRange range;
+};
 
 // One source file's declarations, each list in source order.
 struct Playbook {
@@ -153,6 +178,9 @@ struct Playbook {
   std::vector<CommTimeoutSetting> comm_timeouts;
   std::vector<LeaderSetting> leaders;
   std::vector<CoordinationSetting> coordinations;
+  std::vector<SelectionSetting> selections;
+  std::vector<AdaptSetting> adapts;
+  std::vector<OutcomeLine> outcomes;
   std::vector<Forbid> forbids;
   std::vector<Fixed> fixeds;
 };

@@ -144,7 +144,8 @@ class Layout {
 
   // Whether a `-` after the previous token is a sign rather than a subtraction.
   bool minus_is_unary() const {
-    if (statement_ == "REGION" || statement_ == "WEIGHT") return true;  // signed numbers only
+    // Signed numbers only.
+    if (statement_ == "REGION" || statement_ == "WEIGHT" || statement_ == "OUTCOME") return true;
     if (previous_kind_ == Token::Kind::Name || previous_kind_ == Token::Kind::Number) return false;
     return previous_ != ")" && previous_ != "true" && previous_ != "false";
   }

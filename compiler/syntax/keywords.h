@@ -9,13 +9,15 @@
 
 namespace huddle::syntax {
 
-inline constexpr std::array<std::string_view, 10> kDeclarationKeywords = {
-    "PLAY",         "PREDICATE", "ROLE",  "TEAM",         "DEFAULT",
-    "COMM_TIMEOUT", "FORBID",    "FIXED", "COORDINATION", "LEADER"};
-inline constexpr std::array<std::string_view, 4> kPlayDirectiveKeywords = {"APPLICABLE", "ROLES",
-                                                                           "ORDER", "WEIGHT"};
+inline constexpr std::array<std::string_view, 13> kDeclarationKeywords = {
+    "PLAY",  "PREDICATE",    "ROLE",   "TEAM",      "DEFAULT", "COMM_TIMEOUT", "FORBID",
+    "FIXED", "COORDINATION", "LEADER", "SELECTION", "ADAPT",   "OUTCOME"};
+inline constexpr std::array<std::string_view, 5> kPlayDirectiveKeywords = {
+    "APPLICABLE", "ROLES", "ORDER", "WEIGHT", "DURATION"};
 inline constexpr std::array<std::string_view, 3> kRoleClauseKeywords = {"BEHAVIOR", "REGION",
                                                                         "UTILITY"};
-inline constexpr std::array<std::string_view, 2> kOptionKeywords = {"HYSTERESIS", "HOLD"};
+// HYSTERESIS and HOLD on a PREDICATE (HYSTERESIS also on COORDINATION), RATE and BOUNDS on ADAPT.
+inline constexpr std::array<std::string_view, 4> kOptionKeywords = {"HYSTERESIS", "HOLD", "RATE",
+                                                                    "BOUNDS"};
 
 }  // namespace huddle::syntax

@@ -152,7 +152,7 @@ class KeywordAnchoredRecovery : public antlr4::DefaultErrorStrategy {
  protected:
   antlr4::Token* singleTokenDeletion(antlr4::Parser* recognizer) override {
     const std::size_t type = recognizer->getCurrentToken()->getType();
-    if (type >= PlaybookLexer::PLAY && type <= PlaybookLexer::UTILITY) return nullptr;
+    if (type >= PlaybookLexer::PLAY && type <= PlaybookLexer::DURATION) return nullptr;
     return DefaultErrorStrategy::singleTokenDeletion(recognizer);
   }
 };
@@ -268,7 +268,8 @@ class AstBuilder {
   }
 
   // declaration : playDecl | teamDecl | defaultDecl | commTimeoutDecl | leaderDecl | forbidDecl
-  //             | fixedDecl | coordinationDecl | predicateDecl | roleDecl
+  //             | fixedDecl | coordinationDecl | selectionDecl | adaptDecl | outcomeDecl
+  //             | predicateDecl | roleDecl
   void add_declaration(ast::Playbook& book, PlaybookParser::DeclarationContext* ctx) {
     if (ctx == nullptr) return;
     if (auto* play = ctx->playDecl()) {
@@ -304,6 +305,16 @@ class AstBuilder {
           setting.hysteresis = number(coordination->NUMBER());
         book.coordinations.push_back(std::move(setting));
       }
+    } else if (auto* selection = ctx->selectionDecl()) {
+      // selectionDecl : SELECTION NAME
+      if (auto n = name(selection->NAME())) book.selections.push_back({*n, range(selection)});
+    } else if (auto* adapt = ctx->adaptDecl()) {
+      add_adapt(book, adapt);
+    } else if (auto* outcome = ctx->outcomeDecl()) {
+      // outcomeDecl : OUTCOME NAME signedNumber
+      auto outcome_name = name(outcome->NAME());
+      auto reward = signed_number(outcome->signedNumber());
+      if (outcome_name && reward) book.outcomes.push_back({*outcome_name, *reward, range(outcome)});
     } else if (auto* predicate = ctx->predicateDecl()) {
       add_predicate(book, predicate);
     } else if (auto* role = ctx->roleDecl()) {
@@ -349,9 +360,38 @@ class AstBuilder {
         if (auto w = signed_number(weight->signedNumber())) {
           play.weights.push_back({*w, range(weight)});
         }
+      } else if (auto* duration =
+                     dynamic_cast<PlaybookParser::DurationDirectiveContext*>(directive)) {
+        // DURATION NUMBER
+        if (auto seconds = number(duration->NUMBER())) {
+          play.durations.push_back({*seconds, range(duration)});
+        }
       }
     }
     book.plays.push_back(std::move(play));
+  }
+
+  // adaptDecl : ADAPT NAME adaptOption*
+  void add_adapt(ast::Playbook& book, PlaybookParser::AdaptDeclContext* ctx) {
+    auto rule = name(ctx->NAME());
+    if (!rule) return;
+    ast::AdaptSetting setting;
+    setting.rule = *rule;
+    setting.range = range(ctx);
+    for (auto* option : ctx->adaptOption()) {
+      if (auto* rate = dynamic_cast<PlaybookParser::RateOptionContext*>(option)) {
+        // adaptOption : RATE NUMBER
+        if (auto n = number(rate->NUMBER())) setting.rates.push_back({*n, range(rate)});
+      } else if (auto* bounds = dynamic_cast<PlaybookParser::BoundsOptionContext*>(option)) {
+        // adaptOption : BOUNDS NUMBER NUMBER
+        auto numbers = bounds->NUMBER();
+        if (numbers.size() != 2) continue;
+        auto low = number(numbers[0]);
+        auto high = number(numbers[1]);
+        if (low && high) setting.bounds.push_back({*low, *high, range(bounds)});
+      }
+    }
+    book.adapts.push_back(std::move(setting));
   }
 
   // predicateDecl : PREDICATE NAME ASSIGN expr predicateOption*

@@ -77,6 +77,9 @@ TEST(IrJsonTest, SampleCoversEveryOpFeatureAndBehavior) {
   EXPECT_EQ(constants,
             (std::set<ValueType>{ValueType::Number, ValueType::Boolean, ValueType::Possession}));
   EXPECT_EQ(banded, (std::set<Op>{Op::Lt, Op::Gt, Op::Ge}));
+  std::set<OutcomeKind> outcomes;
+  for (const Outcome& outcome : playbook.adaptation.outcomes) outcomes.insert(outcome.kind);
+  EXPECT_EQ(outcomes.size(), all_outcomes().size());
 }
 
 TEST(IrJsonTest, LoadGivesBackTheSameStructs) {
@@ -125,6 +128,40 @@ TEST(IrJsonTest, LoadGivesBackTheSameStructs) {
   EXPECT_EQ(loaded.plays[1].order, (std::vector<std::int32_t>{7, 8, 3, 6}));
   EXPECT_TRUE(loaded.plays[1].applicable[0][1].negated);
   EXPECT_EQ(loaded.plays[0].roles_for_count, original.plays[0].roles_for_count);
+  EXPECT_EQ(loaded.plays[1].duration, 12.5);
+  EXPECT_EQ(loaded.plays[0].duration, 0);
+  EXPECT_EQ(loaded.selection, Selection::Weighted);
+  const Adaptation& adaptation = loaded.adaptation;
+  EXPECT_FALSE(adaptation.enabled);
+  EXPECT_EQ(adaptation.rule, UpdateRule::Exp3);
+  EXPECT_EQ(adaptation.rate, 0.25);
+  EXPECT_EQ(adaptation.min_weight, 0.5);
+  EXPECT_EQ(adaptation.max_weight, 8);
+  ASSERT_EQ(adaptation.outcomes.size(), original.adaptation.outcomes.size());
+  for (std::size_t i = 0; i < adaptation.outcomes.size(); ++i) {
+    EXPECT_EQ(adaptation.outcomes[i].kind, original.adaptation.outcomes[i].kind);
+    EXPECT_EQ(adaptation.outcomes[i].predicate, original.adaptation.outcomes[i].predicate);
+    EXPECT_EQ(adaptation.outcomes[i].reward, original.adaptation.outcomes[i].reward);
+  }
+}
+
+// Outcomes are written by kind name, a predicate outcome with its predicate's index and the
+// others with null; the adaptation object is there even when ADAPT was not given.
+TEST(IrJsonTest, AdaptationIsWrittenWhole) {
+  const std::string text = to_json_text(sample_playbook());
+  EXPECT_NE(text.find("\"selection\": \"weighted\",\n  \"adaptation\": {\n    \"enabled\": false,\n"
+                      "    \"rule\": \"exp3\",\n"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("{\"kind\": \"goal_for\", \"predicate\": null, \"reward\": 1.0}"),
+            std::string::npos);
+  EXPECT_NE(text.find("{\"kind\": \"predicate\", \"predicate\": 7, \"reward\": 0.5}"),
+            std::string::npos);
+  EXPECT_NE(text.find("\"weight\": 2.5,\n      \"duration\": 12.5,"), std::string::npos);
+  const std::string plain = to_json_text(Playbook{});
+  EXPECT_NE(plain.find("\"selection\": \"best\""), std::string::npos);
+  EXPECT_NE(plain.find("\"enabled\": false"), std::string::npos);
+  EXPECT_NE(plain.find("\"outcomes\": []"), std::string::npos);
 }
 
 TEST(IrJsonTest, OutputIsDeterministic) {
@@ -158,7 +195,7 @@ TEST(IrJsonTest, TheDocumentedExampleIsCanonical) {
 
 TEST(IrJsonTest, LayoutIsPrettyWithIrVersionFirst) {
   const std::string text = to_json_text(sample_playbook());
-  EXPECT_EQ(text.rfind("{\n  \"ir_version\": 2,\n  \"source\": \"sample.play\",\n", 0), 0u);
+  EXPECT_EQ(text.rfind("{\n  \"ir_version\": 3,\n  \"source\": \"sample.play\",\n", 0), 0u);
   EXPECT_EQ(text.back(), '\n');
   EXPECT_EQ(text.substr(text.size() - 2), "}\n");
   EXPECT_EQ(text.find('\t'), std::string::npos);

@@ -82,12 +82,12 @@ TEST_P(BadTextTest, IsRejectedWithItsPlace) {
 }
 
 const TextCase kTextCases[] = {
-    {"OtherVersion", "\"ir_version\": 2", "\"ir_version\": 7", "/ir_version",
-     "ir_version 7 is not supported (this build reads 2)"},
-    {"FormerVersion", "\"ir_version\": 2", "\"ir_version\": 1", "/ir_version",
-     "ir_version 1 is not supported (this build reads 2)"},
-    {"NoVersion", "\"ir_version\": 2,\n", "", "/ir_version", "required, but missing"},
-    {"VersionAsString", "\"ir_version\": 2", "\"ir_version\": \"2\"", "/ir_version",
+    {"OtherVersion", "\"ir_version\": 3", "\"ir_version\": 7", "/ir_version",
+     "ir_version 7 is not supported (this build reads 3)"},
+    {"FormerVersion", "\"ir_version\": 3", "\"ir_version\": 2", "/ir_version",
+     "ir_version 2 is not supported (this build reads 3)"},
+    {"NoVersion", "\"ir_version\": 3,\n", "", "/ir_version", "required, but missing"},
+    {"VersionAsString", "\"ir_version\": 3", "\"ir_version\": \"3\"", "/ir_version",
      "expected an integer, found a string"},
     {"TeamSizeAsString", "\"team_size\": 4", "\"team_size\": \"four\"", "/team_size",
      "expected an integer, found a string"},
@@ -171,6 +171,26 @@ const TextCase kTextCases[] = {
     {"RootNotObject", "{\n  \"ir_version\"", "[\n  \"ir_version\"", "", "invalid JSON at line"},
     {"TrailingGarbage", "\"plays\": [", "\"plays\": [[[", "", "invalid JSON at line"},
     {"InvalidUtf8", "sample.play", "sample\xff.play", "", "invalid JSON at line"},
+    {"UnknownSelection", "\"selection\": \"weighted\"", "\"selection\": \"random\"", "/selection",
+     "unknown selection `random` (expected one of best, weighted)"},
+    {"NoAdaptation", "\"adaptation\": {", "\"adaptation_\": {", "/adaptation",
+     "required, but missing"},
+    {"UnknownUpdateRule", "\"rule\": \"exp3\"", "\"rule\": \"exp4\"", "/adaptation/rule",
+     "unknown update rule `exp4` (expected one of hedge, exp3)"},
+    {"EnabledAsNumber", "\"enabled\": false", "\"enabled\": 0", "/adaptation/enabled",
+     "expected true or false, found the number 0"},
+    {"UnknownAdaptationKey", "\"rate\": 0.25,", "\"rate\": 0.25, \"decay\": 1,",
+     "/adaptation/decay", "unknown key `decay`"},
+    {"UnknownOutcomeKind", "\"kind\": \"goal_for\"", "\"kind\": \"goalFor\"",
+     "/adaptation/outcomes/0/kind", "unknown outcome kind `goalFor` (expected one of goal_for,"},
+    {"OutcomePredicateByName", "\"predicate\": 7, \"reward\"",
+     "\"predicate\": \"ballNearOurGoal\", \"reward\"", "/adaptation/outcomes/6/predicate",
+     "expected a predicate index or null, found a string"},
+    {"OutcomeWithoutReward", ", \"reward\": 0.5}", "}", "/adaptation/outcomes/6/reward",
+     "required, but missing"},
+    {"DurationAsString", "\"duration\": 12.5", "\"duration\": \"12.5\"", "/plays/1/duration",
+     "expected a number, found a string"},
+    {"NoDuration", "\"duration\": 12.5,\n", "", "/plays/1/duration", "required, but missing"},
     {"KeyWithSlash", "\"source\": \"sample.play\",", "\"source\": \"sample.play\", \"a/b~\": 1,",
      "/a~1b~0", "unknown key `a/b~`"},
 };
@@ -229,8 +249,65 @@ const double kNaN = std::numeric_limits<double>::quiet_NaN();
 const double kInf = std::numeric_limits<double>::infinity();
 
 const StructCase kStructCases[] = {
-    {"OtherVersion", [](Playbook& p) { p.ir_version = 3; }, "/ir_version",
-     "ir_version 3 is not supported (this build reads 2)"},
+    {"OtherVersion", [](Playbook& p) { p.ir_version = 2; }, "/ir_version",
+     "ir_version 2 is not supported (this build reads 3)"},
+    {"UnknownSelectionValue", [](Playbook& p) { p.selection = static_cast<Selection>(5); },
+     "/selection", "unknown selection"},
+    {"WeightedUnderUtility", [](Playbook& p) { p.scheme = Scheme::UtilityBased; }, "/selection",
+     "weighted selection needs the play-based scheme (`plays`), found `utility`"},
+    {"AdaptationUnderGreedy",
+     [](Playbook& p) {
+       p.scheme = Scheme::Greedy;
+       p.selection = Selection::Best;
+       p.adaptation.enabled = true;
+       p.plays[2].weight = 1;
+     },
+     "/adaptation/enabled", "adaptation needs the play-based scheme (`plays`), found `greedy`"},
+    {"UnknownUpdateRuleValue", [](Playbook& p) { p.adaptation.rule = static_cast<UpdateRule>(9); },
+     "/adaptation/rule", "unknown update rule"},
+    {"RateZero", [](Playbook& p) { p.adaptation.rate = 0; }, "/adaptation/rate",
+     "rate must be a number > 0 and <= 1, found 0"},
+    {"RateAboveOne", [](Playbook& p) { p.adaptation.rate = 1.5; }, "/adaptation/rate",
+     "rate must be a number > 0 and <= 1, found 1.5"},
+    {"RateNaN", [](Playbook& p) { p.adaptation.rate = kNaN; }, "/adaptation/rate",
+     "rate must be a number > 0 and <= 1"},
+    {"MinWeightZero", [](Playbook& p) { p.adaptation.min_weight = 0; }, "/adaptation/min_weight",
+     "bounds need 0 < min_weight < max_weight (finite), found 0 and 8"},
+    {"BoundsReversed", [](Playbook& p) { p.adaptation.max_weight = 0.5; }, "/adaptation/min_weight",
+     "found 0.5 and 0.5"},
+    {"MaxWeightInfinite", [](Playbook& p) { p.adaptation.max_weight = kInf; },
+     "/adaptation/min_weight", "bounds need 0 < min_weight < max_weight (finite)"},
+    {"WeightOutsideBounds", [](Playbook& p) { p.adaptation.enabled = true; }, "/plays/2/weight",
+     "weight 0 outside the adaptation's bounds 0.5..8"},
+    {"TooManyAdaptivePlays",
+     [](Playbook& p) {
+       p.adaptation.enabled = true;
+       p.plays[2].weight = 1;
+       for (int i = 0; i < kMaxAdaptivePlays; ++i) {
+         Play copy = p.plays[2];
+         copy.name = "Copy" + std::to_string(i);
+         p.plays.push_back(copy);
+       }
+     },
+     "/plays", "19 plays; adaptation allows at most 16"},
+    {"UnknownOutcomeKindValue",
+     [](Playbook& p) { p.adaptation.outcomes[0].kind = static_cast<OutcomeKind>(40); },
+     "/adaptation/outcomes/0/kind", "unknown outcome kind"},
+    {"OutcomePredicateOutOfRange", [](Playbook& p) { p.adaptation.outcomes[6].predicate = 8; },
+     "/adaptation/outcomes/6/predicate", "predicate index 8 out of range (8 predicates)"},
+    {"OutcomePredicateMissing", [](Playbook& p) { p.adaptation.outcomes[6].predicate = -1; },
+     "/adaptation/outcomes/6/predicate", "predicate index -1 out of range"},
+    {"BuiltinOutcomeWithPredicate", [](Playbook& p) { p.adaptation.outcomes[0].predicate = 2; },
+     "/adaptation/outcomes/0/predicate", "only a `predicate` outcome names a predicate",
+     false},  // written as null
+    {"RewardInfinite", [](Playbook& p) { p.adaptation.outcomes[1].reward = kInf; },
+     "/adaptation/outcomes/1/reward", "reward must be a finite number"},
+    {"OutcomeTwice", [](Playbook& p) { p.adaptation.outcomes.push_back(p.adaptation.outcomes[6]); },
+     "/adaptation/outcomes/7", "outcome `predicate` of predicate 7 listed twice"},
+    {"DurationNegative", [](Playbook& p) { p.plays[1].duration = -1; }, "/plays/1/duration",
+     "duration must be a finite number >= 0, found -1"},
+    {"DurationInfinite", [](Playbook& p) { p.plays[0].duration = kInf; }, "/plays/0/duration",
+     "duration must be a finite number >= 0"},
     {"TeamSizeZero", [](Playbook& p) { p.team_size = 0; }, "/team_size",
      "team_size 0 out of range 1..11"},
     {"TeamSizeTwelve", [](Playbook& p) { p.team_size = 12; }, "/team_size",
@@ -486,7 +563,7 @@ TEST(IrLoaderTest, StopsAfterTheErrorLimit) {
   ASSERT_EQ(errors.size(), kMaxIrErrors + 1);
   EXPECT_EQ(errors.back().message, "too many errors; stopped after 100");
 
-  std::string text = "{\"ir_version\": 2";
+  std::string text = "{\"ir_version\": 3";
   for (int i = 0; i < 500; ++i) text += ", \"unknown" + std::to_string(i) + "\": 0";
   text += "}";
   const LoadResult result = load_ir(text);
@@ -528,7 +605,7 @@ TEST(IrLoaderTest, SurvivesGarbage) {
                                 "0",
                                 "\"ir\"",
                                 "{}",
-                                "{\"ir_version\": 2}",
+                                "{\"ir_version\": 3}",
                                 "{\"ir_version\": -1}",
                                 "{\"ir_version\": 1.0}",
                                 "{\"ir_version\": null}",
@@ -536,7 +613,7 @@ TEST(IrLoaderTest, SurvivesGarbage) {
                                 "{\"ir_version\": 18446744073709551616}",
                                 std::string("{\"ir_version\"\0: 1}", 17),
                                 "\xef\xbb\xbf{}",
-                                "{\"ir_version\": 2, \"plays\": [[[[[[[[[[[[[[[]]]]]]]]]]]]]]]}",
+                                "{\"ir_version\": 3, \"plays\": [[[[[[[[[[[[[[[]]]]]]]]]]]]]]]}",
                                 nested_arrays,
                                 nested_objects,
                                 sample_text() + "x",

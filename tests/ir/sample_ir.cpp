@@ -302,6 +302,7 @@ Playbook sample_playbook(Scheme scheme) {
   attack.form = RoleForm::Order;
   attack.order = {7, 8, 3, 6};
   attack.roles_for_count = {{7}, {7, 8}, {7, 8, 3}};
+  attack.duration = 12.5;
   playbook.plays.push_back(attack);
 
   Play balanced;
@@ -313,6 +314,21 @@ Playbook sample_playbook(Scheme scheme) {
 
   playbook.default_play = 2;
   playbook.forbidden.push_back(Forbid{0, 1});
+
+  // Weighted selection (the play-based scheme's only) with every kind of outcome; adaptation is
+  // off, so that any weight stays valid (the loader's tests turn it on).
+  if (scheme == Scheme::PlayBased) playbook.selection = Selection::Weighted;
+  Adaptation& adaptation = playbook.adaptation;
+  adaptation.rule = UpdateRule::Exp3;
+  adaptation.rate = 0.25;
+  adaptation.min_weight = 0.5;
+  adaptation.max_weight = 8;
+  adaptation.outcomes = {
+      {OutcomeKind::GoalFor, -1, 1},           {OutcomeKind::GoalAgainst, -1, -1},
+      {OutcomeKind::TheirHalf, -1, 0.3},       {OutcomeKind::PossessionWon, -1, 0.2},
+      {OutcomeKind::PossessionLost, -1, -0.2}, {OutcomeKind::Timeout, -1, -0.1},
+      {OutcomeKind::Predicate, 7, 0.5},
+  };
   return playbook;
 }
 
