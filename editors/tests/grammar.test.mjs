@@ -112,6 +112,13 @@ test('names are scoped by what they name', () => {
   assert.equal(scopeOf(expr, '<='), 'keyword.operator.comparison.huddle-playbook');
   assert.equal(scopeOf(expr, 'not'), 'keyword.operator.logical.huddle-playbook');
   assert.equal(scopeOf(expr, '# why'), 'comment.line.number-sign.huddle-playbook');
+  // Weighted selection and adaptation: their words, and an OUTCOME's built-in word or predicate.
+  assert.equal(scopeOf('SELECTION weighted', 'weighted'), 'constant.language.selection.huddle-playbook');
+  assert.equal(scopeOf('ADAPT exp3 RATE 0.2 BOUNDS 0.05 20', 'exp3'), 'constant.language.rule.huddle-playbook');
+  assert.equal(scopeOf('ADAPT exp3 RATE 0.2 BOUNDS 0.05 20', 'BOUNDS'), 'keyword.other.directive.huddle-playbook');
+  assert.equal(scopeOf('OUTCOME goalAgainst -1', 'goalAgainst'), 'constant.language.outcome.huddle-playbook');
+  assert.equal(scopeOf('OUTCOME ballDeep 0.5', 'ballDeep'), 'variable.other.predicate.huddle-playbook');
+  assert.equal(scopeOf('ROLES 1 Striker DURATION 30', 'DURATION'), 'keyword.other.directive.huddle-playbook');
   assert.equal(scopeOf('TEAM 4 // four a side', '// four a side'), 'comment.line.double-slash.huddle-playbook');
 });
 

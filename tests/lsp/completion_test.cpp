@@ -87,6 +87,67 @@ TEST(CompletionTest, RolesAfterRolesAreTheScopesRolesOnly) {
   EXPECT_FALSE(has("fewerPlayers"));
 }
 
+TEST(CompletionContextTest, SelectionAdaptationAndOutcomeWords) {
+  EXPECT_EQ(at_end("SELECTION ").kind, Kind::Selections);
+  EXPECT_EQ(at_end("SELECTION weighted ").kind, Kind::Keywords);
+  EXPECT_EQ(at_end("ADAPT ").kind, Kind::UpdateRules);
+  EXPECT_EQ(at_end("ADAPT exp3 ").kind, Kind::Keywords);
+  EXPECT_EQ(at_end("ADAPT exp3 ").within, Within::Adapt);
+  EXPECT_EQ(at_end("ADAPT exp3 RATE ").kind, Kind::Nothing);  // a number
+  EXPECT_EQ(at_end("ADAPT exp3 RATE 0.2 BOUNDS 1 ").kind, Kind::Nothing);
+  EXPECT_EQ(at_end("ADAPT exp3 RATE 0.2 BOUNDS 1 5 ").kind, Kind::Keywords);
+  EXPECT_EQ(at_end("ADAPT exp3 RATE 0.2 BOUNDS 1 5 ").within, Within::Adapt);
+  EXPECT_EQ(at_end("OUTCOME ").kind, Kind::Outcomes);
+  EXPECT_EQ(at_end("OUTCOME goalFor ").kind, Kind::Nothing);  // the reward
+  EXPECT_EQ(at_end("OUTCOME goalAgainst -1 ").kind, Kind::Keywords);
+  EXPECT_EQ(at_end("PLAY P\nDURATION ").kind, Kind::Nothing);
+  EXPECT_EQ(at_end("PLAY P\nDURATION 30 ").within, Within::Play);
+}
+
+std::vector<std::string> labels_of(const std::vector<CompletionItem>& items) {
+  std::vector<std::string> labels;
+  for (const CompletionItem& item : items) labels.push_back(item.label);
+  return labels;
+}
+
+bool contains(const std::vector<std::string>& labels, std::string_view label) {
+  return std::find(labels.begin(), labels.end(), label) != labels.end();
+}
+
+TEST(CompletionTest, TheNewKeywordsAreOfferedWhereTheyStart) {
+  const auto analysis = compiler::analyze_text("p.play", "PLAY P\nROLES 1 Independent\n");
+  const auto top = labels_of(complete(*analysis, at_end("")));
+  for (std::string_view word : {"SELECTION", "ADAPT", "OUTCOME"}) EXPECT_TRUE(contains(top, word));
+  EXPECT_FALSE(contains(top, "DURATION"));
+  EXPECT_FALSE(contains(top, "RATE"));
+  const auto in_play = labels_of(complete(*analysis, at_end("PLAY P\nWEIGHT 2 ")));
+  EXPECT_TRUE(contains(in_play, "DURATION"));
+  EXPECT_FALSE(contains(in_play, "RATE"));
+  const auto in_adapt = labels_of(complete(*analysis, at_end("ADAPT hedge ")));
+  EXPECT_TRUE(contains(in_adapt, "RATE"));
+  EXPECT_TRUE(contains(in_adapt, "BOUNDS"));
+  EXPECT_FALSE(contains(in_adapt, "HOLD"));
+  const auto in_predicate = labels_of(complete(*analysis, at_end("PREDICATE p = winning ")));
+  EXPECT_TRUE(contains(in_predicate, "HOLD"));
+  EXPECT_FALSE(contains(in_predicate, "BOUNDS"));
+}
+
+TEST(CompletionTest, WordsOfSelectionAdaptAndOutcome) {
+  const auto analysis = compiler::analyze_text("p.play", "PREDICATE deep = ball.x > 2 HOLD 1\n");
+  EXPECT_EQ(labels_of(complete(*analysis, at_end("SELECTION "))),
+            (std::vector<std::string>{"best", "weighted"}));
+  EXPECT_EQ(labels_of(complete(*analysis, at_end("ADAPT "))),
+            (std::vector<std::string>{"hedge", "exp3"}));
+  const auto outcomes = labels_of(complete(*analysis, at_end("OUTCOME ")));
+  for (std::string_view word : {"goalFor", "goalAgainst", "theirHalf", "possessionWon",
+                                "possessionLost", "timeout", "deep", "winning"}) {
+    EXPECT_TRUE(contains(outcomes, word)) << word;
+  }
+  EXPECT_FALSE(contains(outcomes, "predicate"));  // the JSON's kind, not a word of the language
+  EXPECT_EQ(labels_of(complete(*analysis, at_end("OUTCOME goal"))),
+            (std::vector<std::string>{"goalFor", "goalAgainst"}));
+}
+
 TEST(CompletionTest, MembersOfAnObject) {
   const auto analysis = compiler::analyze_text("p.play", "");
   CompletionContext context;

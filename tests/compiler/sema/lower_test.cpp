@@ -39,6 +39,53 @@ std::vector<fs::path> example_playbooks() {
   return files;
 }
 
+// An OUTCOME's predicate is the IR's index, after the reordering, and the built-in words win
+// over a predicate of the same name; a play without DURATION has 0.
+TEST(LowerTest, OutcomesNameTheirPredicateByItsIrIndex) {
+  const Compiled c = compile(
+      "PREDICATE pressing = late and winning\n"
+      "PREDICATE late = timeLeft < 300\n"
+      "PREDICATE goalFor = ourScore > 2\n"
+      "SELECTION weighted\nADAPT hedge\n"
+      "OUTCOME pressing 0.5\nOUTCOME goalFor 1\nOUTCOME late -0.25\n"
+      "DEFAULT Solo\nTEAM 1\nPLAY Solo\nROLES 1 Independent\n"
+      "PLAY Press\nAPPLICABLE pressing goalFor\nROLES 1 Striker\nWEIGHT 2\nDURATION 12.5\n");
+  ASSERT_TRUE(c.output.playbook) << c.dump();
+  const ir::Playbook& ir = c.ir();
+  EXPECT_LT(predicate_index(ir, "late"), predicate_index(ir, "pressing"));
+  EXPECT_EQ(ir.selection, ir::Selection::Weighted);
+  EXPECT_TRUE(ir.adaptation.enabled);
+  EXPECT_EQ(ir.adaptation.rule, ir::UpdateRule::Hedge);
+  EXPECT_EQ(ir.adaptation.rate, 0.1);
+  EXPECT_EQ(ir.adaptation.min_weight, 0.01);
+  EXPECT_EQ(ir.adaptation.max_weight, 100);
+  ASSERT_EQ(ir.adaptation.outcomes.size(), 3u);
+  EXPECT_EQ(ir.adaptation.outcomes[0].kind, ir::OutcomeKind::Predicate);
+  EXPECT_EQ(ir.adaptation.outcomes[0].predicate, predicate_index(ir, "pressing"));
+  EXPECT_EQ(ir.adaptation.outcomes[0].reward, 0.5);
+  EXPECT_EQ(ir.adaptation.outcomes[1].kind, ir::OutcomeKind::GoalFor);
+  EXPECT_EQ(ir.adaptation.outcomes[1].predicate, -1);
+  EXPECT_EQ(ir.adaptation.outcomes[2].predicate, predicate_index(ir, "late"));
+  EXPECT_EQ(ir.adaptation.outcomes[2].reward, -0.25);
+  EXPECT_EQ(ir.plays[0].duration, 0);
+  EXPECT_EQ(ir.plays[1].duration, 12.5);
+  EXPECT_TRUE(ir::validate(ir).empty());
+}
+
+// Without SELECTION or ADAPT nothing changes: Fig. 3 and no adaptation, yet OUTCOME lines are
+// lowered all the same (with warning PB508).
+TEST(LowerTest, WithoutSelectionOrAdaptTheDefaultsAreFigThree) {
+  const Compiled c = compile(
+      "OUTCOME goalAgainst -1\nDEFAULT Solo\nTEAM 1\nPLAY Solo\n"
+      "ROLES 1 Independent\n");
+  ASSERT_TRUE(c.output.playbook) << c.dump();
+  EXPECT_EQ(c.ir().selection, ir::Selection::Best);
+  EXPECT_FALSE(c.ir().adaptation.enabled);
+  ASSERT_EQ(c.ir().adaptation.outcomes.size(), 1u);
+  EXPECT_EQ(c.ir().adaptation.outcomes[0].kind, ir::OutcomeKind::GoalAgainst);
+  EXPECT_EQ(c.with_code("PB508").size(), 1u);
+}
+
 TEST(LowerTest, PredicatesComeAfterThePredicatesTheyRead) {
   // `secondHalf` is the prelude's slot, replaced by one that reads predicates declared later.
   const Compiled c = compile(

@@ -34,6 +34,15 @@ TEST(FormatTest, PutsEachDirectiveOnItsLineAndIndentsRoleClauses) {
             "ROLE X\n  BEHAVIOR roam\n  REGION -1 -1 1 1\n  UTILITY -timeToBall\n");
 }
 
+// SELECTION, ADAPT and OUTCOME are declarations at column 0, RATE and BOUNDS stay on ADAPT's
+// line, DURATION is a play directive like WEIGHT, and an OUTCOME's reward keeps its sign.
+TEST(FormatTest, LaysOutSelectionAdaptationAndDuration) {
+  EXPECT_EQ(fmt("SELECTION weighted ADAPT exp3   RATE 0.2\n  BOUNDS 0.05 20 OUTCOME goalFor 1\n"
+                "  OUTCOME goalAgainst - 1 PLAY A ROLES 1 X WEIGHT 2   DURATION 30\n"),
+            "SELECTION weighted\nADAPT exp3 RATE 0.2 BOUNDS 0.05 20\nOUTCOME goalFor 1\n"
+            "OUTCOME goalAgainst -1\n\nPLAY A\nROLES 1 X\nWEIGHT 2\nDURATION 30\n");
+}
+
 TEST(FormatTest, SpacesBinaryOperatorsAndBindsSignsCallsAndMembers) {
   EXPECT_EQ(fmt("PREDICATE p=ball.x>-field . length/6 and not(a)or distance( self ,ball )<1-2 "
                 "HOLD 1\n"),
