@@ -34,10 +34,12 @@ huddle_fuzz_target(protocol_fuzz huddle_server)
 huddle_fuzz_target(http_fuzz huddle_server)
 target_compile_definitions(http_fuzz PRIVATE HUDDLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# The seed corpus: every realistic playbook and the prelude, copied next to the binary at build
-# time (the fuzzer writes what it finds into a working corpus of its own, never into these).
+# The seed corpus: every realistic playbook, the adaptive test playbook (weighted selection,
+# ADAPT and every kind of OUTCOME) and the prelude, copied next to the binary at build time (the
+# fuzzer writes what it finds into a working corpus of its own, never into these).
 file(GLOB seed_plays CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/plays/*.play)
-set(seed_files ${seed_plays} ${PROJECT_SOURCE_DIR}/compiler/prelude/prelude.play)
+set(seed_files ${seed_plays} ${PROJECT_SOURCE_DIR}/tests/compiler/testdata/valid/adaptive.play
+               ${PROJECT_SOURCE_DIR}/compiler/prelude/prelude.play)
 set(seed_dir ${CMAKE_CURRENT_BINARY_DIR}/seeds)
 add_custom_command(
   OUTPUT ${seed_dir}/.stamp

@@ -176,7 +176,7 @@ TEST_F(CliTest, CompileWritesTheSameIrEveryTime) {
   const std::string ir = read_text(first);
   EXPECT_EQ(ir, read_text(second));
   const auto json = nlohmann::json::parse(ir);
-  EXPECT_EQ(json["ir_version"], 2);
+  EXPECT_EQ(json["ir_version"], 3);
   const CommandResult to_stdout = huddle("compile plays/cmpack_legged.play");
   EXPECT_EQ(to_stdout.out, ir);
 }

@@ -111,6 +111,47 @@ TEST(ParseTest, ABrokenDeclarationDoesNotHideTheNextOne) {
   EXPECT_EQ(p->book.plays[0].name.text, "Next");
 }
 
+TEST(ParseTest, SelectionAdaptOutcomeAndDuration) {
+  auto p = parse_text(
+      "SELECTION weighted ADAPT exp3 BOUNDS 0.05 20 RATE 0.2\n"
+      "OUTCOME goalAgainst -1 OUTCOME ballDeep 0.5\n"
+      "PLAY Attack ROLES 1 Striker DURATION 30 WEIGHT 2\n");
+  EXPECT_TRUE(p->diagnostics.all().empty());
+  ASSERT_EQ(p->book.selections.size(), 1u);
+  EXPECT_EQ(p->book.selections[0].mode.text, "weighted");
+  ASSERT_EQ(p->book.adapts.size(), 1u);
+  const ast::AdaptSetting& adapt = p->book.adapts[0];
+  EXPECT_EQ(adapt.rule.text, "exp3");
+  ASSERT_EQ(adapt.rates.size(), 1u);
+  EXPECT_EQ(adapt.rates[0].rate.value, 0.2);
+  ASSERT_EQ(adapt.bounds.size(), 1u);  // the options in any order
+  EXPECT_EQ(adapt.bounds[0].min.value, 0.05);
+  EXPECT_EQ(adapt.bounds[0].max.value, 20);
+  ASSERT_EQ(p->book.outcomes.size(), 2u);
+  EXPECT_EQ(p->book.outcomes[0].outcome.text, "goalAgainst");
+  EXPECT_EQ(p->book.outcomes[0].reward.value, -1);
+  EXPECT_EQ(p->book.outcomes[0].reward.text, "-1");
+  EXPECT_EQ(p->book.outcomes[1].outcome.text, "ballDeep");
+  ASSERT_EQ(p->book.plays.size(), 1u);
+  ASSERT_EQ(p->book.plays[0].durations.size(), 1u);
+  EXPECT_EQ(p->book.plays[0].durations[0].seconds.value, 30);
+  EXPECT_EQ(p->book.plays[0].weights[0].weight.value, 2);
+}
+
+// The new keywords are places recovery resumes at, as every upper-case keyword is.
+TEST(ParseTest, ABrokenDeclarationDoesNotHideANewKeywordsDeclaration) {
+  auto p = parse_text(
+      "PREDICATE late = timeLeft <\nOUTCOME goalFor 1\nPLAY P DURATION\n"
+      "ADAPT hedge\n");
+  ASSERT_EQ(p->diagnostics.all().size(), 2u);
+  EXPECT_EQ(p->diagnostics.all()[0].code, "PB103");
+  EXPECT_EQ(p->diagnostics.all()[1].code, "PB103");  // DURATION without its number
+  ASSERT_EQ(p->book.outcomes.size(), 1u);
+  EXPECT_EQ(p->book.outcomes[0].outcome.text, "goalFor");
+  ASSERT_EQ(p->book.adapts.size(), 1u);
+  EXPECT_EQ(p->book.adapts[0].rule.text, "hedge");
+}
+
 TEST(ParseTest, AFileOverTheSizeLimitIsRefusedWithoutParsing) {
   auto p = parse_text(std::string(kMaxFileBytes + 1, ' '));
   ASSERT_EQ(p->diagnostics.all().size(), 1u);
