@@ -71,6 +71,23 @@ TEST(ReferencesTest, EveryResolvedNameOfThePlaybookInPositionOrder) {
             }));
 }
 
+// An OUTCOME that names a predicate refers to it (so that rename and references follow it); a
+// built-in outcome word does not, even where a predicate has the same name.
+TEST(ReferencesTest, AnOutcomeNamingAPredicateIsAReference) {
+  const auto analysis = compiler::analyze_text(
+      "refs.play",
+      "PREDICATE goalFor = ourScore > 2\nSELECTION weighted\nOUTCOME far 0.5\n"
+      "OUTCOME goalFor 1\nOUTCOME winning 0.2\nPREDICATE far = ball.x > 1 HYSTERESIS 0.2\n"
+      "TEAM 1\nPLAY Solo\nROLES 1 Independent\n");
+  EXPECT_EQ(playbook_references(*analysis), (std::vector<std::string>{
+                                                "feature ourScore 1:21-29",
+                                                "predicate far 3:9-12",
+                                                "predicate winning 5:9-16",
+                                                "feature ball.x 6:17-23",
+                                                "role Independent 9:9-20",
+                                            }));
+}
+
 TEST(ReferencesTest, ThePreludesOwnUsesAreReferencesToo) {
   const auto analysis = compiler::analyze_text("refs.play", kPlaybook);
   int behaviors_in_prelude = 0;
