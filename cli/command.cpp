@@ -126,7 +126,7 @@ const std::array<Command, 7> kCommandTexts = {{
        "usage: huddle run [--home FILE] [--away FILE] [--profile legged|midsize] [--seed N]\n"
        "                  [--half-seconds S] [--halftime-seconds S] [--latency SECONDS]\n"
        "                  [--jitter SECONDS] [--loss FRACTION] [FAULTS] [--log FILE] [--json]\n"
-       "                  [-Wno-CODE]... [-Werror]\n"
+       "                  [--home-weights FILE] [--away-weights FILE] [-Wno-CODE]... [-Werror]\n"
        "\n"
        "Compiles both playbooks, plays one match between them as fast as the machine allows,\n"
        "and prints the score and, per team, the time per play, the share of it the field\n"
@@ -137,6 +137,11 @@ const std::array<Command, 7> kCommandTexts = {{
        HUDDLE_MATCH_FLAGS_HELP
        "  --log FILE                also write the match log (JSON Lines) to FILE\n"
        "  --json                    print the metrics as one JSON document instead\n"
+       "  --home-weights FILE, --away-weights FILE\n"
+       "                            a playbook with ADAPT: the team starts from the weights\n"
+       "                            it learnt in earlier matches, read from FILE when it\n"
+       "                            exists, and FILE gets its weights at the final whistle, so\n"
+       "                            a series of runs against one opponent is one learning run\n"
        HUDDLE_WARNING_FLAGS_HELP
        HUDDLE_FAULT_FLAGS_HELP
        "\n"

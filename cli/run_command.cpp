@@ -1,12 +1,14 @@
 // huddle run [--home FILE] [--away FILE] [--profile NAME] [--seed N] [--half-seconds S]
 //            [--halftime-seconds S] [--latency S] [--jitter S] [--loss F] [fault flags]
-//            [--log FILE] [--json]
+//            [--home-weights FILE] [--away-weights FILE] [--log FILE] [--json]
 // Compiles both playbooks, plays one headless match as fast as the machine allows (sim/match),
 // and prints the metrics computed from the match's log.
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
@@ -17,8 +19,10 @@
 #include "cli/diagnostic_output.h"
 #include "cli/flags.h"
 #include "compiler/compile.h"
+#include "compiler/diag/source.h"
 #include "sim/match/match.h"
 #include "sim/match/metrics.h"
+#include "sim/match/weights_file.h"
 
 namespace huddle::cli {
 
@@ -29,6 +33,9 @@ constexpr std::string_view kName = "run";
 struct Options {
   MatchFlags match;  // the default match: see MatchFlags
   std::string log_path;
+  // ADAPT: each team's learnt weights, read at the start when the file exists and written at
+  // the end ("": none).
+  std::array<std::string, 2> weights_paths;
   bool json = false;
 };
 
@@ -51,7 +58,11 @@ std::optional<Options> parse(std::span<const std::string_view> args) {
       if (read == MatchFlagResult::Bad) return std::nullopt;
       continue;
     }
-    if (flag != "--log") {
+    std::string* path = flag == "--log"            ? &o.log_path
+                        : flag == "--home-weights" ? &o.weights_paths[0]
+                        : flag == "--away-weights" ? &o.weights_paths[1]
+                                                   : nullptr;
+    if (path == nullptr) {
       unknown_argument(kName, flag);
       return std::nullopt;
     }
@@ -61,7 +72,7 @@ std::optional<Options> parse(std::span<const std::string_view> args) {
       bad_value(kName, flag, "a file name", *value);
       return std::nullopt;
     }
-    o.log_path = std::string(*value);
+    *path = std::string(*value);
   }
   return o;
 }
@@ -150,6 +161,37 @@ void print_summary(const sim::match::MatchMetrics& m) {
   }
 }
 
+const char* weights_flag(int team) { return team == 0 ? "--home-weights" : "--away-weights"; }
+
+// The team's learnt weights from `path`, when the file exists: into `setup`. False, with the
+// problem printed, for a file that does not read or a playbook that does not adapt.
+bool read_learnt_weights(const std::string& path, int team, sim::match::TeamSetup& setup,
+                         int& matches) {
+  const ir::Playbook& playbook = *setup.playbook;
+  if (!playbook.adaptation.enabled) {
+    usage_error(kName, std::string(weights_flag(team)) + ": " + playbook.source +
+                           " does not adapt (no ADAPT line): it learns no weights");
+    return false;
+  }
+  std::error_code missing;
+  if (!std::filesystem::exists(path, missing)) return true;  // a league's first match
+  std::string error;
+  const std::optional<std::string> text = diag::read_file(path, error);
+  if (!text) {
+    std::fprintf(stderr, "huddle run: cannot read %s: %s\n", path.c_str(), error.c_str());
+    return false;
+  }
+  const std::optional<sim::match::LearntWeights> learnt =
+      sim::match::read_weights_file(*text, playbook, error);
+  if (!learnt) {
+    std::fprintf(stderr, "huddle run: %s: %s\n", path.c_str(), error.c_str());
+    return false;
+  }
+  setup.start_weights = learnt->weights;
+  matches = learnt->matches;
+  return true;
+}
+
 }  // namespace
 
 int run_run(std::span<const std::string_view> args) {
@@ -171,12 +213,27 @@ int run_run(std::span<const std::string_view> args) {
   config.teams[1].playbook = std::move(away);
   // As fast as the machine allows: with a second core the agents decide while physics steps.
   config.agents_thread = std::thread::hardware_concurrency() > 1;
+  std::array<int, 2> matches_learnt = {0, 0};
+  for (int team = 0; team < 2; ++team) {
+    const std::string& path = options->weights_paths[static_cast<std::size_t>(team)];
+    if (!path.empty() && !read_learnt_weights(path, team, config.teams[static_cast<std::size_t>(team)],
+                                              matches_learnt[static_cast<std::size_t>(team)])) {
+      return kExitUsage;
+    }
+  }
   if (const auto why = sim::match::unplayable(config)) return usage_error(kName, *why);
 
   sim::match::StringLogSink log;
+  std::array<std::string, 2> learnt_text;
   try {
     sim::match::Match match(std::move(config), &log);
     match.run();
+    for (int team = 0; team < 2; ++team) {
+      const auto t = static_cast<std::size_t>(team);
+      if (options->weights_paths[t].empty()) continue;
+      learnt_text[t] = sim::match::weights_file_text(
+          match.playbook(team), {match.team_weights(team), matches_learnt[t] + 1});
+    }
   } catch (const std::exception& e) {
     // A configuration that passed the checks above but an agent refused (e.g. a greedy
     // playbook without the prelude's roles).
@@ -195,6 +252,13 @@ int run_run(std::span<const std::string_view> args) {
     std::fprintf(stderr, "huddle run: cannot write %s: %s\n", options->log_path.c_str(),
                  error.c_str());
     return kExitUsage;
+  }
+  for (std::size_t t = 0; t < 2; ++t) {
+    const std::string& path = options->weights_paths[t];
+    if (!path.empty() && !diag::write_file_atomically(path, learnt_text[t], error)) {
+      std::fprintf(stderr, "huddle run: cannot write %s: %s\n", path.c_str(), error.c_str());
+      return kExitUsage;
+    }
   }
   const sim::match::MatchMetrics metrics = sim::match::compute_metrics(*parsed);
   if (options->json) {

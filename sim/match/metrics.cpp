@@ -211,6 +211,7 @@ MatchMetrics compute_metrics(const MatchLog& log, const MetricsOptions& options)
   std::array<int, 2> goals = {0, 0};
   std::array<int, 2> fallback_entries = {0, 0};
   std::array<int, 2> play_changes = {0, 0};
+  std::array<int, 2> outcomes = {0, 0};
   std::array<int, 2> leader_changes = {0, 0};
   std::array<int, 2> last_leader = {-1, -1};
   // The team an event is about, as an index; nullopt for a value no log holds.
@@ -225,6 +226,8 @@ MatchMetrics compute_metrics(const MatchLog& log, const MetricsOptions& options)
       if (const auto t = team_index(entered->team)) ++fallback_entries[*t];
     } else if (const auto* play = e.as<event::PlayChange>()) {
       if (const auto t = team_index(play->team)) ++play_changes[*t];
+    } else if (const auto* outcome = e.as<event::Outcome>()) {
+      if (const auto t = team_index(outcome->team)) ++outcomes[*t];
     } else if (const auto* leader = e.as<event::TeamLeaderChange>()) {
       const auto t = team_index(leader->team);
       if (!t || !leader->to) continue;  // nobody leads for now
@@ -293,6 +296,10 @@ MatchMetrics compute_metrics(const MatchLog& log, const MetricsOptions& options)
     out.fallback_entries = fallback_entries[t];
     out.leader_changes = leader_changes[t];
     out.play_changes = play_changes[t];
+    out.outcomes = outcomes[t];
+    if (!log.states.empty() && log.states.back().teams[t].adaptation) {
+      out.final_weights = log.states.back().teams[t].adaptation->weights;
+    }
     if (log.end) out.network = log.end->network[t];
     for (std::size_t r = 0; r < actions[t].size(); ++r) {
       out.time_per_action.push_back(

@@ -115,6 +115,10 @@ struct TeamMetrics {
   int leader_changes = 0;
   int play_changes = 0;   // play_change events of the team's robots (each robot's own count)
   NetworkRecord network;  // the team's radio over the match (the end record's; zero without one)
+  int outcomes = 0;       // outcome events: OUTCOME lines the team's leaders saw happen
+  // ADAPT: the team's weights at the last state record, one per play in playbook order; empty
+  // without ADAPT.
+  std::vector<double> final_weights;
 };
 
 struct MatchMetrics {

@@ -96,6 +96,15 @@ std::string metrics_json(const MatchMetrics& m) {
     team["leader_changes"] = t.leader_changes;
     team["play_changes"] = t.play_changes;
     team["network"] = network(t.network);
+    // Only for playbooks with OUTCOME lines, so that other matches' metrics read as before.
+    if (t.outcomes > 0 || !t.final_weights.empty()) team["outcomes"] = t.outcomes;
+    if (!t.final_weights.empty()) {
+      Json weights = Json::object();
+      for (std::size_t p = 0; p < t.final_weights.size() && p < t.time_per_play.size(); ++p) {
+        weights[t.time_per_play[p].name] = t.final_weights[p];
+      }
+      team["final_weights"] = std::move(weights);
+    }
     teams.push_back(std::move(team));
   }
   j["teams"] = std::move(teams);
