@@ -216,8 +216,9 @@ int run_run(std::span<const std::string_view> args) {
   std::array<int, 2> matches_learnt = {0, 0};
   for (int team = 0; team < 2; ++team) {
     const std::string& path = options->weights_paths[static_cast<std::size_t>(team)];
-    if (!path.empty() && !read_learnt_weights(path, team, config.teams[static_cast<std::size_t>(team)],
-                                              matches_learnt[static_cast<std::size_t>(team)])) {
+    if (!path.empty() &&
+        !read_learnt_weights(path, team, config.teams[static_cast<std::size_t>(team)],
+                             matches_learnt[static_cast<std::size_t>(team)])) {
       return kExitUsage;
     }
   }

@@ -246,9 +246,13 @@ const std::vector<std::string>& configuration_keys() {
                                                 "force",
                                                 "weights",
                                                 "alternate",
-                                                "alternate_every"};
+                                                "alternate_every",
+                                                "league"};
   return keys;
 }
+
+// Matches in one league: enough for any learning run, few enough that a trial stays a trial.
+constexpr long long kMaxLeague = 1000;
 
 bool is_trial_key(std::string_view key) {
   return key == "opponents" || key == "ball" || key == "start" || key == "time_limit" ||
@@ -389,6 +393,8 @@ bool apply(const Entry& e, Draft& draft, Reader& r) {
     if (plays) c.schedule.alternate = std::move(*plays);
   } else if (k == "alternate_every") {
     if (auto s = r.number(e, 1e-3, kInf, "> 0 (s)")) c.schedule.alternate_every = *s;
+  } else if (k == "league") {
+    if (auto n = r.whole(e, e.value, 1, kMaxLeague)) c.league = static_cast<int>(*n);
   } else {
     return false;
   }

@@ -77,6 +77,10 @@ struct ConfigurationSpec {
   sim::match::MatchOptions options;  // profile, halves, radio, faults (seed: per trial)
   std::optional<TrialSpec> trial;
   ScheduleSpec schedule;
+  // `league`: matches per trial, one after the other, the home team starting each from the
+  // weights it learnt in the one before (ADAPT); a trial's measures are their means over the
+  // league's matches. 1: a trial is one match.
+  int league = 1;
 };
 
 struct ExperimentSpec {

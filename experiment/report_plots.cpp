@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <map>
 #include <string>
 #include <utility>
@@ -525,6 +526,66 @@ std::vector<Plot> heat_maps(const ExperimentSummary& summary, const MeasureSumma
 
 }  // namespace
 
+// ADAPT: the home team's mean weight of each play after each match of its trials, one line per
+// play, on a log scale (the updates multiply).
+Plot weights_plot(const WeightsTrajectory& trajectory) {
+  const std::string title = trajectory.configuration + ": home weights after each match (mean of " +
+                            std::to_string(trajectory.trials) + " trial" +
+                            (trajectory.trials == 1 ? "" : "s") + ")";
+  const double left = 80;
+  const double top = 50;
+  const double bottom_axis = 290;
+  const double width = fit_title(560, title);
+  const double right = width - 130;
+  const double height = bottom_axis + 50;
+  Svg svg(width, height, title);
+  double low = std::numeric_limits<double>::infinity();
+  double high = -low;
+  for (const std::vector<double>& match : trajectory.mean) {
+    for (double w : match) {
+      if (w <= 0) continue;
+      low = std::min(low, w);
+      high = std::max(high, w);
+    }
+  }
+  if (!(low <= high)) low = high = 1;
+  const auto [scale, ticks] = round_scale(std::log10(low), std::log10(high), bottom_axis, top);
+  svg.line(left, top, left, bottom_axis);
+  for (double tick : ticks) {
+    const double y = scale.at(tick);
+    svg.line(left - 4, y, left, y);
+    svg.text(left - 8, y + 4, readable(std::pow(10.0, tick)), "end", 11);
+  }
+  svg.text(24, (top + bottom_axis) / 2, "mean weight (log scale)", "middle", 12,
+           "transform=\"rotate(-90 24 " + px((top + bottom_axis) / 2) + ")\"");
+  const std::size_t matches = trajectory.mean.size();
+  const auto x_at = [&](std::size_t k) {
+    return matches <= 1
+               ? (left + right) / 2
+               : left + (right - left) * static_cast<double>(k) / static_cast<double>(matches - 1);
+  };
+  svg.line(left, bottom_axis, right, bottom_axis);
+  const std::size_t step = std::max<std::size_t>(1, (matches + 9) / 10);
+  for (std::size_t k = 0; k < matches; k += step) {
+    svg.text(x_at(k), bottom_axis + 16, std::to_string(k + 1), "middle", 11);
+  }
+  svg.text((left + right) / 2, bottom_axis + 38, "match", "middle", 12);
+  for (std::size_t p = 0; p < trajectory.plays.size(); ++p) {
+    const std::string colour = kPalette[p % kPaletteSize];
+    for (std::size_t k = 0; k + 1 < matches; ++k) {
+      const double a = trajectory.mean[k][p];
+      const double b = trajectory.mean[k + 1][p];
+      if (a <= 0 || b <= 0) continue;
+      svg.line(x_at(k), scale.at(std::log10(a)), x_at(k + 1), scale.at(std::log10(b)), colour, 2);
+    }
+    const double y = top + 18.0 * static_cast<double>(p);
+    svg.rect(right + 16, y - 10, 12, 12, colour);
+    const double last = matches > 0 ? trajectory.mean.back()[p] : 0;
+    svg.text(right + 34, y, trajectory.plays[p] + " " + readable(last), "start", 11);
+  }
+  return {plot_id("weights", trajectory.configuration), title, svg.finish()};
+}
+
 std::vector<Plot> plots(const ExperimentSummary& summary) {
   std::vector<Plot> all;
   const bool sweep = summary.info.sweep_axes.size() >= 2;
@@ -547,6 +608,9 @@ std::vector<Plot> plots(const ExperimentSummary& summary) {
         all.push_back(shares(measure));
         break;
     }
+  }
+  for (const WeightsTrajectory& trajectory : summary.weights) {
+    all.push_back(weights_plot(trajectory));
   }
   return all;
 }

@@ -263,14 +263,52 @@ MeasureSummary summarise_breakdown(const ExperimentInfo& info, const MeasureInfo
 
 }  // namespace
 
+// The mean weights per match of each configuration whose trials carry weights.
+std::vector<WeightsTrajectory> summarise_weights(const ExperimentInfo& info,
+                                                 const TrialsByConfiguration& grouped) {
+  std::vector<WeightsTrajectory> all;
+  for (std::size_t c = 0; c < info.configurations.size(); ++c) {
+    WeightsTrajectory trajectory;
+    trajectory.configuration = info.configurations[c].name;
+    std::vector<std::vector<int>> counts;
+    for (const TrialResult* trial : grouped[c]) {
+      if (trial->weights_by_match.empty()) continue;
+      ++trajectory.trials;
+      for (std::size_t k = 0; k < trial->weights_by_match.size(); ++k) {
+        const std::vector<NamedValue>& weights = trial->weights_by_match[k];
+        if (trajectory.plays.empty()) {
+          for (const NamedValue& w : weights) trajectory.plays.push_back(w.name);
+        }
+        if (trajectory.mean.size() <= k) {
+          trajectory.mean.emplace_back(trajectory.plays.size(), 0.0);
+          counts.emplace_back(trajectory.plays.size(), 0);
+        }
+        for (std::size_t p = 0; p < weights.size() && p < trajectory.plays.size(); ++p) {
+          trajectory.mean[k][p] += weights[p].value;
+          ++counts[k][p];
+        }
+      }
+    }
+    if (trajectory.trials == 0) continue;
+    for (std::size_t k = 0; k < trajectory.mean.size(); ++k) {
+      for (std::size_t p = 0; p < trajectory.plays.size(); ++p) {
+        if (counts[k][p] > 0) trajectory.mean[k][p] /= counts[k][p];
+      }
+    }
+    all.push_back(std::move(trajectory));
+  }
+  return all;
+}
+
 ExperimentSummary summarise(const ExperimentInfo& info, std::vector<TrialResult> trials) {
   const TrialsByConfiguration grouped = group(info, trials);
-  ExperimentSummary summary{info, count_endings(info, grouped), {}};
+  ExperimentSummary summary{info, count_endings(info, grouped), {}, {}};
   for (const MeasureInfo& measure : info.measures) {
     summary.measures.push_back(measure.kind == MeasureKind::Breakdown
                                    ? summarise_breakdown(info, measure, grouped)
                                    : summarise_values(info, measure, grouped));
   }
+  summary.weights = summarise_weights(info, grouped);
   return summary;
 }
 

@@ -78,10 +78,20 @@ struct ConfigurationEndings {
   std::vector<EndingCount> endings;
 };
 
+// ADAPT: how a configuration's home weights moved over its trials' matches (a league's, or
+// one), averaged over the trials: mean[k][p] is play p's mean weight at the end of match k+1.
+struct WeightsTrajectory {
+  std::string configuration;
+  std::vector<std::string> plays;         // in playbook order
+  std::vector<std::vector<double>> mean;  // per match, per play
+  int trials = 0;                         // how many trials the means are over
+};
+
 struct ExperimentSummary {
   ExperimentInfo info;
   std::vector<ConfigurationEndings> endings;  // in the experiment's order
   std::vector<MeasureSummary> measures;       // in the experiment's order
+  std::vector<WeightsTrajectory> weights;     // the configurations whose home team adapts
 };
 
 // Sorts the trials by their configuration's place in `info` and their index, then summarises

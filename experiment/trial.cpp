@@ -1,7 +1,9 @@
 #include "experiment/trial.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "sim/common/random.h"
 #include "sim/match/match.h"
@@ -187,6 +189,68 @@ sim::match::MatchConfig trial_match_config(const ConfigurationSpec& c, std::uint
   return config;
 }
 
+namespace {
+
+// One match of a trial: its metrics and ending, and the home team's weights at its end (ADAPT;
+// empty otherwise). nullopt when `stop` was set.
+struct MatchOutcome {
+  MatchMetrics metrics;
+  std::optional<sim::match::TrialEnding> ending;
+  std::vector<double> home_weights;
+};
+
+std::optional<MatchOutcome> play_match(sim::match::MatchConfig config,
+                                       const std::atomic<bool>* stop) {
+  if (const auto why = sim::match::unplayable(config)) throw std::invalid_argument(*why);
+  // The records typed, straight from the match: the log's text would cost more than the match.
+  sim::match::MatchRecorder records;
+  MatchOutcome outcome;
+  {
+    sim::match::Match match(std::move(config), records);
+    while (!match.finished()) {
+      if (stop && stop->load(std::memory_order_relaxed)) return std::nullopt;
+      match.tick();
+    }
+    match.finish();
+    outcome.ending = match.trial_ending();
+    if (match.playbook(0).adaptation.enabled) outcome.home_weights = match.team_weights(0);
+  }
+  outcome.metrics = sim::match::compute_metrics(records.log());
+  return outcome;
+}
+
+// A league's measures: each scalar's mean over the matches that define it, every sample, each
+// breakdown's seconds summed.
+void add_league_match(std::vector<MeasureValue>& sums, std::vector<int>& counts,
+                      const std::vector<MeasureValue>& match) {
+  for (std::size_t i = 0; i < match.size(); ++i) {
+    MeasureValue& sum = sums[i];
+    const MeasureValue& v = match[i];
+    if (v.scalar) {
+      sum.scalar = sum.scalar.value_or(0) + *v.scalar;
+      ++counts[i];
+    }
+    sum.samples.insert(sum.samples.end(), v.samples.begin(), v.samples.end());
+    for (const NamedValue& n : v.breakdown) {
+      auto it = std::find_if(sum.breakdown.begin(), sum.breakdown.end(),
+                             [&](const NamedValue& s) { return s.name == n.name; });
+      if (it == sum.breakdown.end()) {
+        sum.breakdown.push_back(n);
+      } else {
+        it->value += n.value;
+      }
+    }
+  }
+}
+
+}  // namespace
+
+std::uint64_t league_match_seed(std::uint64_t trial_seed, int match) {
+  if (match == 0) return trial_seed;  // a one-match trial plays as before
+  return sim::Random::stream(trial_seed, "league", static_cast<std::uint64_t>(match)).next_u64() >>
+         11;
+}
+
 std::optional<TrialResult> run_trial(const ExperimentSpec& spec, std::size_t configuration,
                                      int index, const std::atomic<bool>* stop) {
   const ConfigurationSpec& c = spec.configurations.at(configuration);
@@ -195,25 +259,40 @@ std::optional<TrialResult> run_trial(const ExperimentSpec& spec, std::size_t con
   result.index = index;
   result.seed = trial_seed(spec.info.seed, index);
 
-  sim::match::MatchConfig config = trial_match_config(c, result.seed);
-  if (const auto why = sim::match::unplayable(config)) throw std::invalid_argument(*why);
-  // The records typed, straight from the match: the log's text would cost more than the match.
-  sim::match::MatchRecorder records;
-  std::optional<sim::match::TrialEnding> ending;
-  {
-    sim::match::Match match(std::move(config), records);
-    while (!match.finished()) {
-      if (stop && stop->load(std::memory_order_relaxed)) return std::nullopt;
-      match.tick();
+  std::vector<MeasureValue> sums(spec.info.measures.size());
+  std::vector<int> counts(spec.info.measures.size(), 0);
+  std::optional<std::vector<double>> learnt;
+  for (int k = 0; k < c.league; ++k) {
+    sim::match::MatchConfig config = trial_match_config(c, league_match_seed(result.seed, k));
+    config.teams[0].start_weights = learnt;
+    std::optional<MatchOutcome> match = play_match(std::move(config), stop);
+    if (!match) return std::nullopt;
+    result.seconds += match->metrics.match_seconds;
+    result.ending = match->ending ? std::string(ending_name(match->ending->kind)) : "full_time";
+    std::vector<MeasureValue> values;
+    for (const MeasureInfo& m : spec.info.measures) {
+      values.push_back(measure(m, match->metrics, match->ending, match->metrics.match_seconds));
     }
-    match.finish();
-    ending = match.trial_ending();
+    if (c.league == 1) {
+      result.values = std::move(values);  // one match: its measures as they are
+    } else {
+      add_league_match(sums, counts, values);
+    }
+    if (!match->home_weights.empty()) {
+      const ir::Playbook& home = *c.teams[0].playbook;
+      std::vector<NamedValue>& named = result.weights_by_match.emplace_back();
+      for (std::size_t p = 0; p < home.plays.size(); ++p) {
+        named.push_back({home.plays[p].name, match->home_weights[p]});
+      }
+      learnt = std::move(match->home_weights);
+    }
   }
-  const MatchMetrics metrics = sim::match::compute_metrics(records.log());
-  result.seconds = metrics.match_seconds;
-  result.ending = ending ? std::string(ending_name(ending->kind)) : "full_time";
-  for (const MeasureInfo& m : spec.info.measures) {
-    result.values.push_back(measure(m, metrics, ending, result.seconds));
+  if (c.league > 1) {
+    for (std::size_t i = 0; i < sums.size(); ++i) {
+      sums[i].measure = spec.info.measures[i].name;
+      if (sums[i].scalar) *sums[i].scalar /= counts[i];
+    }
+    result.values = std::move(sums);
   }
   return result;
 }
@@ -225,7 +304,7 @@ std::string experiment_fingerprint(const ExperimentSpec& spec) {
   for (const MeasureInfo& m : spec.info.measures) text += " " + m.name;
   text += "\n";
   for (const ConfigurationSpec& c : spec.configurations) {
-    text += c.info.name + "\n";
+    text += c.info.name + (c.league > 1 ? " league " + std::to_string(c.league) : "") + "\n";
     text += sim::match::match_config_json(trial_match_config(c, 0)) + "\n";
     for (const TeamSpec& t : c.teams) {
       text += (t.playbook ? sim::match::playbook_hash(*t.playbook) : "-") + "\n";

@@ -18,6 +18,9 @@ namespace huddle::experiment {
 // i of every configuration meets the same match (common random numbers), whatever -j or shard.
 std::uint64_t trial_seed(std::uint64_t experiment_seed, int index);
 
+// The seed of match `match` (0-based) of a trial's league: the trial's own for the first.
+std::uint64_t league_match_seed(std::uint64_t trial_seed, int match);
+
 // The match trial `index` of configuration `configuration` plays.
 sim::match::MatchConfig trial_match_config(const ConfigurationSpec& configuration,
                                            std::uint64_t seed);

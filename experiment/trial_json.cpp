@@ -37,12 +37,21 @@ std::string trial_json_line(const TrialResult& trial) {
     }
     values.push_back(std::move(value));
   }
-  const json line = {{"configuration", trial.configuration},
-                     {"index", trial.index},
-                     {"seed", trial.seed},
-                     {"ending", trial.ending},
-                     {"seconds", trial.seconds},
-                     {"values", std::move(values)}};
+  json line = {{"configuration", trial.configuration},
+               {"index", trial.index},
+               {"seed", trial.seed},
+               {"ending", trial.ending},
+               {"seconds", trial.seconds},
+               {"values", std::move(values)}};
+  if (!trial.weights_by_match.empty()) {  // ADAPT only: other experiments' files are unchanged
+    json matches = json::array();
+    for (const std::vector<NamedValue>& weights : trial.weights_by_match) {
+      json entries = json::array();
+      for (const NamedValue& n : weights) entries.push_back({n.name, n.value});
+      matches.push_back(std::move(entries));
+    }
+    line["weights_by_match"] = std::move(matches);
+  }
   return dump(line);
 }
 
@@ -68,6 +77,14 @@ std::optional<TrialResult> read_trial_line(std::string_view line, std::string& e
         v.scalar = value.at("scalar").get<double>();
       }
       t.values.push_back(std::move(v));
+    }
+    if (const auto matches = j.find("weights_by_match"); matches != j.end()) {
+      for (const json& weights : *matches) {
+        std::vector<NamedValue>& entries = t.weights_by_match.emplace_back();
+        for (const json& entry : weights) {
+          entries.push_back({entry.at(0).get<std::string>(), entry.at(1).get<double>()});
+        }
+      }
     }
     return t;
   } catch (const json::exception& e) {

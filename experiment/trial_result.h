@@ -70,8 +70,11 @@ struct TrialResult {
   std::uint64_t seed = 0;     // the match's seed (derived from the experiment's seed and index)
   // How it ended: "goal", "back_line", "post", "time_limit" (a trial); "full_time" (a match).
   std::string ending;
-  double seconds = 0;                // s, match time at the end
+  double seconds = 0;                // s, match time at the end (a league's: its matches' sum)
   std::vector<MeasureValue> values;  // in the experiment's measure order
+  // ADAPT: the home team's weights at the end of each of the trial's matches (one, or a
+  // league's), every play by name in playbook order; empty when the home team does not adapt.
+  std::vector<std::vector<NamedValue>> weights_by_match;
 };
 
 // What the summary needs of the experiment itself.

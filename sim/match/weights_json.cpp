@@ -1,7 +1,6 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdio>
-
 #include <nlohmann/json.hpp>
 
 #include "sim/match/json_writer.h"
