@@ -121,6 +121,14 @@ CoachAnswer execute_coach_command(sim::match::Match& match, int team,
     for (const auto& [play, weight] : body->weights) weights.push_back({play, weight});
     return answer(command, match.set_weights(team, weights), true);
   }
+  // Freezing and resetting change the learnt weights, which the state records carry, not the
+  // playbook's, which the match info does: no match update.
+  if (const auto* body = std::get_if<protocol::FreezeWeights>(&command.body)) {
+    return answer(command, match.freeze_weights(team, body->frozen), false);
+  }
+  if (std::holds_alternative<protocol::ResetWeights>(command.body)) {
+    return answer(command, match.reset_weights(team), false);
+  }
   // Uploads are compiled first and installed by install_upload; auth is the session's.
   return refused(command, {"unknown_type", "`" + std::string(protocol::command_name(command.body)) +
                                                "` is not a command the match carries out"});

@@ -45,9 +45,10 @@ struct CoachAnswer {
   std::string refusal;                // the error's code when refused, else ""
 };
 
-// Carries out a coach command of `team` on `match`: timeout, resume, force_play, set_weights
-// (auth is the session's; an upload is compiled, then install_upload'ed). The match checks it
-// and logs it; a refusal is answered with an `error` whose code is the match's refusal.
+// Carries out a coach command of `team` on `match`: timeout, resume, force_play, set_weights,
+// freeze_weights, reset_weights (auth is the session's; an upload is compiled, then
+// install_upload'ed). The match checks it and logs it; a refusal is answered with an `error` whose
+// code is the match's refusal.
 CoachAnswer execute_coach_command(sim::match::Match& match, int team,
                                   const protocol::Command& command);
 

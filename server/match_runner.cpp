@@ -196,7 +196,10 @@ void MatchRunner::publish_allowed(bool force) {
   allowed[0] = protocol::allowed_commands({-1}, nullptr);
   for (int team = 0; team < 2; ++team) {
     const sim::match::CoachPermissions permissions = match_->coach_permissions(team);
-    allowed[static_cast<std::size_t>(team + 1)] = protocol::allowed_commands({team}, &permissions);
+    // A team without robots has no playbook to ask, and may change nothing anyway.
+    const bool adapts = permissions.change_strategy && match_->playbook(team).adaptation.enabled;
+    allowed[static_cast<std::size_t>(team + 1)] =
+        protocol::allowed_commands({team}, &permissions, adapts);
   }
   if (!force && allowed == allowed_) return;
   allowed_ = allowed;

@@ -79,6 +79,8 @@ std::string_view command_name(const CommandBody& body) {
     std::string_view operator()(const SetWeights&) const { return "set_weights"; }
     std::string_view operator()(const UploadPlaybook&) const { return "upload_playbook"; }
     std::string_view operator()(const Resume&) const { return "resume"; }
+    std::string_view operator()(const FreezeWeights&) const { return "freeze_weights"; }
+    std::string_view operator()(const ResetWeights&) const { return "reset_weights"; }
   };
   return std::visit(Names{}, body);
 }
@@ -134,6 +136,20 @@ ParseResult parse_command(std::string_view text) {
     auto play = string_field(message, "play", name, error);
     if (!play) return result;
     command.body = ForcePlay{std::move(*play)};
+  } else if (name == "reset_weights") {
+    command.body = ResetWeights{};
+  } else if (name == "freeze_weights") {
+    const auto frozen = message.find("frozen");
+    if (frozen == message.end()) {
+      error = bad_field("`freeze_weights` needs the field `frozen` (a boolean: true freezes)");
+      return result;
+    }
+    if (!frozen->is_boolean()) {
+      error =
+          bad_field(std::string("the field `frozen` must be a boolean, not ") + json_type(*frozen));
+      return result;
+    }
+    command.body = FreezeWeights{frozen->get<bool>()};
   } else if (name == "upload_playbook") {
     auto source = string_field(message, "source", name, error);
     if (!source) return result;
@@ -263,7 +279,8 @@ std::string match_info_json(const sim::match::Match& match, double state_rate) {
 }
 
 std::vector<std::string> allowed_commands(const Role& role,
-                                          const sim::match::CoachPermissions* permissions) {
+                                          const sim::match::CoachPermissions* permissions,
+                                          bool adapts) {
   std::vector<std::string> allowed = {"auth"};
   if (!role.coach() || permissions == nullptr) return allowed;
   if (permissions->timeout) allowed.emplace_back("timeout");
@@ -271,6 +288,10 @@ std::vector<std::string> allowed_commands(const Role& role,
   if (permissions->change_strategy) {
     allowed.emplace_back("force_play");
     allowed.emplace_back("set_weights");
+    if (adapts) {
+      allowed.emplace_back("freeze_weights");
+      allowed.emplace_back("reset_weights");
+    }
     allowed.emplace_back("upload_playbook");
   }
   return allowed;

@@ -51,8 +51,15 @@ struct UploadPlaybook {
   std::string source;
 };
 struct Resume {};
+// ADAPT (docs/language.md): stop or restart the learning of the team's weights.
+struct FreezeWeights {
+  bool frozen = true;
+};
+// ADAPT: the weights back to the playbook's, forgetting what was learnt.
+struct ResetWeights {};
 
-using CommandBody = std::variant<Auth, Timeout, ForcePlay, SetWeights, UploadPlaybook, Resume>;
+using CommandBody = std::variant<Auth, Timeout, ForcePlay, SetWeights, UploadPlaybook, Resume,
+                                 FreezeWeights, ResetWeights>;
 
 struct Command {
   std::optional<double> id;  // echoed in the answer
@@ -91,9 +98,12 @@ struct Role {
 // What the match is, for `hello` and GET /api/match: built from the Match on its thread.
 std::string match_info_json(const sim::match::Match& match, double state_rate);
 
-// The commands a client with `permissions` may send now (a spectator: only auth).
+// The commands a client with `permissions` may send now (a spectator: only auth);
+// freeze_weights and reset_weights beside set_weights only when the team's playbook `adapts`
+// (has an ADAPT line: the match refuses them otherwise).
 std::vector<std::string> allowed_commands(const Role& role,
-                                          const sim::match::CoachPermissions* permissions);
+                                          const sim::match::CoachPermissions* permissions,
+                                          bool adapts = false);
 
 std::string hello(const Role& role, double state_rate, std::string_view match_info,
                   std::span<const std::string> allowed);

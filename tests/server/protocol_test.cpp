@@ -34,6 +34,16 @@ TEST(ProtocolTest, ParsesEveryCommandIntoItsStruct) {
                 parse_command(R"({"type":"upload_playbook","source":"TEAM 4"})").command->body)
                 .source,
             "TEAM 4");
+  EXPECT_TRUE(std::get<FreezeWeights>(
+                  parse_command(R"({"type":"freeze_weights","frozen":true})").command->body)
+                  .frozen);
+  const auto thaw = parse_command(R"({"type":"freeze_weights","frozen":false})");
+  EXPECT_FALSE(std::get<FreezeWeights>(thaw.command->body).frozen);
+  EXPECT_EQ(command_name(thaw.command->body), "freeze_weights");
+  const auto reset = parse_command(R"({"type":"reset_weights"})");
+  ASSERT_TRUE(reset.command);
+  EXPECT_TRUE(std::holds_alternative<ResetWeights>(reset.command->body));
+  EXPECT_EQ(command_name(reset.command->body), "reset_weights");
 }
 
 TEST(ProtocolTest, MalformedJsonAndNonObjectsAreBadJson) {
@@ -65,6 +75,16 @@ TEST(ProtocolTest, MissingAndMistypedFieldsAreNamed) {
   const Error weight = error_of(R"({"type":"set_weights","weights":{"Balanced":"high"}})");
   EXPECT_NE(weight.message.find("`Balanced`"), std::string::npos) << weight.message;
   EXPECT_EQ(error_of(R"({"type":"upload_playbook"})").code, "bad_field");
+  const Error no_frozen = error_of(R"({"type":"freeze_weights"})");
+  EXPECT_EQ(no_frozen.code, "bad_field");
+  EXPECT_NE(no_frozen.message.find("`frozen`"), std::string::npos) << no_frozen.message;
+  EXPECT_NE(no_frozen.message.find("a boolean"), std::string::npos) << no_frozen.message;
+  const Error frozen_text = error_of(R"({"type":"freeze_weights","frozen":"yes"})");
+  EXPECT_EQ(frozen_text.code, "bad_field");
+  EXPECT_NE(frozen_text.message.find("`frozen` must be a boolean, not a string"), std::string::npos)
+      << frozen_text.message;
+  EXPECT_NE(error_of(R"({"type":"freeze_weights","frozen":1})").message.find("not a number"),
+            std::string::npos);
   const Error id = error_of(R"({"type":"timeout","id":"seven"})");
   EXPECT_NE(id.message.find("`id`"), std::string::npos);
 }
@@ -88,6 +108,14 @@ TEST(ProtocolTest, ASpectatorMayOnlyAuthenticate) {
   const std::vector<std::string> coach = allowed_commands({0}, &stoppage);
   EXPECT_EQ(coach, (std::vector<std::string>{"auth", "resume", "force_play", "set_weights",
                                              "upload_playbook"}));
+  // A team whose playbook adapts may also freeze and reset its weights, when it may set them.
+  EXPECT_EQ(allowed_commands({0}, &stoppage, true),
+            (std::vector<std::string>{"auth", "resume", "force_play", "set_weights",
+                                      "freeze_weights", "reset_weights", "upload_playbook"}));
+  sim::match::CoachPermissions playing;
+  playing.timeout = true;
+  EXPECT_EQ(allowed_commands({0}, &playing, true), (std::vector<std::string>{"auth", "timeout"}));
+  EXPECT_EQ(allowed_commands({-1}, &stoppage, true), std::vector<std::string>{"auth"});
 }
 
 TEST(ProtocolTest, ClipKeepsShortTextAndCutsLongTextAtACharacterBoundary) {

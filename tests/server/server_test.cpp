@@ -776,5 +776,104 @@ TEST_F(ServerTest, TheStateAndEventsMessagesAreTheLogsRecords) {
   EXPECT_EQ(log->events.size(), events["events"].size());
 }
 
+// The adaptive playbook of docs/language.md ("Weighted selection and adaptation"): three plays
+// of WEIGHT 1, 2 and 1.5, learnt with exp3 from every outcome kind.
+std::string adaptive_playbook_path() {
+  return std::string(HUDDLE_SOURCE_DIR) + "/tests/compiler/testdata/valid/adaptive.play";
+}
+const json kAdaptiveWeights = json::array({1.0, 2.0, 1.5});
+
+const json& home_adaptation(const json& state) { return state["teams"][0]["adaptation"]; }
+
+// docs/protocol.md, "Commands": the learnt weights reach every viewer in the state frames and the
+// outcomes that moved them in the events; the coach freezes, resets and thaws them in a timeout,
+// each call answered by the match and logged.
+TEST_F(ServerTest, ACoachFreezesResetsAndThawsTheLearntWeightsInATimeout) {
+  start([](ServeOptions& o) {
+    o.home = adaptive_playbook_path();
+    o.speed = 10;  // outcomes within a few seconds of wall time
+  });
+  Client home(port());
+  EXPECT_EQ(home.auth(kHomeToken)["allowed"], json::array({"auth", "timeout"}));
+  // Play is on: freezing is a strategy change, refused by the match.
+  const json early = home.command({{"type", "freeze_weights"}, {"frozen", true}});
+  EXPECT_EQ(early["code"], "not_allowed") << early.dump();
+  // An outcome event carries every play's weight after it.
+  const json outcome = home.next_where(
+      [](const json& m) {
+        if (m["type"] != "events") return false;
+        for (const json& e : m["events"]) {
+          if (e["event"] == "outcome" && e["team"] == 0) return true;
+        }
+        return false;
+      },
+      std::chrono::seconds(30));
+  for (const json& e : outcome["events"]) {
+    if (e["event"] == "outcome") {
+      EXPECT_EQ(e["weights"].size(), 3u) << e.dump();
+    }
+  }
+  // The state frames carry the weights once learning has moved them from the playbook's; the
+  // away team's playbook does not adapt.
+  const json learnt = home.state_where([](const json& s) {
+    return home_adaptation(s)["version"].get<int>() > 0 &&
+           home_adaptation(s)["weights"] != kAdaptiveWeights;
+  });
+  EXPECT_EQ(home_adaptation(learnt)["frozen"], false);
+  EXPECT_TRUE(learnt["teams"][1]["adaptation"].is_null()) << learnt["teams"][1].dump();
+
+  EXPECT_EQ(home.command({{"type", "timeout"}, {"id", 1}})["type"], "ack");
+  EXPECT_EQ(home.next_of("allowed")["allowed"],
+            json::array({"auth", "resume", "force_play", "set_weights", "freeze_weights",
+                         "reset_weights", "upload_playbook"}));
+  EXPECT_EQ(home.command({{"type", "freeze_weights"}, {"frozen", true}, {"id", 2}})["command"],
+            "freeze_weights");
+  const json frozen =
+      home.state_where([](const json& s) { return home_adaptation(s)["frozen"].get<bool>(); });
+  EXPECT_NE(home_adaptation(frozen)["weights"], kAdaptiveWeights) << "frozen as learnt";
+  EXPECT_EQ(home.command({{"type", "reset_weights"}, {"id", 3}})["command"], "reset_weights");
+  const json reset = home.state_where(
+      [](const json& s) { return home_adaptation(s)["weights"] == kAdaptiveWeights; });
+  EXPECT_EQ(home_adaptation(reset)["frozen"], true) << "a reset keeps the weights frozen";
+  EXPECT_EQ(home.command({{"type", "freeze_weights"}, {"frozen", false}})["type"], "ack");
+  home.state_where([](const json& s) { return !home_adaptation(s)["frozen"].get<bool>(); });
+
+  const std::string log_path = server_->log_path();
+  server_->stop();
+  std::vector<json> calls;
+  for (const json& call : coach_events(log_records(log_path))) {
+    if (call["action"] == "freeze_weights" || call["action"] == "reset_weights") {
+      calls.push_back(call);
+    }
+  }
+  ASSERT_EQ(calls.size(), 4u);
+  EXPECT_EQ(calls[0]["accepted"], false);
+  EXPECT_EQ(calls[0]["refusal"], "not_allowed");
+  EXPECT_EQ(calls[1]["action"], "freeze_weights");
+  EXPECT_EQ(calls[1]["frozen"], true);
+  EXPECT_EQ(calls[2]["action"], "reset_weights");
+  EXPECT_EQ(calls[3]["frozen"], false);
+  for (std::size_t i = 1; i < calls.size(); ++i) EXPECT_EQ(calls[i]["accepted"], true);
+}
+
+TEST_F(ServerTest, FreezeAndResetAreRefusedForATeamThatDoesNotAdapt) {
+  start();
+  auto home = coach_in_timeout(0);
+  // Not offered: the team's playbook has no ADAPT line.
+  EXPECT_EQ(home->next_of("allowed")["allowed"],
+            json::array({"auth", "resume", "force_play", "set_weights", "upload_playbook"}));
+  for (const json& command :
+       {json{{"type", "freeze_weights"}, {"frozen", true}}, json{{"type", "reset_weights"}}}) {
+    const json refused = home->command(command);
+    EXPECT_EQ(refused["code"], "not_allowed") << refused.dump();
+    EXPECT_NE(refused["message"].get<std::string>().find("does not adapt (no ADAPT line)"),
+              std::string::npos)
+        << refused.dump();
+  }
+  EXPECT_TRUE(home->next_of("state")["teams"][0]["adaptation"].is_null());
+  const json mistyped = home->command({{"type", "freeze_weights"}, {"frozen", "yes"}});
+  EXPECT_EQ(mistyped["code"], "bad_field") << mistyped.dump();
+}
+
 }  // namespace
 }  // namespace huddle::server
