@@ -5,6 +5,10 @@
 // is down nothing is allowed. The server stays the judge: a refused command's `error` message is
 // shown as it came.
 //
+// For a playbook with ADAPT the weights inputs show the weights the team selects with now (the
+// state frames' `adaptation`), each until the coach types in it; "Freeze"/"Thaw" and "Reset"
+// send freeze_weights and reset_weights.
+//
 // The token stays in this page's memory only. After a reconnect the panel signs in again with
 // it, so a coach whose server was restarted does not have to type it again.
 
@@ -27,6 +31,8 @@ export class CoachPanel {
     this.team = null;
     this.match = null;
     this.filledKey = null; // controlsKey() of what the controls show
+    this.adaptation = null; // the control team's `adaptation` in the newest state frame
+    this.learntShown = null; // the `version` of the learnt weights the inputs show
     this.token = null; // the last token the server accepted
     this.authId = null;
     this.retryTimer = null; // a sign-in repeated after the server's backoff
@@ -49,6 +55,14 @@ export class CoachPanel {
       if (play) this.command({ type: 'force_play', play }, `play forced: ${play}`);
     });
     this.$('weights-button').addEventListener('click', () => this.sendWeights());
+    this.$('freeze-button').addEventListener('click', () => {
+      const frozen = !(this.adaptation && this.adaptation.frozen);
+      const done = frozen ? 'weights frozen' : 'weights thawed';
+      this.command({ type: 'freeze_weights', frozen }, done);
+    });
+    this.$('reset-weights-button').addEventListener('click', () => {
+      this.command({ type: 'reset_weights' }, "weights reset to the playbook's");
+    });
     this.$('upload-button').addEventListener('click', () => this.upload());
     this.$('editor-load').addEventListener('click', () => this.loadPlaybook(this.$('editor-team').value));
 
@@ -65,6 +79,27 @@ export class CoachPanel {
   setMatch(match) {
     this.match = match;
     if (this.controlsKey() !== this.filledKey) this.fillTeamControls();
+  }
+
+  /**
+   * A live state frame: under ADAPT the inputs the coach has not typed in show the team's
+   * current weights, and the freeze button says what it would do.
+   */
+  update(frame) {
+    const t = this.controlTeam();
+    const team = t && (frame.teams || []).find((x) => x.team === t.team);
+    const a = (team && team.adaptation) || null;
+    this.adaptation = a;
+    this.$('freeze-button').textContent = a && a.frozen ? 'Thaw' : 'Freeze';
+    this.$('weights-source').textContent = a
+      ? `learnt weights (version ${a.version}${a.frozen ? ', frozen' : ''})` : '';
+    if (!a || a.version === this.learntShown) return;
+    this.learntShown = a.version;
+    this.$('weights-inputs').querySelectorAll('input').forEach((input, i) => {
+      if (input.dataset.edited || typeof a.weights[i] !== 'number') return;
+      // Six significant digits: set again as they are, they stay within the BOUNDS.
+      input.value = String(Number(a.weights[i].toPrecision(6)));
+    });
   }
 
   controlsKey() {
@@ -155,23 +190,29 @@ export class CoachPanel {
     grid.replaceChildren(...plays.flatMap((p, i) => {
       const id = `weight-${i}`;
       const w = t && Array.isArray(t.weights) ? t.weights[i] : undefined;
-      return [el('label', { for: id, text: p }),
-        el('input', { id, type: 'number', step: 'any', 'data-play': p, value: w ?? '' })];
+      const input = el('input', { id, type: 'number', step: 'any', 'data-play': p, value: w ?? '',
+        oninput: () => { input.dataset.edited = 'true'; } });
+      return [el('label', { for: id, text: p }), input];
     }));
+    this.learntShown = null; // new inputs: the next state frame fills in the learnt weights
   }
 
+  /** Sends `cmd`; whether the server carried it out. */
   async command(cmd, success) {
     try {
       await this.conn.send(cmd);
       this.log(success, true);
+      return true;
     } catch (err) {
       this.log(`${cmd.type} refused: ${err.message}`, false);
+      return false;
     }
   }
 
-  sendWeights() {
+  async sendWeights() {
     const weights = {};
-    for (const input of this.$('weights-inputs').querySelectorAll('input')) {
+    const inputs = [...this.$('weights-inputs').querySelectorAll('input')];
+    for (const input of inputs) {
       const w = Number(input.value);
       if (input.value.trim() === '' || !Number.isFinite(w)) {
         this.log(`the weight of ${input.dataset.play} is not a number`, false);
@@ -179,7 +220,10 @@ export class CoachPanel {
       }
       weights[input.dataset.play] = w;
     }
-    this.command({ type: 'set_weights', weights }, 'weights set');
+    if (await this.command({ type: 'set_weights', weights }, 'weights set')) {
+      // What was typed is now the team's: the inputs follow its weights again.
+      for (const input of inputs) delete input.dataset.edited;
+    }
   }
 
   async loadPlaybook(team) {

@@ -20,6 +20,7 @@ import { Stats, TablesView } from './tables.js';
 import { CoachPanel } from './coach.js';
 import { Replay } from './replay.js';
 import { ResultsView } from './results.js';
+import { WeightsHistory } from './weights.js';
 import { el, leads, profileLook, registerNames, teamColour } from './model.js';
 
 const $ = (id) => document.getElementById(id);
@@ -40,11 +41,12 @@ const results = new ResultsView();
 // `events`: the newest EVENTS_KEPT event records, oldest first.
 const live = {
   match: null, look: null, profiles: null, frame: null, history: new History(), stats: new Stats(),
-  events: [],
+  events: [], weights: new WeightsHistory(),
 };
 // `eventsShown`: how many of the log's events the feed shows (replay.js eventCountAt).
 const rep = {
   look: null, match: null, samples: [], stats: new Stats(), frame: null, eventsShown: -1,
+  weights: new WeightsHistory(),
 };
 let mode = 'live'; // 'live', 'replay' or 'results'
 let drawPending = false;
@@ -82,7 +84,7 @@ function draw() {
   if (!frame) return;
   field.draw(frame);
   scoreboard.update(frame);
-  teams.update(frame);
+  teams.update(frame, mode === 'live' ? live.weights : rep.weights);
   showSelected(field.selectedRobot(), frame);
   if (mode === 'live') timeline.draw(live.history.samples, frame.t);
   else timeline.draw(rep.samples, frame.t);
@@ -110,11 +112,14 @@ conn.addEventListener('message', (e) => {
       live.frame = msg;
       live.history.push(sample(msg, live.look));
       live.stats.add(msg);
+      live.weights.addState(msg);
+      coach.update(msg);
       if (mode === 'live') requestDraw();
       break;
     case 'events': // one tick's event records, in log order
       for (const e of msg.events) {
         live.stats.add(e);
+        live.weights.addEvent(e);
         addLiveEvent(e);
       }
       break;
@@ -133,6 +138,7 @@ replay.addEventListener('loaded', (e) => {
   rep.match = match; // replay.js matchFromHeader: the header's teams, their regions included
   registerNames(rep.match);
   rep.samples = replay.frames.map((f) => sample(f, rep.look));
+  rep.weights = WeightsHistory.fromLog(replay.frames, replay.events);
   rep.stats.reset();
   rep.eventsShown = -1;
   showMode('replay', 'Replay', name);
@@ -271,6 +277,10 @@ function describe(e) {
     case 'second_half': return 'second half';
     case 'full_time': return 'full time';
     case 'trial_end': return `trial over: ${(e.ending || '').replace('_', ' ')}`;
+    case 'outcome': {
+      const reward = `${e.reward > 0 ? '+' : ''}${e.reward}`;
+      return `${team} ${e.play}: ${e.outcome} (${reward})`;
+    }
     case 'coach':
       return `${team} coach: ${e.action}${e.accepted === false ? ` refused: ${e.reason}` : ''}`;
     default: return `${e.event}${who ? ` ${who}` : ''}`;

@@ -1,8 +1,10 @@
 // Per team: the play it runs now, its leader, the robots in fallback (running the default play
-// because they heard no broadcast within COMM_TIMEOUT) and the health of its radio, from the
-// state record's `teams` objects (docs/log.md; live and replayed alike).
+// because they heard no broadcast within COMM_TIMEOUT), the health of its radio and, for a
+// playbook with ADAPT, its weights over match time (weights.js), from the state record's `teams`
+// objects (docs/log.md; live and replayed alike).
 
 import { colourFor, el } from './model.js';
+import { weightsPlot } from './weights.js';
 
 /**
  * A team's radio as the panel shows it, from a state record's `teams[].network` and its match
@@ -37,7 +39,8 @@ export class TeamsView {
     this.match = match;
   }
 
-  update(frame) {
+  /** Shows `frame`; `weights` (a WeightsHistory) gives the adapting teams' weights so far. */
+  update(frame, weights = null) {
     if (!frame) return;
     const cards = [0, 1].map((team) => {
       const t = (frame.teams || []).find((x) => x.team === team) || { team };
@@ -81,7 +84,11 @@ export class TeamsView {
                 text: `loss ${(100 * h.loss).toFixed(1)} % of ${h.copies}` }),
               el('div', { class: 'net', text: `latency ${(1000 * h.latency).toFixed(0)} ms` }),
               el('div', { class: 'net', text: `last heard ${h.since.toFixed(2)} s ago` }),
-            ] : null)));
+            ] : null)),
+        t.adaptation && weights
+          ? weightsPlot(t.adaptation, (info && info.plays) || [], weights.upTo(team, frame.t),
+            frame.t, el)
+          : null);
     });
     // Rebuild the DOM only when something shown changed: at 20-60 frames a second a constant
     // rebuild would keep the text from being selected or read by a screen reader.

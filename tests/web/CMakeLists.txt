@@ -52,3 +52,20 @@ endif()
 # A match at 2x speed, a restart, a replay and a small experiment's results take under a minute;
 # the margin is for a loaded machine running the rest of the suite beside it.
 set_tests_properties(WebViewerBrowserTest PROPERTIES TIMEOUT 400 LABELS browser)
+
+# The viewer of an adapting team (adaptation.test.mjs): its own server and artefacts folder, so
+# that it may run beside the session above.
+set(adaptation_artifacts ${PROJECT_BINARY_DIR}/web-adaptation-artifacts)
+if(HUDDLE_NODE AND EXISTS ${HUDDLE_CHROMIUM})
+  add_test(NAME WebAdaptationBrowserTest
+           COMMAND ${CMAKE_COMMAND} -E env HUDDLE_BIN=$<TARGET_FILE:huddle>
+                   HUDDLE_ARTIFACTS=${adaptation_artifacts} TMPDIR=${adaptation_artifacts}/tmp
+                   ${HUDDLE_NODE} --test adaptation.test.mjs
+           WORKING_DIRECTORY ${web_tests})
+else()
+  add_test(NAME WebAdaptationBrowserTest
+           COMMAND ${CMAKE_COMMAND}
+                   "-DWHY=the browser tests need node and ${HUDDLE_CHROMIUM}: run scripts/install-deps.sh --browser"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/fail.cmake)
+endif()
+set_tests_properties(WebAdaptationBrowserTest PROPERTIES TIMEOUT 300 LABELS browser)

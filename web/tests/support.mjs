@@ -48,9 +48,11 @@ const SERVING = /^Huddle serving http:\/\/127\.0\.0\.1:(\d+)\/$/m;
  * wall time, room for a loaded machine.
  */
 export class HuddleServer {
-  constructor({ speed = 2 } = {}) {
+  /** `args`: more flags of `huddle serve` (another playbook: `--home FILE`, from the root). */
+  constructor({ speed = 2, args = [] } = {}) {
     this.port = 0;
     this.speed = speed;
+    this.args = args;
     this.child = null;
     this.runs = 0;
     this.url = null;
@@ -65,7 +67,7 @@ export class HuddleServer {
     this.child = spawn(HUDDLE_BIN, ['serve', '--bind', '127.0.0.1', '--port', String(this.port),
       '--speed', String(this.speed), '--seed', '1', '--home-token', TOKENS.home,
       '--away-token', TOKENS.away, '--log-dir', path.join(ARTIFACTS, 'logs'),
-      '--web-root', path.join(REPO_ROOT, 'web')],
+      '--web-root', path.join(REPO_ROOT, 'web'), ...this.args],
     { cwd: REPO_ROOT, stdio: ['ignore', 'pipe', 'pipe'] });
     const child = this.child;
     // Both streams go to the one file, closed once the process and its streams are done.
