@@ -97,7 +97,7 @@ export class CoachPanel {
     this.learntShown = a.version;
     this.$('weights-inputs').querySelectorAll('input').forEach((input, i) => {
       if (input.dataset.edited || typeof a.weights[i] !== 'number') return;
-      // Six significant digits: set again as they are, they stay within the BOUNDS.
+      // Six significant digits: what the coach reads, and sends back with "Set weights".
       input.value = String(Number(a.weights[i].toPrecision(6)));
     });
   }
