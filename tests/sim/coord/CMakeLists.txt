@@ -7,3 +7,6 @@ huddle_add_test(sim_coord_allocation_test SOURCES steady_state_allocation_test.c
   LIBS huddle_coord)
 # The coordinators on the real plays/ files; its own executable because it needs the compiler.
 huddle_add_test(sim_coord_playbooks_test SOURCES playbooks_test.cpp LIBS huddle_coord huddle_compiler)
+# Weighted selection and adaptation; its own executable because it compiles a playbook.
+huddle_add_test(sim_coord_adaptation_test SOURCES adaptation_test.cpp
+  LIBS huddle_coord huddle_compiler)
