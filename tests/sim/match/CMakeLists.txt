@@ -11,3 +11,7 @@ huddle_add_test(sim_match_test
 if(TARGET huddle)
   add_dependencies(sim_match_test huddle)
 endif()
+# Weighted selection and adaptation in real matches, and the learnt-weights file.
+huddle_add_test(sim_match_adaptation_test
+  SOURCES adaptation_match_test.cpp weights_file_test.cpp
+  LIBS huddle_match huddle_compiler)
