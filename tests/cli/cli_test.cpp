@@ -604,4 +604,54 @@ TEST_F(CliTest, FmtCheckOfTheShippedPlaybooksPasses) {
   EXPECT_EQ(run.exit_code, 0) << run.out << run.err;
 }
 
+// `huddle run --home-weights F` carries the home team's learnt weights from match to match: the
+// first run creates F, the next reads it and counts one match more.
+TEST_F(CliTest, RunCarriesLearntWeightsFromMatchToMatch) {
+  const fs::path weights = dir_ / "home.weights";
+  const std::string args =
+      "run --home plays/adaptation.play --away plays/opponent_rush.play "
+      "--half-seconds 3 --halftime-seconds 1 --home-weights " +
+      weights.string();
+  const CommandResult first = huddle(args);
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  const nlohmann::json once = nlohmann::json::parse(read_text(weights));
+  EXPECT_EQ(once["huddle_weights"], 1);
+  EXPECT_EQ(once["matches"], 1);
+  for (const char* play : {"Fortress", "Hunt", "Spread"}) {
+    EXPECT_TRUE(once["weights"][play].is_number()) << play << " missing: " << once.dump();
+  }
+  const CommandResult second = huddle(args);
+  ASSERT_EQ(second.exit_code, 0) << second.err;
+  EXPECT_EQ(nlohmann::json::parse(read_text(weights))["matches"], 2);
+}
+
+TEST_F(CliTest, RunRefusesWeightsForAPlaybookWithoutAdapt) {
+  const CommandResult run = huddle(
+      "run --home plays/adaptation_fixed.play --away plays/opponent_rush.play "
+      "--half-seconds 1 --home-weights " +
+      (dir_ / "home.weights").string());
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("--home-weights"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("does not adapt"), std::string::npos) << run.err;
+  EXPECT_FALSE(fs::exists(dir_ / "home.weights"));
+}
+
+TEST_F(CliTest, RunRefusesABadWeightsFileNamingIt) {
+  const fs::path bad = write("bad.weights", R"({"huddle_weights":1,"weights":{"Hunt":99}})");
+  const CommandResult run = huddle(
+      "run --home plays/adaptation.play --away plays/opponent_rush.play --half-seconds 1 "
+      "--home-weights " +
+      bad.string());
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find(bad.string()), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("`Hunt` 99 is outside the BOUNDS"), std::string::npos) << run.err;
+  const fs::path not_json = write("not.weights", "Hunt 2\n");
+  const CommandResult garbled = huddle(
+      "run --home plays/adaptation.play --away plays/opponent_rush.play --half-seconds 1 "
+      "--home-weights " +
+      not_json.string());
+  EXPECT_EQ(garbled.exit_code, 2);
+  EXPECT_NE(garbled.err.find(not_json.string()), std::string::npos) << garbled.err;
+}
+
 }  // namespace
