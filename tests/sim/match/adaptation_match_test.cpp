@@ -133,7 +133,20 @@ TEST(AdaptationMatchTest, TheCoachFreezesAndResetsInATimeoutOnly) {
   EXPECT_TRUE(match.freeze_weights(0, true).accepted);
   EXPECT_TRUE(match.resume(0).accepted);
   const std::vector<double> frozen = match.team_weights(0);
-  play_for(match, 10);
+  // Play on until outcomes that would move the weights have happened.
+  int would_move = 0;
+  while (would_move < 2 && match.time() < 50 && !match.finished()) {
+    match.tick();
+    for (const EventRecord& record : match.recent_events()) {
+      const event::Outcome* outcome = record.as<event::Outcome>();
+      if (outcome == nullptr || outcome->team != 0 || outcome->reward == 0) continue;
+      ++would_move;
+      for (std::size_t p = 0; p < frozen.size(); ++p) {
+        EXPECT_NEAR(outcome->weights[p], frozen[p], 1e-4) << "at " << record.time << " s";
+      }
+    }
+  }
+  ASSERT_EQ(would_move, 2) << "too few outcomes to tell";
   EXPECT_EQ(match.team_weights(0), frozen) << "frozen weights moved";
   ASSERT_TRUE(match.state().teams[0].adaptation.has_value());
   EXPECT_TRUE(match.state().teams[0].adaptation->frozen);
