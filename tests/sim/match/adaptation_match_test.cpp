@@ -86,22 +86,19 @@ TEST(AdaptationMatchTest, OutcomesUpdateTheWeightsTheStateShows) {
   }
   EXPECT_GE(moved, 3);
   // Every state record after the first (see StartsFromTheWeightLinesBeforeTheFirstFrame) shows
-  // the weights of the last outcome before it. An outcome stamped at the state's very time may
-  // not be in it yet: the state then shows the weights of the one before.
+  // the weights of the last outcome before it. A state record is taken at the end of a tick and
+  // stamped with the time the next tick starts at, so an outcome of that next tick, stamped
+  // with the same time, comes after it.
   ASSERT_GE(log.states.size(), 2u);
   for (const StateRecord& state : log.states) {
     ASSERT_TRUE(state.teams[0].adaptation.has_value()) << state.time;
     EXPECT_FALSE(state.teams[1].adaptation.has_value()) << state.time;
     if (state.time == 0) continue;
     std::vector<double> before = {1, 1, 1};
-    std::vector<double> at = before;
     for (const auto& outcome : outcomes) {
       if (outcome.time < state.time - 1e-9) before = outcome.weights;
-      if (outcome.time <= state.time + 1e-9) at = outcome.weights;
     }
-    EXPECT_TRUE(state.teams[0].adaptation->weights == at ||
-                state.teams[0].adaptation->weights == before)
-        << "state at " << state.time << " s";
+    EXPECT_EQ(state.teams[0].adaptation->weights, before) << "state at " << state.time << " s";
   }
 }
 
