@@ -29,7 +29,7 @@ using testing::TeamHarness;
 
 // --- PlayWeights ---------------------------------------------------------------------------
 
-// Three plays of WEIGHT 1, 2, 4 and an ADAPT of `rule`, RATE `rate`, BOUNDS 0.5 5.
+// Three plays of WEIGHT 1, 2, 4, A the default.
 ir::Playbook three_plays() {
   PlaybookBuilder b(1, ir::Scheme::PlayBased);
   b.role("R", testing::minus(ir::Feature::TimeToBall))
@@ -40,6 +40,7 @@ ir::Playbook three_plays() {
   return b.build();
 }
 
+// ADAPT `rule` RATE `rate` BOUNDS 0.5 5.
 ir::Adaptation adapt(ir::UpdateRule rule, double rate) {
   ir::Adaptation adaptation;
   adaptation.enabled = true;
