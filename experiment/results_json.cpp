@@ -120,6 +120,16 @@ std::string results_json(const ExperimentSummary& summary) {
   Json measures = Json::array();
   for (const MeasureSummary& measure : summary.measures) measures.push_back(measure_json(measure));
   j["measures"] = std::move(measures);
+  if (!summary.weights.empty()) {  // ADAPT only: other experiments' results read as before
+    Json weights = Json::array();
+    for (const WeightsTrajectory& t : summary.weights) {
+      weights.push_back({{"configuration", t.configuration},
+                         {"trials", t.trials},
+                         {"plays", t.plays},
+                         {"mean_by_match", t.mean}});
+    }
+    j["weights"] = std::move(weights);
+  }
   Json plot_list = Json::array();
   for (const Plot& plot : plots(summary)) {
     plot_list.push_back({{"id", plot.id}, {"title", plot.title}, {"svg", plot.svg}});

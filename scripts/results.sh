@@ -1,17 +1,17 @@
 #!/usr/bin/env bash
-# Regenerates docs/results.md: builds the release `huddle`, plays the three experiments of
+# Regenerates docs/results.md: builds the release `huddle`, plays the four experiments of
 # experiments/ into results/ (a rerun continues where a run stopped; remove results/ to play them
 # afresh), then fills docs/results.md.in's directives with their figures
 # (scripts/results_md.py). Nothing in docs/results.md is typed by hand but the template's prose.
 #   scripts/results.sh [-j N]       (-j goes to `huddle experiment`; default: every core)
-# About ten minutes on two cores.
+# About twenty minutes on two cores.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 scripts/install-deps.sh
 cmake --preset release >/dev/null
 cmake --build --preset release --target huddle
-for experiment in ball_advancement role_stability network_sweep; do
+for experiment in ball_advancement role_stability network_sweep adaptation; do
   build/release/huddle experiment "experiments/$experiment.toml" --out "results/$experiment" "$@"
 done
 scripts/results_md.py docs/results.md.in results > docs/results.md.tmp

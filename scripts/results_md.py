@@ -9,7 +9,12 @@ with the results.json `huddle experiment` writes (docs/experiments.md, "results.
 template's directives, each alone on its line:
 
   @table EXPERIMENT MEASURE      per configuration: n, mean, the interval, std, min, max
-  @tests EXPERIMENT MEASURE      Student's and Welch's two-tailed tests between every pair
+  @tests EXPERIMENT MEASURE [PATTERN]
+                                 Student's and Welch's two-tailed tests between every pair
+                                 (with PATTERN, the rest of the line: only the pairs whose
+                                 "FIRST vs SECOND" it matches, a Python regular expression)
+  @weights EXPERIMENT            an adaptive home team's mean weight per play after the
+                                 first and the last match of its trials, per configuration
   @shares EXPERIMENT MEASURE     a breakdown's shares per configuration (names never used
                                  left out)
   @endings EXPERIMENT            how the trials ended, per configuration
@@ -75,14 +80,28 @@ def table(results, name, measure):
     return rows
 
 
-def tests(results, name, measure):
+def tests(results, name, measure, pattern=None):
     m = results.measure(name, measure)
     rows = ["| pair | Student t | df | p | Welch t | df | p |", "|---|---:|---:|---:|---:|---:|---:|"]
     for t in m.get("tests", []):
+        if pattern and not re.fullmatch(pattern, f"{t['first']} vs {t['second']}"):
+            continue
         s, w = t["student"], t["welch"]
         rows.append(f"| {t['first']} vs {t['second']} | {fmt(s['t'], 3)} | {fmt(s['df'], 0)} "
                     f"| {p_value(s['p'])} | {fmt(w['t'], 3)} | {fmt(w['df'], 1)} "
                     f"| {p_value(w['p'])} |")
+    return rows
+
+
+def weights(results, name):
+    rows = ["| configuration | trials | after match 1 | after the last match |",
+            "|---|---:|---|---|"]
+    for w in results.get(name).get("weights", []):
+        plays, by_match = w["plays"], w["mean_by_match"]
+        def at(k):
+            return ", ".join(f"{p} {v:.2f}" for p, v in zip(plays, by_match[k]))
+        rows.append(f"| {w['configuration']} | {w['trials']} | {at(0)} | "
+                    f"{at(len(by_match) - 1)} (match {len(by_match)}) |")
     return rows
 
 
@@ -172,6 +191,11 @@ def main():
         words = line.split()
         if words and words[0] in directives and len(words) == 3:
             out += directives[words[0]](results, words[1], words[2])
+        elif words and words[0] == "@tests" and len(words) > 3:
+            pattern = line.split(None, 3)[3].strip()
+            out += tests(results, words[1], words[2], pattern)
+        elif words and words[0] == "@weights" and len(words) == 2:
+            out += weights(results, words[1])
         elif words and words[0] == "@endings" and len(words) == 2:
             out += endings(results, words[1])
         elif words and words[0] == "@about" and len(words) == 2:

@@ -113,6 +113,22 @@ struct Agent::Impl {
     opponents.reserve(world::kMaxTracks);
     local.robots.reserve(2 * world::kMaxTracks);
     status.playbook_epoch = epoch;
+    report_weights();
+  }
+
+  // ADAPT: the coordinator's weights into the status, at every tick and every change of them,
+  // so that the status shows them from before the first tick on.
+  void report_weights() {
+    if (!playbook->adaptation.enabled) {
+      status.weights.fill(0);
+      status.weights_version = 0;
+      status.weights_frozen = false;
+      return;
+    }
+    const coord::PlayWeights& weights = coordinator->weights();
+    std::copy(weights.values().begin(), weights.values().end(), status.weights.begin());
+    status.weights_version = weights.version();
+    status.weights_frozen = weights.frozen();
   }
 
   bool heard_recently(int number, double now) const {
@@ -435,12 +451,7 @@ AgentOutput Agent::tick(double now, const perception::Observation& observation,
   s.has_ball = input.self.has_ball;
   s.target = a.frame.point(decision.target);
   s.playbook_epoch = a.epoch;
-  if (a.playbook->adaptation.enabled) {
-    const coord::PlayWeights& weights = a.coordinator->weights();
-    std::copy(weights.values().begin(), weights.values().end(), s.weights.begin());
-    s.weights_version = weights.version();
-    s.weights_frozen = weights.frozen();
-  }
+  a.report_weights();
   return result;
 }
 
@@ -490,11 +501,18 @@ void Agent::set_weights(std::shared_ptr<const ir::Playbook> reweighted) {
   // coach override waiting or running) and messages in the air stay readable: no new epoch.
   a.coordinator->set_weights(reweighted);
   a.playbook = std::move(reweighted);
+  a.report_weights();
 }
 
-void Agent::freeze_weights(bool frozen) { impl_->coordinator->freeze_weights(frozen); }
+void Agent::freeze_weights(bool frozen) {
+  impl_->coordinator->freeze_weights(frozen);
+  impl_->report_weights();
+}
 
-void Agent::reset_weights() { impl_->coordinator->reset_weights(); }
+void Agent::reset_weights() {
+  impl_->coordinator->reset_weights();
+  impl_->report_weights();
+}
 
 void Agent::start_from_weights(std::span<const double> weights) {
   const ir::Playbook& playbook = *impl_->playbook;
@@ -503,6 +521,7 @@ void Agent::start_from_weights(std::span<const double> weights) {
                                 " weights for " + std::to_string(playbook.plays.size()) + " plays");
   }
   impl_->coordinator->start_from_weights(weights);
+  impl_->report_weights();
 }
 
 void Agent::replace_playbook(std::shared_ptr<const ir::Playbook> playbook) {
@@ -534,6 +553,7 @@ void Agent::replace_playbook(std::shared_ptr<const ir::Playbook> playbook) {
   a.forced_play = -1;
   ++a.epoch;
   a.status.playbook_epoch = a.epoch;
+  a.report_weights();
 }
 
 }  // namespace huddle::sim::agent

@@ -111,11 +111,16 @@ void PlayBasedCoordinator::lead(const CoordinationInput& input, ir::PredicateEva
     own_.epoch = std::max(own_.epoch, epoch_seen_) + 1;
     epoch_seen_ = own_.epoch;
   }
-  if (playbook_->adaptation.enabled && own_.weights_version != weights_.version()) {
-    const std::span<const double> weights = weights_.values();
-    std::copy(weights.begin(), weights.end(), own_.weights.begin());
-    own_.weights_version = weights_.version();
-    changed = true;  // followers, and whoever leads next, learn the new weights at once
+  if (playbook_->adaptation.enabled) {
+    // At a takeover too, even with no update yet: a broadcast's weights must be the leader's
+    // (a follower refuses one whose weights lie outside the BOUNDS).
+    const bool newer = own_.weights_version != weights_.version();
+    if (changed || newer) {
+      const std::span<const double> weights = weights_.values();
+      std::copy(weights.begin(), weights.end(), own_.weights.begin());
+      own_.weights_version = weights_.version();
+    }
+    if (newer) changed = true;  // followers, and whoever leads next, learn them at once
   }
   if (changed || now_ - last_sent_ >= options_.broadcast_period - kTimeSlack) {
     own_.sent_at = now_;

@@ -21,8 +21,18 @@ bool PlayWeights::update(const ir::Adaptation& adaptation, std::int32_t play, do
   // learnt about more slowly than one drawn often (an unbiased estimate of its reward).
   double exponent = adaptation.rate * reward;
   if (adaptation.rule == ir::UpdateRule::Exp3 && probability > 0) exponent /= probability;
-  double& weight = values_[static_cast<std::size_t>(play)];
-  weight = std::clamp(weight * std::exp(exponent), adaptation.min_weight, adaptation.max_weight);
+  // Only the ratios of the weights matter to a draw (and to Fig. 3's comparisons), so the update
+  // moves weight between the plays and keeps their sum: without that, a team that scores with
+  // every play would push every weight to the upper bound, where they are equal again.
+  double before = 0;
+  for (double w : values_) before += w;
+  values_[static_cast<std::size_t>(play)] *= std::exp(exponent);
+  double after = 0;
+  for (double w : values_) after += w;
+  const double scale = after > 0 ? before / after : 1;
+  for (double& w : values_) {
+    w = std::clamp(w * scale, adaptation.min_weight, adaptation.max_weight);
+  }
   ++version_;
   return true;
 }

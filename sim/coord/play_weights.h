@@ -26,9 +26,9 @@ class PlayWeights {
   bool frozen() const { return frozen_; }
 
   // ADAPT's update of `play`'s weight for an outcome of `reward`, the play having been drawn
-  // with `probability` (1 when it was not drawn): ir::UpdateRule's formula, clamped to the
-  // bounds. Does nothing and returns false when `adaptation` is not enabled or the weights are
-  // frozen.
+  // with `probability` (1 when it was not drawn): ir::UpdateRule's factor on its weight, then
+  // every weight rescaled so that their sum is what it was, then each clamped to the bounds. Does
+  // nothing and returns false when `adaptation` is not enabled or the weights are frozen.
   bool update(const ir::Adaptation& adaptation, std::int32_t play, double reward,
               double probability);
 

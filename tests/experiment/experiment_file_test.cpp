@@ -38,7 +38,8 @@ const std::string kHead =
     "measures = [\"completion_seconds\"]\n";
 
 TEST(ExperimentFileTest, EveryShippedExperimentReadsWithoutAProblem) {
-  for (const char* name : {"ball_advancement", "role_stability", "network_sweep"}) {
+  for (const char* name : {"ball_advancement", "role_stability", "network_sweep",
+                           "adaptation_scouting", "adaptation"}) {
     diag::SourceManager sources;
     const ReadExperimentOutput out =
         read_experiment_file(sources, std::string("experiments/") + name + ".toml");

@@ -20,6 +20,7 @@
 #include "sim/coord/play_selector.h"
 #include "sim/coord/play_weights.h"
 #include "tests/sim/coord/coord_test_support.h"
+#include "tests/sim/coord/expected_weights.h"
 
 namespace huddle::sim::coord {
 namespace {
@@ -59,33 +60,46 @@ TEST(PlayWeightsTest, StartsFromTheWeightLines) {
   EXPECT_FALSE(weights.frozen());
 }
 
-TEST(PlayWeightsTest, HedgeMultipliesByExpOfRateTimesReward) {
+void expect_weights(const PlayWeights& weights, const std::vector<double>& expected) {
+  ASSERT_EQ(weights.values().size(), expected.size());
+  for (std::size_t p = 0; p < expected.size(); ++p) {
+    EXPECT_DOUBLE_EQ(weights.values()[p], expected[p]) << "play " << p;
+  }
+}
+
+TEST(PlayWeightsTest, HedgeMultipliesByExpOfRateTimesRewardAndKeepsTheSum) {
   PlayWeights weights(three_plays());
   EXPECT_TRUE(weights.update(adapt(ir::UpdateRule::Hedge, 0.3), 1, 1, 0.25));
-  // Hedge ignores the probability the play was drawn with.
-  EXPECT_DOUBLE_EQ(weights.values()[1], 2 * std::exp(0.3));
+  // Hedge ignores the probability the play was drawn with. The sum, 7, stays.
+  const double up = 2 * std::exp(0.3);
+  const std::vector<double> once = {7 / (5 + up), 7 * up / (5 + up), 28 / (5 + up)};
+  expect_weights(weights, once);
+  EXPECT_DOUBLE_EQ(weights.values()[0] + weights.values()[1] + weights.values()[2], 7);
+  // The played one gained against the others; their ratio to each other is unchanged.
+  EXPECT_GT(weights.values()[1] / weights.values()[0], 2);
+  EXPECT_DOUBLE_EQ(weights.values()[2] / weights.values()[0], 4);
   EXPECT_TRUE(weights.update(adapt(ir::UpdateRule::Hedge, 0.3), 1, -0.5, 1));
-  EXPECT_DOUBLE_EQ(weights.values()[1], 2 * std::exp(0.3) * std::exp(-0.15));
-  EXPECT_DOUBLE_EQ(weights.values()[0], 1);  // the other plays do not move
-  EXPECT_DOUBLE_EQ(weights.values()[2], 4);
+  expect_weights(weights,
+                 ::huddle::sim::testing::expected_update(once, 1, std::exp(-0.15), 0.5, 5));
   EXPECT_EQ(weights.version(), 2u);
 }
 
 TEST(PlayWeightsTest, Exp3DividesTheExponentByTheDrawsProbability) {
   PlayWeights weights(three_plays());
   EXPECT_TRUE(weights.update(adapt(ir::UpdateRule::Exp3, 0.2), 0, 1, 0.25));
-  EXPECT_DOUBLE_EQ(weights.values()[0], std::exp(0.8));
+  const std::vector<double> once =
+      ::huddle::sim::testing::expected_update({1, 2, 4}, 0, std::exp(0.8), 0.5, 5);
+  expect_weights(weights, once);
   // A play not drawn (probability 1) learns as under hedge.
   EXPECT_TRUE(weights.update(adapt(ir::UpdateRule::Exp3, 0.2), 1, -1, 1));
-  EXPECT_DOUBLE_EQ(weights.values()[1], 2 * std::exp(-0.2));
+  expect_weights(weights, ::huddle::sim::testing::expected_update(once, 1, std::exp(-0.2), 0.5, 5));
 }
 
 TEST(PlayWeightsTest, UpdatesAreClampedToTheBounds) {
   PlayWeights weights(three_plays());
-  weights.update(adapt(ir::UpdateRule::Hedge, 1), 2, 1, 1);  // 4e > 5
+  weights.update(adapt(ir::UpdateRule::Hedge, 3), 2, 1, 1);  // 4e^3 of a sum of 7: above 5
   EXPECT_DOUBLE_EQ(weights.values()[2], 5);
-  weights.update(adapt(ir::UpdateRule::Hedge, 1), 0, -1, 1);  // 1/e < 0.5
-  EXPECT_DOUBLE_EQ(weights.values()[0], 0.5);
+  EXPECT_DOUBLE_EQ(weights.values()[0], 0.5);                   // 7 / (3 + 4e^3) < 0.5
   weights.update(adapt(ir::UpdateRule::Exp3, 1), 1, -1, 0.01);  // e^-100
   EXPECT_DOUBLE_EQ(weights.values()[1], 0.5);
 }
@@ -371,6 +385,8 @@ TEST(OutcomeWatchTest, TimeoutWhenThePlayRanItsDurationWhilePlaying) {
 // --- Play-based coordinators of a compiled adaptive playbook -------------------------------
 
 constexpr double kRate = 0.5;
+// kAdaptive's BOUNDS.
+std::pair<double, double> playbook_bounds() { return {0.05, 20}; }
 
 // Three plays, Hold the default; every play ends on a goal or after 0.5 s of play.
 constexpr const char* kAdaptive = R"(TEAM 3
@@ -427,8 +443,8 @@ TEST(AdaptiveCoordinatorTest, TheLeaderLearnsFromAGoalAndItsFollowersAdoptTheWei
   const CoordinationEvent* seen = outcome_seen(team.out(1));
   ASSERT_NE(seen, nullptr);
   const auto play = static_cast<std::size_t>(seen->from);
-  std::vector<double> expected = before;
-  expected[play] *= std::exp(kRate * 1);
+  const std::vector<double> expected = ::huddle::sim::testing::expected_update(
+      before, play, std::exp(kRate * 1), playbook_bounds().first, playbook_bounds().second);
   EXPECT_EQ(values(team.coordinator(1).weights()), expected);
   // Followers watch too, but only the leader learns; its broadcast carries the weights at once.
   EXPECT_EQ(outcome_seen(team.out(2)), nullptr);
@@ -463,8 +479,9 @@ TEST(AdaptiveCoordinatorTest, ANewLeaderContinuesFromTheWeightsItLastHeard) {
   team.tick();
   const CoordinationEvent* seen = outcome_seen(team.out(2));
   ASSERT_NE(seen, nullptr);
-  std::vector<double> expected = learnt;
-  expected[static_cast<std::size_t>(seen->from)] *= std::exp(-kRate);
+  const std::vector<double> expected = ::huddle::sim::testing::expected_update(
+      learnt, static_cast<std::size_t>(seen->from), std::exp(-kRate), playbook_bounds().first,
+      playbook_bounds().second);
   EXPECT_EQ(values(team.coordinator(2).weights()), expected);
   team.tick();
   EXPECT_EQ(values(team.coordinator(3).weights()), expected);

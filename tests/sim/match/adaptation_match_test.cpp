@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/sim/coord/expected_weights.h"
 #include "tests/sim/match/match_test_support.h"
 
 namespace huddle::sim::match {
@@ -23,12 +24,13 @@ using testing_support::play_to_log;
 using testing_support::read_log;
 using testing_support::short_config;
 
-constexpr double kRate = 0.3;  // adaptation.play's ADAPT hedge RATE 0.3 BOUNDS 0.05 20
+constexpr double kRate = 0.3;  // eager_adaptation's ADAPT hedge RATE 0.3, adaptation.play's BOUNDS
 constexpr double kMin = 0.05;
 constexpr double kMax = 20;
 
 // adaptation.play with two outcomes that happen every few seconds (the file's goals and 20 s
-// timeouts are too rare for a short match to move its weights).
+// timeouts are too rare for a short match to move its weights), learning by hedge, whose factor
+// a log can check (exp3's depends on the draw's probability, which the log does not carry).
 std::shared_ptr<const ir::Playbook> eager_adaptation() {
   const std::string path = std::string(HUDDLE_SOURCE_DIR) + "/plays/adaptation.play";
   std::string error;
@@ -37,6 +39,10 @@ std::shared_ptr<const ir::Playbook> eager_adaptation() {
   const std::size_t at = text.find(line);
   EXPECT_NE(at, std::string::npos) << "adaptation.play has no `" << line << "`";
   text.insert(at + line.size(), "OUTCOME theirHalf 0.5\nOUTCOME possessionLost -0.5\n");
+  const std::string rule = "ADAPT exp3 RATE 0.1";
+  const std::size_t rule_at = text.find(rule);
+  EXPECT_NE(rule_at, std::string::npos) << "adaptation.play has no `" << rule << "`";
+  if (rule_at != std::string::npos) text.replace(rule_at, rule.size(), "ADAPT hedge RATE 0.3");
   diag::SourceManager sources;
   compiler::CompileOutput output = compiler::compile_text(sources, "adaptation.play", text);
   EXPECT_TRUE(output.playbook.has_value());
@@ -73,12 +79,12 @@ TEST(AdaptationMatchTest, OutcomesUpdateTheWeightsTheStateShows) {
     const auto play = static_cast<std::size_t>(std::find(plays.begin(), plays.end(), outcome.play) -
                                                plays.begin());
     ASSERT_LT(play, plays.size()) << outcome.play;
-    std::vector<double> expected = weights;
-    expected[play] = std::clamp(weights[play] * std::exp(kRate * outcome.reward), kMin, kMax);
+    const std::vector<double> expected = ::huddle::sim::testing::expected_update(
+        weights, play, std::exp(kRate * outcome.reward), kMin, kMax);
     ASSERT_EQ(outcome.weights.size(), 3u);
     for (std::size_t p = 0; p < 3; ++p) {
-      // The log writes weights to four decimals.
-      EXPECT_NEAR(outcome.weights[p], expected[p], 1e-4 * expected[p])
+      // The log writes weights to four decimals, and the next update starts from those.
+      EXPECT_NEAR(outcome.weights[p], expected[p], 2e-4 + 1e-4 * expected[p])
           << outcome.outcome << " at " << outcome.time << " s, play " << p;
     }
     if (outcome.reward != 0) ++moved;
@@ -179,13 +185,9 @@ TEST(AdaptationMatchTest, LearntWeightsToStartFromAreChecked) {
   EXPECT_EQ(match.team_weights(0), (std::vector<double>{2, 0.5, 1}));
 }
 
-// Before the robots' first report, at the match's first tick, the state and team_weights show
-// weights of 0 for every play instead of the WEIGHT lines (or the learnt weights to start from):
-// Match's capture_adaptation and team_weights (sim/match/match.cpp) read AgentStatus::weights of
-// a report that does not exist yet.
+// Before the robots' first decision the state and team_weights already show the weights the
+// team starts from (an agent reports its weights from its construction on).
 TEST(AdaptationMatchTest, StartsFromTheWeightLinesBeforeTheFirstFrame) {
-  GTEST_SKIP() << "bug: sim/match/match.cpp team_weights/capture_adaptation read the weights of "
-                  "an agent report not yet made: {0, 0, 0} at 0 s";
   MatchConfig config = adaptation_config(5);
   config.teams[0].start_weights = std::vector<double>{2, 0.5, 1};
   Match match(std::move(config));
