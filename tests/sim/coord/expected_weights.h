@@ -16,7 +16,8 @@ inline std::vector<double> expected_update(std::vector<double> weights, std::siz
   weights[play] *= factor;
   double after = 0;
   for (double w : weights) after += w;
-  for (double& w : weights) w = std::clamp(w * before / after, min, max);
+  const double scale = before / after;  // the one rounding order, so results compare exactly
+  for (double& w : weights) w = std::clamp(w * scale, min, max);
   return weights;
 }
 
