@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 #include <utility>
 
@@ -17,13 +16,6 @@
 namespace huddle::sim::match {
 
 namespace {
-
-// A number in a refusal's words: 0.05, 100.
-std::string number_text(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", value);
-  return text;
-}
 
 using physics::RobotId;
 

@@ -17,18 +17,13 @@ static_assert(referee::kMaxTeamSize <= ir::kMaxTeamSize);
 
 const char* side(int team) { return team == 0 ? "home" : "away"; }
 
-std::string number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", value);
-  return text;
-}
-
 bool positive_finite(double value) { return std::isfinite(value) && value > 0; }
 
 // "(x, y) is off the L m x W m field", for a trial's start that is.
 std::string off_field(const Eigen::Vector2d& at, const physics::Profile& profile) {
-  return "(" + number(at.x()) + ", " + number(at.y()) + ") is off the " +
-         number(profile.field.length) + " m x " + number(profile.field.width) + " m field";
+  return "(" + number_text(at.x()) + ", " + number_text(at.y()) + ") is off the " +
+         number_text(profile.field.length) + " m x " + number_text(profile.field.width) +
+         " m field";
 }
 
 // The trial's set-up, against the profile's field (when known) and the home team's size (when
@@ -37,7 +32,7 @@ void trial_problems(const TrialSetup& trial, const physics::Profile* profile, in
                     std::vector<std::string>& problems) {
   if (!positive_finite(trial.time_limit)) {
     problems.push_back("trial: the time limit must be a number of seconds > 0, not " +
-                       number(trial.time_limit));
+                       number_text(trial.time_limit));
   }
   std::vector<int> seen;
   for (const StartPose& start : trial.start) {
@@ -76,8 +71,8 @@ bool has_play(const ir::Playbook& playbook, std::string_view play) {
 void schedule_problems(const MatchConfig& config, std::vector<std::string>& problems) {
   for (std::size_t i = 0; i < config.coach_schedule.size(); ++i) {
     const ScheduledCoachAction& action = config.coach_schedule[i];
-    const std::string what =
-        "coach schedule: action " + std::to_string(i + 1) + " (at " + number(action.at) + " s)";
+    const std::string what = "coach schedule: action " + std::to_string(i + 1) + " (at " +
+                             number_text(action.at) + " s)";
     if (!std::isfinite(action.at) || action.at < 0) {
       problems.push_back(what + ": its time must be a number of seconds >= 0");
     }
@@ -149,6 +144,12 @@ perception::CameraModel profile_camera(std::string_view profile) {
   return profile == "midsize" ? perception::midsize_camera() : perception::legged_camera();
 }
 
+std::string number_text(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
+
 std::vector<std::string> match_config_problems(const MatchConfig& config) {
   std::vector<std::string> problems;
   const physics::Profile* profile = physics::find_profile(config.profile);
@@ -194,9 +195,9 @@ std::vector<std::string> match_config_problems(const MatchConfig& config) {
         for (std::size_t p = 0; p < playbook.plays.size(); ++p) {
           const double w = (*setup.start_weights)[p];
           if (!(w >= adaptation.min_weight && w <= adaptation.max_weight)) {
-            problems.push_back(whose + ": `" + playbook.plays[p].name + "` " + number(w) +
-                               " is outside the BOUNDS " + number(adaptation.min_weight) + " " +
-                               number(adaptation.max_weight));
+            problems.push_back(whose + ": `" + playbook.plays[p].name + "` " + number_text(w) +
+                               " is outside the BOUNDS " + number_text(adaptation.min_weight) +
+                               " " + number_text(adaptation.max_weight));
           }
         }
       }
@@ -216,11 +217,11 @@ std::vector<std::string> match_config_problems(const MatchConfig& config) {
 
   if (config.half_seconds && !positive_finite(*config.half_seconds)) {
     problems.push_back("half length must be a number of seconds > 0, not " +
-                       number(*config.half_seconds));
+                       number_text(*config.half_seconds));
   }
   if (!positive_finite(config.state_rate)) {
     problems.push_back("state rate must be a number of records per second > 0, not " +
-                       number(config.state_rate));
+                       number_text(config.state_rate));
   }
   if (size >= 1 && size <= net::kMaxRobotsPerTeam) {
     for (int team = 0; team < 2; ++team) {
@@ -265,8 +266,8 @@ std::vector<std::string> match_config_problems(const MatchConfig& config) {
                          std::to_string(outage.team));
     }
     if (!std::isfinite(outage.start) || !std::isfinite(outage.end) || outage.end < outage.start) {
-      problems.push_back("fault script: outage [" + number(outage.start) + ", " +
-                         number(outage.end) + ") must be finite with start <= end");
+      problems.push_back("fault script: outage [" + number_text(outage.start) + ", " +
+                         number_text(outage.end) + ") must be finite with start <= end");
     }
   }
   for (const LeaderCrash& crash : faults.leader_crashes) {

@@ -110,6 +110,9 @@ perception::CameraModel profile_camera(std::string_view profile);
 // be played. Match's constructor throws std::invalid_argument listing these.
 std::vector<std::string> match_config_problems(const MatchConfig& config);
 
+// A number as the match's problems and refusals write it: "0.05", "100" (printf's %g).
+std::string number_text(double value);
+
 // The problems as the one message `huddle run` and `huddle serve` refuse a configuration with,
 // "the match cannot be played:" and an indented line each; nullopt when it can be played.
 std::optional<std::string> unplayable(const MatchConfig& config);

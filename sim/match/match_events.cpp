@@ -1,7 +1,10 @@
 #include "sim/match/match_events.h"
 
+#include <cstddef>
 #include <string>
 #include <utility>
+
+#include "ir/names.h"
 
 namespace huddle::sim::match {
 
@@ -28,25 +31,13 @@ void add_change(EventList& events, double time, RobotId robot, const coord::Coor
   e.reason = c.reason;
 }
 
-// An outcome as the playbook writes it: the OUTCOME line's word, or its predicate's name.
+// An outcome as the playbook writes it: the OUTCOME line's word (ir/names.h's table, in the
+// enumeration's order), or its predicate's name.
 std::string outcome_word(const ir::Playbook& playbook, const ir::Outcome& outcome) {
-  switch (outcome.kind) {
-    case ir::OutcomeKind::GoalFor:
-      return "goalFor";
-    case ir::OutcomeKind::GoalAgainst:
-      return "goalAgainst";
-    case ir::OutcomeKind::TheirHalf:
-      return "theirHalf";
-    case ir::OutcomeKind::PossessionWon:
-      return "possessionWon";
-    case ir::OutcomeKind::PossessionLost:
-      return "possessionLost";
-    case ir::OutcomeKind::Timeout:
-      return "timeout";
-    case ir::OutcomeKind::Predicate:
-      return std::string(name_at(playbook.predicates, outcome.predicate));
+  if (outcome.kind == ir::OutcomeKind::Predicate) {
+    return std::string(name_at(playbook.predicates, outcome.predicate));
   }
-  return {};
+  return std::string(ir::all_outcomes()[static_cast<std::size_t>(outcome.kind)].word);
 }
 
 }  // namespace

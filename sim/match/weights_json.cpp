@@ -1,9 +1,8 @@
-#include <cmath>
 #include <cstddef>
-#include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include "sim/match/json_writer.h"
+#include "sim/match/match_config.h"
 #include "sim/match/weights_file.h"
 
 namespace huddle::sim::match {
@@ -25,16 +24,6 @@ std::string weights_file_text(const ir::Playbook& playbook, const LearntWeights&
   text += '\n';
   return text;
 }
-
-namespace {
-
-std::string number_text(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", value);
-  return text;
-}
-
-}  // namespace
 
 std::optional<LearntWeights> read_weights_file(std::string_view text, const ir::Playbook& playbook,
                                                std::string& error) {
