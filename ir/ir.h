@@ -196,8 +196,8 @@ struct Outcome {
 // on an outcome of reward r while play p runs,
 //   Hedge: w_p <- w_p * exp(rate * r)
 //   Exp3:  w_p <- w_p * exp(rate * r / P(p)), P(p) the probability p had when it was drawn
-// then every weight rescaled so that their sum is what it was before (only their ratios matter
-// to selection), each clamped to [min_weight, max_weight].
+// then every weight w set to clamp(w * s, min_weight, max_weight) for the one scale s that keeps
+// their sum what it was before (only their ratios matter to selection).
 enum class UpdateRule : std::uint8_t { Hedge, Exp3 };
 
 // The largest number of plays an adaptive playbook may have: the leader broadcasts every

@@ -27,14 +27,56 @@ bool PlayWeights::update(const ir::Adaptation& adaptation, std::int32_t play, do
   double before = 0;
   for (double w : values_) before += w;
   values_[static_cast<std::size_t>(play)] *= std::exp(exponent);
-  double after = 0;
-  for (double w : values_) after += w;
-  const double scale = after > 0 ? before / after : 1;
-  for (double& w : values_) {
-    w = std::clamp(w * scale, adaptation.min_weight, adaptation.max_weight);
-  }
+  keep_sum_within_bounds(adaptation, before);
   ++version_;
   return true;
+}
+
+void PlayWeights::keep_sum_within_bounds(const ir::Adaptation& adaptation, double sum) {
+  // Every weight w becomes clamp(w * s, min, max) for the one scale s that makes up the sum.
+  // Clamping after a plain rescaling would let the sum creep up with every update that holds a
+  // weight at the lower bound, and the bound would shrink to nothing beside the others. The
+  // bounded sum is piecewise linear in s, bending where a weight reaches a bound: find the piece
+  // that holds the sum, and s on it.
+  const double min = adaptation.min_weight;
+  const double max = adaptation.max_weight;
+  const auto bounded_sum = [&](double scale) {
+    double total = 0;
+    for (double w : values_) total += std::clamp(w * scale, min, max);
+    return total;
+  };
+  double total = 0;
+  for (double w : values_) total += w;
+  if (total > 0) {
+    // The common case, no weight at a bound: one plain rescaling (exact for a factor of 1).
+    const double plain = sum / total;
+    const bool within = std::all_of(values_.begin(), values_.end(),
+                                    [&](double w) { return w * plain >= min && w * plain <= max; });
+    if (within) {
+      for (double& w : values_) w *= plain;
+      return;
+    }
+  }
+  std::vector<double> bends;
+  for (double w : values_) {
+    if (w > 0) bends.insert(bends.end(), {min / w, max / w});
+  }
+  std::sort(bends.begin(), bends.end());
+  double scale = bends.empty() ? 1 : bends.back();  // the sum beyond reach: every weight at max
+  double previous = 0;
+  double previous_sum = bounded_sum(0);
+  for (double bend : bends) {
+    const double bend_sum = bounded_sum(bend);
+    if (bend_sum >= sum) {
+      scale = bend_sum == previous_sum
+                  ? bend
+                  : previous + (sum - previous_sum) * (bend - previous) / (bend_sum - previous_sum);
+      break;
+    }
+    previous = bend;
+    previous_sum = bend_sum;
+  }
+  for (double& w : values_) w = std::clamp(w * scale, min, max);
 }
 
 void PlayWeights::set(std::span<const double> weights) {

@@ -27,8 +27,9 @@ class PlayWeights {
 
   // ADAPT's update of `play`'s weight for an outcome of `reward`, the play having been drawn
   // with `probability` (1 when it was not drawn): ir::UpdateRule's factor on its weight, then
-  // every weight rescaled so that their sum is what it was, then each clamped to the bounds. Does
-  // nothing and returns false when `adaptation` is not enabled or the weights are frozen.
+  // every weight rescaled so that their sum is what it was, those that would leave the bounds
+  // held at them and the others rescaled to make up the sum. Does nothing and returns false when
+  // `adaptation` is not enabled or the weights are frozen.
   bool update(const ir::Adaptation& adaptation, std::int32_t play, double reward,
               double probability);
 
@@ -43,6 +44,9 @@ class PlayWeights {
   void adopt(std::span<const double> weights, std::uint32_t version);
 
  private:
+  // The weights rescaled to `sum`, within the adaptation's bounds (as far as the bounds allow).
+  void keep_sum_within_bounds(const ir::Adaptation& adaptation, double sum);
+
   std::vector<double> values_;  // one per play, in playbook order
   std::uint32_t version_ = 0;
   bool frozen_ = false;

@@ -63,7 +63,7 @@ TEST(PlayWeightsTest, StartsFromTheWeightLines) {
 void expect_weights(const PlayWeights& weights, const std::vector<double>& expected) {
   ASSERT_EQ(weights.values().size(), expected.size());
   for (std::size_t p = 0; p < expected.size(); ++p) {
-    EXPECT_DOUBLE_EQ(weights.values()[p], expected[p]) << "play " << p;
+    EXPECT_NEAR(weights.values()[p], expected[p], 1e-12) << "play " << p;
   }
 }
 
@@ -95,13 +95,17 @@ TEST(PlayWeightsTest, Exp3DividesTheExponentByTheDrawsProbability) {
   expect_weights(weights, ::huddle::sim::testing::expected_update(once, 1, std::exp(-0.2), 0.5, 5));
 }
 
-TEST(PlayWeightsTest, UpdatesAreClampedToTheBounds) {
+// A weight the update takes past a bound is held at it, and the others make up the sum: the
+// lower bound stays a share of the sum, however many updates hold a play at it.
+TEST(PlayWeightsTest, UpdatesAreClampedToTheBoundsAndTheOthersKeepTheSum) {
   PlayWeights weights(three_plays());
-  weights.update(adapt(ir::UpdateRule::Hedge, 3), 2, 1, 1);  // 4e^3 of a sum of 7: above 5
-  EXPECT_DOUBLE_EQ(weights.values()[2], 5);
-  EXPECT_DOUBLE_EQ(weights.values()[0], 0.5);                   // 7 / (3 + 4e^3) < 0.5
-  weights.update(adapt(ir::UpdateRule::Exp3, 1), 1, -1, 0.01);  // e^-100
-  EXPECT_DOUBLE_EQ(weights.values()[1], 0.5);
+  weights.update(adapt(ir::UpdateRule::Hedge, 3), 2, 1, 1);     // 4e^3 of a sum of 7: above 5
+  expect_weights(weights, {2.0 / 3, 4.0 / 3, 5});               // 1 : 2 share what 5 leaves
+  weights.update(adapt(ir::UpdateRule::Exp3, 1), 1, -1, 0.01);  // e^-100: below 0.5
+  expect_weights(weights, {1.5, 0.5, 5});
+  for (int i = 0; i < 50; ++i) weights.update(adapt(ir::UpdateRule::Exp3, 1), 1, -1, 0.01);
+  expect_weights(weights, {1.5, 0.5, 5});
+  EXPECT_EQ(weights.version(), 52u);
 }
 
 TEST(PlayWeightsTest, FrozenOrNotEnabledChangesNothing) {
@@ -445,15 +449,15 @@ TEST(AdaptiveCoordinatorTest, TheLeaderLearnsFromAGoalAndItsFollowersAdoptTheWei
   const auto play = static_cast<std::size_t>(seen->from);
   const std::vector<double> expected = ::huddle::sim::testing::expected_update(
       before, play, std::exp(kRate * 1), playbook_bounds().first, playbook_bounds().second);
-  EXPECT_EQ(values(team.coordinator(1).weights()), expected);
+  expect_weights(team.coordinator(1).weights(), expected);
   // Followers watch too, but only the leader learns; its broadcast carries the weights at once.
   EXPECT_EQ(outcome_seen(team.out(2)), nullptr);
   ASSERT_TRUE(team.out(1).broadcast.has_value());
-  EXPECT_DOUBLE_EQ(team.out(1).broadcast->weights[play], expected[play]);
+  EXPECT_NEAR(team.out(1).broadcast->weights[play], expected[play], 1e-12);
   EXPECT_EQ(team.out(1).broadcast->weights_version, team.coordinator(1).weights().version());
   team.tick();
-  EXPECT_EQ(values(team.coordinator(2).weights()), expected);
-  EXPECT_EQ(values(team.coordinator(3).weights()), expected);
+  expect_weights(team.coordinator(2).weights(), expected);
+  expect_weights(team.coordinator(3).weights(), expected);
   EXPECT_EQ(team.coordinator(2).weights().version(), team.coordinator(1).weights().version());
 }
 
@@ -482,9 +486,9 @@ TEST(AdaptiveCoordinatorTest, ANewLeaderContinuesFromTheWeightsItLastHeard) {
   const std::vector<double> expected = ::huddle::sim::testing::expected_update(
       learnt, static_cast<std::size_t>(seen->from), std::exp(-kRate), playbook_bounds().first,
       playbook_bounds().second);
-  EXPECT_EQ(values(team.coordinator(2).weights()), expected);
+  expect_weights(team.coordinator(2).weights(), expected);
   team.tick();
-  EXPECT_EQ(values(team.coordinator(3).weights()), expected);
+  expect_weights(team.coordinator(3).weights(), expected);
 }
 
 // The leader's play at every tick for `seconds`, and the ticks at which it saw an outcome.

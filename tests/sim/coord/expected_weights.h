@@ -1,6 +1,7 @@
 // The weights ADAPT's update should give, computed independently of sim/coord/play_weights.cpp
-// from docs/language.md's rule: the play's weight times `factor`, every weight rescaled to the
-// sum before, each clamped to [min, max].
+// from docs/language.md's rule: the play's weight times `factor`, then every weight w becomes
+// clamp(w * s, min, max) for the one scale s that keeps their sum what it was before (found
+// here by bisection, where the update rescales round by round; compare to within 1e-12).
 #pragma once
 
 #include <algorithm>
@@ -14,10 +15,19 @@ inline std::vector<double> expected_update(std::vector<double> weights, std::siz
   double before = 0;
   for (double w : weights) before += w;
   weights[play] *= factor;
-  double after = 0;
-  for (double w : weights) after += w;
-  const double scale = before / after;  // the one rounding order, so results compare exactly
-  for (double& w : weights) w = std::clamp(w * scale, min, max);
+  const auto bounded_sum = [&](double s) {
+    double sum = 0;
+    for (double w : weights) sum += std::clamp(w * s, min, max);
+    return sum;
+  };
+  double low = 0;
+  double high = 1;
+  while (bounded_sum(high) < before && high < 1e300) high *= 2;
+  for (int i = 0; i < 200; ++i) {
+    const double mid = (low + high) / 2;
+    (bounded_sum(mid) < before ? low : high) = mid;
+  }
+  for (double& w : weights) w = std::clamp(w * high, min, max);
   return weights;
 }
 
