@@ -552,6 +552,15 @@ std::vector<MeasureInfo> known_measures() {
       }
     }
   }
+  // Every measure again over a league's later half: what a learning run has learnt, beside its
+  // mean over the whole league, which counts the matches it learnt in.
+  const std::size_t whole_trial = out.size();
+  for (std::size_t i = 0; i < whole_trial; ++i) {
+    MeasureInfo late = out[i];
+    late.name = std::string(kLatePrefix) + late.name;
+    late.description = "over a league's later half: " + late.description;
+    out.push_back(std::move(late));
+  }
   return out;
 }
 

@@ -107,7 +107,9 @@ ExperimentFileOutput read_experiment_text(diag::SourceManager& sources, const st
                                           std::string text, const std::string& folder);
 
 // Every measure an experiment may name, with its kind, unit and description (docs/experiments.md
-// lists them). Team measures are named `home.X` and `away.X`.
+// lists them). Team measures are named `home.X` and `away.X`; `late.X` is X over the later half
+// of a league's matches only (matches N/2 + 1 to N of N; a one-match trial's X).
 std::vector<MeasureInfo> known_measures();
+inline constexpr std::string_view kLatePrefix = "late.";
 
 }  // namespace huddle::experiment

@@ -126,7 +126,8 @@ std::string results_json(const ExperimentSummary& summary) {
       weights.push_back({{"configuration", t.configuration},
                          {"trials", t.trials},
                          {"plays", t.plays},
-                         {"mean_by_match", t.mean}});
+                         {"mean_by_match", t.mean},
+                         {"heaviest_at_end", t.heaviest_at_end}});
     }
     j["weights"] = std::move(weights);
   }

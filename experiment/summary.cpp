@@ -288,6 +288,14 @@ std::vector<WeightsTrajectory> summarise_weights(const ExperimentInfo& info,
           ++counts[k][p];
         }
       }
+      const std::vector<NamedValue>& last = trial->weights_by_match.back();
+      trajectory.heaviest_at_end.resize(trajectory.plays.size(), 0);
+      if (last.empty()) continue;
+      const auto heaviest = std::max_element(
+          last.begin(), last.end(),
+          [](const NamedValue& a, const NamedValue& b) { return a.value < b.value; });
+      const auto p = static_cast<std::size_t>(heaviest - last.begin());
+      if (p < trajectory.heaviest_at_end.size()) ++trajectory.heaviest_at_end[p];
     }
     if (trajectory.trials == 0) continue;
     for (std::size_t k = 0; k < trajectory.mean.size(); ++k) {

@@ -84,7 +84,10 @@ struct WeightsTrajectory {
   std::string configuration;
   std::vector<std::string> plays;         // in playbook order
   std::vector<std::vector<double>> mean;  // per match, per play
-  int trials = 0;                         // how many trials the means are over
+  // Per play, the trials whose weights after their last match put it heaviest (ties: the first
+  // in playbook order): means can hide leagues that learnt opposite plays.
+  std::vector<int> heaviest_at_end;
+  int trials = 0;  // how many trials the means are over
 };
 
 struct ExperimentSummary {

@@ -96,7 +96,8 @@ MeasureValue team_measure(std::string_view name, const TeamMetrics& t) {
 
 MeasureValue measure(const MeasureInfo& info, const MatchMetrics& metrics,
                      const std::optional<sim::match::TrialEnding>& ending, double end_seconds) {
-  const std::string& name = info.name;
+  std::string_view name = info.name;
+  if (name.starts_with(kLatePrefix)) name.remove_prefix(kLatePrefix.size());  // a match's own
   MeasureValue v;
   if (name.starts_with("home.") || name.starts_with("away.")) {
     v = team_measure(std::string_view(name).substr(5), metrics.teams[name[0] == 'h' ? 0 : 1]);
@@ -107,7 +108,7 @@ MeasureValue measure(const MeasureInfo& info, const MatchMetrics& metrics,
   } else if (name == "goal_difference") {
     v.scalar = metrics.score[0] - metrics.score[1];
   }
-  v.measure = name;
+  v.measure = info.name;
   return v;
 }
 
@@ -221,9 +222,11 @@ std::optional<MatchOutcome> play_match(sim::match::MatchConfig config,
 
 // A league's measures: each scalar's mean over the matches that define it, every sample, each
 // breakdown's seconds summed.
+// `late`: the match is in the league's later half, which the `late.` measures count alone.
 void add_league_match(std::vector<MeasureValue>& sums, std::vector<int>& counts,
-                      const std::vector<MeasureValue>& match) {
+                      const std::vector<MeasureValue>& match, bool late) {
   for (std::size_t i = 0; i < match.size(); ++i) {
+    if (match[i].measure.starts_with(kLatePrefix) && !late) continue;
     MeasureValue& sum = sums[i];
     const MeasureValue& v = match[i];
     if (v.scalar) {
@@ -276,7 +279,7 @@ std::optional<TrialResult> run_trial(const ExperimentSpec& spec, std::size_t con
     if (c.league == 1) {
       result.values = std::move(values);  // one match: its measures as they are
     } else {
-      add_league_match(sums, counts, values);
+      add_league_match(sums, counts, values, k >= c.league / 2);
     }
     if (!match->home_weights.empty()) {
       const ir::Playbook& home = *c.teams[0].playbook;

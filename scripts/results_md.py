@@ -14,7 +14,8 @@ template's directives, each alone on its line:
                                  (with PATTERN, the rest of the line: only the pairs whose
                                  "FIRST vs SECOND" it matches, a Python regular expression)
   @weights EXPERIMENT            an adaptive home team's mean weight per play after the
-                                 first and the last match of its trials, per configuration
+                                 first and the last match of its trials, and how many trials
+                                 ended with each play heaviest, per configuration
   @shares EXPERIMENT MEASURE     a breakdown's shares per configuration (names never used
                                  left out)
   @endings EXPERIMENT            how the trials ended, per configuration
@@ -94,14 +95,16 @@ def tests(results, name, measure, pattern=None):
 
 
 def weights(results, name):
-    rows = ["| configuration | trials | after match 1 | after the last match |",
-            "|---|---:|---|---|"]
+    rows = ["| configuration | trials | after match 1 | after the last match "
+            "| trials ending with each play heaviest |",
+            "|---|---:|---|---|---|"]
     for w in results.get(name).get("weights", []):
         plays, by_match = w["plays"], w["mean_by_match"]
         def at(k):
             return ", ".join(f"{p} {v:.2f}" for p, v in zip(plays, by_match[k]))
+        heaviest = ", ".join(f"{p} {n}" for p, n in zip(plays, w.get("heaviest_at_end", [])))
         rows.append(f"| {w['configuration']} | {w['trials']} | {at(0)} | "
-                    f"{at(len(by_match) - 1)} (match {len(by_match)}) |")
+                    f"{at(len(by_match) - 1)} (match {len(by_match)}) | {heaviest} |")
     return rows
 
 

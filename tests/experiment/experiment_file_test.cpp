@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "experiment/trial.h"
@@ -320,6 +321,44 @@ TEST(ExperimentFileTest, ACrashInTheFileTakesItsRobotOutOfTheTrial) {
   }
   EXPECT_NEAR(robot_seconds[0], 3 * 3.0, 0.2);
   EXPECT_NEAR(robot_seconds[1], 3 * 3.0 - 2.0, 0.2);  // robot 2 out for the last 2 s
+}
+
+// A league's measures are its matches' means, the `late.` ones over its later half only, and it
+// records the learnt weights after each match: a league of two starts with the one-match
+// trial's match (the same seed), so its second match's goal difference is what the league
+// adds to the first's, and it is the late measure alone.
+TEST(ExperimentFileTest, ALeaguesMeasuresAreItsMatchesMeansAndLateOnesItsLaterHalfs) {
+  const std::string text =
+      "title = \"t\"\nseed = 5\ntrials = 1\n"
+      "measures = [\"goal_difference\", \"late.goal_difference\", \"home.goals\"]\n"
+      "[defaults]\n"
+      "home = \"adaptation.play\"\n"
+      "away = \"opponent_highpress.play\"\n"
+      "profile = \"legged\"\n"
+      "half_seconds = 40\n"
+      "halftime_seconds = 0\n"
+      "[configuration.one]\n"
+      "[configuration.two]\n"
+      "league = 2\n";
+  diag::SourceManager sources;
+  const auto out = read(text, sources);
+  ASSERT_TRUE(out.experiment) << testing::PrintToString(problems(out));
+  const auto one = run_trial(*out.experiment, 0, 0);
+  const auto two = run_trial(*out.experiment, 1, 0);
+  ASSERT_TRUE(one && two);
+  const double first = *one->values.at(0).scalar;
+  EXPECT_EQ(*one->values.at(1).scalar, first) << "one match: late is the match's own";
+  const double second = *two->values.at(1).scalar;
+  EXPECT_DOUBLE_EQ(*two->values.at(0).scalar, (first + second) / 2);
+  EXPECT_EQ(two->values.at(1).measure, "late.goal_difference");
+  EXPECT_GT(two->seconds, one->seconds);
+  ASSERT_EQ(two->weights_by_match.size(), 2u);
+  ASSERT_EQ(two->weights_by_match[0].size(), 3u);
+  EXPECT_EQ(two->weights_by_match[0][0].name, "Fortress");
+  // Goals for and against came (high press: both teams score) and moved the weights off 1.
+  double moved = 0;
+  for (const NamedValue& w : two->weights_by_match[1]) moved += std::abs(w.value - 1);
+  EXPECT_GT(moved, 0.01);
 }
 
 // Whatever the bytes, the file is read without a crash or a throw: every prefix of a real

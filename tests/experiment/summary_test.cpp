@@ -223,5 +223,34 @@ TEST(SummaryTest, NoTrialsGiveAnEmptySummary) {
   EXPECT_TRUE(summary.endings[0].endings.empty());
 }
 
+// A league's weights: their mean per match over the trials, and per play the trials that ended
+// with it heaviest, which the means alone would hide (here: one trial each way, means equal).
+TEST(SummaryTest, WeightsAreAveragedPerMatchAndTheHeaviestAtTheEndCounted) {
+  ExperimentInfo info;
+  info.configurations.push_back({"adaptive", {}});
+  info.configurations.push_back({"fixed", {}});
+  const auto trial = [](int index, double first, double second) {
+    TrialResult t;
+    t.configuration = "adaptive";
+    t.index = index;
+    t.weights_by_match = {{{"Fortress", 1}, {"Hunt", 1}}, {{"Fortress", first}, {"Hunt", second}}};
+    return t;
+  };
+  TrialResult fixed;
+  fixed.configuration = "fixed";
+  const ExperimentSummary summary =
+      summarise(info, {trial(0, 0.5, 1.5), trial(1, 1.5, 0.5), trial(2, 0.4, 1.6), fixed});
+  ASSERT_EQ(summary.weights.size(), 1u) << "a team that does not adapt has no weights";
+  const WeightsTrajectory& w = summary.weights[0];
+  EXPECT_EQ(w.configuration, "adaptive");
+  EXPECT_EQ(w.trials, 3);
+  EXPECT_EQ(w.plays, (std::vector<std::string>{"Fortress", "Hunt"}));
+  ASSERT_EQ(w.mean.size(), 2u);
+  EXPECT_DOUBLE_EQ(w.mean[0][0], 1);
+  EXPECT_DOUBLE_EQ(w.mean[1][0], 0.8);
+  EXPECT_DOUBLE_EQ(w.mean[1][1], 3.6 / 3);
+  EXPECT_EQ(w.heaviest_at_end, (std::vector<int>{1, 2}));
+}
+
 }  // namespace
 }  // namespace huddle::experiment
