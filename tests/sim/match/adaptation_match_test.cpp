@@ -25,8 +25,8 @@ using testing_support::read_log;
 using testing_support::short_config;
 
 constexpr double kRate = 0.3;  // eager_adaptation's ADAPT hedge RATE 0.3, adaptation.play's BOUNDS
-constexpr double kMin = 0.05;
-constexpr double kMax = 20;
+constexpr double kMin = 0.2;
+constexpr double kMax = 3;
 
 // adaptation.play with two outcomes that happen every few seconds (the file's goals and 20 s
 // timeouts are too rare for a short match to move its weights), learning by hedge, whose factor
@@ -39,7 +39,7 @@ std::shared_ptr<const ir::Playbook> eager_adaptation() {
   const std::size_t at = text.find(line);
   EXPECT_NE(at, std::string::npos) << "adaptation.play has no `" << line << "`";
   text.insert(at + line.size(), "OUTCOME theirHalf 0.5\nOUTCOME possessionLost -0.5\n");
-  const std::string rule = "ADAPT exp3 RATE 0.1";
+  const std::string rule = "ADAPT exp3 RATE 0.05";
   const std::size_t rule_at = text.find(rule);
   EXPECT_NE(rule_at, std::string::npos) << "adaptation.play has no `" << rule << "`";
   if (rule_at != std::string::npos) text.replace(rule_at, rule.size(), "ADAPT hedge RATE 0.3");
@@ -173,7 +173,7 @@ TEST(AdaptationMatchTest, LearntWeightsToStartFromAreChecked) {
     return all;
   };
   EXPECT_EQ(problems_with(0, {2, 0.5, 1}), "");
-  EXPECT_NE(problems_with(0, {1, 1, 25}).find("`Spread` 25 is outside the BOUNDS 0.05 20"),
+  EXPECT_NE(problems_with(0, {1, 1, 25}).find("`Spread` 25 is outside the BOUNDS 0.2 3"),
             std::string::npos);
   EXPECT_NE(problems_with(0, {1, 1}).find("2 weights for 3 plays"), std::string::npos);
   EXPECT_NE(problems_with(1, {1, 1, 1}).find("has no ADAPT"), std::string::npos);

@@ -17,7 +17,7 @@ namespace {
 
 using testing_support::compile_play;
 
-// plays/adaptation.play: Fortress, Hunt, Spread, WEIGHT 1 each, BOUNDS 0.05 20.
+// plays/adaptation.play: Fortress, Hunt, Spread, WEIGHT 1 each, BOUNDS 0.2 3.
 const ir::Playbook& adaptive() {
   static const std::shared_ptr<const ir::Playbook> playbook = compile_play("adaptation.play");
   return *playbook;
@@ -34,7 +34,7 @@ std::string error_of(const std::string& text, const ir::Playbook& playbook = ada
 TEST(WeightsFileTest, WhatIsWrittenReadsBackTheSame) {
   const ir::Playbook& playbook = adaptive();
   ASSERT_EQ(playbook.plays.size(), 3u);
-  const LearntWeights learnt{{2 * std::exp(0.3), 0.05, 20}, 4};
+  const LearntWeights learnt{{2 * std::exp(0.3), 0.2, 3}, 4};
   const std::string text = weights_file_text(playbook, learnt);
   EXPECT_EQ(text.back(), '\n');
   EXPECT_NE(text.find("\"huddle_weights\":1"), std::string::npos) << text;
@@ -50,10 +50,10 @@ TEST(WeightsFileTest, WhatIsWrittenReadsBackTheSame) {
 TEST(WeightsFileTest, APlayTheFileDoesNotNameKeepsItsWeightLine) {
   std::string error;
   const std::optional<LearntWeights> read = read_weights_file(
-      R"({"huddle_weights":1,"playbook":"adaptation.play","weights":{"Hunt":3.5}})", adaptive(),
+      R"({"huddle_weights":1,"playbook":"adaptation.play","weights":{"Hunt":2.5}})", adaptive(),
       error);
   ASSERT_TRUE(read.has_value()) << error;
-  EXPECT_EQ(read->weights, (std::vector<double>{1, 3.5, 1}));
+  EXPECT_EQ(read->weights, (std::vector<double>{1, 2.5, 1}));
   EXPECT_EQ(read->matches, 0);
 }
 
@@ -63,9 +63,9 @@ TEST(WeightsFileTest, EachBadFileSaysWhatIsWrong) {
             "`weights`: `Sprint` is not a play of adaptation.play");
   EXPECT_EQ(error_of(head + R"({"Hunt":"high"}})"), "`weights`: `Hunt` must be a number");
   EXPECT_EQ(error_of(head + R"({"Hunt":25}})"),
-            "`weights`: `Hunt` 25 is outside the BOUNDS 0.05 20 of adaptation.play");
+            "`weights`: `Hunt` 25 is outside the BOUNDS 0.2 3 of adaptation.play");
   EXPECT_EQ(error_of(head + R"({"Hunt":0.01}})"),
-            "`weights`: `Hunt` 0.01 is outside the BOUNDS 0.05 20 of adaptation.play");
+            "`weights`: `Hunt` 0.01 is outside the BOUNDS 0.2 3 of adaptation.play");
   EXPECT_EQ(error_of(head + "[1,2,3]}"), "`weights` must be an object of play names and weights");
   EXPECT_EQ(error_of(R"({"huddle_weights":2,"weights":{}})"),
             "not a weights file: `huddle_weights` must be 1");
