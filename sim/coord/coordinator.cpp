@@ -134,12 +134,7 @@ void Coordinator::set_weights(std::shared_ptr<const ir::Playbook> reweighted) {
   reset_weights();
 }
 
-void Coordinator::reset_weights() {
-  std::vector<double> declared;
-  declared.reserve(playbook_->plays.size());
-  for (const ir::Play& play : playbook_->plays) declared.push_back(play.weight);
-  weights_.set(declared);
-}
+void Coordinator::reset_weights() { weights_.set(declared_weights(*playbook_)); }
 
 const ir::RobotFeatures* Coordinator::features_of(int number) const {
   if (number == self_) return &self_features_;

@@ -6,10 +6,14 @@
 
 namespace huddle::sim::coord {
 
-PlayWeights::PlayWeights(const ir::Playbook& playbook) {
-  values_.reserve(playbook.plays.size());
-  for (const ir::Play& play : playbook.plays) values_.push_back(play.weight);
+std::vector<double> declared_weights(const ir::Playbook& playbook) {
+  std::vector<double> weights;
+  weights.reserve(playbook.plays.size());
+  for (const ir::Play& play : playbook.plays) weights.push_back(play.weight);
+  return weights;
 }
+
+PlayWeights::PlayWeights(const ir::Playbook& playbook) : values_(declared_weights(playbook)) {}
 
 bool PlayWeights::update(const ir::Adaptation& adaptation, std::int32_t play, double reward,
                          double probability) {

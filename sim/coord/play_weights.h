@@ -14,6 +14,10 @@
 
 namespace huddle::sim::coord {
 
+// The playbook's WEIGHT lines, one per play in playbook order: where the weights start, and
+// what the coach's reset goes back to.
+std::vector<double> declared_weights(const ir::Playbook& playbook);
+
 class PlayWeights {
  public:
   // The playbook's WEIGHT lines, version 0, not frozen.

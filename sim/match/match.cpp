@@ -9,6 +9,7 @@
 #include "ir/names.h"
 #include "ir/validate.h"
 #include "sim/common/random.h"
+#include "sim/coord/play_weights.h"
 #include "sim/match/agent_pipeline.h"
 #include "sim/match/match_events.h"
 #include "sim/match/record_names.h"
@@ -441,15 +442,12 @@ struct Match::Impl {
   // playbook's.
   std::vector<double> team_weights(int team) const {
     const ir::Playbook& playbook = *playbooks[static_cast<std::size_t>(team)];
-    std::vector<double> weights;
     const std::optional<std::size_t> robot = weights_robot(team);
     if (playbook.adaptation.enabled && robot) {
       const agent::AgentStatus& s = agents.report(*robot).status;
-      weights.assign(s.weights.begin(), s.weights.begin() + playbook.plays.size());
-    } else {
-      for (const ir::Play& play : playbook.plays) weights.push_back(play.weight);
+      return {s.weights.begin(), s.weights.begin() + playbook.plays.size()};
     }
-    return weights;
+    return coord::declared_weights(playbook);
   }
 
   void capture_adaptation(int team, TeamRecord& summary) const {
@@ -569,11 +567,9 @@ struct Match::Impl {
       if (!std::isfinite(w.weight) && !refusal) {
         refusal = refused(CoachRefusal::BadValue, "every weight must be a finite number");
       }
-      if (adaptation.enabled &&
-          !(w.weight >= adaptation.min_weight && w.weight <= adaptation.max_weight) && !refusal) {
-        refusal = refused(CoachRefusal::BadValue, "every weight must lie within the BOUNDS " +
-                                                      number_text(adaptation.min_weight) + " " +
-                                                      number_text(adaptation.max_weight));
+      if (adaptation.enabled && !within_bounds(adaptation, w.weight) && !refusal) {
+        refusal = refused(CoachRefusal::BadValue,
+                          "every weight must lie within the " + bounds_text(adaptation));
       }
     }
     if (refusal) return coach(std::move(call), *refusal);

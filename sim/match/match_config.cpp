@@ -150,6 +150,14 @@ std::string number_text(double value) {
   return text;
 }
 
+bool within_bounds(const ir::Adaptation& adaptation, double weight) {
+  return weight >= adaptation.min_weight && weight <= adaptation.max_weight;
+}
+
+std::string bounds_text(const ir::Adaptation& adaptation) {
+  return "BOUNDS " + number_text(adaptation.min_weight) + " " + number_text(adaptation.max_weight);
+}
+
 std::vector<std::string> match_config_problems(const MatchConfig& config) {
   std::vector<std::string> problems;
   const physics::Profile* profile = physics::find_profile(config.profile);
@@ -194,10 +202,9 @@ std::vector<std::string> match_config_problems(const MatchConfig& config) {
       } else {
         for (std::size_t p = 0; p < playbook.plays.size(); ++p) {
           const double w = (*setup.start_weights)[p];
-          if (!(w >= adaptation.min_weight && w <= adaptation.max_weight)) {
+          if (!within_bounds(adaptation, w)) {
             problems.push_back(whose + ": `" + playbook.plays[p].name + "` " + number_text(w) +
-                               " is outside the BOUNDS " + number_text(adaptation.min_weight) +
-                               " " + number_text(adaptation.max_weight));
+                               " is outside the " + bounds_text(adaptation));
           }
         }
       }

@@ -113,6 +113,12 @@ std::vector<std::string> match_config_problems(const MatchConfig& config);
 // A number as the match's problems and refusals write it: "0.05", "100" (printf's %g).
 std::string number_text(double value);
 
+// Whether `weight` lies within an ADAPT's BOUNDS (false for NaN), and the bounds as the
+// messages that refuse one name them, "BOUNDS 0.2 3": the learnt weights a match starts from,
+// a weights file's and the coach's, all checked alike.
+bool within_bounds(const ir::Adaptation& adaptation, double weight);
+std::string bounds_text(const ir::Adaptation& adaptation);
+
 // The problems as the one message `huddle run` and `huddle serve` refuse a configuration with,
 // "the match cannot be played:" and an indented line each; nullopt when it can be played.
 std::optional<std::string> unplayable(const MatchConfig& config);

@@ -1,6 +1,7 @@
 #include <cstddef>
 #include <nlohmann/json.hpp>
 
+#include "sim/coord/play_weights.h"
 #include "sim/match/json_writer.h"
 #include "sim/match/match_config.h"
 #include "sim/match/weights_file.h"
@@ -44,7 +45,7 @@ std::optional<LearntWeights> read_weights_file(std::string_view text, const ir::
     return std::nullopt;
   }
   LearntWeights learnt;
-  for (const ir::Play& play : playbook.plays) learnt.weights.push_back(play.weight);
+  learnt.weights = coord::declared_weights(playbook);
   if (const auto matches = j.find("matches"); matches != j.end()) {
     if (!matches->is_number_integer() || matches->get<long long>() < 0) {
       error = "`matches` must be a whole number >= 0";
@@ -69,10 +70,9 @@ std::optional<LearntWeights> read_weights_file(std::string_view text, const ir::
       return std::nullopt;
     }
     const double w = value.get<double>();
-    if (!(w >= adaptation.min_weight && w <= adaptation.max_weight)) {
-      error = "`weights`: `" + name + "` " + number_text(w) + " is outside the BOUNDS " +
-              number_text(adaptation.min_weight) + " " + number_text(adaptation.max_weight) +
-              " of " + playbook.source;
+    if (!within_bounds(adaptation, w)) {
+      error = "`weights`: `" + name + "` " + number_text(w) + " is outside the " +
+              bounds_text(adaptation) + " of " + playbook.source;
       return std::nullopt;
     }
     learnt.weights[p] = w;

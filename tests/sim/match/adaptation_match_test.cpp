@@ -133,6 +133,7 @@ TEST(AdaptationMatchTest, TheCoachFreezesAndResetsInATimeoutOnly) {
   CoachResult outside = match.set_weights(0, too_heavy);
   EXPECT_FALSE(outside.accepted);
   EXPECT_EQ(outside.refusal, CoachRefusal::BadValue);
+  EXPECT_EQ(outside.reason, "every weight must lie within the BOUNDS 0.2 3");
   EXPECT_TRUE(match.freeze_weights(0, true).accepted);
   EXPECT_TRUE(match.resume(0).accepted);
   const std::vector<double> frozen = match.team_weights(0);
