@@ -214,6 +214,12 @@ struct Adaptation {
   std::vector<Outcome> outcomes;  // in source order, at most one per kind (per predicate)
 };
 
+// Whether `weight` lies within the BOUNDS (false for NaN): a play's WEIGHT, a broadcast's, a
+// carried or a coach's weight alike.
+inline bool within_bounds(const Adaptation& adaptation, double weight) {
+  return weight >= adaptation.min_weight && weight <= adaptation.max_weight;
+}
+
 // The largest TEAM the language allows and the IR describes: a human football team's eleven,
 // well above both leagues' four. A match fields fewer (referee::kMaxTeamSize, the formations).
 inline constexpr int kMaxTeamSize = 11;

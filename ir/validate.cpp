@@ -359,7 +359,7 @@ class Validator {
       }
       for (std::size_t i = 0; bounds_valid && i < playbook_.plays.size(); ++i) {
         const double weight = playbook_.plays[i].weight;
-        if (weight >= adaptation.min_weight && weight <= adaptation.max_weight) continue;
+        if (within_bounds(adaptation, weight)) continue;
         error(at(at("/plays", i), "weight"),
               "weight " + number_text(weight) + " outside the adaptation's bounds " +
                   number_text(adaptation.min_weight) + ".." + number_text(adaptation.max_weight));

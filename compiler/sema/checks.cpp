@@ -669,7 +669,7 @@ void check_adaptation(const SemanticModel& model, diag::Diagnostics& diagnostics
       settings.bounds != nullptr ? settings.bounds->max.text : shortest(high);
   for (std::size_t i = 0; i < model.scope.plays.size(); ++i) {
     const double weight = model.plays[i].weight;
-    if (weight >= low && weight <= high) continue;
+    if (ir::within_bounds(settings.adaptation, weight)) continue;
     const ast::Play& play = *model.scope.plays[i];
     const bool written = !play.weights.empty();
     diag::Diagnostic& d = diagnostics.report(

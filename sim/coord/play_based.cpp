@@ -229,10 +229,8 @@ bool PlayBasedCoordinator::valid(const PlayBroadcast& broadcast) const {
   }
   const auto roles = static_cast<std::int32_t>(playbook_->roles.size());
   if (playbook_->adaptation.enabled) {
-    const ir::Adaptation& adaptation = playbook_->adaptation;
     for (std::size_t p = 0; p < playbook_->plays.size(); ++p) {
-      const double weight = broadcast.weights[p];
-      if (!(weight >= adaptation.min_weight && weight <= adaptation.max_weight)) return false;
+      if (!ir::within_bounds(playbook_->adaptation, broadcast.weights[p])) return false;
     }
   }
   return std::all_of(broadcast.role_of_robot.begin(), broadcast.role_of_robot.end(),

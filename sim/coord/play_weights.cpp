@@ -42,25 +42,26 @@ void PlayWeights::keep_sum_within_bounds(const ir::Adaptation& adaptation, doubl
   // weight at the lower bound, and the bound would shrink to nothing beside the others. The
   // bounded sum is piecewise linear in s, bending where a weight reaches a bound: find the piece
   // that holds the sum, and s on it.
-  const double min = adaptation.min_weight;
-  const double max = adaptation.max_weight;
-  const auto bounded_sum = [&](double scale) {
-    double total = 0;
-    for (double w : values_) total += std::clamp(w * scale, min, max);
-    return total;
-  };
   double total = 0;
   for (double w : values_) total += w;
   if (total > 0) {
     // The common case, no weight at a bound: one plain rescaling (exact for a factor of 1).
     const double plain = sum / total;
-    const bool within = std::all_of(values_.begin(), values_.end(),
-                                    [&](double w) { return w * plain >= min && w * plain <= max; });
+    const bool within = std::all_of(values_.begin(), values_.end(), [&](double w) {
+      return ir::within_bounds(adaptation, w * plain);
+    });
     if (within) {
       for (double& w : values_) w *= plain;
       return;
     }
   }
+  const double min = adaptation.min_weight;
+  const double max = adaptation.max_weight;
+  const auto bounded_sum = [&](double scale) {
+    double sum_of_scaled = 0;
+    for (double w : values_) sum_of_scaled += std::clamp(w * scale, min, max);
+    return sum_of_scaled;
+  };
   std::vector<double> bends;
   for (double w : values_) {
     if (w > 0) bends.insert(bends.end(), {min / w, max / w});

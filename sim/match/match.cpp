@@ -567,7 +567,7 @@ struct Match::Impl {
       if (!std::isfinite(w.weight) && !refusal) {
         refusal = refused(CoachRefusal::BadValue, "every weight must be a finite number");
       }
-      if (adaptation.enabled && !within_bounds(adaptation, w.weight) && !refusal) {
+      if (adaptation.enabled && !ir::within_bounds(adaptation, w.weight) && !refusal) {
         refusal = refused(CoachRefusal::BadValue,
                           "every weight must lie within the " + bounds_text(adaptation));
       }

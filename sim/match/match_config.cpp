@@ -150,10 +150,6 @@ std::string number_text(double value) {
   return text;
 }
 
-bool within_bounds(const ir::Adaptation& adaptation, double weight) {
-  return weight >= adaptation.min_weight && weight <= adaptation.max_weight;
-}
-
 std::string bounds_text(const ir::Adaptation& adaptation) {
   return "BOUNDS " + number_text(adaptation.min_weight) + " " + number_text(adaptation.max_weight);
 }
@@ -202,7 +198,7 @@ std::vector<std::string> match_config_problems(const MatchConfig& config) {
       } else {
         for (std::size_t p = 0; p < playbook.plays.size(); ++p) {
           const double w = (*setup.start_weights)[p];
-          if (!within_bounds(adaptation, w)) {
+          if (!ir::within_bounds(adaptation, w)) {
             problems.push_back(whose + ": `" + playbook.plays[p].name + "` " + number_text(w) +
                                " is outside the " + bounds_text(adaptation));
           }

@@ -113,10 +113,8 @@ std::vector<std::string> match_config_problems(const MatchConfig& config);
 // A number as the match's problems and refusals write it: "0.05", "100" (printf's %g).
 std::string number_text(double value);
 
-// Whether `weight` lies within an ADAPT's BOUNDS (false for NaN), and the bounds as the
-// messages that refuse one name them, "BOUNDS 0.2 3": the learnt weights a match starts from,
-// a weights file's and the coach's, all checked alike.
-bool within_bounds(const ir::Adaptation& adaptation, double weight);
+// An ADAPT's bounds as the messages that refuse a weight outside them (ir::within_bounds) name
+// them, "BOUNDS 0.2 3": the learnt weights a match starts from, a weights file's, the coach's.
 std::string bounds_text(const ir::Adaptation& adaptation);
 
 // The problems as the one message `huddle run` and `huddle serve` refuse a configuration with,

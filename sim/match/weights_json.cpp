@@ -70,7 +70,7 @@ std::optional<LearntWeights> read_weights_file(std::string_view text, const ir::
       return std::nullopt;
     }
     const double w = value.get<double>();
-    if (!within_bounds(adaptation, w)) {
+    if (!ir::within_bounds(adaptation, w)) {
       error = "`weights`: `" + name + "` " + number_text(w) + " is outside the " +
               bounds_text(adaptation) + " of " + playbook.source;
       return std::nullopt;
