@@ -196,9 +196,12 @@ struct Outcome {
 // on an outcome of reward r while play p runs,
 //   Hedge: w_p <- w_p * exp(rate * r)
 //   Exp3:  w_p <- w_p * exp(rate * r / P(p)), P(p) the probability p had when it was drawn
+//   Gradient: w_q <- w_q * exp(rate * r * ([q = p] - P(q))) for every play q, P(q) its
+//          probability in the draw that chose p (REINFORCE, Williams 1992, for a draw by weight;
+//          nothing when p was not drawn)
 // then every weight w set to clamp(w * s, min_weight, max_weight) for the one scale s that keeps
 // their sum what it was before (only their ratios matter to selection).
-enum class UpdateRule : std::uint8_t { Hedge, Exp3 };
+enum class UpdateRule : std::uint8_t { Hedge, Exp3, Gradient };
 
 // The largest number of plays an adaptive playbook may have: the leader broadcasts every
 // play's weight with the play, in a fixed-size message.

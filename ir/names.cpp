@@ -45,11 +45,12 @@ constexpr std::array<Named<Selection>, 2> kSelections = {{
 }};
 static_assert(in_order(kSelections) && kSelections.back().value == Selection::Weighted);
 
-constexpr std::array<Named<UpdateRule>, 2> kUpdateRules = {{
+constexpr std::array<Named<UpdateRule>, 3> kUpdateRules = {{
     {UpdateRule::Hedge, "hedge"},
     {UpdateRule::Exp3, "exp3"},
+    {UpdateRule::Gradient, "gradient"},
 }};
-static_assert(in_order(kUpdateRules) && kUpdateRules.back().value == UpdateRule::Exp3);
+static_assert(in_order(kUpdateRules) && kUpdateRules.back().value == UpdateRule::Gradient);
 
 constexpr std::array<OutcomeInfo, 7> kOutcomes = {{
     {OutcomeKind::GoalFor, "goal_for", "goalFor", "we scored"},

@@ -47,7 +47,7 @@ std::span<const Named<Selection>> all_selections();
 std::optional<Selection> find_selection(std::string_view name);
 std::string_view name(Selection selection);
 
-// Update rules as `ADAPT hedge|exp3` spells them (and the JSON).
+// Update rules as `ADAPT hedge|exp3|gradient` spells them (and the JSON).
 std::span<const Named<UpdateRule>> all_update_rules();
 std::optional<UpdateRule> find_update_rule(std::string_view name);
 std::string_view name(UpdateRule rule);

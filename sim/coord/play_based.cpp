@@ -84,7 +84,7 @@ void PlayBasedCoordinator::lead(const CoordinationInput& input, ir::PredicateEva
     leading_ = true;
     changed = true;
     play_began_at_ = playing_time_;
-    drawn_with_ = 1;
+    drawn_with_.clear();
   }
 
   const std::int32_t current = own_.play;
@@ -92,7 +92,7 @@ void PlayBasedCoordinator::lead(const CoordinationInput& input, ir::PredicateEva
   const Selection selection = select_play(evaluator, current, ended);
   if (selection.play != current || ended) {
     play_began_at_ = playing_time_;
-    drawn_with_ = selection.probability;
+    drawn_with_ = selection.probabilities;
   }
 
   // Why the assignment changes this step; Takeover when only the leader does.

@@ -128,7 +128,9 @@ class PlayBasedCoordinator final : public Coordinator {
   double playing_time_ = 0;    // of play (the game controller's Playing) this robot has seen
   double last_step_ = kNever;  // the previous step's now
   double play_began_at_ = 0;   // playing_time_ when the leader's current play began
-  double drawn_with_ = 1;      // the probability the leader's current play was drawn with
+  // The probabilities of the draw that chose the leader's current play (Selection), empty when
+  // it was not drawn.
+  std::vector<double> drawn_with_;
 
   // Allocation scratch, sized for the largest team.
   std::array<std::int32_t, kMaxRobots> robots_{};

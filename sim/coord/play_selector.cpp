@@ -80,12 +80,16 @@ Selection PlaySelector::draw(const ir::Playbook& playbook, std::span<const doubl
   if (total <= 0) return selection;
   const double target = u * total;
   double cumulative = 0;
+  selection.probabilities.assign(plays_, 0);
+  bool chosen = false;
   for (std::size_t p = 0; p < plays_; ++p) {
     if (weights[p] <= 0 || !candidate(p)) continue;
     cumulative += weights[p];
-    selection.play = static_cast<std::int32_t>(p);
-    selection.probability = weights[p] / total;
-    if (target < cumulative) break;  // rounding can leave u * total at the very end: the last
+    selection.probabilities[p] = weights[p] / total;
+    // Every candidate is the choice until one is chosen: rounding can leave u * total at the
+    // very end, and then the last candidate is.
+    if (!chosen) selection.play = static_cast<std::int32_t>(p);
+    chosen = chosen || target < cumulative;
   }
   return selection;
 }

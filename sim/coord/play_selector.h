@@ -22,8 +22,9 @@ struct Selection {
   // When FORBID changed the outcome: the play Fig. 3 alone would have returned, which the
   // current play may not switch to directly. -1 otherwise.
   std::int32_t blocked = -1;
-  // SELECTION weighted: the probability `play` had in the draw that chose it; 1 otherwise.
-  double probability = 1;
+  // SELECTION weighted's draw: every play's probability in the draw that chose `play` (0 for
+  // those that were not candidates), one per play; empty when `play` was not drawn.
+  std::vector<double> probabilities;
 };
 
 class PlaySelector {
@@ -60,7 +61,8 @@ class PlaySelector {
   // the candidates with probability proportional to its weight, `u` uniform in [0, 1) choosing.
   // The candidates are Fig. 3's: the default play (or, when FORBID keeps `current` from it,
   // `current` itself) and every applicable play that `current` may switch to; a play of weight
-  // <= 0 is never drawn, and when every candidate weighs <= 0 the starting one is returned.
+  // <= 0 is never drawn, and when every candidate weighs <= 0 the starting one is returned, not
+  // drawn (no probabilities).
   Selection draw(const ir::Playbook& playbook, std::span<const double> weights,
                  const ir::PredicateEvaluator& predicates, std::int32_t current, double u) const;
 

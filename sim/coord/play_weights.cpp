@@ -16,21 +16,41 @@ std::vector<double> declared_weights(const ir::Playbook& playbook) {
 PlayWeights::PlayWeights(const ir::Playbook& playbook) : values_(declared_weights(playbook)) {}
 
 bool PlayWeights::update(const ir::Adaptation& adaptation, std::int32_t play, double reward,
-                         double probability) {
+                         std::span<const double> drawn_with) {
   if (!adaptation.enabled || frozen_ || play < 0 ||
       static_cast<std::size_t>(play) >= values_.size()) {
     return false;
   }
-  // Exp3 divides by the probability the play was drawn with, so that a play drawn rarely is not
-  // learnt about more slowly than one drawn often (an unbiased estimate of its reward).
-  double exponent = adaptation.rate * reward;
-  if (adaptation.rule == ir::UpdateRule::Exp3 && probability > 0) exponent /= probability;
+  const auto p = static_cast<std::size_t>(play);
+  const bool drawn = drawn_with.size() == values_.size();
   // Only the ratios of the weights matter to a draw (and to Fig. 3's comparisons), so the update
   // moves weight between the plays and keeps their sum: without that, a team that scores with
   // every play would push every weight to the upper bound, where they are equal again.
   double before = 0;
   for (double w : values_) before += w;
-  values_[static_cast<std::size_t>(play)] *= std::exp(exponent);
+  switch (adaptation.rule) {
+    case ir::UpdateRule::Hedge:
+      values_[p] *= std::exp(adaptation.rate * reward);
+      break;
+    case ir::UpdateRule::Exp3: {
+      // Divided by the probability the play was drawn with, so that a play drawn rarely is not
+      // learnt about more slowly than one drawn often (an unbiased estimate of its reward).
+      const double probability = drawn && drawn_with[p] > 0 ? drawn_with[p] : 1;
+      values_[p] *= std::exp(adaptation.rate * reward / probability);
+      break;
+    }
+    case ir::UpdateRule::Gradient:
+      // The gradient of log P(play) for a draw by weight is 1 - P on the play's log-weight and
+      // -P(q) on every other candidate q's: in expectation the update climbs the expected
+      // reward of a draw, with steps of at most RATE * |reward|, where exp3's grow as 1 / P.
+      // A play that was not drawn was not the draw's choice, and teaches nothing.
+      if (!drawn) break;
+      for (std::size_t q = 0; q < values_.size(); ++q) {
+        const double score = (q == p ? 1.0 : 0.0) - drawn_with[q];
+        values_[q] *= std::exp(adaptation.rate * reward * score);
+      }
+      break;
+  }
   keep_sum_within_bounds(adaptation, before);
   ++version_;
   return true;

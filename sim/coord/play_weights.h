@@ -29,13 +29,14 @@ class PlayWeights {
   std::uint32_t version() const { return version_; }
   bool frozen() const { return frozen_; }
 
-  // ADAPT's update of `play`'s weight for an outcome of `reward`, the play having been drawn
-  // with `probability` (1 when it was not drawn): ir::UpdateRule's factor on its weight, then
-  // every weight rescaled so that their sum is what it was, those that would leave the bounds
-  // held at them and the others rescaled to make up the sum. Does nothing and returns false when
+  // ADAPT's update for an outcome of `reward` while `play` runs, `drawn_with` the probabilities
+  // of the draw that chose it (Selection::probabilities; empty when it was not drawn, as if it
+  // had been with probability 1): ir::UpdateRule's factors on the weights, then every weight
+  // rescaled so that their sum is what it was, those that would leave the bounds held at them
+  // and the others rescaled to make up the sum. Does nothing and returns false when
   // `adaptation` is not enabled or the weights are frozen.
   bool update(const ir::Adaptation& adaptation, std::int32_t play, double reward,
-              double probability);
+              std::span<const double> drawn_with);
 
   // The coach's weights, or the ones carried over from another match: one per play. A new
   // version.

@@ -176,7 +176,7 @@ const TextCase kTextCases[] = {
     {"NoAdaptation", "\"adaptation\": {", "\"adaptation_\": {", "/adaptation",
      "required, but missing"},
     {"UnknownUpdateRule", "\"rule\": \"exp3\"", "\"rule\": \"exp4\"", "/adaptation/rule",
-     "unknown update rule `exp4` (expected one of hedge, exp3)"},
+     "unknown update rule `exp4` (expected one of hedge, exp3, gradient)"},
     {"EnabledAsNumber", "\"enabled\": false", "\"enabled\": 0", "/adaptation/enabled",
      "expected true or false, found the number 0"},
     {"UnknownAdaptationKey", "\"rate\": 0.25,", "\"rate\": 0.25, \"decay\": 1,",

@@ -137,7 +137,7 @@ TEST(CompletionTest, WordsOfSelectionAdaptAndOutcome) {
   EXPECT_EQ(labels_of(complete(*analysis, at_end("SELECTION "))),
             (std::vector<std::string>{"best", "weighted"}));
   EXPECT_EQ(labels_of(complete(*analysis, at_end("ADAPT "))),
-            (std::vector<std::string>{"hedge", "exp3"}));
+            (std::vector<std::string>{"hedge", "exp3", "gradient"}));
   const auto outcomes = labels_of(complete(*analysis, at_end("OUTCOME ")));
   for (std::string_view word : {"goalFor", "goalAgainst", "theirHalf", "possessionWon",
                                 "possessionLost", "timeout", "deep", "winning"}) {

@@ -67,9 +67,13 @@ void expect_weights(const PlayWeights& weights, const std::vector<double>& expec
   }
 }
 
+// The probabilities of a draw among the three plays; `kNotDrawn` for a play that was not.
+const std::vector<double> kDrawn = {0.25, 0.25, 0.5};
+const std::vector<double> kNotDrawn;
+
 TEST(PlayWeightsTest, HedgeMultipliesByExpOfRateTimesRewardAndKeepsTheSum) {
   PlayWeights weights(three_plays());
-  EXPECT_TRUE(weights.update(adapt(ir::UpdateRule::Hedge, 0.3), 1, 1, 0.25));
+  EXPECT_TRUE(weights.update(adapt(ir::UpdateRule::Hedge, 0.3), 1, 1, kDrawn));
   // Hedge ignores the probability the play was drawn with. The sum, 7, stays.
   const double up = 2 * std::exp(0.3);
   const std::vector<double> once = {7 / (5 + up), 7 * up / (5 + up), 28 / (5 + up)};
@@ -78,7 +82,7 @@ TEST(PlayWeightsTest, HedgeMultipliesByExpOfRateTimesRewardAndKeepsTheSum) {
   // The played one gained against the others; their ratio to each other is unchanged.
   EXPECT_GT(weights.values()[1] / weights.values()[0], 2);
   EXPECT_DOUBLE_EQ(weights.values()[2] / weights.values()[0], 4);
-  EXPECT_TRUE(weights.update(adapt(ir::UpdateRule::Hedge, 0.3), 1, -0.5, 1));
+  EXPECT_TRUE(weights.update(adapt(ir::UpdateRule::Hedge, 0.3), 1, -0.5, kNotDrawn));
   expect_weights(weights,
                  ::huddle::sim::testing::expected_update(once, 1, std::exp(-0.15), 0.5, 5));
   EXPECT_EQ(weights.version(), 2u);
@@ -86,24 +90,46 @@ TEST(PlayWeightsTest, HedgeMultipliesByExpOfRateTimesRewardAndKeepsTheSum) {
 
 TEST(PlayWeightsTest, Exp3DividesTheExponentByTheDrawsProbability) {
   PlayWeights weights(three_plays());
-  EXPECT_TRUE(weights.update(adapt(ir::UpdateRule::Exp3, 0.2), 0, 1, 0.25));
+  EXPECT_TRUE(weights.update(adapt(ir::UpdateRule::Exp3, 0.2), 0, 1, kDrawn));
   const std::vector<double> once =
       ::huddle::sim::testing::expected_update({1, 2, 4}, 0, std::exp(0.8), 0.5, 5);
   expect_weights(weights, once);
   // A play not drawn (probability 1) learns as under hedge.
-  EXPECT_TRUE(weights.update(adapt(ir::UpdateRule::Exp3, 0.2), 1, -1, 1));
+  EXPECT_TRUE(weights.update(adapt(ir::UpdateRule::Exp3, 0.2), 1, -1, kNotDrawn));
   expect_weights(weights, ::huddle::sim::testing::expected_update(once, 1, std::exp(-0.2), 0.5, 5));
+}
+
+TEST(PlayWeightsTest, GradientMovesEveryCandidateByItsScoreAndNothingWhenNotDrawn) {
+  PlayWeights weights(three_plays());
+  // Play 2, drawn with 0.5, scores: it gains e^(0.2 * 0.5), the others lose e^(-0.2 * 0.25).
+  EXPECT_TRUE(weights.update(adapt(ir::UpdateRule::Gradient, 0.2), 2, 1, kDrawn));
+  const std::vector<double> once = ::huddle::sim::testing::expected_update(
+      {1, 2, 4}, {std::exp(-0.05), std::exp(-0.05), std::exp(0.1)}, 0.5, 5);
+  expect_weights(weights, once);
+  // A goal against while play 0 runs, play 1 no candidate of the draw: it keeps its share
+  // beside play 2, and play 0 loses to both.
+  const std::vector<double> without_1 = {0.4, 0, 0.6};
+  EXPECT_TRUE(weights.update(adapt(ir::UpdateRule::Gradient, 0.2), 0, -1, without_1));
+  const std::vector<double> twice =
+      ::huddle::sim::testing::expected_update(once, {std::exp(-0.12), 1, std::exp(0.12)}, 0.5, 5);
+  expect_weights(weights, twice);
+  EXPECT_NEAR(weights.values()[2] / weights.values()[1], once[2] / once[1] * std::exp(0.12), 1e-12);
+  // A play that was not drawn teaches nothing; the version still counts the update.
+  EXPECT_TRUE(weights.update(adapt(ir::UpdateRule::Gradient, 0.2), 1, 1, kNotDrawn));
+  expect_weights(weights, twice);
+  EXPECT_EQ(weights.version(), 3u);
 }
 
 // A weight the update takes past a bound is held at it, and the others make up the sum: the
 // lower bound stays a share of the sum, however many updates hold a play at it.
 TEST(PlayWeightsTest, UpdatesAreClampedToTheBoundsAndTheOthersKeepTheSum) {
   PlayWeights weights(three_plays());
-  weights.update(adapt(ir::UpdateRule::Hedge, 3), 2, 1, 1);     // 4e^3 of a sum of 7: above 5
-  expect_weights(weights, {2.0 / 3, 4.0 / 3, 5});               // 1 : 2 share what 5 leaves
-  weights.update(adapt(ir::UpdateRule::Exp3, 1), 1, -1, 0.01);  // e^-100: below 0.5
+  const std::vector<double> rare = {0.01, 0.01, 0.98};
+  weights.update(adapt(ir::UpdateRule::Hedge, 3), 2, 1, kNotDrawn);  // 4e^3 of 7: above 5
+  expect_weights(weights, {2.0 / 3, 4.0 / 3, 5});                    // 1 : 2 share what 5 leaves
+  weights.update(adapt(ir::UpdateRule::Exp3, 1), 1, -1, rare);       // e^-100: below 0.5
   expect_weights(weights, {1.5, 0.5, 5});
-  for (int i = 0; i < 50; ++i) weights.update(adapt(ir::UpdateRule::Exp3, 1), 1, -1, 0.01);
+  for (int i = 0; i < 50; ++i) weights.update(adapt(ir::UpdateRule::Exp3, 1), 1, -1, rare);
   expect_weights(weights, {1.5, 0.5, 5});
   EXPECT_EQ(weights.version(), 52u);
 }
@@ -111,16 +137,16 @@ TEST(PlayWeightsTest, UpdatesAreClampedToTheBoundsAndTheOthersKeepTheSum) {
 TEST(PlayWeightsTest, FrozenOrNotEnabledChangesNothing) {
   PlayWeights weights(three_plays());
   weights.freeze(true);
-  EXPECT_FALSE(weights.update(adapt(ir::UpdateRule::Hedge, 0.3), 1, 1, 1));
+  EXPECT_FALSE(weights.update(adapt(ir::UpdateRule::Hedge, 0.3), 1, 1, kNotDrawn));
   EXPECT_DOUBLE_EQ(weights.values()[1], 2);
   EXPECT_EQ(weights.version(), 0u);
   weights.freeze(false);
   ir::Adaptation off = adapt(ir::UpdateRule::Hedge, 0.3);
   off.enabled = false;
-  EXPECT_FALSE(weights.update(off, 1, 1, 1));
+  EXPECT_FALSE(weights.update(off, 1, 1, kNotDrawn));
   EXPECT_DOUBLE_EQ(weights.values()[1], 2);
   EXPECT_EQ(weights.version(), 0u);
-  EXPECT_TRUE(weights.update(adapt(ir::UpdateRule::Hedge, 0.3), 1, 1, 1));
+  EXPECT_TRUE(weights.update(adapt(ir::UpdateRule::Hedge, 0.3), 1, 1, kNotDrawn));
 }
 
 TEST(PlayWeightsTest, AdoptTakesNewerOrEqualVersionsOnly) {
@@ -196,7 +222,17 @@ TEST(PlayDrawTest, TheProbabilityIsTheDrawnPlaysShare) {
   const Selection drawn =
       PlaySelector(playbook).draw(playbook, std::vector<double>{1, 2, 3, 4}, evaluator, 0, 0.95);
   EXPECT_EQ(drawn.play, 3);
-  EXPECT_DOUBLE_EQ(drawn.probability, 0.4);
+  EXPECT_EQ(drawn.probabilities, (std::vector<double>{0.1, 0.2, 0.3, 0.4}));
+  // The ball is not ours: P is no candidate.
+  evaluator.update(ball(ir::PossessionValue::Theirs), 0);
+  const Selection without_p =
+      PlaySelector(playbook).draw(playbook, std::vector<double>{1, 2, 3, 4}, evaluator, 0, 0.95);
+  EXPECT_EQ(without_p.play, 2);
+  EXPECT_EQ(without_p.probabilities, (std::vector<double>{1.0 / 6, 2.0 / 6, 3.0 / 6, 0}));
+  // No candidate of positive weight: the default, not drawn.
+  EXPECT_TRUE(PlaySelector(playbook)
+                  .draw(playbook, std::vector<double>{0, 0, 0, 0}, evaluator, 0, 0.5)
+                  .probabilities.empty());
 }
 
 TEST(PlayDrawTest, APlayOfWeightZeroOrLessIsNeverDrawn) {
@@ -459,6 +495,31 @@ TEST(AdaptiveCoordinatorTest, TheLeaderLearnsFromAGoalAndItsFollowersAdoptTheWei
   expect_weights(team.coordinator(2).weights(), expected);
   expect_weights(team.coordinator(3).weights(), expected);
   EXPECT_EQ(team.coordinator(2).weights().version(), team.coordinator(1).weights().version());
+}
+
+// Under `gradient` a goal moves every play's weight, by the probabilities of the draw that chose
+// the play running: the leader keeps them from the draw to the outcome.
+TEST(AdaptiveCoordinatorTest, UnderGradientAGoalMovesEveryPlayByTheDrawsProbabilities) {
+  std::string text = kAdaptive;
+  text.replace(text.find("ADAPT hedge"), std::string("ADAPT hedge").size(), "ADAPT gradient");
+  TeamHarness team(compile_adaptive(text));
+  team.run(0.7);  // past the first play's 0.5 s: the one running now was drawn
+  const std::vector<double> before = values(team.coordinator(1).weights());
+  double sum = 0;
+  for (double w : before) sum += w;
+  team.change_beliefs([](ir::TeamFeatures& belief) { belief.our_score = 1; });
+  team.tick();
+  const CoordinationEvent* seen = outcome_seen(team.out(1));
+  ASSERT_NE(seen, nullptr);
+  // Timeouts (reward 0) changed nothing, so the draw's probabilities are the weights' shares.
+  std::vector<double> factors;
+  for (std::size_t q = 0; q < before.size(); ++q) {
+    const double score = (q == static_cast<std::size_t>(seen->from) ? 1.0 : 0.0) - before[q] / sum;
+    factors.push_back(std::exp(kRate * score));
+  }
+  expect_weights(team.coordinator(1).weights(),
+                 ::huddle::sim::testing::expected_update(before, factors, playbook_bounds().first,
+                                                         playbook_bounds().second));
 }
 
 TEST(AdaptiveCoordinatorTest, ANewLeaderContinuesFromTheWeightsItLastHeard) {
