@@ -4,7 +4,7 @@
 # afresh), then fills docs/results.md.in's directives with their figures
 # (scripts/results_md.py). Nothing in docs/results.md is typed by hand but the template's prose.
 #   scripts/results.sh [-j N]       (-j goes to `huddle experiment`; default: every core)
-# About 40 minutes on two cores, most of it the adaptation experiment's 7,200 matches.
+# About 65 minutes on two cores, most of it the adaptation experiment's 14,400 matches.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 

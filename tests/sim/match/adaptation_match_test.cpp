@@ -30,7 +30,8 @@ constexpr double kMax = 3;
 
 // adaptation.play with two outcomes that happen every few seconds (the file's goals and 20 s
 // timeouts are too rare for a short match to move its weights), learning by hedge, whose factor
-// a log can check (exp3's depends on the draw's probability, which the log does not carry).
+// a log can check (gradient's depends on the draw's probabilities, which the log does not
+// carry).
 std::shared_ptr<const ir::Playbook> eager_adaptation() {
   const std::string path = std::string(HUDDLE_SOURCE_DIR) + "/plays/adaptation.play";
   std::string error;
@@ -39,7 +40,7 @@ std::shared_ptr<const ir::Playbook> eager_adaptation() {
   const std::size_t at = text.find(line);
   EXPECT_NE(at, std::string::npos) << "adaptation.play has no `" << line << "`";
   text.insert(at + line.size(), "OUTCOME theirHalf 0.5\nOUTCOME possessionLost -0.5\n");
-  const std::string rule = "ADAPT exp3 RATE 0.05";
+  const std::string rule = "ADAPT gradient RATE 0.4";
   const std::size_t rule_at = text.find(rule);
   EXPECT_NE(rule_at, std::string::npos) << "adaptation.play has no `" << rule << "`";
   if (rule_at != std::string::npos) text.replace(rule_at, rule.size(), "ADAPT hedge RATE 0.3");
